@@ -1,0 +1,5 @@
+import sys
+
+from gtm_adaptive.cli import main
+
+sys.exit(main())

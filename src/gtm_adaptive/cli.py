@@ -1,0 +1,59 @@
+"""The ``gtm-adaptive`` command line.
+
+Each subcommand lives in its own module under :mod:`gtm_adaptive.commands` and provides
+``add_parser(subparsers)`` (registering itself, with ``func`` set to its ``run(args) -> int``).
+
+Exit codes: 0 success (a flight that completed), 1 a flight that departed (a result, not a
+crash), 2 bad input (a scenario, a flag, a file), 130 interrupted by Ctrl-C or SIGTERM.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from gtm_adaptive import __version__
+from gtm_adaptive.errors import UserError
+
+# Subcommand modules, in the order ``--help`` lists them.
+COMMANDS = ("fly", "trim", "linearize", "margins", "replay", "delay_margin", "reproduce")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="gtm-adaptive",
+        description="Fly a damaged GTM-like twin-jet in JSBSim with a metrics-driven adaptive "
+        "autopilot, and study the flights.",
+    )
+    parser.add_argument("--version", action="version", version=f"gtm-adaptive {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        try:
+            module = importlib.import_module(f"gtm_adaptive.commands.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"gtm_adaptive.commands.{name}":
+                continue  # not written yet
+            raise
+        module.add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        # No subcommand: the main job is flying the default scenario.
+        args = parser.parse_args(["fly", *(argv or [])])
+    try:
+        return int(args.func(args) or 0)
+    except UserError as exc:
+        print(f"gtm-adaptive {args.command}: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print(f"gtm-adaptive {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""One module per ``gtm-adaptive`` subcommand (see :mod:`gtm_adaptive.cli`)."""

@@ -1,0 +1,76 @@
+"""Transport delay between the flight-control computer and the aircraft (paper §V).
+
+The command computed at step ``k`` reaches the actuators at step ``k + n`` for a delay of
+``n`` steps. A delay that is not a whole number of steps is either refused (scenario
+``delay_mode = "exact"``, the default) or realised by linear interpolation between the two
+neighbouring delayed samples (``"interpolate"``), i.e. ``(1 - f) u[k - n] + f u[k - n - 1]`` for a
+delay of ``n + f`` steps. Until the buffer has history the output is the initial command (the
+trim): the aircraft sees nothing of the FCC before the delay has passed.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+MAX_DELAY_S = 1.0
+
+
+def delay_steps(delay_s: float, dt: float, *, exact: bool) -> float:
+    """Delay in steps; raises ``ValueError`` for a negative, absurd or (exact) fractional delay."""
+    if not math.isfinite(delay_s) or delay_s < 0 or delay_s > MAX_DELAY_S:
+        raise ValueError(f"delay_s = {delay_s!r}: allowed 0 to {MAX_DELAY_S} s")
+    steps = delay_s / dt
+    if exact:
+        n = round(steps)
+        if abs(steps - n) > 1e-9 * max(1.0, steps):
+            raise ValueError(
+                f"delay_s = {delay_s} s is {steps:.4f} steps of {dt:.6g} s; with delay_mode = "
+                f"'exact' it must be a whole number of steps (nearest: {math.floor(steps) * dt:.6g}"
+                f" or {math.ceil(steps) * dt:.6g} s), or use delay_mode = 'interpolate'"
+            )
+        return float(n)
+    return steps
+
+
+class TransportDelay:
+    """Ring buffer delaying a command vector by a (possibly fractional) number of steps.
+
+    Parameters
+    ----------
+    steps : float
+        Delay in steps (from :func:`delay_steps`).
+    initial : ndarray
+        Output until the delay has passed, and the buffer's fill.
+
+    Attributes
+    ----------
+    out : ndarray
+        Output: the delayed command of the current step.
+    """
+
+    def __init__(self, steps: float, initial) -> None:
+        initial = np.asarray(initial, dtype=float)
+        self.n = int(math.floor(steps))
+        self.frac = float(steps - self.n)
+        size = self.n + 2
+        self._buf = np.tile(initial, (size, 1))
+        self._size = size
+        self._k = 0
+        self.out = initial.copy()
+
+    def step(self, u: np.ndarray) -> np.ndarray:
+        """Push this step's command; returns the command that reaches the aircraft now."""
+        size = self._size
+        k = self._k
+        self._buf[k % size] = u
+        older = self._buf[(k - self.n) % size]
+        if self.frac:
+            oldest = self._buf[(k - self.n - 1) % size]
+            np.multiply(older, 1.0 - self.frac, out=self.out)
+            self.out += self.frac * oldest
+        else:
+            self.out[:] = older
+        self._k = k + 1
+        return self.out

@@ -1,0 +1,60 @@
+"""Basis functions beta(x) of the adaptive signal u_ad = W' beta (paper eq 7).
+
+``rates_angles``: a single-layer, linear-in-parameters network with a bias neuron and linear
+neurons of the rates and of the trim-state deviations::
+
+    beta = s * [1, p, q, r, alpha - alpha_trim, beta - beta_trim, phi - phi_trim]
+
+The scale ``s`` sets alpha0 (the window mean of beta'beta, eq 26), which the BLSA analysis
+multiplies with Gamma. The bias neuron dominates beta'beta (the rates and angle deviations are a
+few hundredths of a radian), so alpha0 ~ s**2 changes little over a manoeuvre. The default
+``s = 0.6`` gives alpha0 ~ 0.37 on the damaged pitch doublet: the value at which the paper's fixed
+Gamma = 1000 is its low-margin case (Gamma alpha0 ~ 370, phase margin ~ 21.5 deg).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+BASES = ("rates_angles",)
+
+
+class RatesAnglesBasis:
+    """Bias + rates + trim-state deviations, scaled.
+
+    Parameters
+    ----------
+    scale : float
+        Overall scale ``s`` of the basis.
+    sigma_trim : ndarray, shape (4,)
+        Trim values of sigma = [alpha, beta, phi, throttle]; the throttle is not used.
+
+    Attributes
+    ----------
+    beta : ndarray, shape (7,)
+        Output: the basis at the current step.
+    """
+
+    size = 7
+
+    def __init__(self, scale: float, sigma_trim) -> None:
+        self.scale = float(scale)
+        self.sigma_trim = np.array(sigma_trim, dtype=float)
+        self.beta = np.zeros(self.size)
+        self.beta[0] = self.scale
+
+    def output(self, omega: np.ndarray, sigma: np.ndarray) -> float:
+        """Fill ``beta`` for the current step; returns ``beta' beta``."""
+        b = self.beta
+        s = self.scale
+        b[1:4] = omega
+        b[4:7] = sigma[:3]
+        b[4:7] -= self.sigma_trim[:3]
+        b[1:7] *= s
+        return float(b @ b)
+
+
+def make_basis(name: str, scale: float, sigma_trim) -> RatesAnglesBasis:
+    if name == "rates_angles":
+        return RatesAnglesBasis(scale, sigma_trim)
+    raise ValueError(f"unknown basis {name!r}; known: {', '.join(BASES)}")

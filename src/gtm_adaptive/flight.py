@@ -1,0 +1,282 @@
+"""One flight: JSBSim and the flight-control computer in lockstep (the loop that wires the blocks).
+
+Per step ``k`` at time ``t_k``::
+
+    sensors  -> omega, sigma        (aircraft state at t_k)
+    FCC      -> delta_cmd           (from the rate command omega_c(t_k))
+    delay    -> delta               (delta_cmd of step k - n reaches the aircraft)
+    actuators <- delta ; JSBSim run -> state at t_(k+1)
+
+Row ``k`` of the flight data holds the state at ``t_k``, the FCC's signals and the command the
+aircraft received at ``t_k``. Sinks (MCAP, Rerun) receive finished rows in batches.
+
+The shape follows gymnasium: :meth:`Flight.reset` puts the aircraft at the trim, :meth:`Flight.step`
+advances one step and returns the status, :meth:`Flight.run` flies to the end.
+
+A flight ends ``completed`` at ``duration_s``, ``departed`` when the state leaves the scenario's
+``[limits]`` or stops being finite, or ``interrupted`` (Ctrl-C / SIGTERM); in every case the sinks
+get every finished step and are closed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gtm_adaptive.actuators import Actuators
+from gtm_adaptive.delay import TransportDelay, delay_steps
+from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
+from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, FCC, AXES, FlightData
+from gtm_adaptive.sensors import Sensors
+
+DELAYED = slice(FCC.index("delta_a_rad"), FCC.index("delta_r_rad") + 1)
+BATCH_S = 0.5  # sinks receive rows every half second of flight
+
+
+@dataclass
+class FlightStatus:
+    """How a flight ended."""
+
+    status: str = "running"  # running | completed | departed | interrupted
+    t_end_s: float = 0.0
+    reason: str = ""
+    steps: int = 0
+
+    def as_dict(self) -> dict:
+        return {"status": self.status, "t_end_s": self.t_end_s, "reason": self.reason,
+                "steps": self.steps}
+
+
+@dataclass
+class Limits:
+    """Departure bounds in radians (from the scenario's ``[limits]`` in degrees)."""
+
+    max_rate: float
+    max_bank: float
+    max_pitch: float
+    max_alpha: float
+    min_alpha: float
+    max_beta: float
+    min_altitude_ft: float
+
+    @classmethod
+    def from_scenario(cls, lim) -> Limits:
+        r = math.radians
+        return cls(r(lim.max_rate_deg_s), r(lim.max_bank_deg), r(lim.max_pitch_deg),
+                   r(lim.max_alpha_deg), r(lim.min_alpha_deg), r(lim.max_beta_deg),
+                   lim.min_altitude_ft)
+
+    def check(self, row: np.ndarray) -> str:
+        """Reason for departure, or ``""`` while inside the bounds."""
+        p, q, r, alpha, beta, phi, theta = row[0:7].tolist()
+        if not all(map(math.isfinite, (p, q, r, alpha, beta, phi, theta, row[9]))):
+            return "non-finite state"
+        m = self.max_rate
+        if abs(p) > m or abs(q) > m or abs(r) > m:
+            return (f"body rate beyond {math.degrees(m):.0f} deg/s (p, q, r = "
+                    f"{math.degrees(p):.1f}, {math.degrees(q):.1f}, {math.degrees(r):.1f} deg/s)")
+        if abs(phi) > self.max_bank:
+            return f"bank {math.degrees(phi):.1f} deg beyond {math.degrees(self.max_bank):.0f}"
+        if abs(theta) > self.max_pitch:
+            return f"pitch {math.degrees(theta):.1f} deg beyond {math.degrees(self.max_pitch):.0f}"
+        if alpha > self.max_alpha or alpha < self.min_alpha:
+            return (f"alpha {math.degrees(alpha):.1f} deg outside "
+                    f"[{math.degrees(self.min_alpha):.0f}, {math.degrees(self.max_alpha):.0f}]")
+        if abs(beta) > self.max_beta:
+            return f"sideslip {math.degrees(beta):.1f} deg beyond {math.degrees(self.max_beta):.0f}"
+        if row[9] < self.min_altitude_ft:
+            return f"altitude {row[9]:.0f} ft below {self.min_altitude_ft:.0f} ft"
+        return ""
+
+
+def fcc_parameters(scenario) -> FCCParameters:
+    """The FCC's parameters from a scenario (radians and rad/s)."""
+    c, a, t = scenario.controller, scenario.adaptation, scenario.tuner
+    dt = 1.0 / scenario.rate_hz
+    return FCCParameters(
+        dt=dt,
+        reference_bandwidth=tuple(c.reference_model_rad_s),
+        kp=tuple(c.kp_resolved), ki=tuple(c.ki_resolved),
+        lyapunov_q=tuple(c.lyapunov_q),
+        adaptation=a.mode, gamma=tuple(a.gamma), basis=a.basis, basis_scale=a.basis_scale,
+        weight_limit=a.weight_limit, tuned_axes=tuple(t.axes),
+        target_pm_deg=t.target_pm_deg, window_steps=int(round(t.window_s * scenario.rate_hz)),
+        gamma_min=t.gamma_min, gamma_max=t.gamma_max,
+    )
+
+
+def flight_condition(scenario):
+    from gtm_adaptive.plant import FlightCondition
+
+    tr = scenario.trim
+    return FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas)
+
+
+_MODEL_CACHE: dict = {}
+
+
+def nominal_model(scenario):
+    """The undamaged aircraft's linear rate model at the scenario's trim (cached per condition)."""
+    from gtm_adaptive.plant import linearize
+
+    key = (flight_condition(scenario), scenario.rate_hz)
+    if key not in _MODEL_CACHE:
+        _MODEL_CACHE[key] = linearize(key[0])
+    return _MODEL_CACHE[key]
+
+
+@dataclass
+class Flight:
+    """A scenario flown in JSBSim with the flight-control computer.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The validated scenario.
+    sinks : sequence
+        Flight-data sinks (see :mod:`gtm_adaptive.flightlog`, :mod:`gtm_adaptive.viewer`).
+    """
+
+    scenario: object
+    sinks: list = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        sc = self.scenario
+        self.dt = 1.0 / sc.rate_hz
+        self.n_steps = int(round(sc.duration_s * sc.rate_hz))
+        self.batch = max(1, int(round(BATCH_S * sc.rate_hz)))
+        self.delay_steps = delay_steps(sc.delay_s, self.dt, exact=sc.delay_mode == "exact")
+        self.limits = Limits.from_scenario(sc.limits)
+        self.model = nominal_model(sc)
+        self.params = fcc_parameters(sc)
+        t = np.arange(self.n_steps + 1) * self.dt
+        self.commands = np.ascontiguousarray(sc.commands.rate_command_array(t))
+        self.fdm = None
+        self.status = FlightStatus()
+
+    # -- gymnasium-shaped interface -------------------------------------------------------------
+    def reset(self) -> FlightData:
+        """Trim the aircraft, arm the damage, reset the FCC; returns the (empty) flight data."""
+        from gtm_adaptive.plant import load_fdm, trim
+
+        sc = self.scenario
+        self.fdm = fdm = load_fdm(self.dt)
+        dmg = sc.damage
+        fdm["damage/trigger-time-s"] = dmg.time_s if dmg.enabled else 1e9
+        fdm["damage/severity-cmd"] = dmg.severity
+        self.trim = trim(fdm, flight_condition(sc))
+        self.data = FlightData(self.n_steps + 1)
+        s = sc.sensors
+        self.sensors = Sensors(fdm, noise=s.noise, seed=s.seed,
+                               rate_noise_rad_s=s.rate_noise_rad_s,
+                               angle_noise_rad=s.angle_noise_rad, capacity=self.n_steps + 1)
+        self.actuators = Actuators(fdm)
+        self.fcc = FlightControlComputer(self.params, self.model, self.actuators.delta_max)
+        self.delay = TransportDelay(self.delay_steps, self.model.delta_trim_rad)
+        self.k = 0
+        self._flushed = 0
+        self._sat = np.zeros(3, dtype=bool)
+        self._damaged = False
+        self.status = FlightStatus()
+        self._rows = (self.data.arrays[AIRCRAFT.topic], self.data.arrays[FCC.topic],
+                      self.data.arrays[ADAPTIVE.topic])
+        for sink in self.sinks:
+            sink.open(self.data, scenario_resolved=sc.resolved(), scenario_name=sc.name,
+                      scenario_text=sc.source_text, scenario_filename=sc.source_name,
+                      tuned_axes=tuple(self.params.tuned_axes) if self.fcc.tuners else (),
+                      target_pm_deg=(self.params.target_pm_deg
+                                     if self.params.adaptation == "tuned" else None))
+        return self.data
+
+    def step(self) -> FlightStatus:
+        """Fly one step; returns the status (``running`` until the flight ends)."""
+        k = self.k
+        data = self.data
+        ac, fc, ad = self._rows
+        t = k * self.dt
+        data.t[k] = t
+        ac_row = ac[k]
+        self.sensors.read(ac_row)
+        reason = self.limits.check(ac_row)
+        fc_row = fc[k]
+        delta_cmd = self.fcc.step(self.commands[k], self.sensors.omega, self.sensors.sigma,
+                                  fc_row, ad[k])
+        delta = self.delay.step(delta_cmd)
+        fc_row[DELAYED] = delta
+        data.n = k + 1
+        self._events(t, ac_row)
+        for axis, rec in self.fcc.windows:
+            record = rec._asdict() if hasattr(rec, "_asdict") else dict(vars(rec))
+            data.windows.setdefault(axis, []).append((t, record))
+            for sink in self.sinks:
+                sink.window(axis, t, record)
+        if reason:
+            return self._finish("departed", t, reason)
+        if k >= self.n_steps:
+            return self._finish("completed", t, "")
+        self.actuators.write(delta)
+        self.fdm.run()
+        self.k = k + 1
+        if self.k - self._flushed >= self.batch:
+            self._flush()
+        return self.status
+
+    def run(self, progress=None) -> FlightStatus:
+        """Reset and fly to the end; ``progress(k, n)`` is called every batch if given.
+
+        Ctrl-C (or a SIGTERM turned into ``KeyboardInterrupt``) ends the flight ``interrupted``
+        with every finished step delivered to the sinks, then re-raises.
+        """
+        self.reset()
+        try:
+            while self.status.status == "running":
+                self.step()
+                if progress is not None and self.k % self.batch == 0:
+                    progress(self.k, self.n_steps)
+        except KeyboardInterrupt:
+            self._finish("interrupted", self.data.n and self.data.t[self.data.n - 1] or 0.0,
+                         "interrupted by the user")
+            raise
+        finally:
+            if self.status.status == "running":  # an exception escaped: keep what was flown
+                self._finish("interrupted", self.k * self.dt, "error during the flight")
+        return self.status
+
+    # -- internals -----------------------------------------------------------------------------
+    def _events(self, t: float, ac_row: np.ndarray) -> None:
+        sat = self.fcc.saturated
+        if not self._damaged and ac_row[19] > 0.0:
+            self._damaged = True
+            self._event(t, "damage", {"severity": float(ac_row[19])})
+        if (sat != self._sat).any():
+            for j in np.flatnonzero(sat != self._sat):
+                kind = "saturation_start" if sat[j] else "saturation_end"
+                self._event(t, kind, {"axis": AXES[j],
+                                      "surface": ("aileron", "elevator", "rudder")[j]})
+            self._sat[:] = sat
+
+    def _event(self, t: float, kind: str, detail: dict) -> None:
+        self.data.events.append((t, kind, detail))
+        for sink in self.sinks:
+            sink.event(t, kind, detail)
+
+    def _flush(self) -> None:
+        start, stop = self._flushed, self.data.n
+        if stop > start:
+            for sink in self.sinks:
+                sink.flush(self.data, start, stop)
+            self._flushed = stop
+
+    def _finish(self, status: str, t: float, reason: str) -> FlightStatus:
+        self.status = FlightStatus(status, float(t), reason, self.data.n)
+        if status == "departed":
+            self._event(t, "departure", {"reason": reason})
+        elif status == "interrupted":
+            self._event(t, "interrupted", {"reason": reason})
+        self._event(t, "end_of_flight", self.status.as_dict())
+        self._flush()
+        for sink in self.sinks:
+            sink.close(self.status.as_dict())
+        return self.status

@@ -1,0 +1,98 @@
+"""What the flight-control computer reads from the aircraft, in one place.
+
+The sensors read JSBSim's property tree (held nodes, no look-up per step) into the aircraft log
+row (the truth) and give the FCC its measurements: ``omega = [p, q, r]`` (rad/s) and
+``sigma = [alpha, beta, phi, throttle]`` (rad, rad, rad, norm), with optional seeded Gaussian
+noise (off by default).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gtm_adaptive.flightdata import AIRCRAFT
+
+# Field of the aircraft channel -> JSBSim property (units in both names).
+PROPERTIES = {
+    "p_rad_s": "velocities/p-rad_sec",
+    "q_rad_s": "velocities/q-rad_sec",
+    "r_rad_s": "velocities/r-rad_sec",
+    "alpha_rad": "aero/alpha-rad",
+    "beta_rad": "aero/beta-rad",
+    "phi_rad": "attitude/phi-rad",
+    "theta_rad": "attitude/theta-rad",
+    "psi_rad": "attitude/psi-rad",
+    "vt_fps": "velocities/vt-fps",
+    "altitude_ft": "position/h-sl-ft",
+    "mach": "velocities/mach",
+    "aileron_left_rad": "fcs/left-aileron-pos-rad",
+    "aileron_right_rad": "fcs/right-aileron-pos-rad",
+    "spoiler_left_rad": "fcs/left-spoiler-pos-rad",
+    "spoiler_right_rad": "fcs/right-spoiler-pos-rad",
+    "elevator_rad": "fcs/elevator-pos-rad",
+    "stabilizer_rad": "fcs/stabilizer-pos-rad",
+    "rudder_rad": "fcs/rudder-pos-rad",
+    "throttle_norm": "fcs/throttle-pos-norm[0]",
+    "damage_norm": "damage/left-wingtip-loss",
+}
+assert tuple(PROPERTIES) == AIRCRAFT.fields
+
+OMEGA = slice(0, 3)  # p, q, r in the aircraft row
+SIGMA_INDEX = (AIRCRAFT.index("alpha_rad"), AIRCRAFT.index("beta_rad"),
+               AIRCRAFT.index("phi_rad"), AIRCRAFT.index("throttle_norm"))
+
+
+class Sensors:
+    """Reads the aircraft state each step.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The running model.
+    noise : bool
+        Add Gaussian noise to the FCC's measurements (not to the logged truth).
+    seed : int
+        Seed of the noise generator (a run is deterministic for a seed).
+    rate_noise_rad_s, angle_noise_rad : float
+        Standard deviations of the rate and angle noise.
+    capacity : int
+        Number of steps the noise is drawn for up front.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (3,)
+        Output: measured body rates (rad/s).
+    sigma : ndarray, shape (4,)
+        Output: measured alpha, beta, phi (rad) and throttle (norm).
+    """
+
+    def __init__(self, fdm, *, noise: bool = False, seed: int = 0,
+                 rate_noise_rad_s: float = 0.0, angle_noise_rad: float = 0.0,
+                 capacity: int = 0) -> None:
+        manager = fdm.get_property_manager()
+        self._nodes = [manager.get_node(prop, False) for prop in PROPERTIES.values()]
+        missing = [p for p, n in zip(PROPERTIES.values(), self._nodes) if n is None]
+        if missing:
+            raise RuntimeError(f"aircraft lacks sensed properties: {', '.join(missing)}")
+        self._getters = [n.get_double_value for n in self._nodes]
+        self.omega = np.zeros(3)
+        self.sigma = np.zeros(4)
+        self._sigma_index = list(SIGMA_INDEX)
+        self._noise = None
+        if noise:
+            rng = np.random.default_rng(seed)
+            std = np.array([rate_noise_rad_s] * 3 + [angle_noise_rad] * 3 + [0.0])
+            self._noise = rng.standard_normal((capacity, 7)) * std
+        self._k = 0
+
+    def read(self, row: np.ndarray) -> None:
+        """Fill the aircraft log row and the FCC measurements for the current step."""
+        for i, get in enumerate(self._getters):
+            row[i] = get()
+        self.omega[:] = row[OMEGA]
+        self.sigma[:] = row[self._sigma_index]
+        if self._noise is not None:
+            n = self._noise[self._k]
+            self.omega += n[:3]
+            self.sigma += n[3:]
+        self._k += 1

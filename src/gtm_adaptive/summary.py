@@ -1,0 +1,110 @@
+"""The summary of a flight, computed from its data (the same for a live flight and a replay)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
+
+SURFACES = ("aileron_left_rad", "aileron_right_rad", "spoiler_left_rad", "spoiler_right_rad",
+            "elevator_rad", "stabilizer_rad", "rudder_rad")
+
+
+def _stats(values: list[float]) -> dict | None:
+    if not values:
+        return None
+    a = np.asarray(values, dtype=float)
+    return {"min": float(a.min()), "median": float(np.median(a)), "max": float(a.max())}
+
+
+def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | None = None) -> dict:
+    """Flight summary as one JSON-able dict.
+
+    Parameters
+    ----------
+    data : FlightData
+        The flight's rows (only the complete rows count).
+    status : dict
+        ``{"status", "t_end_s", "reason", "steps"}``.
+    delta_max_rad : array_like, shape (3,), optional
+        Command limits; with it, the time each axis' command spent at its limit is reported.
+    dt : float, optional
+        Step, for the saturated time (default: from the time column).
+
+    Returns
+    -------
+    dict
+        ``status``, ``reason``, ``duration_s`` (simulated time flown), ``rms_error_dps`` and
+        ``max_error_dps`` (per axis p, q, r), ``max_uad`` (rad/s², per axis), ``max_surface_deg``,
+        ``saturated_s`` (per axis), ``gamma_final`` (per axis), and for tuned axes
+        ``pm_estimate_deg`` / ``tdm_estimate_s`` (min, median, max over the windows after the
+        first).
+    """
+    n = data.n
+    t = data.times()
+    if dt is None:
+        dt = float(t[1] - t[0]) if n > 1 else 0.0
+    deg = math.degrees
+    out: dict = {
+        "status": status.get("status", "unknown"),
+        "reason": status.get("reason", ""),
+        "duration_s": float(t[-1]) if n else 0.0,
+        "steps": n,
+    }
+    rms, mx, uad, gam = {}, {}, {}, {}
+    for j, a in enumerate(AXES):
+        e = data.column(FCC, f"err_{a}_rad_s")
+        rms[a] = deg(float(np.sqrt(np.mean(e * e)))) if n else 0.0
+        mx[a] = deg(float(np.max(np.abs(e)))) if n else 0.0
+        uad[a] = float(np.max(np.abs(data.column(FCC, f"uad_{a}_rad_s2")))) if n else 0.0
+        g = data.column(ADAPTIVE, f"gamma_{a}")
+        gam[a] = float(g[-1]) if n else 0.0
+    out.update(rms_error_dps=rms, max_error_dps=mx, max_uad=uad, gamma_final=gam)
+    out["max_surface_deg"] = {
+        s.removesuffix("_rad"): deg(float(np.max(np.abs(data.column(AIRCRAFT, s))))) if n else 0.0
+        for s in SURFACES
+    }
+    if delta_max_rad is not None and n:
+        lim = np.asarray(delta_max_rad, dtype=float)
+        cmd = data.arrays[FCC.topic][:n, FCC.index("delta_a_cmd_rad"):FCC.index("delta_r_cmd_rad") + 1]
+        at_limit = np.abs(cmd) >= lim * (1 - 1e-9)
+        out["saturated_s"] = {a: float(at_limit[:, j].sum() * dt) for j, a in enumerate(AXES)}
+    pm, tdm = {}, {}
+    for axis, rows in data.windows.items():
+        later = rows[1:]
+        pm[axis] = _stats([r["pm_est_deg"] for _, r in later])
+        tdm[axis] = _stats([r["tdm_est_s"] for _, r in later])
+    if pm:
+        out["pm_estimate_deg"] = pm
+        out["tdm_estimate_s"] = tdm
+    return out
+
+
+def format_summary(s: dict, name: str = "") -> str:
+    """Readable table of :func:`summarize`'s result."""
+    lines = []
+    head = f"flight {name}: " if name else "flight: "
+    status = s["status"] + (f" ({s['reason']})" if s.get("reason") else "")
+    lines.append(f"{head}{status} after {s['duration_s']:.2f} s simulated")
+    lines.append(f"{'axis':<6}{'rms err':>10}{'max err':>10}{'max|u_ad|':>11}{'Gamma end':>11}"
+                 + (f"{'saturated':>11}" if "saturated_s" in s else ""))
+    lines.append(f"{'':<6}{'deg/s':>10}{'deg/s':>10}{'rad/s2':>11}{'':>11}"
+                 + (f"{'s':>11}" if "saturated_s" in s else ""))
+    for a in AXES:
+        row = (f"{a:<6}{s['rms_error_dps'][a]:>10.3f}{s['max_error_dps'][a]:>10.3f}"
+               f"{s['max_uad'][a]:>11.4f}{s['gamma_final'][a]:>11.1f}")
+        if "saturated_s" in s:
+            row += f"{s['saturated_s'][a]:>11.2f}"
+        lines.append(row)
+    surf = ", ".join(f"{k} {v:.1f}" for k, v in s["max_surface_deg"].items())
+    lines.append(f"peak surface deflections (deg): {surf}")
+    for axis, st in s.get("pm_estimate_deg", {}).items():
+        td = s["tdm_estimate_s"][axis]
+        if st:
+            lines.append(
+                f"BLSA estimate, {axis} axis (windows after the first): phase margin "
+                f"{st['min']:.1f} / {st['median']:.1f} / {st['max']:.1f} deg (min/median/max), "
+                f"time-delay margin {td['min']:.3f} / {td['median']:.3f} / {td['max']:.3f} s")
+    return "\n".join(lines)

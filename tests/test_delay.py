@@ -34,6 +34,6 @@ def test_negative_or_absurd_delay_refused(bad):
 
 def test_exact_mode_refuses_fraction_and_names_neighbours():
     assert delay_steps(0.1, 1 / 120, exact=True) == 12
-    with pytest.raises(ValueError, match="whole number of steps") as exc:
+    with pytest.raises(ValueError, match="not a whole number") as exc:
         delay_steps(0.105, 1 / 120, exact=True)
     assert "0.1" in str(exc.value) and "0.108333" in str(exc.value)

@@ -26,9 +26,10 @@ def delay_steps(delay_s: float, dt: float, *, exact: bool) -> float:
         n = round(steps)
         if abs(steps - n) > 1e-9 * max(1.0, steps):
             raise ValueError(
-                f"delay_s = {delay_s} s is {steps:.4f} steps of {dt:.6g} s; with delay_mode = "
-                f"'exact' it must be a whole number of steps (nearest: {math.floor(steps) * dt:.6g}"
-                f" or {math.ceil(steps) * dt:.6g} s), or use delay_mode = 'interpolate'"
+                f"delay_s = {delay_s:.6g} s is {steps:.6g} steps at rate_hz = {1 / dt:.6g}, not a "
+                f"whole number; with delay_mode = 'exact' allowed: multiples of {dt:.6g} s, the "
+                f"nearest being {math.floor(steps) * dt:.6g} s and {math.ceil(steps) * dt:.6g} s "
+                f"(or set delay_mode = 'interpolate')"
             )
         return float(n)
     return steps

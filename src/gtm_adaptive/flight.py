@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from gtm_adaptive.actuators import Actuators
-from gtm_adaptive.delay import TransportDelay, delay_steps
+from gtm_adaptive.delay import TransportDelay
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, FCC, AXES, FlightData
 from gtm_adaptive.sensors import Sensors
@@ -63,10 +63,8 @@ class Limits:
 
     @classmethod
     def from_scenario(cls, lim) -> Limits:
-        r = math.radians
-        return cls(r(lim.max_rate_deg_s), r(lim.max_bank_deg), r(lim.max_pitch_deg),
-                   r(lim.max_alpha_deg), r(lim.min_alpha_deg), r(lim.max_beta_deg),
-                   lim.min_altitude_ft)
+        return cls(lim.max_rate_rad_s, lim.max_bank_rad, lim.max_pitch_rad, lim.max_alpha_rad,
+                   lim.min_alpha_rad, lim.max_beta_rad, lim.min_altitude_ft)
 
     def check(self, row: np.ndarray) -> str:
         """Reason for departure, or ``""`` while inside the bounds."""
@@ -102,7 +100,7 @@ def fcc_parameters(scenario) -> FCCParameters:
         lyapunov_q=tuple(c.lyapunov_q),
         adaptation=a.mode, gamma=tuple(a.gamma), basis=a.basis, basis_scale=a.basis_scale,
         weight_limit=a.weight_limit, tuned_axes=tuple(t.axes),
-        target_pm_deg=t.target_pm_deg, window_steps=int(round(t.window_s * scenario.rate_hz)),
+        target_pm_deg=t.target_pm_deg, window_steps=scenario.window_steps,
         gamma_min=t.gamma_min, gamma_max=t.gamma_max,
     )
 
@@ -145,9 +143,9 @@ class Flight:
     def __post_init__(self) -> None:
         sc = self.scenario
         self.dt = 1.0 / sc.rate_hz
-        self.n_steps = int(round(sc.duration_s * sc.rate_hz))
+        self.n_steps = sc.n_steps
         self.batch = max(1, int(round(BATCH_S * sc.rate_hz)))
-        self.delay_steps = delay_steps(sc.delay_s, self.dt, exact=sc.delay_mode == "exact")
+        self.delay_steps = sc.delay_steps
         self.limits = Limits.from_scenario(sc.limits)
         self.model = nominal_model(sc)
         self.params = fcc_parameters(sc)

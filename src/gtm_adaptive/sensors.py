@@ -42,6 +42,20 @@ SIGMA_INDEX = (AIRCRAFT.index("alpha_rad"), AIRCRAFT.index("beta_rad"),
                AIRCRAFT.index("phi_rad"), AIRCRAFT.index("throttle_norm"))
 
 
+def sensor_noise(seed: int, steps: int, rate_noise_rad_s: float,
+                 angle_noise_rad: float) -> np.ndarray:
+    """Noise of the FCC's measurements for a whole flight, drawn up front.
+
+    Returns
+    -------
+    ndarray, shape (steps, 7)
+        Columns p, q, r (rad/s), alpha, beta, phi (rad), throttle (always 0).
+    """
+    rng = np.random.default_rng(seed)
+    std = np.array([rate_noise_rad_s] * 3 + [angle_noise_rad] * 3 + [0.0])
+    return rng.standard_normal((steps, 7)) * std
+
+
 class Sensors:
     """Reads the aircraft state each step.
 
@@ -80,9 +94,7 @@ class Sensors:
         self._sigma_index = list(SIGMA_INDEX)
         self._noise = None
         if noise:
-            rng = np.random.default_rng(seed)
-            std = np.array([rate_noise_rad_s] * 3 + [angle_noise_rad] * 3 + [0.0])
-            self._noise = rng.standard_normal((capacity, 7)) * std
+            self._noise = sensor_noise(seed, capacity, rate_noise_rad_s, angle_noise_rad)
         self._k = 0
 
     def read(self, row: np.ndarray) -> None:

@@ -138,6 +138,8 @@ class FlightControlComputer:
         self.pi.reset()
         self.mrac.reset()
         self.mrac.gamma[:] = 0.0 if not self.adaptive else self.params.gamma
+        for _, _, tuner in self.tuners:
+            tuner.reset()
 
     def step(self, omega_c: np.ndarray, omega: np.ndarray, sigma: np.ndarray,
              fcc_row: np.ndarray, adaptive_row: np.ndarray) -> np.ndarray:

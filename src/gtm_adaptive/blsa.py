@@ -1,0 +1,636 @@
+"""Bounded linear stability analysis (BLSA) of the adaptive loop: margins of one axis.
+
+The paper (§II-IV) bounds the adaptive law of one axis over a time window by a linear law,
+``d(u_ad)/dt = -Gamma alpha0 b' P e`` (eq 27), where ``alpha0`` is the window mean of
+``beta' beta`` (eq 26), ``e = [int omega_e, omega_e]`` and ``P`` solves the Lyapunov equation
+of the PI error dynamics. With that bound the loop from the tracking error ``omega_e`` to the
+rate ``omega`` is a linear transfer function and has classical margins.
+
+Ideal open loop (eq 30), perfect model matching, ``g = Gamma alpha0``::
+
+    G*(s) = (k_p s^2 + (k_i + g P22) s + g P12) / s^3
+
+Only the product ``g = Gamma alpha0`` enters. At ``s = j w`` the numerator is
+``N = (g P12 - k_p w^2) + j (k_i + g P22) w`` and ``(j w)^3 = -j w^3``, so
+
+* phase margin (eq 31):  ``phi_m = atan2(k_p w_g^2 - g P12, (k_i + g P22) w_g)``, which is
+  eq 31's ``arctan(...) - pi/2`` taken on the correct branch;
+* gain crossover (eq 32): ``(g P12 - k_p w_g^2)^2 + (k_i + g P22)^2 w_g^2 = w_g^6``.
+
+Eq 32 as printed has ``w^4 + w^6`` under the root, i.e. ``|(j w)^2 (j w + 1)|^2``; that does not
+match eq 30, whose denominator gives ``|(j w)^3|^2 = w^6``. This module follows eq 30 (which
+reproduces the paper's own figures). Eq 32 is a cubic in ``x = w_g^2`` and is solved in closed
+form, so :func:`ideal_margins` costs a few microseconds.
+
+Time-delay margin estimate: ``TDM = phi_m / w_g`` (``phi_m`` in radians).
+
+Solving for a target margin. Eliminating ``g`` between eqs 31 and 32 for a given
+``phi = phi_m``: the magnitude condition with the phase condition reads
+``(k_i + g P22) w = w^3 cos(phi)``, i.e. ``g = (w^2 cos(phi) - k_i) / P22``, and substituting it
+into eq 31 leaves the cubic in ``w``::
+
+    f(w) = P22 sin(phi) w^3 + (P12 cos(phi) - P22 k_p) w^2 - k_i P12 = 0
+
+which, for ``0 < phi < 90 deg``, has exactly one positive root (one sign change, Descartes).
+So each target phase margin belongs to exactly one pair ``(w_g, g)``; ``g >= 0`` requires
+``w_g >= sqrt(k_i / cos(phi))``. The root is found by ``scipy.optimize.brentq`` on the bracket
+``[sqrt(k_i / cos phi), 2 max(1, (|P12 cos phi - P22 k_p| + k_i P12) / (P22 sin phi))]``, where
+``f`` is negative at the left end exactly when the target is reachable and provably positive at
+the right end. The margin at ``g = 0`` (eq 30 with ``Gamma alpha0 -> 0``, i.e.
+``G* = (k_p s + k_i) / s^2``) is the largest reachable one (the paper's Fig 4 limit): as the
+unique ``g(phi)`` is continuous, vanishes only at that margin and grows without bound as
+``phi -> 0``, ``g > 0`` exactly for targets below the limit. Whenever ``G*`` has a single gain
+crossover for every ``g >= 0`` (always true with ``Q = q I`` and ``k_p^2 < 2 k_i (1 + k_i)``,
+e.g. every ``zeta = 1/sqrt(2)`` design; see :func:`single_crossover`), ``g -> phi_m(g)`` is the
+inverse of that continuous bijection and so decreases strictly from the limit to 0.
+
+Off-nominal open loop (eq 29) uses the damaged aircraft's own linearization; see
+:func:`offnominal_open_loop` for the one-axis derivation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from gtm_adaptive.errors import UserError
+
+__all__ = [
+    "Margins",
+    "UnreachableMarginError",
+    "crosscheck_with_control",
+    "gamma_alpha0_on_phase_curve",
+    "gamma_alpha0_on_unit_gain_curve",
+    "ideal_margins",
+    "ideal_open_loop",
+    "lyapunov_p",
+    "margins_table",
+    "max_phase_margin",
+    "offnominal_margins",
+    "offnominal_open_loop",
+    "pi_gains",
+    "single_crossover",
+    "solve_gamma_alpha0",
+]
+
+
+class UnreachableMarginError(UserError):
+    """A target phase margin that no adaptive gain ``Gamma alpha0 >= 0`` gives."""
+
+
+@dataclass(frozen=True)
+class Margins:
+    """Margins of one axis' open loop.
+
+    Attributes
+    ----------
+    pm_deg : float
+        Phase margin (deg) at the gain crossover with the smallest ``|phase margin|``.
+    wg_rad_s : float
+        Gain-crossover frequency of that margin (rad/s).
+    tdm_s : float
+        Time-delay margin estimate (s): ``phi_m / w_g`` with ``phi_m`` in radians (the smallest
+        such ratio over the crossovers when there are several).
+    gamma_alpha0 : float
+        The product ``Gamma alpha0`` the margins belong to (1/s per unit P).
+    """
+
+    pm_deg: float
+    wg_rad_s: float
+    tdm_s: float
+    gamma_alpha0: float
+
+
+# --------------------------------------------------------------------------------------------
+# gains and the Lyapunov matrix
+
+
+def _positive(name: str, value: float) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise UserError(f"{name} must be a positive number, got {value!r}") from None
+    if not (math.isfinite(v) and v > 0.0):
+        raise UserError(f"{name} must be a positive finite number, got {value!r}")
+    return v
+
+
+def _non_negative(name: str, value: float) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise UserError(f"{name} must be a non-negative number, got {value!r}") from None
+    if not (math.isfinite(v) and v >= 0.0):
+        raise UserError(f"{name} must be a non-negative finite number, got {value!r}")
+    return v
+
+
+def pi_gains(omega_n: float, zeta: float = 1.0 / math.sqrt(2.0)) -> tuple[float, float]:
+    """PI gains that give the error dynamics ``s^2 + 2 zeta w_n s + w_n^2``.
+
+    Parameters
+    ----------
+    omega_n : float
+        Natural frequency of the tracking-error dynamics (rad/s), > 0.
+    zeta : float
+        Damping ratio, > 0 (default ``1/sqrt(2)``).
+
+    Returns
+    -------
+    kp, ki : float
+        ``k_p = 2 zeta w_n`` (1/s) and ``k_i = w_n^2`` (1/s^2).
+    """
+    w = _positive("omega_n", omega_n)
+    z = _positive("zeta", zeta)
+    return 2.0 * z * w, w * w
+
+
+def lyapunov_p(kp: float, ki: float, q=1.0) -> np.ndarray:
+    """Solve ``P A_c + A_c' P = -Q`` for one axis, ``A_c = [[0, 1], [-k_i, -k_p]]``.
+
+    Parameters
+    ----------
+    kp, ki : float
+        PI gains, > 0 (``A_c`` is then Hurwitz).
+    q : float or array_like, shape (2, 2)
+        ``Q = q I`` for a positive scalar, or a symmetric positive-definite 2x2 matrix.
+
+    Returns
+    -------
+    ndarray, shape (2, 2)
+        The symmetric positive-definite ``P``; ``P[0, 1]`` is ``P12``, ``P[1, 1]`` is ``P22``.
+
+    Notes
+    -----
+    Closed form: ``P12 = Q11 / (2 k_i)``, ``P22 = (P12 + Q22 / 2) / k_p``,
+    ``P11 = k_p P12 + k_i P22 - Q12``.
+    """
+    kp = _positive("kp", kp)
+    ki = _positive("ki", ki)
+    qa = np.asarray(q, dtype=float)
+    if qa.ndim == 0:
+        qs = _positive("Q (lyapunov_q)", float(qa))
+        qm = np.array([[qs, 0.0], [0.0, qs]])
+    elif qa.shape == (2, 2):
+        qm = qa
+        if not (np.all(np.isfinite(qm)) and np.allclose(qm, qm.T)):
+            raise UserError(f"Q (lyapunov_q) must be a finite symmetric 2x2 matrix, got {q!r}")
+        if np.min(np.linalg.eigvalsh(qm)) <= 0.0:
+            raise UserError(f"Q (lyapunov_q) must be positive definite, got {q!r}")
+    else:
+        raise UserError(
+            f"Q (lyapunov_q) must be a positive number or a 2x2 matrix, got shape {qa.shape}")
+    p12 = qm[0, 0] / (2.0 * ki)
+    p22 = (p12 + 0.5 * qm[1, 1]) / kp
+    p11 = kp * p12 + ki * p22 - qm[0, 1]
+    return np.array([[p11, p12], [p12, p22]])
+
+
+def single_crossover(kp: float, ki: float, p12: float, p22: float) -> bool:
+    """True when ``G*`` provably has one gain crossover for every ``Gamma alpha0 >= 0``.
+
+    Sufficient condition: the linear coefficient of the eq-32 cubic in ``w^2``,
+    ``2 g P12 k_p - (k_i + g P22)^2``, is negative for all ``g >= 0`` (Descartes' rule then
+    leaves one positive root).
+
+    Parameters
+    ----------
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis, all > 0.
+
+    Returns
+    -------
+    bool
+        True if the condition holds; False means only that it is not proven (a second
+        crossover may or may not occur; :func:`ideal_margins` handles several).
+    """
+    # h(g) = (k_i + g P22)^2 - 2 g P12 k_p = P22^2 g^2 + 2 (k_i P22 - P12 k_p) g + k_i^2 > 0
+    lin = ki * p22 - p12 * kp
+    if lin >= 0.0:
+        return True
+    return lin * lin < (p22 * ki) ** 2
+
+
+# --------------------------------------------------------------------------------------------
+# ideal open loop (eq 30) and its margins (eqs 31, 32)
+
+
+def _check_loop(kp: float, ki: float, p12: float, p22: float) -> tuple[float, float, float, float]:
+    return (_positive("kp", kp), _positive("ki", ki), _positive("P12", p12),
+            _positive("P22", p22))
+
+
+def ideal_open_loop(kp: float, ki: float, gamma_alpha0: float, p12: float, p22: float):
+    """The ideal open loop ``G*(s)`` of eq 30 as a python-control transfer function.
+
+    Parameters
+    ----------
+    kp, ki : float
+        PI gains of the axis, > 0.
+    gamma_alpha0 : float
+        ``Gamma alpha0 >= 0``.
+    p12, p22 : float
+        Lyapunov entries of the axis, > 0.
+
+    Returns
+    -------
+    control.TransferFunction
+        ``(k_p s^2 + (k_i + g P22) s + g P12) / s^3``; for ``g = 0`` the common factor ``s`` is
+        cancelled: ``(k_p s + k_i) / s^2``.
+    """
+    import control
+
+    kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
+    g = _non_negative("gamma_alpha0", gamma_alpha0)
+    if g == 0.0:
+        return control.tf([kp, ki], [1.0, 0.0, 0.0])
+    return control.tf([kp, ki + g * p22, g * p12], [1.0, 0.0, 0.0, 0.0])
+
+
+def _cubic_real_roots(b: float, c: float, d: float) -> list[float]:
+    """Real roots of ``x^3 + b x^2 + c x + d`` (closed form, Newton-polished)."""
+    shift = -b / 3.0
+    p = c - b * b / 3.0
+    q = 2.0 * b * b * b / 27.0 - b * c / 3.0 + d
+    delta = 0.25 * q * q + p * p * p / 27.0
+    if delta > 0.0:
+        u = math.cbrt(-0.5 * q - math.copysign(math.sqrt(delta), q))
+        t = u - p / (3.0 * u) if u != 0.0 else 0.0
+        roots = [t + shift]
+    elif p == 0.0:
+        roots = [shift]
+    else:
+        m = 2.0 * math.sqrt(-p / 3.0)
+        arg = 1.5 * q / p * math.sqrt(-3.0 / p)
+        theta = math.acos(max(-1.0, min(1.0, arg))) / 3.0
+        roots = [shift + m * math.cos(theta - 2.0 * math.pi * k / 3.0) for k in range(3)]
+    out = []
+    for x in roots:
+        for _ in range(3):
+            fx = ((x + b) * x + c) * x + d
+            dfx = (3.0 * x + 2.0 * b) * x + c
+            if dfx == 0.0:
+                break
+            step = fx / dfx
+            x -= step
+            if abs(step) <= 1e-15 * max(1.0, abs(x)):
+                break
+        out.append(x)
+    return out
+
+
+def _ideal_margins(kp: float, ki: float, g: float, p12: float, p22: float) -> Margins:
+    """Margins of eq 30 for already-validated inputs (the fast path of the tuner)."""
+    if g == 0.0:
+        # G* = (k_p s + k_i) / s^2: w^4 - k_p^2 w^2 - k_i^2 = 0
+        k2 = kp * kp
+        x = 0.5 * (k2 + math.sqrt(k2 * k2 + 4.0 * ki * ki))
+        xs = [x]
+    else:
+        a = ki + g * p22
+        xs = [x for x in _cubic_real_roots(-kp * kp, 2.0 * g * p12 * kp - a * a,
+                                           -(g * p12) ** 2) if x > 0.0]
+    best_pm = math.inf
+    best_w = math.nan
+    tdm = math.inf
+    a = ki + g * p22
+    for x in xs:
+        w = math.sqrt(x)
+        pm = math.atan2(kp * x - g * p12, a * w)
+        if abs(pm) < abs(best_pm):
+            best_pm, best_w = pm, w
+        tdm = min(tdm, pm / w)
+    return Margins(math.degrees(best_pm), best_w, tdm, g)
+
+
+def ideal_margins(kp: float, ki: float, gamma_alpha0: float, p12: float,
+                  p22: float) -> Margins:
+    """Phase margin, gain crossover and time-delay margin of ``G*`` (eqs 30-32), analytic.
+
+    Parameters
+    ----------
+    kp, ki : float
+        PI gains of the axis, > 0.
+    gamma_alpha0 : float
+        ``Gamma alpha0 >= 0`` (0 gives ``G* = (k_p s + k_i) / s^2``, the largest margin).
+    p12, p22 : float
+        Lyapunov entries of the axis, > 0.
+
+    Returns
+    -------
+    Margins
+
+    Notes
+    -----
+    The gain crossovers are the positive roots of the eq-32 cubic in ``x = w^2``,
+    ``x^3 - k_p^2 x^2 + (2 g P12 k_p - (k_i + g P22)^2) x - g^2 P12^2 = 0`` (closed form);
+    the phase margin at a crossover is ``atan2(k_p w^2 - g P12, (k_i + g P22) w)`` (eq 31 on
+    its correct branch). If there are several crossovers the one with the smallest
+    ``|phi_m|`` is reported (as python-control does), and ``tdm_s`` is the smallest
+    ``phi_i / w_i``.
+    """
+    kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
+    g = _non_negative("gamma_alpha0", gamma_alpha0)
+    return _ideal_margins(kp, ki, g, p12, p22)
+
+
+def max_phase_margin(kp: float, ki: float, p12: float, p22: float) -> Margins:
+    """The largest phase margin reachable by adjusting ``Gamma``: the ``Gamma alpha0 -> 0`` limit.
+
+    Parameters
+    ----------
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis, all > 0. (``P12`` and ``P22`` drop out of the
+        limit, ``G* -> (k_p s + k_i) / s^2``; they are checked for consistency.)
+
+    Returns
+    -------
+    Margins
+        ``phi_max = atan(k_p w_0 / k_i)`` with ``w_0^2 = (k_p^2 + sqrt(k_p^4 + 4 k_i^2)) / 2``,
+        and ``gamma_alpha0 = 0``.
+    """
+    return ideal_margins(kp, ki, 0.0, p12, p22)
+
+
+def _gains_text(kp: float, ki: float, p12: float, p22: float) -> str:
+    return f"k_p = {kp:.6g}, k_i = {ki:.6g}, P12 = {p12:.6g}, P22 = {p22:.6g}"
+
+
+def solve_gamma_alpha0(target_pm_deg: float, kp: float, ki: float, p12: float,
+                       p22: float) -> Margins:
+    """The ``Gamma alpha0`` at which ``G*`` has a given phase margin (eqs 31-32 solved together).
+
+    Parameters
+    ----------
+    target_pm_deg : float
+        Desired phase margin (deg), ``0 < target <= max_phase_margin(...)``.
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis, all > 0.
+
+    Returns
+    -------
+    Margins
+        Margins at the solution; ``gamma_alpha0`` is the answer, ``wg_rad_s`` its crossover.
+
+    Raises
+    ------
+    UnreachableMarginError
+        If the target is not positive or exceeds the largest reachable margin (the message
+        names the target, the limit and the gains), or if, for unusual gains with several gain
+        crossovers, another crossover has the smaller margin at the solution.
+
+    Notes
+    -----
+    Eliminating ``g`` leaves ``f(w) = P22 sin(phi) w^3 + (P12 cos(phi) - P22 k_p) w^2
+    - k_i P12`` with one positive root, found by ``scipy.optimize.brentq`` on the bracket
+    documented in the module docstring; then ``g = (w^2 cos(phi) - k_i) / P22``. The solution is
+    unique and needs no initial guess; the cost is some 20 microseconds.
+    """
+    from scipy.optimize import brentq
+
+    kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
+    limit = _ideal_margins(kp, ki, 0.0, p12, p22)
+    try:
+        target = float(target_pm_deg)
+    except (TypeError, ValueError):
+        raise UnreachableMarginError(
+            f"target phase margin must be a number of degrees, got {target_pm_deg!r}; "
+            f"allowed: 0 < target <= {limit.pm_deg:.2f} deg for "
+            f"{_gains_text(kp, ki, p12, p22)}") from None
+    if not (math.isfinite(target) and target > 0.0):
+        raise UnreachableMarginError(
+            f"target phase margin {target_pm_deg!r} deg is not positive; allowed: "
+            f"0 < target <= {limit.pm_deg:.2f} deg for {_gains_text(kp, ki, p12, p22)}")
+    if target > limit.pm_deg:
+        raise UnreachableMarginError(
+            f"target phase margin {target:g} deg is above the largest reachable margin "
+            f"{limit.pm_deg:.2f} deg (the Gamma*alpha0 -> 0 limit) for "
+            f"{_gains_text(kp, ki, p12, p22)}; ask for at most {limit.pm_deg:.2f} deg")
+    if target == limit.pm_deg:
+        return limit
+    phi = math.radians(target)
+    s, c = math.sin(phi), math.cos(phi)
+    a3 = p22 * s
+    a2 = p12 * c - p22 * kp
+    a0 = -ki * p12
+
+    def f(w: float) -> float:
+        return (a3 * w + a2) * w * w + a0
+
+    w_lo = math.sqrt(ki / c)
+    w_hi = 2.0 * max(1.0, w_lo, (abs(a2) - a0) / a3)
+    f_lo = f(w_lo)
+    if f_lo > 0.0:  # only by rounding when the target is within ~1e-12 deg of the limit
+        return limit
+    w = w_lo if f_lo == 0.0 else brentq(f, w_lo, w_hi, xtol=1e-13, rtol=4.0 * 2.0**-52)
+    g = max(0.0, (w * w * c - ki) / p22)
+    m = _ideal_margins(kp, ki, g, p12, p22)
+    if abs(m.pm_deg - target) > 1e-6:
+        raise UnreachableMarginError(
+            f"target phase margin {target:g} deg: at Gamma*alpha0 = {g:.6g} the crossover at "
+            f"{w:.4g} rad/s has that margin but another crossover has {m.pm_deg:.2f} deg "
+            f"({_gains_text(kp, ki, p12, p22)}); choose PI gains with a single gain crossover")
+    return m
+
+
+def margins_table(kp: float, ki: float, p12: float, p22: float, gammas,
+                  alpha0: float | None = None) -> list[dict]:
+    """Rows of the paper's Fig 2: phase and time-delay margins against Gamma or Gamma alpha0.
+
+    Parameters
+    ----------
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis, all > 0.
+    gammas : iterable of float
+        Adaptive gains ``Gamma`` (when ``alpha0`` is given) or products ``Gamma alpha0``
+        (when it is None), each >= 0.
+    alpha0 : float or None
+        Window mean of ``beta' beta`` (> 0), or None to tabulate against ``Gamma alpha0``.
+
+    Returns
+    -------
+    list of dict
+        One row per entry: ``gamma_alpha0``, ``pm_deg``, ``tdm_s``, ``wg_rad_s``, and with
+        ``alpha0`` given also ``gamma`` and ``alpha0``.
+    """
+    kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
+    a0 = None if alpha0 is None else _positive("alpha0", alpha0)
+    rows = []
+    for value in gammas:
+        v = _non_negative("gamma" if a0 is not None else "gamma_alpha0", value)
+        g = v if a0 is None else v * a0
+        m = _ideal_margins(kp, ki, g, p12, p22)
+        row: dict = {}
+        if a0 is not None:
+            row["gamma"] = v
+            row["alpha0"] = a0
+        row.update(gamma_alpha0=g, pm_deg=m.pm_deg, tdm_s=m.tdm_s, wg_rad_s=m.wg_rad_s)
+        rows.append(row)
+    return rows
+
+
+def gamma_alpha0_on_phase_curve(phi_deg: float, w, kp: float, ki: float, p12: float,
+                                p22: float) -> np.ndarray:
+    """``Gamma alpha0`` at which eq 31 gives phase margin ``phi`` at frequency ``w`` (Fig 4).
+
+    Parameters
+    ----------
+    phi_deg : float
+        Phase margin (deg), in (0, 90).
+    w : array_like
+        Frequencies (rad/s), > 0.
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis.
+
+    Returns
+    -------
+    ndarray
+        ``w (k_p w - k_i tan phi) / (P12 + P22 w tan phi)``; negative values mean no
+        ``Gamma alpha0 >= 0`` gives that phase at that frequency.
+    """
+    t = math.tan(math.radians(float(phi_deg)))
+    w = np.asarray(w, dtype=float)
+    return w * (kp * w - ki * t) / (p12 + p22 * w * t)
+
+
+def gamma_alpha0_on_unit_gain_curve(w, kp: float, ki: float, p12: float,
+                                    p22: float) -> np.ndarray:
+    """``Gamma alpha0 >= 0`` at which ``|G*(j w)| = 1`` (eq 32 corrected to match eq 30; Fig 4).
+
+    Parameters
+    ----------
+    w : array_like
+        Frequencies (rad/s), > 0.
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis.
+
+    Returns
+    -------
+    ndarray
+        The largest real root ``g`` of
+        ``(P12^2 + P22^2 x) g^2 + 2 x (k_i P22 - k_p P12) g + x (k_p^2 x + k_i^2 - x^2) = 0``
+        (``x = w^2``), nan where it has no non-negative root.
+    """
+    x = np.asarray(w, dtype=float) ** 2
+    a = p12 * p12 + p22 * p22 * x
+    b = 2.0 * x * (ki * p22 - kp * p12)
+    c = x * (kp * kp * x + ki * ki - x * x)
+    disc = b * b - 4.0 * a * c
+    with np.errstate(invalid="ignore"):
+        g = (-b + np.sqrt(disc)) / (2.0 * a)
+    return np.where((disc >= 0.0) & (g >= 0.0), g, np.nan)
+
+
+# --------------------------------------------------------------------------------------------
+# off-nominal open loop (eq 29)
+
+
+def offnominal_open_loop(kp: float, ki: float, gamma_alpha0: float, p12: float, p22: float,
+                         a_true: float, b_true: float, a_nom: float, b_nom: float):
+    """The off-nominal open loop ``G(s)`` of eq 29 for one axis.
+
+    Parameters
+    ----------
+    kp, ki : float
+        PI gains of the axis, > 0.
+    gamma_alpha0 : float
+        ``Gamma alpha0 >= 0``.
+    p12, p22 : float
+        Lyapunov entries of the axis, > 0.
+    a_true, b_true : float
+        The axis' rate damping ``A1[j, j]`` (1/s) and control power ``B[j, j]`` (rad/s^2 per
+        rad) of the true (damaged) aircraft's linearization.
+    a_nom, b_nom : float
+        The same entries of the nominal model the dynamic inversion uses (``b_nom != 0``).
+
+    Returns
+    -------
+    control.TransferFunction
+        ``r (k_p s^2 + (k_i + g P22) s + g P12) / (s^3 + (r a* - a) s^2)``, ``r = b / b*``
+        (for ``g = 0`` the common factor ``s`` is cancelled).
+
+    Notes
+    -----
+    Derivation for one axis (cross-axis terms and the trim terms ``A2 sigma`` are constant or
+    outside the loop and drop out of the loop transfer function). The aircraft is
+    ``w' = a w + b delta``; the dynamic inversion on the nominal model is
+    ``delta = (w'_d - a* w) / b*`` (eq 23), with the desired acceleration
+    ``w'_d = w'_m + u_e - u_ad`` (eq 22), ``u_e = (k_p + k_i / s) w_e`` (eq 21). The BLSA bound of
+    the adaptive law, eq 27, ``s u_ad = -g b' P e = -g (P12 / s + P22) w_e`` (``e`` holds the
+    integral of ``w_e``) gives ``u_ad = -g (P22 s + P12) / s^2 w_e``; eq 28 prints one power of
+    ``s`` fewer, but only ``1/s^2`` reproduces eq 30. Hence
+
+        ``(s - a + r a*) w = r w'_m + r (k_p s^2 + (k_i + g P22) s + g P12) / s^2 w_e``.
+
+    The reference acceleration ``w'_m`` is an exogenous input; the loop from ``w_e`` to ``w``
+    is the transfer function returned above, which is eq 29 with ``B B*^-1 -> r`` and
+    ``B B*^-1 A1* - A1 -> r a* - a``. With the true plant equal to the nominal one (``r = 1``,
+    ``a = a*``) it reduces to ``G*`` of eq 30.
+    """
+    import control
+
+    kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
+    g = _non_negative("gamma_alpha0", gamma_alpha0)
+    vals = {"a_true": a_true, "b_true": b_true, "a_nom": a_nom, "b_nom": b_nom}
+    for name, v in vals.items():
+        if not math.isfinite(float(v)):
+            raise UserError(f"{name} must be a finite number, got {v!r}")
+    if float(b_nom) == 0.0:
+        raise UserError("b_nom (nominal control power) must be non-zero for the inversion")
+    r = float(b_true) / float(b_nom)
+    pole = r * float(a_nom) - float(a_true)
+    if g == 0.0:
+        return control.tf([r * kp, r * ki], [1.0, pole, 0.0])
+    return control.tf([r * kp, r * (ki + g * p22), r * g * p12], [1.0, pole, 0.0, 0.0])
+
+
+def _margins_from_control(loop, g: float) -> Margins:
+    import control
+
+    _gm, pm, _sm, _wpc, wgc, _wms = control.stability_margins(loop)
+    pm = float(pm)
+    wgc = float(wgc)
+    if not (math.isfinite(pm) and math.isfinite(wgc)) or wgc <= 0.0:
+        return Margins(math.inf, math.nan, math.inf, g)
+    return Margins(pm, wgc, math.radians(pm) / wgc, g)
+
+
+def offnominal_margins(kp: float, ki: float, gamma_alpha0: float, p12: float, p22: float,
+                       a_true: float, b_true: float, a_nom: float, b_nom: float) -> Margins:
+    """Margins of the off-nominal open loop of eq 29 (numerical, python-control).
+
+    Parameters
+    ----------
+    kp, ki, gamma_alpha0, p12, p22, a_true, b_true, a_nom, b_nom : float
+        As for :func:`offnominal_open_loop`.
+
+    Returns
+    -------
+    Margins
+        From ``control.stability_margins`` (the crossover with the smallest ``|phi_m|``);
+        ``tdm_s = phi_m / w_g`` (negative when the loop is unstable without delay). Without a
+        gain crossover ``pm_deg`` and ``tdm_s`` are ``inf`` and ``wg_rad_s`` is nan.
+    """
+    loop = offnominal_open_loop(kp, ki, gamma_alpha0, p12, p22, a_true, b_true, a_nom, b_nom)
+    return _margins_from_control(loop, float(gamma_alpha0))
+
+
+def crosscheck_with_control(kp: float, ki: float, gamma_alpha0: float, p12: float,
+                            p22: float) -> tuple[Margins, Margins]:
+    """The analytic margins of ``G*`` beside python-control's ``stability_margins`` of it.
+
+    Parameters
+    ----------
+    kp, ki, gamma_alpha0, p12, p22 : float
+        As for :func:`ideal_margins`.
+
+    Returns
+    -------
+    analytic, numerical : Margins
+    """
+    analytic = ideal_margins(kp, ki, gamma_alpha0, p12, p22)
+    numerical = _margins_from_control(ideal_open_loop(kp, ki, gamma_alpha0, p12, p22),
+                                      float(gamma_alpha0))
+    return analytic, numerical

@@ -1,0 +1,1 @@
+"""The flight-control computer: reference model, PI, dynamic inversion, MRAC and the BLSA tuner."""

@@ -1,0 +1,313 @@
+"""The metrics-driven gain tuner of one axis (paper §IV), and its fixed-gain counterpart.
+
+Block
+-----
+Input, every FCC step
+    ``beta_sq = beta' beta`` of that step (the basis of the adaptive law).
+Output
+    ``gamma``, the adaptive gain in effect, and at the end of each window a
+    :class:`WindowRecord`.
+State
+    The sum and count of ``beta_sq`` in the current window, the gain in effect, the window
+    index.
+Parameters
+    PI gains ``k_p, k_i`` and Lyapunov entries ``P12, P22`` of the axis, the window length in
+    steps, the target phase margin and the gain bounds.
+
+Each window of ``n = window_steps`` steps gives ``alpha0 = (1/n) sum beta' beta`` (eq 26). At
+its end the tuner
+
+1. estimates the margins of the window that just ended from the gain that was in effect
+   during it, with ``Gamma alpha0`` in the ideal open loop ``G*`` of eq 30 (an a-posteriori
+   estimate, :func:`gtm_adaptive.blsa.ideal_margins`);
+2. sets the gain of the next window to ``Gamma = (Gamma alpha0)* / alpha0`` clamped to
+   ``[gamma_min, gamma_max]``, where ``(Gamma alpha0)*`` is the product that gives the target
+   margin (solved once, when the tuner is built, with
+   :func:`gtm_adaptive.blsa.solve_gamma_alpha0`).
+
+A vanishing excitation, ``alpha0 < alpha0_floor``, would ask for an unbounded gain: the next
+gain is then ``gamma_max``. A non-finite ``alpha0`` (a diverged flight) sets ``gamma_min`` and
+reports nan margins. The first window uses ``gamma_init``.
+
+:class:`FixedGain` has the same interface and window bookkeeping but never changes ``gamma``:
+fixed-gain flights report the same per-window margin estimates (the paper's Fig 7 compares
+the two).
+
+``update`` is on the hot path (once per step): it adds one float and counts; the analysis runs
+once per window (a few microseconds).
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from typing import NamedTuple
+
+from gtm_adaptive import blsa
+from gtm_adaptive.errors import ScenarioError, UserError
+
+__all__ = ["FixedGain", "MetricsTuner", "WindowRecord", "window_steps_for"]
+
+
+class WindowRecord(NamedTuple):
+    """What one analysis window gave.
+
+    Attributes
+    ----------
+    alpha0 : float
+        Window mean of ``beta' beta`` (eq 26).
+    gamma : float
+        The adaptive gain in effect during the window.
+    gamma_alpha0 : float
+        ``gamma * alpha0``, the product the margins below belong to.
+    pm_est_deg : float
+        Estimated phase margin of ``G*`` (eq 30) during the window (deg).
+    tdm_est_s : float
+        Estimated time-delay margin ``phi_m / w_g`` (s).
+    wg_rad_s : float
+        Gain-crossover frequency of that estimate (rad/s).
+    gamma_next : float
+        The gain for the next window.
+    index : int
+        Window number, 0 for the first.
+    """
+
+    alpha0: float
+    gamma: float
+    gamma_alpha0: float
+    pm_est_deg: float
+    tdm_est_s: float
+    wg_rad_s: float
+    gamma_next: float
+    index: int
+
+
+def window_steps_for(window_s: float, dt_s: float) -> int:
+    """Number of FCC steps in an analysis window of ``window_s`` seconds.
+
+    Parameters
+    ----------
+    window_s : float
+        Window length ``T`` (s), the scenario's ``tuner.window_s``.
+    dt_s : float
+        FCC step (s), > 0.
+
+    Returns
+    -------
+    int
+        ``round(window_s / dt_s)``, at least 2.
+
+    Raises
+    ------
+    ScenarioError
+        If the window is shorter than two steps.
+    """
+    try:
+        w = float(window_s)
+    except (TypeError, ValueError):
+        raise ScenarioError(f"tuner.window_s must be a number of seconds, got {window_s!r}") \
+            from None
+    dt = float(dt_s)
+    if not (math.isfinite(dt) and dt > 0.0):
+        raise ScenarioError(f"the FCC step must be positive, got {dt_s!r} s")
+    if not math.isfinite(w):
+        raise ScenarioError(f"tuner.window_s must be finite, got {window_s!r}")
+    n = round(w / dt)
+    if n < 2:
+        raise ScenarioError(
+            f"tuner.window_s = {w:g} s is {n} step(s) of {dt:g} s; the analysis window needs at "
+            f"least 2 steps (tuner.window_s >= {2.0 * dt:g} s)")
+    return n
+
+
+def _check_window(window_steps: int) -> int:
+    try:
+        n = operator.index(window_steps)
+    except TypeError:
+        raise ScenarioError(
+            f"tuner.window_s gives a window of {window_steps!r} steps; it must be a whole "
+            "number of FCC steps, at least 2") from None
+    if n < 2:
+        raise ScenarioError(
+            f"tuner.window_s gives a window of {n} step(s); the analysis window needs at least "
+            "2 FCC steps")
+    return n
+
+
+def _check_positive(field: str, value: float) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ScenarioError(f"{field} must be a positive number, got {value!r}") from None
+    if not (math.isfinite(v) and v > 0.0):
+        raise ScenarioError(f"{field} must be a positive finite number, got {value!r}")
+    return v
+
+
+class _WindowedGain:
+    """Window bookkeeping and the per-window margin estimate shared by both gain laws."""
+
+    def __init__(self, *, kp: float, ki: float, p12: float, p22: float, window_steps: int,
+                 gamma_init: float) -> None:
+        # validates the loop (kp, ki, P12, P22 > 0)
+        blsa.max_phase_margin(kp, ki, p12, p22)
+        self.kp = float(kp)
+        self.ki = float(ki)
+        self.p12 = float(p12)
+        self.p22 = float(p22)
+        self.window_steps = _check_window(window_steps)
+        self.gamma_init = _check_positive("the initial adaptive gain (gamma)", gamma_init)
+        self.gamma = self.gamma_init
+        self.last: WindowRecord | None = None
+        self._sum = 0.0
+        self._count = 0
+        self._index = 0
+
+    def reset(self) -> None:
+        """Back to the state before the first step (``gamma = gamma_init``, no record)."""
+        self.gamma = self.gamma_init
+        self.last = None
+        self._sum = 0.0
+        self._count = 0
+        self._index = 0
+
+    def _next_gamma(self, alpha0: float) -> float:  # pragma: no cover - overridden
+        raise NotImplementedError
+
+    def update(self, beta_sq: float) -> bool:
+        """Account one step's ``beta' beta``.
+
+        Parameters
+        ----------
+        beta_sq : float
+            ``beta' beta`` of this step.
+
+        Returns
+        -------
+        bool
+            True when this step ended a window: ``last`` then holds its record and ``gamma``
+            is the gain for the next window.
+        """
+        self._sum += beta_sq
+        self._count += 1
+        if self._count < self.window_steps:
+            return False
+        alpha0 = self._sum / self._count
+        self._sum = 0.0
+        self._count = 0
+        gamma = self.gamma
+        g = gamma * alpha0
+        if math.isfinite(g) and g >= 0.0:
+            m = blsa._ideal_margins(self.kp, self.ki, g, self.p12, self.p22)
+            pm, tdm, wg = m.pm_deg, m.tdm_s, m.wg_rad_s
+        else:
+            pm = tdm = wg = math.nan
+        gamma_next = self._next_gamma(alpha0)
+        self.last = WindowRecord(alpha0, gamma, g, pm, tdm, wg, gamma_next, self._index)
+        self._index += 1
+        self.gamma = gamma_next
+        return True
+
+
+class MetricsTuner(_WindowedGain):
+    """Re-computes the adaptive gain of one axis every window to hold a target phase margin.
+
+    Parameters
+    ----------
+    kp, ki : float
+        PI gains of the axis, > 0.
+    p12, p22 : float
+        Entries of the axis' Lyapunov matrix ``P``, > 0.
+    target_pm_deg : float
+        Target phase margin of ``G*`` (deg), ``0 < target <=`` the largest reachable margin
+        (:func:`gtm_adaptive.blsa.max_phase_margin`, 65.53 deg for the paper's pitch gains).
+    window_steps : int
+        Steps per analysis window, >= 2 (see :func:`window_steps_for`).
+    gamma_init : float
+        Gain of the first window, > 0 (it need not lie within the bounds; the bounds apply from
+        the second window on).
+    gamma_min, gamma_max : float
+        Bounds of the computed gain, ``0 < gamma_min <= gamma_max``.
+    alpha0_floor : float
+        Below this window mean of ``beta' beta`` the excitation counts as vanished and the next
+        gain is ``gamma_max`` (default 1e-6, >= 0).
+
+    Attributes
+    ----------
+    gamma : float
+        Output: the gain in effect now.
+    last : WindowRecord or None
+        Output: the record of the last window that ended.
+    target : gtm_adaptive.blsa.Margins
+        The target solution; ``target.gamma_alpha0`` is ``(Gamma alpha0)*``.
+
+    Raises
+    ------
+    ScenarioError
+        For a window shorter than 2 steps or bad gain bounds (naming ``tuner.window_s``,
+        ``tuner.gamma_min``, ``tuner.gamma_max``).
+    gtm_adaptive.blsa.UnreachableMarginError
+        For a target above the reachable limit or not positive (naming
+        ``tuner.target_pm_deg``).
+    """
+
+    def __init__(self, *, kp: float, ki: float, p12: float, p22: float, target_pm_deg: float,
+                 window_steps: int, gamma_init: float, gamma_min: float, gamma_max: float,
+                 alpha0_floor: float = 1e-6) -> None:
+        super().__init__(kp=kp, ki=ki, p12=p12, p22=p22, window_steps=window_steps,
+                         gamma_init=gamma_init)
+        self.gamma_min = _check_positive("tuner.gamma_min", gamma_min)
+        self.gamma_max = _check_positive("tuner.gamma_max", gamma_max)
+        if self.gamma_min > self.gamma_max:
+            raise ScenarioError(
+                f"tuner.gamma_min = {self.gamma_min:g} is above tuner.gamma_max = "
+                f"{self.gamma_max:g}; the bounds must satisfy 0 < gamma_min <= gamma_max")
+        floor = float(alpha0_floor)
+        if not (math.isfinite(floor) and floor >= 0.0):
+            raise ScenarioError(f"tuner.alpha0_floor must be >= 0, got {alpha0_floor!r}")
+        self.alpha0_floor = floor
+        try:
+            self.target = blsa.solve_gamma_alpha0(target_pm_deg, self.kp, self.ki, self.p12,
+                                                  self.p22)
+        except blsa.UnreachableMarginError as exc:
+            raise blsa.UnreachableMarginError(f"tuner.target_pm_deg: {exc}") from None
+        except UserError as exc:  # pragma: no cover - loop already validated above
+            raise ScenarioError(f"tuner.target_pm_deg: {exc}") from None
+        self.target_pm_deg = float(target_pm_deg)
+        self.gamma_alpha0_star = self.target.gamma_alpha0
+
+    def _next_gamma(self, alpha0: float) -> float:
+        if not math.isfinite(alpha0):
+            return self.gamma_min
+        if alpha0 < self.alpha0_floor or alpha0 <= 0.0:
+            return self.gamma_max
+        gamma = self.gamma_alpha0_star / alpha0
+        if gamma < self.gamma_min:
+            return self.gamma_min
+        if gamma > self.gamma_max:
+            return self.gamma_max
+        return gamma
+
+
+class FixedGain(_WindowedGain):
+    """A fixed adaptive gain with the tuner's interface: it only reports per-window margins.
+
+    Parameters
+    ----------
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis, > 0.
+    window_steps : int
+        Steps per analysis window, >= 2.
+    gamma_init : float
+        The fixed gain, > 0.
+
+    Attributes
+    ----------
+    gamma : float
+        The fixed gain (never changes).
+    last : WindowRecord or None
+        The record of the last window that ended (``gamma_next == gamma``).
+    """
+
+    def _next_gamma(self, alpha0: float) -> float:
+        return self.gamma

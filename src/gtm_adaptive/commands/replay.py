@@ -1,0 +1,80 @@
+"""``gtm-adaptive replay FLIGHT.mcap``: study a recorded flight.
+
+Prints the recorded flight's summary (the same as ``fly``); ``--rerun`` / ``--save FILE.rrd``
+stream it into Rerun with the live layout; ``--refly`` runs the recorded scenario's FCC again on
+the recorded sensor data and compares its commands with the recorded ones (exit 0 when they are
+identical, 1 otherwise).
+"""
+
+from __future__ import annotations
+
+import sys
+
+from gtm_adaptive.commands._common import print_json
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("replay", help="summarise, view or re-fly a recorded flight (.mcap)",
+                       description=__doc__.split("\n\n")[0])
+    p.add_argument("log", metavar="FLIGHT.mcap", help="a flight log written by gtm-adaptive fly")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    view = p.add_mutually_exclusive_group()
+    view.add_argument("--rerun", action="store_true", help="stream the recording to a Rerun viewer")
+    view.add_argument("--save", metavar="FILE.rrd", help="write the Rerun stream to a file")
+    p.add_argument("--refly", action="store_true",
+                   help="re-run the FCC on the recorded sensors and compare its commands")
+    p.set_defaults(func=run)
+
+
+def recorded_scenario(recording):
+    """The scenario of a recording, as the flight resolved it (overrides included)."""
+    from gtm_adaptive.scenario import parse_scenario, to_toml
+
+    return parse_scenario(to_toml(recording.scenario_resolved),
+                          source=f"{recording.path} (recorded scenario)")
+
+
+def run(args) -> int:
+    from gtm_adaptive.actuators import command_limits_rad
+    from gtm_adaptive.flightlog import read_flight
+    from gtm_adaptive.plant import load_fdm
+    from gtm_adaptive.summary import format_summary, summarize
+
+    rec = read_flight(args.log)
+    for w in rec.warnings:
+        print(f"gtm-adaptive replay: warning: {w}", file=sys.stderr)
+    scenario = recorded_scenario(rec)
+    status = rec.status or {"status": "unfinished", "reason": "the log was not finalised",
+                            "t_end_s": float(rec.data.t[rec.data.n - 1]) if rec.data.n else 0.0,
+                            "steps": rec.data.n}
+    summary = summarize(rec.data, status, command_limits_rad(load_fdm(scenario.dt_s)),
+                        scenario.dt_s)
+    summary["log"] = str(rec.path)
+    summary["truncated"] = rec.truncated
+    code = 0
+    if args.refly:
+        from gtm_adaptive.refly import refly
+
+        result = refly(scenario, rec.data)
+        summary["refly"] = result.as_dict()
+        code = 0 if result.max_abs_diff_rad == 0.0 else 1
+    if args.rerun or args.save:
+        from gtm_adaptive.viewer import RerunSink, log_recording
+
+        sink = RerunSink("spawn" if args.rerun else "save", path=args.save)
+        log_recording(rec, sink)
+    if args.json:
+        print_json(summary)
+    else:
+        print(format_summary(summary, rec.scenario_name))
+        if args.refly:
+            r = summary["refly"]
+            if r["first_diff_step"] is None:
+                print(f"refly: {r['steps']} steps, largest command difference 0 (identical)")
+            else:
+                print(f"refly: {r['steps']} steps, largest command difference "
+                      f"{r['max_abs_diff_rad']:.3e} rad; first difference at step "
+                      f"{r['first_diff_step']} (t = {r['first_diff_t_s']:.4f} s)")
+        if args.save:
+            print(f"rerun recording: {args.save}")
+    return code

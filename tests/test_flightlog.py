@@ -1,0 +1,353 @@
+"""MCAP flight log: round trip bit for bit, truncated files, foreign files, unwritable paths."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from mcap.writer import Writer
+
+from gtm_adaptive.errors import UserError
+from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, FlightData
+from gtm_adaptive.flightlog import PROFILE, FlightLogError, McapSink, read_flight
+from gtm_adaptive.flightlog.writer import RowEncoder
+
+RATE = 120.0
+N = 3001  # 25 s at 120 Hz
+BATCH = 60
+T_DAMAGE = 10.0
+SCENARIO_TEXT = 'name = "synthetic"\n[damage]\ntime_s = 10.0\n'
+RESOLVED = {"name": "synthetic", "damage": {"time_s": 10.0, "fraction": 0.25},
+            "fcc": {"rate_hz": 120, "delay_s": 0.02}}
+STATUS = {"status": "completed", "t_end_s": (N - 1) / RATE, "reason": "end of scenario",
+          "steps": N}
+
+
+def synthetic_flight(seed: int = 0) -> FlightData:
+    """A flight's worth of values: full-precision doubles over many magnitudes, some NaN."""
+    rng = np.random.default_rng(seed)
+    data = FlightData(N)
+    data.t[:] = np.arange(N) / RATE
+    for spec in STEP_CHANNELS:
+        shape = data.arrays[spec.topic].shape
+        data.arrays[spec.topic][:] = rng.standard_normal(shape) * 10.0 ** rng.integers(-12, 12,
+                                                                                      shape)
+    fcc = data.arrays["/fcc"]
+    fcc[5, 0] = np.nan
+    fcc[7, 1] = np.inf  # JSON has no infinity: read back as NaN
+    fcc[9, :] = np.nan
+    fcc[11, 2] = -0.0
+    fcc[13, 3] = 5e-324
+    fcc[15, 4] = -1.7976931348623157e308
+    data.n = N
+    return data
+
+
+def windows_for(seed: int = 1) -> list[tuple[str, float, dict[str, float]]]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(1, 25):
+        for axis in ("p", "q"):
+            rec = dict(zip(TUNER_FIELDS, rng.standard_normal(len(TUNER_FIELDS)).tolist()))
+            if k == 3:
+                rec["tdm_est_s"] = float("nan")
+            out.append((axis, k * 1.0, rec))
+    return out
+
+
+def write_flight(path: Path, data: FlightData, *, use_orjson: bool | None = None,
+                 close: bool = True) -> McapSink:
+    sink = McapSink(path, use_orjson=use_orjson)
+    sink.open(data, scenario_resolved=RESOLVED, scenario_name="synthetic",
+              scenario_text=SCENARIO_TEXT, scenario_filename="scenarios/synthetic.toml",
+              tuned_axes=["p", "q"], target_pm_deg=45.0)
+    wins = windows_for()
+    wi = 0
+    for start in range(0, N, BATCH):
+        stop = min(N, start + BATCH)
+        t_stop = data.t[stop - 1]
+        while wi < len(wins) and wins[wi][1] <= t_stop:
+            axis, t, rec = wins[wi]
+            sink.window(axis, t, rec)
+            wi += 1
+        if start <= T_DAMAGE * RATE < stop:
+            sink.event(T_DAMAGE, "damage", {"fraction": 0.25, "note": np.float64(1.5)})
+            sink.event(T_DAMAGE + 0.5, "saturation_start", {"surface": "aileron_left"})
+        sink.flush(data, start, stop)
+    sink.event(data.t[N - 1], "end_of_flight", {"nan_detail": float("nan")})
+    if close:
+        sink.close(STATUS)
+    return sink
+
+
+def _bits(a: np.ndarray) -> np.ndarray:
+    """Bit patterns, with every NaN the same (JSON null -> NaN) and inf written as null."""
+    b = np.where(np.isfinite(a), a, np.nan)
+    return b.view(np.int64)
+
+
+@pytest.fixture(scope="module")
+def flight() -> FlightData:
+    return synthetic_flight()
+
+
+@pytest.fixture(scope="module")
+def log_path(tmp_path_factory: pytest.TempPathFactory, flight: FlightData) -> Path:
+    path = tmp_path_factory.mktemp("log") / "flight.mcap"
+    write_flight(path, flight)
+    return path
+
+
+def test_round_trip_every_step_bit_identical(log_path: Path, flight: FlightData) -> None:
+    rec = read_flight(log_path)
+    assert not rec.truncated
+    assert rec.warnings == []
+    assert rec.data.n == N
+    assert np.array_equal(rec.data.t.view(np.int64), flight.t.view(np.int64))
+    for spec in STEP_CHANNELS:
+        got = rec.data.arrays[spec.topic]
+        assert got.shape == (N, len(spec.fields))
+        assert np.array_equal(_bits(got), _bits(flight.arrays[spec.topic])), spec.topic
+    fcc = rec.data.arrays["/fcc"]
+    assert np.isnan(fcc[7, 1]) and np.isnan(fcc[9]).all()
+    assert np.signbit(fcc[11, 2]) and fcc[11, 2] == 0.0
+
+
+def test_round_trip_windows_events_metadata(log_path: Path) -> None:
+    rec = read_flight(log_path)
+    wins = windows_for()
+    assert set(rec.windows) == {"p", "q"}
+    for axis in ("p", "q"):
+        expect = [(t, r) for a, t, r in wins if a == axis]
+        got = rec.windows[axis]
+        assert len(got) == len(expect)
+        for g, (t, r) in zip(got, expect):
+            assert g["t_s"] == t
+            for f in TUNER_FIELDS:
+                assert np.array_equal(np.float64(g[f]), np.float64(r[f]), equal_nan=True)
+    assert len(rec.data.windows["p"]) == len(rec.windows["p"])
+    kinds = [(t, k) for t, k, _ in rec.events]
+    assert kinds == [(T_DAMAGE, "damage"), (T_DAMAGE + 0.5, "saturation_start"),
+                     ((N - 1) / RATE, "end_of_flight")]
+    assert rec.events[0][2] == {"fraction": 0.25, "note": 1.5}
+    assert rec.events[2][2] == {"nan_detail": None}
+    assert rec.scenario_resolved == RESOLVED
+    assert rec.scenario_name == "synthetic"
+    assert rec.scenario_text == SCENARIO_TEXT
+    assert rec.tuned_axes == ["p", "q"] and rec.target_pm_deg == 45.0
+    assert rec.status == STATUS
+    v = rec.metadata["versions"]
+    assert {"gtm_adaptive", "jsbsim", "python", "numpy", "source_revision"} <= set(v)
+    assert v["python"] == ".".join(map(str, sys.version_info[:3]))
+    ch = json.loads(rec.metadata["channels"]["/aircraft"])
+    assert ch["units"]["p_rad_s"] == "rad/s" and ch["units"]["altitude_ft"] == "ft"
+    assert rec.metadata["flight"]["status"] == "completed"
+
+
+def test_messages_are_standard_json_with_sim_time(log_path: Path) -> None:
+    from mcap.reader import make_reader
+
+    with open(log_path, "rb") as fh:
+        reader = make_reader(fh)
+        header = reader.get_header()
+        summary = reader.get_summary()
+        assert header.profile == PROFILE
+        topics = {c.topic: c for c in summary.channels.values()}
+        assert {"/aircraft", "/fcc", "/adaptive", "/tuner/p", "/tuner/q", "/events"} <= set(
+            topics)
+        for c in topics.values():
+            assert c.message_encoding == "json"
+            assert summary.schemas[c.schema_id].encoding == "jsonschema"
+        counts = summary.statistics.channel_message_counts
+        for spec in STEP_CHANNELS:
+            assert counts[topics[spec.topic].id] == N
+        assert summary.statistics.chunk_count >= (N // BATCH)
+        atts = list(reader.iter_attachments())
+        assert [(a.name, a.media_type) for a in atts] == [("synthetic.toml", "application/toml")]
+        seen = 0
+        for _, channel, msg in reader.iter_messages(topics=["/fcc"]):
+            # strict JSON parse: NaN / Infinity literals would raise
+            d = json.loads(msg.data, parse_constant=lambda c: pytest.fail(f"literal {c}"))
+            assert msg.log_time == msg.publish_time == round(d["t_s"] * 1e9)
+            seen += 1
+        assert seen == N
+
+
+def test_both_number_formatters_give_the_same_values() -> None:
+    rng = np.random.default_rng(3)
+    block = rng.standard_normal((500, 8)) * 10.0 ** rng.integers(-300, 300, (500, 8))
+    block[3, 2] = np.nan
+    block[4, 1] = -0.0
+    fields = [f"f{i}" for i in range(7)]
+    fast = RowEncoder(fields, use_orjson=True).encode(block)
+    slow = RowEncoder(fields, use_orjson=False).encode(block)
+    for a, b in zip(fast, slow):
+        da, db = json.loads(a), json.loads(b)
+        assert list(da) == list(db) == ["t_s", *fields]
+        va = np.array([np.nan if v is None else v for v in da.values()])
+        vb = np.array([np.nan if v is None else v for v in db.values()])
+        assert np.array_equal(va.view(np.int64), vb.view(np.int64)) or (
+            np.isnan(va).any() and np.array_equal(va, vb, equal_nan=True))
+
+
+def test_round_trip_without_orjson(tmp_path: Path, flight: FlightData) -> None:
+    path = tmp_path / "plain.mcap"
+    write_flight(path, flight, use_orjson=False)
+    rec = read_flight(path)
+    assert rec.data.n == N
+    for spec in STEP_CHANNELS:
+        assert np.array_equal(_bits(rec.data.arrays[spec.topic]),
+                              _bits(flight.arrays[spec.topic]))
+
+
+def test_truncated_file_reads_whole_chunks(tmp_path: Path, log_path: Path,
+                                           flight: FlightData) -> None:
+    blob = log_path.read_bytes()
+    size = len(blob)
+    last_n = -1
+    for frac in (0.12, 0.37, 0.5, 0.81, 0.97):
+        cut = tmp_path / f"cut_{frac}.mcap"
+        cut.write_bytes(blob[: int(size * frac)])
+        rec = read_flight(cut)
+        assert rec.truncated
+        assert rec.warnings and str(cut) in rec.warnings[0]
+        assert rec.status is None
+        n = rec.data.n
+        assert 0 < n < N
+        assert n % BATCH == 0  # whole batches only: a chunk ends at every flush
+        assert n > last_n
+        last_n = n
+        assert np.array_equal(rec.data.t[:n], flight.t[:n])
+        for spec in STEP_CHANNELS:
+            assert np.array_equal(_bits(rec.data.arrays[spec.topic]),
+                                  _bits(flight.arrays[spec.topic][:n]))
+        assert rec.scenario_resolved == RESOLVED  # metadata precedes the data
+
+
+def test_unfinished_log_without_footer(tmp_path: Path, flight: FlightData) -> None:
+    """A writer killed after its last flush: every flushed row is on disk."""
+    path = tmp_path / "killed.mcap"
+    sink = write_flight(path, flight, close=False)
+    snapshot = tmp_path / "snapshot.mcap"
+    snapshot.write_bytes(path.read_bytes())  # what a hard kill would leave
+    sink.close(STATUS)
+    rec = read_flight(snapshot)
+    assert rec.truncated and rec.status is None
+    assert rec.data.n == N
+    assert "not finalised" in rec.warnings[0]
+
+
+def test_rows_aligned_across_channels_when_cut_mid_channel(tmp_path: Path,
+                                                           flight: FlightData) -> None:
+    path = tmp_path / "uneven.mcap"
+    sink = McapSink(path)
+    sink.open(flight, scenario_resolved=RESOLVED, scenario_name="s", scenario_text="",
+              scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
+    sink.flush(flight, 0, 100)
+    # one more step on the first channel only, as if the others were lost
+    w = sink._writer
+    cid, enc, topic = sink._step_ids[0]
+    block = np.concatenate((flight.t[100:101, None], flight.arrays[topic][100:101]), axis=1)
+    w.add_message(cid, 1, enc.encode(block)[0], 1, 100)
+    sink.close(STATUS)
+    rec = read_flight(path)
+    assert rec.data.n == 100
+    assert any("common to all" in w for w in rec.warnings)
+
+
+def test_not_mcap_and_missing_file(tmp_path: Path) -> None:
+    junk = tmp_path / "junk.mcap"
+    junk.write_text("this is not a flight log\n")
+    with pytest.raises(FlightLogError, match=r"junk\.mcap is not an MCAP file"):
+        read_flight(junk)
+    with pytest.raises(FlightLogError, match="does not exist"):
+        read_flight(tmp_path / "missing.mcap")
+    assert issubclass(FlightLogError, UserError)
+
+
+def test_foreign_mcap_refused(tmp_path: Path) -> None:
+    path = tmp_path / "foreign.mcap"
+    with open(path, "wb") as fh:
+        w = Writer(fh)
+        w.start(profile="ros1", library="someone else")
+        sid = w.register_schema("x", "jsonschema", b"{}")
+        cid = w.register_channel("/x", "json", sid)
+        w.add_message(cid, 0, b"{}", 0)
+        w.finish()
+    with pytest.raises(FlightLogError, match=r"foreign\.mcap was not written by gtm-adaptive"):
+        read_flight(path)
+
+
+def test_unwritable_paths_refused(tmp_path: Path) -> None:
+    with pytest.raises(FlightLogError, match="it is a directory"):
+        McapSink(tmp_path)
+    nested = tmp_path / "a" / "b" / "flight.mcap"
+    sink = McapSink(nested)  # missing folders are created
+    sink.close()
+    assert nested.parent.is_dir() and not nested.exists()  # never opened: no empty file
+    if os.geteuid() != 0:  # root may write anywhere
+        locked = tmp_path / "locked"
+        locked.mkdir()
+        locked.chmod(0o500)
+        with pytest.raises(FlightLogError, match="permission denied"):
+            McapSink(locked / "f.mcap")
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(FlightLogError, match="cannot create its folder"):
+        McapSink(blocker / "f.mcap")
+
+
+def test_close_is_idempotent_and_safe_after_error(tmp_path: Path, flight: FlightData) -> None:
+    path = tmp_path / "err.mcap"
+    with pytest.raises(RuntimeError), McapSink(path) as sink:
+        sink.open(flight, scenario_resolved=RESOLVED, scenario_name="s",
+                  scenario_text="", scenario_filename="s.toml", tuned_axes=["p"],
+                  target_pm_deg=45.0)
+        sink.flush(flight, 0, 240)
+        raise RuntimeError("boom")
+    sink.close(STATUS)  # second close: no effect, no error
+    rec = read_flight(path)
+    assert not rec.truncated and rec.data.n == 240
+    assert rec.status["status"] == "interrupted"
+
+
+def test_long_batch_cut_into_chunks_of_one_second(tmp_path: Path, flight: FlightData) -> None:
+    from mcap.reader import make_reader
+
+    path = tmp_path / "long.mcap"
+    sink = McapSink(path)
+    sink.open(flight, scenario_resolved=RESOLVED, scenario_name="s", scenario_text="",
+              scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
+    sink.flush(flight, 0, N)  # 25 s in one batch
+    sink.close(STATUS)
+    with open(path, "rb") as fh:
+        summary = make_reader(fh).get_summary()
+    spans = [(ci.message_end_time - ci.message_start_time) / 1e9 for ci in summary.chunk_indexes]
+    assert len(spans) >= 25
+    assert max(spans) <= 1.0
+
+
+def rerun_cli() -> str:
+    exe = Path(sys.executable).parent / "rerun"
+    assert exe.exists(), f"the rerun command is expected beside {sys.executable}"
+    return str(exe)
+
+
+def rerun_env(tmp: Path) -> dict[str, str]:
+    """Environment for the rerun command with analytics off, in a private config folder."""
+    env = {**os.environ, "XDG_CONFIG_HOME": str(tmp / "config")}
+    subprocess.run([rerun_cli(), "analytics", "disable"], env=env, capture_output=True,
+                   timeout=60, check=True)
+    return env
+
+
+def test_rerun_mcap_check_accepts_the_log(tmp_path: Path, log_path: Path) -> None:
+    env = rerun_env(tmp_path)
+    res = subprocess.run([rerun_cli(), "mcap", "check", str(log_path)], env=env,
+                         capture_output=True, text=True, timeout=120, check=False)
+    assert res.returncode == 0, res.stdout + res.stderr

@@ -1,0 +1,181 @@
+"""Rerun sink: a saved recording passes ``rerun rrd verify``, replay streams a log in order."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gtm_adaptive.flightdata import AIRCRAFT, TUNER_FIELDS, FlightData
+from gtm_adaptive.flightlog import read_flight
+from gtm_adaptive.viewer import ANALYTICS_OPT_IN_ENV, RerunSink, ViewerError, log_recording
+from gtm_adaptive.viewer import blueprint as bp
+from gtm_adaptive.viewer.rerun_sink import (
+    analytics_disabled,
+    ensure_analytics_off,
+    euler_to_quaternion_xyzw,
+)
+
+sys.path.insert(0, str(Path(__file__).parent))
+from test_flightlog import (
+    BATCH,
+    STATUS,
+    T_DAMAGE,
+    N,
+    synthetic_flight,
+    write_flight,
+)
+
+
+@pytest.fixture(autouse=True)
+def private_rerun_config(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Keep Rerun's analytics choice in a folder of the test's own."""
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    monkeypatch.delenv(ANALYTICS_OPT_IN_ENV, raising=False)
+
+
+def small_flight() -> FlightData:
+    data = synthetic_flight(seed=5)
+    ac = data.arrays[AIRCRAFT.topic]
+    # attitude in a sane range for the 3-D view
+    for f in ("phi_rad", "theta_rad", "psi_rad"):
+        ac[:, AIRCRAFT.index(f)] = np.sin(data.t + len(f))
+    return data
+
+
+def rerun_cli() -> str:
+    exe = Path(sys.executable).parent / "rerun"
+    assert exe.exists(), f"the rerun command is expected beside {sys.executable}"
+    return str(exe)
+
+
+def test_saved_recording_passes_rrd_verify(tmp_path: Path) -> None:
+    data = small_flight()
+    path = tmp_path / "out" / "flight.rrd"
+    sink = RerunSink("save", path)
+    sink.open(data, scenario_resolved={}, scenario_name="synthetic", scenario_text="x = 1\n",
+              scenario_filename="s.toml", tuned_axes=["p", "q"], target_pm_deg=45.0)
+    for start in range(0, N, BATCH):
+        stop = min(N, start + BATCH)
+        if start <= T_DAMAGE * 120 < stop:
+            sink.event(T_DAMAGE, "damage", {"fraction": 0.25})
+        if start % 120 == 0 and start:
+            rec = dict(zip(TUNER_FIELDS, (0.4, 1.0, 0.4, 50.0 + start / 1000, 0.2, 2.0)))
+            sink.window("p", data.t[start], rec)
+        sink.flush(data, start, stop)
+    sink.close(STATUS)
+    sink.close(STATUS)  # idempotent
+    assert analytics_disabled()  # the sink turned Rerun's analytics off first
+    assert path.stat().st_size > 0
+    res = subprocess.run([rerun_cli(), "rrd", "verify", str(path)], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert res.returncode == 0, res.stdout + res.stderr
+    printed = subprocess.run([rerun_cli(), "rrd", "print", str(path)], capture_output=True,
+                             text=True, timeout=120, check=False).stdout
+    for entity in (*bp.RATE_PLOTS.values(), bp.ERROR_PLOT, bp.UAD_PLOT, bp.SURFACE_PLOT,
+                   bp.GAMMA_PLOT, bp.AIRCRAFT, f"{bp.PM_PLOT}/target", f"{bp.PM_PLOT}/p",
+                   f"{bp.ERROR_PLOT}/damage", bp.EVENTS):
+        assert entity in printed, entity
+    # every time plot's damage line spans that plot's data
+    for plot, (lo, hi) in sink._extent.items():
+        mlo, mhi = sink._marked[plot]
+        assert mlo <= lo and mhi >= hi, plot
+
+
+def test_replayed_log_passes_rrd_verify(tmp_path: Path) -> None:
+    data = small_flight()
+    log = tmp_path / "flight.mcap"
+    write_flight(log, data)
+    rrd = tmp_path / "replay.rrd"
+    log_recording(read_flight(log), RerunSink("save", rrd))
+    res = subprocess.run([rerun_cli(), "rrd", "verify", str(rrd)], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert res.returncode == 0, res.stdout + res.stderr
+
+
+class CallRecorder:
+    """A sink that records the calls it gets."""
+
+    def __init__(self) -> None:
+        self.calls: list[tuple] = []
+
+    def open(self, data, **kw):
+        self.calls.append(("open", kw))
+
+    def flush(self, data, start, stop):
+        self.calls.append(("flush", start, stop, float(data.t[stop - 1])))
+
+    def window(self, axis, t_s, record):
+        self.calls.append(("window", axis, t_s, dict(record)))
+
+    def event(self, t_s, kind, detail):
+        self.calls.append(("event", t_s, kind, dict(detail)))
+
+    def close(self, status):
+        self.calls.append(("close", status))
+
+
+def test_log_recording_streams_everything_in_time_order(tmp_path: Path) -> None:
+    data = small_flight()
+    log = tmp_path / "flight.mcap"
+    write_flight(log, data)
+    recording = read_flight(log)
+    sink = CallRecorder()
+    log_recording(recording, sink, batch_s=0.5)
+    kinds = [c[0] for c in sink.calls]
+    assert kinds[0] == "open" and kinds[-1] == "close"
+    assert sink.calls[0][1]["tuned_axes"] == ["p", "q"]
+    assert sink.calls[0][1]["target_pm_deg"] == 45.0
+    assert sink.calls[-1][1] == STATUS
+    flushes = [c for c in sink.calls if c[0] == "flush"]
+    assert flushes[0][1] == 0 and flushes[-1][2] == N
+    assert all(a[2] == b[1] for a, b in itertools.pairwise(flushes))  # contiguous
+    assert len(flushes) == math.ceil(N / 60)
+    n_windows = sum(len(v) for v in recording.windows.values())
+    assert kinds.count("window") == n_windows
+    assert kinds.count("event") == len(recording.events)
+    # a window or event goes out before the batch that covers its time, after the earlier ones
+    last_flushed_t = -1.0
+    for c in sink.calls[1:-1]:
+        if c[0] == "flush":
+            last_flushed_t = c[3]
+        else:
+            t = c[2] if c[0] == "window" else c[1]
+            assert t > last_flushed_t or math.isclose(t, last_flushed_t)
+
+
+def test_quaternion_matches_rotation_matrix() -> None:
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(2)
+    phi, theta, psi = rng.uniform(-3, 3, 50), rng.uniform(-1.5, 1.5, 50), rng.uniform(-3, 3, 50)
+    q = euler_to_quaternion_xyzw(phi, theta, psi)
+    ref = Rotation.from_euler("ZYX", np.column_stack((psi, theta, phi))).as_quat()
+    # q and -q are the same rotation
+    same = np.minimum(np.abs(q - ref).max(axis=1), np.abs(q + ref).max(axis=1))
+    assert same.max() < 1e-12
+
+
+def test_bad_mode_and_unwritable_rrd_refused(tmp_path: Path) -> None:
+    with pytest.raises(ViewerError, match="not one of spawn, serve, save"):
+        RerunSink("browser")
+    with pytest.raises(ViewerError, match="needs a .rrd path"):
+        RerunSink("save")
+    with pytest.raises(ViewerError, match="is a directory"):
+        RerunSink("save", tmp_path)
+
+
+def test_analytics_off_unless_opted_in(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    cfg = tmp_path / "config" / "rerun" / "analytics.json"
+    monkeypatch.setenv(ANALYTICS_OPT_IN_ENV, "1")
+    ensure_analytics_off()
+    assert not cfg.exists()  # opted in: the user's Rerun setting is left alone
+    monkeypatch.delenv(ANALYTICS_OPT_IN_ENV)
+    ensure_analytics_off()
+    assert json.loads(cfg.read_text())["analytics_enabled"] is False

@@ -1,0 +1,100 @@
+"""``gtm-adaptive trim [SCENARIO]``: trim the aircraft at a flight condition and print the trim.
+
+The condition comes from the scenario's ``[trim]`` table, from the flags, or (neither given)
+the design point 15,000 ft, Mach 0.6; flags override the scenario.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from gtm_adaptive.commands._common import print_json
+from gtm_adaptive.errors import UserError
+
+
+def add_condition_arguments(p: argparse.ArgumentParser) -> None:
+    """Flight-condition arguments shared by ``trim`` and ``linearize``."""
+    p.add_argument("scenario", nargs="?", metavar="SCENARIO",
+                   help="scenario TOML file whose [trim] table gives the condition")
+    p.add_argument("--altitude-ft", type=float, metavar="FT",
+                   help="pressure altitude, ft (default 15000)")
+    speed = p.add_mutually_exclusive_group()
+    speed.add_argument("--mach", type=float, help="Mach number (default 0.6)")
+    speed.add_argument("--kcas", type=float, metavar="KT", help="calibrated airspeed, kt")
+    p.add_argument("--damaged", action="store_true",
+                   help="trim the aircraft with the 25 %% left wing-tip loss")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def condition_from_args(args: argparse.Namespace):
+    """The :class:`~gtm_adaptive.plant.FlightCondition` the arguments ask for."""
+    from gtm_adaptive.plant import FlightCondition
+
+    altitude, mach, kcas = 15000.0, 0.6, None
+    if args.scenario:
+        try:
+            from gtm_adaptive.scenario import load_scenario
+        except ImportError as exc:  # pragma: no cover - scenario module not installed
+            raise UserError(f"SCENARIO: scenario files cannot be read here ({exc}); "
+                            "give the condition with --altitude-ft and --mach/--kcas") from None
+        tr = load_scenario(args.scenario).trim
+        altitude, mach, kcas = tr.altitude_ft, tr.mach, tr.kcas
+    if args.altitude_ft is not None:
+        altitude = args.altitude_ft
+    if args.mach is not None:
+        mach, kcas = args.mach, None
+    if args.kcas is not None:
+        mach, kcas = None, args.kcas
+    return FlightCondition(altitude_ft=altitude, mach=mach, kcas=kcas)
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("trim", help="trim the aircraft at a flight condition",
+                       description=__doc__.split("\n\n")[0])
+    add_condition_arguments(p)
+    p.set_defaults(func=run)
+
+
+ROWS = (
+    ("altitude_ft", "altitude", "ft", "{:,.0f}"),
+    ("mach", "Mach", "", "{:.3f}"),
+    ("vc_kts", "calibrated airspeed", "kt", "{:.1f}"),
+    ("vt_fps", "true airspeed", "ft/s", "{:.1f}"),
+    ("qbar_psf", "dynamic pressure", "psf", "{:.1f}"),
+    ("weight_lbs", "weight", "lb", "{:,.0f}"),
+    ("alpha_deg", "angle of attack", "deg", "{:.3f}"),
+    ("beta_deg", "sideslip", "deg", "{:.3f}"),
+    ("theta_deg", "pitch attitude", "deg", "{:.3f}"),
+    ("phi_deg", "bank", "deg", "{:.3f}"),
+    ("CL", "lift coefficient", "", "{:.4f}"),
+    ("throttle", "throttle", "norm", "{:.4f}"),
+    ("stabilizer_deg", "stabilizer (TE down +)", "deg", "{:.3f}"),
+    ("elevator_deg", "elevator (TE down +)", "deg", "{:.3f}"),
+    ("aileron_deg", "aileron (roll right +)", "deg", "{:.3f}"),
+    ("rudder_deg", "rudder", "deg", "{:.3f}"),
+)
+
+
+def format_trim(result) -> str:
+    """The trim as a readable table."""
+    d = result.as_dict()
+    state = "damaged (25 % left wing tip lost)" if result.damaged else "undamaged"
+    lines = [f"Trim, {state}"]
+    for key, label, unit, fmt in ROWS:
+        lines.append(f"  {label:<26} {fmt.format(d[key]):>12} {unit}")
+    lines.append("  residual accelerations    "
+                 f"udot {d['udot']:.1e}  vdot {d['vdot']:.1e}  wdot {d['wdot']:.1e} ft/s^2,  "
+                 f"pdot {d['pdot']:.1e}  qdot {d['qdot']:.1e}  rdot {d['rdot']:.1e} rad/s^2")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    from gtm_adaptive.plant import load_fdm, trim
+
+    condition = condition_from_args(args)
+    result = trim(load_fdm(), condition, damaged=args.damaged)
+    if args.json:
+        print_json(result.as_dict())
+    else:
+        print(format_trim(result))
+    return 0

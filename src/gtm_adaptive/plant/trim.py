@@ -1,0 +1,206 @@
+"""Trim of the GTM-like twin-jet with JSBSim's own trim routine.
+
+JSBSim's full trim balances the six body accelerations with angle of attack, throttle, pitch
+trim, sideslip/heading, bank, aileron and rudder. Its pitch control is the pitch-trim command,
+which in this aircraft drives the horizontal stabilizer alone: with the elevator command held
+at zero, the stabilizer carries the whole pitching moment and the elevator is exactly zero at
+trim, leaving the elevator's full travel to the flight-control computer.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import jsbsim
+
+from gtm_adaptive.errors import TrimError
+from gtm_adaptive.plant import model
+
+FT_TO_M = 0.3048
+TRIM_FULL = 1  # JSBSim trim mode: all six accelerations
+ACCEL_TOLERANCE_SI = 1.0e-3  # m/s^2 and rad/s^2
+
+
+@dataclass(frozen=True)
+class TrimResult:
+    """A trimmed flight condition.
+
+    Angles in degrees, surfaces in degrees of their own deflection (``aileron_deg`` is the
+    right-aileron-equivalent roll command, > 0 rolling right), throttle in norm (0..1), the
+    residual accelerations in ft/s^2 (``udot``, ``vdot``, ``wdot``) and rad/s^2 (``pdot``,
+    ``qdot``, ``rdot``).
+    """
+
+    alpha_deg: float
+    beta_deg: float
+    theta_deg: float
+    phi_deg: float
+    throttle: float
+    elevator_deg: float
+    stabilizer_deg: float
+    aileron_deg: float
+    rudder_deg: float
+    mach: float
+    altitude_ft: float
+    weight_lbs: float
+    vt_fps: float
+    vc_kts: float
+    qbar_psf: float
+    CL: float
+    damaged: bool
+    udot: float
+    vdot: float
+    wdot: float
+    pdot: float
+    qdot: float
+    rdot: float
+
+    def as_dict(self) -> dict[str, float | bool]:
+        """The result as a plain dictionary (JSON-ready)."""
+        return asdict(self)
+
+    def max_residual_si(self) -> float:
+        """Largest residual acceleration, m/s^2 or rad/s^2."""
+        linear = max(abs(self.udot), abs(self.vdot), abs(self.wdot)) * FT_TO_M
+        angular = max(abs(self.pdot), abs(self.qdot), abs(self.rdot))
+        return max(linear, angular)
+
+
+def _explain(condition: model.FlightCondition, damaged: bool, messages: list[str],
+             reason: str) -> str:
+    what = "damaged" if damaged else "undamaged"
+    detail = "; ".join(m for m in messages if "trim" in m.lower() or "sorry" in m.lower())
+    hints = []
+    if "wdot" in detail:
+        hints.append("lift cannot balance weight (too slow for the altitude, or beyond CL max)")
+    if "udot" in detail:
+        hints.append("thrust cannot balance drag")
+    if "qdot" in detail:
+        hints.append("the stabilizer cannot balance the pitching moment")
+    if "pdot" in detail or "rdot" in detail:
+        hints.append("aileron, spoilers or rudder cannot balance the rolling/yawing moments")
+    text = f"cannot trim the {what} aircraft at {condition.describe()}: {reason}"
+    if not hints and messages is not None and reason.lower().startswith("trim failed"):
+        hints.append("no balance of lift, thrust and pitching moment was found; the condition is "
+                     "likely outside the aircraft's envelope")
+    if hints:
+        text += " (" + "; ".join(hints) + ")"
+    if detail:
+        text += f" [JSBSim: {detail}]"
+    return text
+
+
+def read_trim(fdm: jsbsim.FGFDMExec, *, damaged: bool) -> TrimResult:
+    """Collect the trim quantities of the model's current state.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The aircraft, just trimmed.
+    damaged : bool
+        Whether the damage is applied (recorded in the result).
+
+    Returns
+    -------
+    TrimResult
+    """
+    deg = math.degrees
+    scales = model.command_scales_rad(fdm)
+    qbar = fdm["aero/qbar-psf"]
+    weight = fdm["inertia/weight-lbs"]
+    # Lift coefficient from the aerodynamic forces.
+    coeffs = model.aero_coefficients(fdm)
+    return TrimResult(
+        alpha_deg=fdm["aero/alpha-deg"],
+        beta_deg=fdm["aero/beta-deg"],
+        theta_deg=fdm["attitude/theta-deg"],
+        phi_deg=fdm["attitude/phi-deg"],
+        throttle=fdm[model.THROTTLE_CMDS[0]],
+        elevator_deg=deg(fdm["fcs/elevator-pos-rad"]),
+        stabilizer_deg=deg(fdm["fcs/stabilizer-pos-rad"]),
+        aileron_deg=deg(fdm[model.AILERON_CMD] * scales[0]),
+        rudder_deg=deg(fdm["fcs/rudder-pos-rad"]),
+        mach=fdm["velocities/mach"],
+        altitude_ft=fdm["position/h-sl-ft"],
+        weight_lbs=weight,
+        vt_fps=fdm["velocities/vt-fps"],
+        vc_kts=fdm["velocities/vc-kts"],
+        qbar_psf=qbar,
+        CL=float(coeffs.CL),
+        damaged=damaged,
+        udot=fdm["accelerations/udot-ft_sec2"],
+        vdot=fdm["accelerations/vdot-ft_sec2"],
+        wdot=fdm["accelerations/wdot-ft_sec2"],
+        pdot=fdm["accelerations/pdot-rad_sec2"],
+        qdot=fdm["accelerations/qdot-rad_sec2"],
+        rdot=fdm["accelerations/rdot-rad_sec2"],
+    )
+
+
+def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
+         damaged: bool = False) -> TrimResult:
+    """Trim the aircraft in steady level flight at a flight condition.
+
+    The model is initialized at the condition (engines running, wings level, level flight
+    path) and trimmed with JSBSim's full trim. With ``damaged=True`` the wing-tip loss is applied
+    from the start (``damage/trigger-time-s`` set in the past, the severity as set in
+    ``damage/severity-cmd``) and the trim finds the aileron, rudder, bank and sideslip that
+    balance the asymmetric aircraft. With ``damaged=False`` the undamaged aircraft is trimmed and
+    a loss scheduled beforehand (``damage/trigger-time-s``) stays scheduled for the flight.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A model from :func:`gtm_adaptive.plant.load_fdm`; its state is overwritten.
+    condition : FlightCondition
+        Altitude and speed.
+    damaged : bool
+        Trim the aircraft with the 25 % left wing-tip loss.
+
+    Returns
+    -------
+    TrimResult
+        The trim; the model is left at the trimmed state, ready to run.
+
+    Raises
+    ------
+    TrimError
+        When JSBSim's trim does not converge or leaves residual accelerations above 1e-3
+        (m/s^2, rad/s^2); the message names the condition and the failing balance.
+    """
+    scheduled = fdm[model.DAMAGE_TRIGGER]
+    fdm[model.DAMAGE_TRIGGER] = -1.0 if damaged else model.NEVER
+    fdm[model.ELEVATOR_CMD] = 0.0
+    fdm[model.AILERON_CMD] = 0.0
+    fdm[model.RUDDER_CMD] = 0.0
+    fdm[model.PITCH_TRIM_CMD] = 0.0
+    fdm[model.LEFT_AILERON_TEST_OFFSET] = 0.0
+    for throttle in model.THROTTLE_CMDS:
+        fdm[throttle] = 0.5
+    model.set_condition(fdm, condition)
+
+    with model.quiet() as messages:
+        try:
+            fdm.do_trim(TRIM_FULL)
+            failed = None
+        except jsbsim.TrimFailureError as exc:
+            failed = str(exc) or "JSBSim's trim did not converge"
+    if failed:
+        if not damaged:
+            fdm[model.DAMAGE_TRIGGER] = scheduled
+        raise TrimError(_explain(condition, damaged, messages, failed))
+    result = read_trim(fdm, damaged=damaged)
+    if not damaged:
+        fdm[model.DAMAGE_TRIGGER] = scheduled  # the loss stays scheduled for the flight
+    if abs(fdm[model.PITCH_TRIM_CMD]) >= 0.999:
+        reason = f"the stabilizer is at its limit ({result.stabilizer_deg:.1f} deg)"
+        raise TrimError(_explain(condition, damaged, [], reason))
+    if result.throttle >= 0.999 or result.throttle <= 1e-3:
+        raise TrimError(_explain(condition, damaged, [],
+                                 f"the throttle is at its limit ({result.throttle:.3f})"))
+    if result.max_residual_si() > ACCEL_TOLERANCE_SI:
+        raise TrimError(_explain(
+            condition, damaged, [],
+            f"residual acceleration {result.max_residual_si():.2g} (SI) after trim"))
+    return result

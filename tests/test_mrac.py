@@ -25,7 +25,7 @@ def make_fcc(gamma):
         dt=DT, reference_bandwidth=tuple(w), kp=tuple(2 * zeta * w), ki=tuple(w**2),
         lyapunov_q=(1.0, 1.0, 1.0), adaptation="fixed" if gamma else "off",
         gamma=(gamma, gamma, gamma), basis="rates_angles", basis_scale=SCALE,
-        weight_limit=1e6, tuned_axes=(), target_pm_deg=45.0, window_steps=78,
+        weight_limit=1e6, tuned_axes=(), gamma_apply_to="all", target_pm_deg=45.0, window_steps=78,
         gamma_min=1.0, gamma_max=1e5)
     return FlightControlComputer(params, model, delta_max=np.full(3, 10.0))
 

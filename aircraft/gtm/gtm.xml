@@ -161,6 +161,13 @@
     <property value="0.1745329">fcs/stabilizer-cmd-max-rad</property>
     <property value="0.6981317">fcs/roll-spoiler-max-rad</property>
     <property value="0.0">fcs/left-aileron-test-offset-rad</property>
+    <!-- Actuator dynamics of the primary surfaces, as properties so that a scenario (or a JSBSim
+         script) can change them: the first-order lag C of C/(s + C) and the rate limits. -->
+    <property value="20.0">fcs/actuator-bandwidth-rad_s</property>
+    <property value="0.9599">fcs/aileron-rate-limit-rad_s</property>
+    <property value="1.0472">fcs/spoiler-rate-limit-rad_s</property>
+    <property value="0.6981">fcs/elevator-rate-limit-rad_s</property>
+    <property value="0.8727">fcs/rudder-rate-limit-rad_s</property>
 
     <channel name="Fuel">
       <fcs_function name="fcs/fuel-freeze">
@@ -215,8 +222,8 @@
       </fcs_function>
       <actuator name="fcs/left-aileron-actuator">
         <input>fcs/left-aileron-cmd-rad</input>
-        <lag> 20.0 </lag>
-        <rate_limit> 0.9599 </rate_limit>
+        <lag> fcs/actuator-bandwidth-rad_s </lag>
+        <rate_limit> fcs/aileron-rate-limit-rad_s </rate_limit>
         <output>fcs/left-aileron-actuator-rad</output>
       </actuator>
       <summer name="fcs/left-aileron-sum">
@@ -226,20 +233,20 @@
       </summer>
       <actuator name="fcs/right-aileron-actuator">
         <input>fcs/right-aileron-cmd-rad</input>
-        <lag> 20.0 </lag>
-        <rate_limit> 0.9599 </rate_limit>
+        <lag> fcs/actuator-bandwidth-rad_s </lag>
+        <rate_limit> fcs/aileron-rate-limit-rad_s </rate_limit>
         <output>fcs/right-aileron-pos-rad</output>
       </actuator>
       <actuator name="fcs/left-spoiler-actuator">
         <input>fcs/left-spoiler-cmd-rad</input>
-        <lag> 20.0 </lag>
-        <rate_limit> 1.0472 </rate_limit>
+        <lag> fcs/actuator-bandwidth-rad_s </lag>
+        <rate_limit> fcs/spoiler-rate-limit-rad_s </rate_limit>
         <output>fcs/left-spoiler-pos-rad</output>
       </actuator>
       <actuator name="fcs/right-spoiler-actuator">
         <input>fcs/right-spoiler-cmd-rad</input>
-        <lag> 20.0 </lag>
-        <rate_limit> 1.0472 </rate_limit>
+        <lag> fcs/actuator-bandwidth-rad_s </lag>
+        <rate_limit> fcs/spoiler-rate-limit-rad_s </rate_limit>
         <output>fcs/right-spoiler-pos-rad</output>
       </actuator>
     </channel>
@@ -259,8 +266,8 @@
       </pure_gain>
       <actuator name="fcs/elevator-actuator">
         <input>fcs/elevator-cmd-rad</input>
-        <lag> 20.0 </lag>
-        <rate_limit> 0.6981 </rate_limit>
+        <lag> fcs/actuator-bandwidth-rad_s </lag>
+        <rate_limit> fcs/elevator-rate-limit-rad_s </rate_limit>
         <output>fcs/elevator-pos-rad</output>
       </actuator>
       <pure_gain name="fcs/stabilizer-cmd-limited">
@@ -298,8 +305,8 @@
       </pure_gain>
       <actuator name="fcs/rudder-actuator">
         <input>fcs/rudder-cmd-rad</input>
-        <lag> 20.0 </lag>
-        <rate_limit> 0.8727 </rate_limit>
+        <lag> fcs/actuator-bandwidth-rad_s </lag>
+        <rate_limit> fcs/rudder-rate-limit-rad_s </rate_limit>
         <output>fcs/rudder-pos-rad</output>
       </actuator>
     </channel>

@@ -144,6 +144,17 @@ _TOP = (
 _SECTIONS: dict[str, tuple[_Key, ...]] = {
     "aircraft": (
         _Key("model", "str", "gtm", "JSBSim model: a folder aircraft/<model>/<model>.xml."),
+        _f("actuator_bandwidth_rad_s", 20.0, "First-order lag C of the primary-surface "
+           "actuators, C/(s + C) (ailerons, roll spoilers, elevator, rudder): the aircraft's "
+           "fcs/actuator-bandwidth-rad_s.", "rad/s", 1.0, 10000.0),
+        _f("aileron_rate_limit_deg_s", 55.0, "Aileron actuator rate limit.", "deg/s", 1.0,
+           100000.0),
+        _f("spoiler_rate_limit_deg_s", 60.0, "Roll-spoiler actuator rate limit.", "deg/s", 1.0,
+           100000.0),
+        _f("elevator_rate_limit_deg_s", 40.0, "Elevator actuator rate limit.", "deg/s", 1.0,
+           100000.0),
+        _f("rudder_rate_limit_deg_s", 50.0, "Rudder actuator rate limit.", "deg/s", 1.0,
+           100000.0),
     ),
     "trim": (
         _f("altitude_ft", 15000.0, "Trim altitude (pressure altitude above sea level).", "ft",
@@ -200,8 +211,14 @@ _SECTIONS: dict[str, tuple[_Key, ...]] = {
            "pitch gains).", "deg", 0.0, 90.0, lo_open=True, hi_open=True),
         _f("window_s", 0.65, "Tuner window T (eq 26): alpha_0 is the mean of beta' beta over "
            "round(window_s rate_hz) steps; at least two steps.", "s", 0.0, 60.0, lo_open=True),
-        _Key("axes", "choices", ("q",), "Axes whose gamma is tuned (the others keep "
-             "adaptation.gamma); distinct, at least one.", choices=AXES),
+        _Key("axes", "choices", ("q",), "Axes the BLSA analysis runs on (their gamma is tuned "
+             "and, with fixed gains, their margins are estimated); distinct, at least one.",
+             choices=AXES),
+        _c("apply_to", "all", ("all", "tuned"),
+           "all: the tuned gamma is the one scalar gamma of the adaptive law (eq 10), so the "
+           "axes not analysed follow it (the smallest of the tuned axes' gammas), as in the "
+           "paper, which analyses pitch only; tuned: only the analysed axes change, the others "
+           "keep adaptation.gamma."),
         _f("gamma_min", 1.0, "Lower clamp of the tuned gamma.", "", 0.0, None, lo_open=True),
         _f("gamma_max", 1.0e5, "Upper clamp of the tuned gamma; above gamma_min.", "", 0.0,
            None, lo_open=True),
@@ -287,9 +304,24 @@ def schema() -> dict[str, tuple[_Key, ...]]:
 
 @dataclass(frozen=True)
 class Aircraft:
-    """``[aircraft]``: which JSBSim model flies."""
+    """``[aircraft]``: which JSBSim model flies, and its actuators."""
 
     model: str
+    actuator_bandwidth_rad_s: float
+    aileron_rate_limit_deg_s: float
+    spoiler_rate_limit_deg_s: float
+    elevator_rate_limit_deg_s: float
+    rudder_rate_limit_deg_s: float
+
+    def jsbsim_properties(self) -> dict[str, float]:
+        """The aircraft properties these settings write (SI / radians)."""
+        return {
+            "fcs/actuator-bandwidth-rad_s": self.actuator_bandwidth_rad_s,
+            "fcs/aileron-rate-limit-rad_s": deg_to_rad(self.aileron_rate_limit_deg_s),
+            "fcs/spoiler-rate-limit-rad_s": deg_to_rad(self.spoiler_rate_limit_deg_s),
+            "fcs/elevator-rate-limit-rad_s": deg_to_rad(self.elevator_rate_limit_deg_s),
+            "fcs/rudder-rate-limit-rad_s": deg_to_rad(self.rudder_rate_limit_deg_s),
+        }
 
 
 @dataclass(frozen=True)
@@ -436,6 +468,7 @@ class Tuner:
     target_pm_deg: float
     window_s: float
     axes: tuple[str, ...]
+    apply_to: str
     gamma_min: float
     gamma_max: float
 

@@ -52,6 +52,9 @@ class FCCParameters:
         Bound on each weight column's norm.
     tuned_axes : tuple of str
         Axes whose gain the metrics tuner sets (or, with fixed gains, whose margins it reports).
+    gamma_apply_to : str
+        ``"all"``: the axes not tuned follow the smallest tuned gain (one scalar Gamma, as in the
+        paper's eq 10); ``"tuned"``: they keep their own gain.
     target_pm_deg, window_steps, gamma_min, gamma_max :
         Metrics-tuner settings.
     """
@@ -67,6 +70,7 @@ class FCCParameters:
     basis_scale: float
     weight_limit: float
     tuned_axes: tuple[str, ...]
+    gamma_apply_to: str
     target_pm_deg: float
     window_steps: int
     gamma_min: float
@@ -126,6 +130,10 @@ class FlightControlComputer:
                 else:
                     tuner = FixedGain(**common)
                 self.tuners.append((axis, j, tuner))
+        tuned = {j for _, j, _ in self.tuners}
+        self.followers = ([j for j in range(3) if j not in tuned]
+                          if params.adaptation == "tuned" and params.gamma_apply_to == "all"
+                          else [])
         self.omega_e = np.zeros(3)
         self.omega_dot_d = np.zeros(3)
         self.beta_sq = 0.0
@@ -182,4 +190,8 @@ class FlightControlComputer:
             if tuner.update(self.beta_sq):
                 mrac.gamma[j] = tuner.gamma
                 windows.append((axis, tuner.last))
+        if windows and self.followers:
+            g = min(tuner.gamma for _, _, tuner in self.tuners)
+            for j in self.followers:
+                mrac.gamma[j] = g
         return inv.delta

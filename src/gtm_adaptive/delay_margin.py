@@ -1,0 +1,192 @@
+"""The largest added transport delay a nonlinear flight tolerates (paper §V, Fig 10 left).
+
+Each probe is a whole flight of the scenario with ``delay_s`` set; the delay is searched by
+bisection over whole steps (the delay block is exact for multiples of the step) down to
+``resolution_s`` or one step, whichever is larger.
+
+Stability criterion of a probe (stated in every output): the flight is *stable* when
+
+1. it does not depart (no state outside the scenario's ``[limits]``, nothing non-finite), and
+2. its tracking error has settled at the end: over the last ``TAIL_S`` seconds the RMS of the
+   rate tracking error (all three axes, deg/s) is below ``BOUND_DPS`` and at most
+   ``GROWTH_LIMIT`` times that of the ``TAIL_S`` seconds before, or below ``FLOOR_DPS`` (an
+   error that small is settled, whatever its trend).
+
+This is the distinction of the paper's Fig 13: within the tolerated delay the tracking error
+stays bounded and settles after the doublet; beyond it the error grows until the aircraft
+departs. A growing oscillation that has not yet departed by the end of the flight, or a sustained
+limit cycle (bounded by the actuators' rate limits), is unstable by rule 2.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from gtm_adaptive.flightdata import AXES, FCC
+
+TAIL_S = 5.0
+GROWTH_LIMIT = 1.0
+BOUND_DPS = 0.5
+FLOOR_DPS = 0.05
+
+CRITERION = (f"stable = no departure, and the RMS rate tracking error (p, q, r) over the last "
+             f"{TAIL_S:g} s is below {FLOOR_DPS:g} deg/s, or below {BOUND_DPS:g} deg/s and at "
+             f"most {GROWTH_LIMIT:g}x that of the {TAIL_S:g} s before")
+
+
+@dataclass(frozen=True)
+class Probe:
+    """One flight of the search."""
+
+    delay_s: float
+    stable: bool
+    status: str
+    reason: str
+    tail_rms_dps: float
+    growth: float
+    tdm_estimate_s: float | None
+
+
+@dataclass
+class DelayMarginResult:
+    """Outcome of :func:`search`."""
+
+    scenario: str
+    criterion: str
+    tolerated_delay_s: float
+    bracket_s: tuple[float | None, float | None]
+    tdm_estimate_s: float | None
+    resolution_s: float
+    probes: list[Probe] = field(default_factory=list)
+    logs: dict[str, str] = field(default_factory=dict)
+
+    def as_dict(self) -> dict:
+        d = asdict(self)
+        d["bracket_s"] = list(self.bracket_s)
+        d["probes"] = sorted(d["probes"], key=lambda p: p["delay_s"])
+        return d
+
+
+def judge(data, status: str, dt: float) -> tuple[bool, float, float]:
+    """Apply the stability criterion to a flight's data; returns (stable, tail RMS, growth)."""
+    n = data.n
+    tail = int(round(TAIL_S / dt))
+    err = np.degrees(data.arrays[FCC.topic][:n, FCC.index("err_p_rad_s"):
+                                            FCC.index("err_r_rad_s") + 1])
+    if status == "departed" or n < 2 * tail:
+        return False, math.nan, math.nan
+    last = float(np.sqrt(np.mean(err[-tail:] ** 2)))
+    before = float(np.sqrt(np.mean(err[-2 * tail:-tail] ** 2)))
+    growth = last / before if before > 0 else math.inf if last > 0 else 0.0
+    stable = math.isfinite(last) and (
+        last < FLOOR_DPS or (last < BOUND_DPS and growth <= GROWTH_LIMIT))
+    return stable, last, growth
+
+
+def _tdm_estimate(data) -> float | None:
+    """Median BLSA time-delay margin estimate over the windows after the first (tuned axes)."""
+    values = [r["tdm_est_s"] for rows in data.windows.values() for _, r in rows[1:]]
+    values = [v for v in values if math.isfinite(v)]
+    return float(np.median(values)) if values else None
+
+
+def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None) -> Probe:
+    """Fly the scenario with ``delay_s`` (runs in a worker process)."""
+    from gtm_adaptive.flight import Flight
+    from gtm_adaptive.scenario import parse_scenario
+
+    sc = parse_scenario(scenario_toml, source=source, overrides=[f"delay_s={delay_s!r}"])
+    sinks = []
+    if log_path:
+        from gtm_adaptive.flightlog import McapSink
+
+        sinks.append(McapSink(log_path))
+    flight = Flight(sc, sinks=sinks)
+    st = flight.run()
+    stable, tail, growth = judge(flight.data, st.status, flight.dt)
+    return Probe(delay_s, stable, st.status, st.reason, tail, growth, _tdm_estimate(flight.data))
+
+
+def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
+           workers: int | None = None, keep_dir: str | Path | None = None,
+           progress=None) -> DelayMarginResult:
+    """Bisect the tolerated delay of ``scenario``.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The flight to probe (its own ``delay_s`` is ignored).
+    resolution_s : float
+        Width of the final bracket (at least one step).
+    max_delay_s : float
+        Largest delay tried; a flight stable there reports it as a lower bound.
+    workers : int, optional
+        Parallel flights (default: the machine's cores). With ``w`` workers each round probes
+        ``w`` delays splitting the bracket into ``w + 1`` parts.
+    keep_dir : path, optional
+        Folder for the MCAP logs of the last stable and first unstable flights.
+    progress : callable, optional
+        ``progress(done, total)`` after each round (total is an estimate).
+    """
+    dt = scenario.dt_s
+    text = scenario.to_toml()
+    source = f"{scenario.source_name or scenario.name} (delay-margin probe)"
+    step_res = max(1, int(math.ceil(resolution_s / dt - 1e-9)))
+    hi_steps = int(math.floor(max_delay_s / dt + 1e-9))
+    workers = max(1, workers or os.cpu_count() or 1)
+    probes: dict[int, Probe] = {}
+
+    def run(steps_list: list[int], pool) -> None:
+        todo = [k for k in steps_list if k not in probes]
+        for k, p in zip(todo, pool.map(probe, [text] * len(todo), [k * dt for k in todo],
+                                       [source] * len(todo))):
+            probes[k] = p
+
+    rounds = 2 + max(1, math.ceil(math.log(max(hi_steps, 2) / step_res, workers + 1)))
+    done = 0
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        run([0, hi_steps], pool)
+        done += 1
+        if progress:
+            progress(done, rounds)
+        lo, hi = 0, hi_steps
+        if not probes[0].stable:
+            lo, hi = None, 0
+        elif probes[hi_steps].stable:
+            lo, hi = hi_steps, None
+        while lo is not None and hi is not None and hi - lo > step_res:
+            cuts = sorted({lo + round((hi - lo) * (i + 1) / (workers + 1))
+                           for i in range(workers)} - {lo, hi})
+            run(cuts, pool)
+            for k in cuts:
+                if probes[k].stable:
+                    lo = k
+                else:
+                    hi = k
+                    break
+            done += 1
+            if progress:
+                progress(min(done, rounds - 1), rounds)
+    result = DelayMarginResult(
+        scenario=scenario.name, criterion=CRITERION,
+        tolerated_delay_s=(lo * dt) if lo is not None else 0.0,
+        bracket_s=(lo * dt if lo is not None else None, hi * dt if hi is not None else None),
+        tdm_estimate_s=probes[0].tdm_estimate_s, resolution_s=step_res * dt,
+        probes=list(probes.values()))
+    if keep_dir is not None:
+        keep = Path(keep_dir)
+        keep.mkdir(parents=True, exist_ok=True)
+        for label, k in (("stable", lo), ("unstable", hi)):
+            if k is not None:
+                path = keep / f"{scenario.name}-delay-{label}-{k * dt:.4f}s.mcap"
+                probe(text, k * dt, source, str(path))
+                result.logs[label] = str(path)
+    if progress:
+        progress(rounds, rounds)
+    return result

@@ -94,7 +94,7 @@ class FlightData:
     capacity: int
     t: np.ndarray = field(init=False)
     arrays: dict[str, np.ndarray] = field(init=False)
-    windows: dict[str, list[tuple[float, ...]]] = field(init=False)  # axis -> rows (t_end, *fields)
+    windows: dict[str, list[tuple[float, dict]]] = field(init=False)  # axis -> [(t_end, record)]
     events: list[tuple[float, str, dict]] = field(init=False)
     n: int = field(init=False, default=0)  # number of complete rows
 

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import datetime as _dt
 import sys
+import time
 from pathlib import Path
 
+from gtm_adaptive.errors import UserError
 from gtm_adaptive.commands._common import (Progress, add_scenario_arguments, load_scenario_arg,
                                            print_json, sigterm_as_interrupt)
 
@@ -30,6 +32,9 @@ def add_parser(sub) -> None:
     view.add_argument("--rerun-serve", action="store_true",
                       help="serve the flight to a browser (prints the URL to open)")
     view.add_argument("--rerun-save", metavar="FILE.rrd", help="record the Rerun stream to a file")
+    p.add_argument("--realtime", nargs="?", type=float, const=1.0, default=None,
+                   metavar="FACTOR", help="pace the flight at FACTOR x real time (default 1) "
+                   "instead of as fast as possible, to watch it live")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
 
@@ -54,7 +59,8 @@ def make_sinks(args, scenario) -> list:
 
         sink = RerunSink(mode, path=args.rerun_save)
         if mode == "serve":
-            print(f"Rerun viewer: open {sink.url}", file=sys.stderr, flush=True)
+            print("Rerun viewer: open this address in a browser:", file=sys.stderr)
+            print(sink.url, file=sys.stderr, flush=True)
         sinks.append(sink)
     return sinks
 
@@ -67,6 +73,10 @@ def run(args) -> int:
     sinks = make_sinks(args, scenario)
     flight = Flight(scenario, sinks=sinks)
     progress = Progress(f"flying {scenario.name}", enabled=not args.quiet)
+    if args.realtime is not None:
+        if not args.realtime > 0:
+            raise UserError(f"--realtime {args.realtime}: the factor must be positive")
+        progress = Pacer(progress, flight.n_steps, scenario.duration_s, args.realtime)
     interrupted = False
     with sigterm_as_interrupt():
         try:
@@ -87,4 +97,37 @@ def run(args) -> int:
             print(f"log: {path}")
     if interrupted:
         print("gtm-adaptive fly: interrupted; the log holds every step flown", file=sys.stderr)
+    elif any(getattr(s, "mode", None) == "serve" for s in sinks):
+        serve_until_interrupted()
     return EXIT.get(status.status, 1)
+
+
+class Pacer:
+    """Progress callback that also holds the flight back to ``factor`` x real time."""
+
+    def __init__(self, progress, n_steps: int, duration_s: float, factor: float) -> None:
+        self.progress = progress
+        self.step_s = duration_s / max(n_steps, 1)
+        self.factor = factor
+        self.t0 = time.monotonic()
+
+    def __call__(self, done: int, total: int) -> None:
+        self.progress(done, total)
+        ahead = done * self.step_s / self.factor - (time.monotonic() - self.t0)
+        if ahead > 0:
+            time.sleep(ahead)
+
+    def close(self) -> None:
+        self.progress.close()
+
+
+def serve_until_interrupted() -> None:
+    """Keep the gRPC server up after the flight so the browser keeps its data."""
+    print("flight served; the viewer keeps it while this runs: Ctrl-C to stop",
+          file=sys.stderr, flush=True)
+    with sigterm_as_interrupt():
+        try:
+            while True:
+                time.sleep(3600)
+        except KeyboardInterrupt:
+            pass

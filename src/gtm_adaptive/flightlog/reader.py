@@ -233,7 +233,7 @@ def read_flight(path: str | Path) -> Recording:
                 d = _loads(raw)
                 events.append((float(d["t_s"]), str(d["kind"]), dict(d.get("detail") or {})))
     events.sort(key=lambda e: e[0])
-    data.windows = {a: [tuple(r[k] for k in ("t_s", *TUNER_FIELDS)) for r in rows]
+    data.windows = {a: [(r["t_s"], {k: r[k] for k in TUNER_FIELDS}) for r in rows]
                     for a, rows in windows.items()}
     data.events = list(events)
 

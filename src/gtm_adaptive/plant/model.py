@@ -8,7 +8,9 @@ the same inputs as the flight-control computer.
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
+import io
 import math
 import os
 import sys
@@ -80,11 +82,15 @@ def quiet() -> Iterator[list[str]]:
     sys.stderr.flush()
     libc = ctypes.CDLL(None)
     saved = (os.dup(1), os.dup(2))
+    # JSBSim's binding prints some of its messages through Python's sys.stdout, the C++ core
+    # through file descriptors 1 and 2: catch both.
+    py_out = io.StringIO()
     with tempfile.TemporaryFile(mode="w+b") as sink:
         os.dup2(sink.fileno(), 1)
         os.dup2(sink.fileno(), 2)
         try:
-            yield captured
+            with contextlib.redirect_stdout(py_out), contextlib.redirect_stderr(py_out):
+                yield captured
         finally:
             libc.fflush(None)
             os.dup2(saved[0], 1)
@@ -92,7 +98,7 @@ def quiet() -> Iterator[list[str]]:
             os.close(saved[0])
             os.close(saved[1])
             sink.seek(0)
-            text = sink.read().decode(errors="replace")
+            text = py_out.getvalue() + sink.read().decode(errors="replace")
             captured.extend(line.strip() for line in text.splitlines() if line.strip())
 
 

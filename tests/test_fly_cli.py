@@ -1,0 +1,147 @@
+"""The flight commands end to end: fly, its log, replay, re-fly, interruption, Rerun files."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gtm_adaptive.cli import main
+from gtm_adaptive.flight import Flight
+from gtm_adaptive.flightlog import McapSink, read_flight
+from gtm_adaptive.paths import scenarios_dir
+
+DAMAGED = str(scenarios_dir() / "damaged_metrics_driven.toml")
+BIN = Path(sys.executable).parent
+
+
+@pytest.fixture(autouse=True)
+def private_rerun_config(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+
+
+def cli(*args, env=None, **kw):
+    return subprocess.run([str(BIN / "gtm-adaptive"), *args], capture_output=True, text=True,
+                          env=env, **kw)
+
+
+def test_fly_json_summary(tmp_path, capsys):
+    code = main(["fly", DAMAGED, "--set", "duration_s=12", "--json", "--quiet",
+                 "--mcap", str(tmp_path / "f.mcap")])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and out["status"] == "completed"
+    for key in ("rms_error_dps", "max_error_dps", "max_uad", "gamma_final"):
+        assert set(out[key]) == {"p", "q", "r"}
+    assert out["duration_s"] == pytest.approx(12.0)
+    assert set(out["pm_estimate_deg"]["q"]) == {"min", "median", "max"}
+    assert out["logs"] == [str(tmp_path / "f.mcap")]
+
+
+def test_log_round_trip_equals_the_flight(tmp_path):
+    from gtm_adaptive.scenario import load_scenario
+
+    sc = load_scenario(DAMAGED, overrides=["duration_s=6"])
+    path = tmp_path / "round.mcap"
+    flight = Flight(sc, sinks=[McapSink(path)])
+    flight.run()
+    rec = read_flight(path)
+    assert not rec.truncated and rec.status["status"] == "completed"
+    assert rec.data.n == flight.data.n == sc.n_steps + 1
+    np.testing.assert_array_equal(rec.data.times(), flight.data.times())
+    for topic, arr in flight.data.arrays.items():
+        np.testing.assert_array_equal(rec.data.arrays[topic][: rec.data.n], arr[: flight.data.n])
+    assert [k for _, k, _ in rec.events] == [k for _, k, _ in flight.data.events]
+    assert len(rec.windows["q"]) == len(flight.data.windows["q"])
+    assert rec.scenario_resolved == sc.resolved()
+
+
+def test_replay_refly_is_exactly_zero(tmp_path, capsys):
+    log = tmp_path / "r.mcap"
+    assert main(["fly", DAMAGED, "--set", "duration_s=8", "--set", "sensors.noise=true",
+                 "--quiet", "--mcap", str(log)]) == 0
+    capsys.readouterr()
+    assert main(["replay", str(log), "--refly", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["refly"]["max_abs_diff_rad"] == 0.0
+    assert out["refly"]["steps"] == out["steps"] == 961
+    assert out["status"] == "completed"
+
+
+def test_replay_refly_finds_a_changed_controller(tmp_path, capsys):
+    from gtm_adaptive.commands.replay import recorded_scenario
+    from gtm_adaptive.refly import refly
+    from gtm_adaptive.scenario import parse_scenario, to_toml
+
+    log = tmp_path / "c.mcap"
+    main(["fly", DAMAGED, "--set", "duration_s=8", "--quiet", "--mcap", str(log)])
+    rec = read_flight(log)
+    changed = rec.scenario_resolved | {"controller": rec.scenario_resolved["controller"]
+                                       | {"kp": [5.0, 3.6, 3.6]}}
+    result = refly(parse_scenario(to_toml(changed)), rec.data)
+    # at step 0 the tracking error is zero, so a proportional gain changes nothing before step 1
+    assert result.max_abs_diff_rad > 0 and result.first_diff_step == 1
+    assert refly(recorded_scenario(rec), rec.data).max_abs_diff_rad == 0.0
+
+
+def test_sigterm_mid_flight_finalises_the_log(tmp_path):
+    log = tmp_path / "term.mcap"
+    proc = subprocess.Popen([str(BIN / "gtm-adaptive"), "fly", DAMAGED, "--realtime", "4",
+                             "--mcap", str(log), "--quiet"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    time.sleep(3.0)
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "interrupted" in err
+    rec = read_flight(log)
+    assert not rec.truncated
+    assert rec.status["status"] == "interrupted"
+    # the steps end where the flight stopped, well before the scenario's 40 s
+    assert rec.data.n == int(rec.status["steps"])
+    assert 1.0 < rec.data.t[rec.data.n - 1] < 30.0
+    assert rec.data.t[rec.data.n - 1] == pytest.approx(float(rec.status["t_end_s"]))
+    assert "interrupted" in [k for _, k, _ in rec.events]
+
+
+def test_rerun_files_pass_rerun_checks(tmp_path):
+    env = dict(os.environ, XDG_CONFIG_HOME=str(tmp_path / "config"))
+    rrd, log, rrd2 = tmp_path / "live.rrd", tmp_path / "f.mcap", tmp_path / "replay.rrd"
+    run = cli("fly", DAMAGED, "--set", "duration_s=6", "--quiet", "--mcap", str(log),
+              "--rerun-save", str(rrd), env=env)
+    assert run.returncode == 0, run.stderr
+    run = cli("replay", str(log), "--save", str(rrd2), env=env)
+    assert run.returncode == 0, run.stderr
+    for f in (rrd, rrd2):
+        check = subprocess.run([str(BIN / "rerun"), "rrd", "verify", str(f)],
+                               capture_output=True, text=True, env=env)
+        assert check.returncode == 0, check.stderr + check.stdout
+    check = subprocess.run([str(BIN / "rerun"), "mcap", "check", str(log)],
+                           capture_output=True, text=True, env=env)
+    assert check.returncode == 0, check.stderr + check.stdout
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["fly", "no/such/scenario.toml"], "no/such/scenario.toml"),
+    (["fly", DAMAGED, "--set", "adaptation.gama=5"], "did you mean"),
+    (["fly", DAMAGED, "--set", "tuner.target_pm_deg=70"], "65.5"),
+    (["fly", DAMAGED, "--mcap", "/proc/forbidden/x.mcap"], "/proc/forbidden/x.mcap"),
+    (["replay", "no/such/flight.mcap"], "no/such/flight.mcap"),
+    (["fly", DAMAGED, "--realtime", "-1", "--no-log"], "--realtime"),
+])
+def test_bad_input_gets_a_clear_error_not_a_traceback(args, needle):
+    run = cli(*args)
+    assert run.returncode == 2, (run.stdout, run.stderr)
+    assert needle in run.stderr
+    assert "Traceback" not in run.stderr
+
+
+def test_replay_of_a_file_that_is_not_a_log(tmp_path):
+    bad = tmp_path / "x.mcap"
+    bad.write_text("not an mcap file")
+    run = cli("replay", str(bad))
+    assert run.returncode == 2 and "Traceback" not in run.stderr and str(bad) in run.stderr

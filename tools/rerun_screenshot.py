@@ -133,7 +133,8 @@ def main(argv: list[str] | None = None) -> int:
                "--grpc-port", str(args.grpc_port), "--duration", str(args.duration),
                "--speed", str(args.speed)]
     else:
-        cmd = args.command or ["gtm-adaptive", "fly", "--rerun-serve"]
+        cmd = args.command or ["gtm-adaptive", "fly", "--rerun-serve", "--realtime", "1", "--no-log",
+                               "--quiet"]
     chromium = Path("/usr/bin/chromium")
     if not chromium.exists():
         print("needs /usr/bin/chromium (apt-get install chromium)", file=sys.stderr)

@@ -16,6 +16,8 @@ def add_condition_arguments(p: argparse.ArgumentParser) -> None:
     """Flight-condition arguments shared by ``trim`` and ``linearize``."""
     p.add_argument("scenario", nargs="?", metavar="SCENARIO",
                    help="scenario TOML file whose [trim] table gives the condition")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a scenario value (with SCENARIO), e.g. --set trim.mach=0.5")
     p.add_argument("--altitude-ft", type=float, metavar="FT",
                    help="pressure altitude, ft (default 15000)")
     speed = p.add_mutually_exclusive_group()
@@ -31,13 +33,13 @@ def condition_from_args(args: argparse.Namespace):
     from gtm_adaptive.plant import FlightCondition
 
     altitude, mach, kcas = 15000.0, 0.6, None
+    if args.overrides and not args.scenario:
+        raise UserError("--set changes a scenario: give the SCENARIO file too, or set the "
+                        "condition with --altitude-ft and --mach/--kcas")
     if args.scenario:
-        try:
-            from gtm_adaptive.scenario import load_scenario
-        except ImportError as exc:  # pragma: no cover - scenario module not installed
-            raise UserError(f"SCENARIO: scenario files cannot be read here ({exc}); "
-                            "give the condition with --altitude-ft and --mach/--kcas") from None
-        tr = load_scenario(args.scenario).trim
+        from gtm_adaptive.scenario import load_scenario
+
+        tr = load_scenario(args.scenario, overrides=args.overrides).trim
         altitude, mach, kcas = tr.altitude_ft, tr.mach, tr.kcas
     if args.altitude_ft is not None:
         altitude = args.altitude_ft

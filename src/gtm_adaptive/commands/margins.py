@@ -16,6 +16,7 @@ from pathlib import Path
 
 from gtm_adaptive import blsa
 from gtm_adaptive.errors import UserError
+from gtm_adaptive.plotting import pyplot
 
 AXES = ("p", "q", "r")
 AXIS_NAMES = {"p": "roll", "q": "pitch", "r": "yaw"}
@@ -230,18 +231,15 @@ def _print_text(g, alpha0, limit, target, rows, plot) -> None:
         print(f"\n  plot: {plot}")
 
 
-def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
-    import matplotlib
+def draw_fig2(ax_pm, ax_tdm, g: dict, alpha0: float, limit, target) -> None:
+    """Fig 2: phase margin (``ax_pm``) and time-delay margin (``ax_tdm``) against Gamma.
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    ``g`` holds the axis' ``kp``, ``ki``, ``p12``, ``p22`` and the scenario's fixed
+    ``scenario_gamma`` (marked; the paper's 1000 when None); ``limit`` and ``target`` are
+    :class:`~gtm_adaptive.blsa.Margins`.
+    """
     import numpy as np
-    from matplotlib.ticker import NullFormatter, ScalarFormatter
 
-    if path.suffix.lower() != ".png":
-        raise UserError(f"--plot: {path} must be a .png file")
-    if not path.parent.exists():
-        raise UserError(f"--plot: folder {path.parent} does not exist")
     kp, ki, p12, p22 = g["kp"], g["ki"], g["p12"], g["p22"]
     gammas = np.logspace(0, 4, 300)
     rows = blsa.margins_table(kp, ki, p12, p22, gammas, alpha0=alpha0)
@@ -250,13 +248,7 @@ def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
     fixed = g["scenario_gamma"] or PAPER_FIXED_GAMMA
     m_fixed = blsa.ideal_margins(kp, ki, fixed * alpha0, p12, p22)
     gamma_t = target.gamma_alpha0 / alpha0
-
-    fig, ax = plt.subplots(2, 2, figsize=(12, 8.5))
-    title = (f"BLSA margins of G*(s), {AXIS_NAMES[g['axis']]} axis: k_p = {kp:.4g}, "
-             f"k_i = {ki:.4g}, P12 = {p12:.4g}, P22 = {p22:.4g}")
-    fig.suptitle(title)
-
-    a = ax[0, 0]
+    a = ax_pm
     a.semilogx(gammas, pm, color="C0")
     a.axhline(limit.pm_deg, color="0.5", ls="--", lw=1,
               label=f"limit {limit.pm_deg:.2f} deg (Gamma*alpha0 -> 0)")
@@ -271,7 +263,7 @@ def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
     a.grid(True, which="both", alpha=0.3)
     a.legend(fontsize=8)
 
-    a = ax[0, 1]
+    a = ax_tdm
     a.semilogx(gammas, tdm, color="C1")
     a.axhline(limit.tdm_s, color="0.5", ls="--", lw=1, label=f"limit {limit.tdm_s:.3f} s")
     a.plot([gamma_t], [target.tdm_s], "o", color="C2",
@@ -285,9 +277,18 @@ def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
     a.grid(True, which="both", alpha=0.3)
     a.legend(fontsize=8)
 
+
+
+def draw_fig4(ax_curves, ax_limit, g: dict, limit, target) -> None:
+    """Fig 4: the curves of eqs 31 and 32 (``ax_curves``) and phi_m against Gamma*alpha0."""
+    import numpy as np
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    plt = pyplot()
+    kp, ki, p12, p22 = g["kp"], g["ki"], g["p12"], g["p22"]
     # Fig 4 as in the paper: in the (w_g, Gamma*alpha0) plane, the curves of eq 31 for several
     # phase margins and the unit-gain curve of eq 32 (corrected); they meet only below the limit.
-    a = ax[1, 0]
+    a = ax_curves
     w = np.logspace(math.log10(0.5 * limit.wg_rad_s), math.log10(8.0 * limit.wg_rad_s), 800)
     unit = blsa.gamma_alpha0_on_unit_gain_curve(w, kp, ki, p12, p22)
     a.loglog(w, unit, color="k", lw=2.2, label="|G*(j w_g)| = 1 (eq 32, as eq 30)")
@@ -318,7 +319,7 @@ def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
     a.grid(True, which="both", alpha=0.3)
     a.legend(fontsize=7, loc="lower right")
 
-    a = ax[1, 1]
+    a = ax_limit
     ga = np.logspace(-2, 4, 300)
     pm_ga = np.array([blsa.ideal_margins(kp, ki, v, p12, p22).pm_deg for v in ga])
     a.semilogx(ga, pm_ga, color="C0", label="phi_m(Gamma*alpha0)")
@@ -334,6 +335,19 @@ def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
     a.grid(True, which="both", alpha=0.3)
     a.legend(fontsize=8, loc="lower left")
 
+
+
+def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
+    if path.suffix.lower() != ".png":
+        raise UserError(f"--plot: {path} must be a .png file")
+    if not path.parent.exists():
+        raise UserError(f"--plot: folder {path.parent} does not exist")
+    plt = pyplot()
+    fig, ax = plt.subplots(2, 2, figsize=(12, 8.5))
+    fig.suptitle(f"BLSA margins of G*(s), {AXIS_NAMES[g['axis']]} axis: k_p = {g['kp']:.4g}, "
+                 f"k_i = {g['ki']:.4g}, P12 = {g['p12']:.4g}, P22 = {g['p22']:.4g}")
+    draw_fig2(ax[0, 0], ax[0, 1], g, alpha0, limit, target)
+    draw_fig4(ax[1, 0], ax[1, 1], g, limit, target)
     fig.tight_layout()
     try:
         fig.savefig(path, dpi=110)

@@ -1,0 +1,176 @@
+"""``gtm-adaptive delay-margin SCENARIO``: the largest added transport delay the flight tolerates.
+
+Bisects the delay added between the FCC's surface commands and the aircraft (paper §V, Fig 10
+left), each probe a whole flight of the scenario, probes in parallel over the machine's cores, down
+to ``--resolution-s`` (or one step, if larger). The stability criterion of a probe is printed
+with the result (see :mod:`gtm_adaptive.delay_margin`). The last stable and the first unstable
+flights are kept as MCAP files (``--keep``). ``--json`` prints ``tolerated_delay_s``,
+``bracket_s`` (stable, unstable), ``tdm_estimate_s`` (the BLSA estimate of the same flight without
+delay), ``probes``, ``criterion`` and ``logs``.
+
+Exit code: 0 a delay was bracketed, 1 the flight is unstable already without added delay, 2 bad
+input, 130 interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+from pathlib import Path
+
+from gtm_adaptive.commands._common import (
+    Progress,
+    add_scenario_arguments,
+    load_scenario_arg,
+    print_json,
+    sigterm_as_interrupt,
+)
+from gtm_adaptive.errors import UserError
+
+DEFAULT_RESOLUTION_S = 0.005
+DEFAULT_MAX_DELAY_S = 0.5
+#: The largest delay a scenario accepts (``delay_s``).
+MAX_DELAY_LIMIT_S = 1.0
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "delay-margin",
+        help="largest added transport delay the nonlinear flight tolerates (Fig 10)",
+        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_scenario_arguments(p)
+    p.add_argument("--resolution-s", type=float, default=DEFAULT_RESOLUTION_S, metavar="S",
+                   help=f"width of the final bracket (default {DEFAULT_RESOLUTION_S:g} s; at "
+                        "least one step)")
+    p.add_argument("--max-delay-s", type=float, default=DEFAULT_MAX_DELAY_S, metavar="S",
+                   help=f"largest delay tried (default {DEFAULT_MAX_DELAY_S:g} s, at most "
+                        f"{MAX_DELAY_LIMIT_S:g} s)")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help=f"flights in parallel (default: the machine's cores, {os.cpu_count()})")
+    keep = p.add_mutually_exclusive_group()
+    keep.add_argument("--keep", metavar="DIR",
+                      help="folder for the MCAP logs of the last stable and first unstable "
+                           "flights (default: <outputs.directory>/delay-margin/)")
+    keep.add_argument("--no-keep", action="store_true", help="do not keep any flight log")
+    p.add_argument("--json", action="store_true", help="print the result as one JSON object")
+    p.add_argument("--quiet", action="store_true", help="no progress output")
+    p.set_defaults(func=run)
+
+
+def check_arguments(resolution_s: float, max_delay_s: float, workers: int | None,
+                    dt: float) -> None:
+    """Refuse flag values the search cannot use; the message names the flag and what is allowed."""
+    if not (math.isfinite(resolution_s) and resolution_s > 0.0):
+        raise UserError(f"--resolution-s {resolution_s:g}: allowed: a positive number of seconds "
+                        f"(one step is {dt:.6g} s)")
+    if not (math.isfinite(max_delay_s) and dt <= max_delay_s + 1e-12
+            and max_delay_s <= MAX_DELAY_LIMIT_S):
+        raise UserError(f"--max-delay-s {max_delay_s:g}: allowed: {dt:.6g} s (one step) <= "
+                        f"--max-delay-s <= {MAX_DELAY_LIMIT_S:g} s")
+    if resolution_s > max_delay_s:
+        raise UserError(f"--resolution-s {resolution_s:g} is above --max-delay-s "
+                        f"{max_delay_s:g}; allowed: a resolution below the largest delay")
+    if workers is not None and workers < 1:
+        raise UserError(f"--workers {workers}: allowed: an integer >= 1")
+
+
+def keep_folder(args, scenario) -> Path | None:
+    """Where the bracket's flights are written (created now, so a bad path fails before flying)."""
+    if args.no_keep:
+        return None
+    folder = Path(args.keep) if args.keep else Path(scenario.outputs.directory) / "delay-margin"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"--keep {folder}: cannot create the folder: {exc.strerror or exc}") \
+            from None
+    if not os.access(folder, os.W_OK):
+        raise UserError(f"--keep {folder}: the folder is not writable")
+    return folder
+
+
+def _finite_or_none(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def result_json(result) -> dict:
+    """:meth:`DelayMarginResult.as_dict` with non-finite numbers as ``null`` (strict JSON)."""
+    d = result.as_dict()
+    d["probes"] = [{k: _finite_or_none(v) for k, v in p.items()} for p in d["probes"]]
+    d["unstable_without_delay"] = d["bracket_s"][0] is None
+    return d
+
+
+def run(args) -> int:
+    from gtm_adaptive.delay_margin import search
+
+    scenario = load_scenario_arg(args)
+    dt = scenario.dt_s
+    check_arguments(args.resolution_s, args.max_delay_s, args.workers, dt)
+    folder = keep_folder(args, scenario)
+    progress = Progress(f"delay margin of {scenario.name}", after_s=0.5, enabled=not args.quiet)
+    with sigterm_as_interrupt():
+        try:
+            result = search(scenario, resolution_s=args.resolution_s,
+                            max_delay_s=args.max_delay_s, workers=args.workers,
+                            keep_dir=folder, progress=progress)
+        finally:
+            progress.close()
+    out = result_json(result)
+    if args.json:
+        print_json(out)
+    else:
+        print(format_result(out, scenario, dt))
+    return 1 if out["unstable_without_delay"] else 0
+
+
+def format_result(d: dict, scenario, dt: float) -> str:
+    """Readable text of a search result (the dict of :func:`result_json`)."""
+    lo, hi = d["bracket_s"]
+    source = scenario.source_name
+    lines = [f"delay margin of {scenario.name}" + (f" ({source})" if source != "<string>" else ""),
+             f"  criterion: {d['criterion']}"]
+    if lo is None:
+        first = next((p for p in d["probes"] if p["delay_s"] == 0.0), None)
+        why = (first["reason"] or f"tail RMS tracking error {first['tail_rms_dps']:.3g} deg/s, "
+               f"growth {first['growth']:.3g}") if first else ""
+        lines.append(f"  UNSTABLE ALREADY WITHOUT ADDED DELAY ({first['status'] if first else ''}"
+                     f"{': ' + why if why else ''}); no delay is tolerated")
+    elif hi is None:
+        lines.append(f"  stable at the largest delay tried, {lo:.4f} s ({round(lo / dt)} steps): "
+                     "the tolerated delay is at least that (raise --max-delay-s)")
+    else:
+        lines.append(f"  tolerated added delay: {lo:.4f} s ({round(lo / dt)} steps of "
+                     f"{dt * 1000:.3f} ms); first unstable: {hi:.4f} s ({round(hi / dt)} steps)")
+    est = d["tdm_estimate_s"]
+    if est is not None:
+        line = f"  BLSA time-delay margin estimate (same flight, no delay): {est:.4f} s"
+        if lo is not None and hi is not None:
+            if est <= lo:
+                line += " -- conservative (below the tolerated delay)"
+            elif est < hi:
+                line += " -- inside the final bracket (equal within the resolution)"
+            else:
+                line += " -- NOT conservative (at or above the first unstable delay)"
+        lines.append(line)
+    else:
+        lines.append("  BLSA estimate: none (no tuned or analysed axis reported a window)")
+    lines.append("")
+    lines.append(f"  {'delay (s)':>10} {'steps':>6}  {'result':<9} {'tail RMS':>10} "
+                 f"{'growth':>7}  flight")
+    lines.append(f"  {'':>10} {'':>6}  {'':<9} {'(deg/s)':>10} {'':>7}")
+    for p in d["probes"]:
+        rms = "-" if p["tail_rms_dps"] is None else f"{p['tail_rms_dps']:.4g}"
+        growth = "-" if p["growth"] is None else f"{p['growth']:.3g}"
+        flight = p["status"] + (f" ({p['reason']})" if p["reason"] else "")
+        lines.append(f"  {p['delay_s']:10.4f} {round(p['delay_s'] / dt):6d}  "
+                     f"{'stable' if p['stable'] else 'unstable':<9} {rms:>10} {growth:>7}  "
+                     f"{flight}")
+    for label, path in d["logs"].items():
+        lines.append(f"  log ({label}): {path}")
+    return "\n".join(lines)

@@ -1,0 +1,79 @@
+"""``gtm-adaptive reproduce --out DIR``: run the paper's experiments and write a report.
+
+Flies the paper's cases (adjusted Γ against fixed Γ = 1000, Γ = 50 against Γ = 700), searches the
+tolerated transport delays, draws one PNG per paper figure (Figs 2-4, 6-13) and writes
+``DIR/report.md``: a table of paper figure, the paper's value, this project's value and the
+command that reproduces it; the checks of what the simulation must show, each PASS or FAIL; and the
+studies beyond the paper (tuner window T, the tuner on all three axes, actuator dynamics).
+``--quick`` runs a reduced version (30 s flights, coarse bisection, fewer study points) for CI.
+
+Exit code: 0 the report was written, 2 bad input, 130 interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+from gtm_adaptive.commands._common import sigterm_as_interrupt
+from gtm_adaptive.errors import UserError
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "reproduce",
+        help="run the paper's experiments and write DIR/report.md with every figure",
+        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="folder for report.md and the PNG figures (created)")
+    p.add_argument("--quick", action="store_true",
+                   help="reduced run for CI: 30 s flights, bisection to 0.02 s, fewer points")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help=f"parallel flights per delay-margin search (default: the machine's "
+                        f"cores, {os.cpu_count()})")
+    p.add_argument("--quiet", action="store_true", help="no progress output")
+    p.set_defaults(func=run)
+
+
+def _out_dir(text: str) -> Path:
+    out = Path(text)
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out {out}: exists and is not a folder; allowed: a folder (created "
+                        "if missing)")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"--out {out}: cannot create the folder: {exc.strerror or exc}") \
+            from None
+    if not os.access(out, os.W_OK):
+        raise UserError(f"--out {out}: the folder is not writable")
+    return out
+
+
+def run(args) -> int:
+    from gtm_adaptive.reproduce import reproduce
+
+    if args.workers is not None and args.workers < 1:
+        raise UserError(f"--workers {args.workers}: allowed: an integer >= 1")
+    out = _out_dir(args.out)
+    t0 = time.monotonic()
+
+    def log(message: str) -> None:
+        if not args.quiet:
+            print(f"[{time.monotonic() - t0:6.1f} s] {message}", file=sys.stderr, flush=True)
+
+    with sigterm_as_interrupt():
+        report = reproduce(out, quick=args.quick, workers=args.workers, log=log)
+    failed = [c for c in report.checks if not c["ok"]]
+    print(f"report: {report.path}")
+    print(f"figures: {len(report.figures)} PNG files in {out}")
+    for c in report.checks:
+        print(f"  {'PASS' if c['ok'] else 'FAIL'}  {c['item']}")
+    print(f"{len(report.checks) - len(failed)} of {len(report.checks)} checks pass; "
+          f"run time {report.elapsed_s:.0f} s")
+    return 0

@@ -1,0 +1,142 @@
+"""Delay-margin search: the stability criterion, the bisection and the command line."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from gtm_adaptive.cli import main
+from gtm_adaptive.delay_margin import CRITERION, TAIL_S, judge, probe, search
+from gtm_adaptive.flightdata import FCC, FlightData
+from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.scenario import load_scenario
+
+DT = 1.0 / 120.0
+ADJUSTED = scenarios_dir() / "damaged_metrics_driven.toml"
+FIXED = scenarios_dir() / "damaged_fixed_gain.toml"
+CHEAP = ["duration_s=30"]  # long enough that the criterion's last 10 s follow the doublet
+RESOLUTION = 0.02
+
+
+def synthetic(err_dps) -> FlightData:
+    """Flight data whose pitch-rate tracking error is ``err_dps`` (deg/s), others zero."""
+    err = np.asarray(err_dps, dtype=float)
+    data = FlightData(err.size)
+    data.arrays[FCC.topic][:, :] = 0.0
+    data.arrays[FCC.topic][:, FCC.index("err_q_rad_s")] = np.radians(err)
+    data.t[:] = np.arange(err.size) * DT
+    data.n = err.size
+    return data
+
+
+T = np.arange(int(30.0 / DT)) * DT
+
+
+def test_judge_settled_error_is_stable():
+    stable, tail, growth = judge(synthetic(3.0 * np.exp(-T / 2.0) * np.sin(4 * T)), "completed",
+                                 DT)
+    assert stable and tail < 0.05 and growth < 1.0
+
+
+def test_judge_growing_oscillation_is_unstable():
+    stable, tail, growth = judge(synthetic(0.01 * np.exp(T / 8.0) * np.sin(4 * T)), "completed",
+                                 DT)
+    assert not stable and growth > 1.0 and tail < 0.5  # small but growing: still unstable
+
+
+def test_judge_limit_cycle_is_unstable():
+    stable, tail, growth = judge(synthetic(2.0 * np.sin(5 * T)), "completed", DT)
+    # RMS over the three axes together: the pitch sine's RMS divided by sqrt(3)
+    assert not stable and tail == pytest.approx(2.0 / math.sqrt(2.0) / math.sqrt(3.0), rel=0.02)
+    assert growth == pytest.approx(1.0, rel=0.02)
+
+
+def test_judge_departed_or_too_short_is_unstable():
+    assert not judge(synthetic(np.zeros_like(T)), "departed", DT)[0]
+    short = synthetic(np.zeros(int(1.5 * TAIL_S / DT)))
+    assert not judge(short, "completed", DT)[0]
+
+
+@pytest.fixture(scope="module")
+def searches():
+    out = {}
+    for name, path in (("adjusted", ADJUSTED), ("fixed", FIXED)):
+        sc = load_scenario(path, overrides=CHEAP)
+        out[name] = (sc, search(sc, resolution_s=RESOLUTION, max_delay_s=0.5, workers=2))
+    return out
+
+
+def test_bracket_ends_are_stable_then_unstable(searches):
+    sc, result = searches["adjusted"]
+    lo, hi = result.bracket_s
+    assert lo is not None and hi is not None and 0.0 < lo < hi
+    assert hi - lo <= max(RESOLUTION, sc.dt_s) + 1e-9
+    assert result.tolerated_delay_s == lo
+    text = sc.to_toml()
+    assert probe(text, lo, "test").stable
+    assert not probe(text, hi, "test").stable
+    probed = {round(p.delay_s / sc.dt_s): p.stable for p in result.probes}
+    assert probed[0] is True  # the flight without delay is stable
+    assert all(s for k, s in probed.items() if k * sc.dt_s <= lo + 1e-12)
+
+
+def test_adjusted_gain_tolerates_more_delay_than_fixed(searches):
+    adj = searches["adjusted"][1]
+    fix = searches["fixed"][1]
+    assert adj.tolerated_delay_s > 1.5 * fix.tolerated_delay_s > 0.0
+    # the BLSA estimates of the same flights without delay: about 0.167 s and 0.046 s
+    assert adj.tdm_estimate_s == pytest.approx(0.167, abs=0.005)
+    assert fix.tdm_estimate_s == pytest.approx(0.0455, abs=0.003)
+    assert adj.criterion == CRITERION
+
+
+def test_cli_json(capsys, tmp_path):
+    rc = main(["delay-margin", str(FIXED), "--set", "duration_s=30", "--resolution-s", "0.04",
+               "--workers", "2", "--json", "--quiet", "--keep", str(tmp_path / "keep")])
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out)
+    lo, hi = out["bracket_s"]
+    assert out["tolerated_delay_s"] == lo and lo < hi
+    assert out["criterion"] == CRITERION and out["tdm_estimate_s"] > 0
+    assert out["unstable_without_delay"] is False
+    delays = [p["delay_s"] for p in out["probes"]]
+    assert delays == sorted(delays) and 0.0 in delays
+    for p in out["probes"]:
+        assert set(p) >= {"delay_s", "stable", "status", "reason", "tail_rms_dps", "growth"}
+        if p["status"] == "departed":
+            assert p["tail_rms_dps"] is None and not p["stable"]
+    for label in ("stable", "unstable"):
+        path = out["logs"][label]
+        assert path.endswith(".mcap") and (tmp_path / "keep").exists()
+        with open(path, "rb") as fh:
+            assert fh.read(8) == b"\x89MCAP0\r\n"
+
+
+def test_cli_text_names_the_criterion_and_unstable_without_delay(capsys):
+    # Actuator rate limits make fixed gamma = 1000 depart without any added delay.
+    rc = main(["delay-margin", str(FIXED), "--set", "duration_s=20",
+               "--set", "aircraft.actuator_bandwidth_rad_s=20",
+               "--set", "aircraft.elevator_rate_limit_deg_s=40",
+               "--set", "aircraft.aileron_rate_limit_deg_s=55",
+               "--set", "aircraft.spoiler_rate_limit_deg_s=60",
+               "--set", "aircraft.rudder_rate_limit_deg_s=50",
+               "--resolution-s", "0.1", "--no-keep", "--quiet"])
+    text = capsys.readouterr().out
+    assert rc == 1
+    assert "criterion: stable = no departure" in text
+    assert "UNSTABLE ALREADY WITHOUT ADDED DELAY" in text
+
+
+@pytest.mark.parametrize("flags, word", [
+    (["--resolution-s", "0"], "--resolution-s"),
+    (["--max-delay-s", "2"], "--max-delay-s"),
+    (["--workers", "0"], "--workers"),
+    (["--set", "adaptation.mode=sometimes"], "adaptation.mode"),
+])
+def test_cli_bad_input_is_a_clear_error(capsys, flags, word):
+    assert main(["delay-margin", str(ADJUSTED), "--no-keep", *flags]) == 2
+    err = capsys.readouterr().err
+    assert word in err and "Traceback" not in err

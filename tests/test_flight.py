@@ -5,8 +5,8 @@ import pytest
 
 from gtm_adaptive.flight import Flight
 from gtm_adaptive.flightdata import FCC
-from gtm_adaptive.scenario import load_scenario
 from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.scenario import load_scenario
 from gtm_adaptive.summary import summarize
 
 SHORT = ("duration_s=20",)
@@ -53,7 +53,7 @@ def test_baseline_without_adaptation_status(damaged):
 
 
 def test_tuned_pitch_margin_estimate_holds_the_target(damaged):
-    flight, s = damaged["tuned"]
+    flight, _ = damaged["tuned"]
     rows = flight.data.windows["q"][1:]
     assert len(rows) > 10
     pm = np.array([r["pm_est_deg"] for _, r in rows])

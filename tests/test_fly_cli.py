@@ -27,7 +27,7 @@ def private_rerun_config(tmp_path, monkeypatch):
 
 def cli(*args, env=None, **kw):
     return subprocess.run([str(BIN / "gtm-adaptive"), *args], capture_output=True, text=True,
-                          env=env, **kw)
+                          check=False, env=env, **kw)
 
 
 def test_fly_json_summary(tmp_path, capsys):
@@ -95,7 +95,7 @@ def test_sigterm_mid_flight_finalises_the_log(tmp_path):
                             stderr=subprocess.PIPE, text=True)
     time.sleep(3.0)
     proc.send_signal(signal.SIGTERM)
-    out, err = proc.communicate(timeout=60)
+    _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     assert "interrupted" in err
     rec = read_flight(log)
@@ -118,10 +118,10 @@ def test_rerun_files_pass_rerun_checks(tmp_path):
     assert run.returncode == 0, run.stderr
     for f in (rrd, rrd2):
         check = subprocess.run([str(BIN / "rerun"), "rrd", "verify", str(f)],
-                               capture_output=True, text=True, env=env)
+                               capture_output=True, text=True, env=env, check=False)
         assert check.returncode == 0, check.stderr + check.stdout
     check = subprocess.run([str(BIN / "rerun"), "mcap", "check", str(log)],
-                           capture_output=True, text=True, env=env)
+                           capture_output=True, text=True, env=env, check=False)
     assert check.returncode == 0, check.stderr + check.stdout
 
 

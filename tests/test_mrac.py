@@ -90,7 +90,7 @@ def test_lyapunov_function_decreases(adaptive_run):
 
 
 def test_weights_stay_bounded(adaptive_run):
-    _, _, wnorm, fcc = adaptive_run
+    _, _, wnorm, _ = adaptive_run
     assert np.all(np.isfinite(wnorm))
     w_star_norm = np.linalg.norm(np.vstack([BIAS, DA.T]) / SCALE, axis=0)
     assert np.all(wnorm.max(axis=0) < 3 * w_star_norm + 1.0)

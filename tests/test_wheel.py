@@ -46,19 +46,19 @@ def test_wheel_installs_in_a_fresh_venv_and_trims(wheel, tmp_path):
                     str(wheel)], check=True)
     # The dependencies come from this interpreter's site-packages (a path entry only: the
     # editable install's own hook there is not processed), so the test needs no download.
-    purelib = subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()"
-                              "['purelib'])"], check=True, capture_output=True,
+    code = "import sysconfig; print(sysconfig.get_paths()['purelib'])"
+    purelib = subprocess.run([str(py), "-c", code], check=True, capture_output=True,
                              text=True).stdout.strip()
     Path(purelib, "borrowed_dependencies.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
-    where = subprocess.run(
-        [str(py), "-c", "import gtm_adaptive, gtm_adaptive.paths as p; "
-         "print(gtm_adaptive.__file__); print(p.aircraft_dir())"],
-        check=True, capture_output=True, text=True, cwd=tmp_path).stdout.split()
+    code = ("import gtm_adaptive, gtm_adaptive.paths as p; "
+            "print(gtm_adaptive.__file__); print(p.aircraft_dir())")
+    where = subprocess.run([str(py), "-c", code], check=True, capture_output=True, text=True,
+                           cwd=tmp_path).stdout.split()
     assert where[0].startswith(str(env_dir)), where
     assert where[1].startswith(str(env_dir)), where
     assert not where[0].startswith(str(Path(gtm_adaptive.__file__).parent))
     run = subprocess.run([str(env_dir / "bin" / "gtm-adaptive"), "trim", "--json"],
-                         capture_output=True, text=True, cwd=tmp_path)
+                         capture_output=True, text=True, cwd=tmp_path, check=False)
     assert run.returncode == 0, run.stderr
     trim = json.loads(run.stdout)
     assert abs(trim["alpha_deg"] - 4.0) < 1.0

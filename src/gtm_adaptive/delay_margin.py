@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive.flightdata import AXES, FCC
+from gtm_adaptive.flightdata import FCC
 
 TAIL_S = 5.0
 GROWTH_LIMIT = 1.0
@@ -76,7 +76,7 @@ class DelayMarginResult:
 def judge(data, status: str, dt: float) -> tuple[bool, float, float]:
     """Apply the stability criterion to a flight's data; returns (stable, tail RMS, growth)."""
     n = data.n
-    tail = int(round(TAIL_S / dt))
+    tail = round(TAIL_S / dt)
     err = np.degrees(data.arrays[FCC.topic][:n, FCC.index("err_p_rad_s"):
                                             FCC.index("err_r_rad_s") + 1])
     if status == "departed" or n < 2 * tail:
@@ -137,8 +137,8 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
     dt = scenario.dt_s
     text = scenario.to_toml()
     source = f"{scenario.source_name or scenario.name} (delay-margin probe)"
-    step_res = max(1, int(math.ceil(resolution_s / dt - 1e-9)))
-    hi_steps = int(math.floor(max_delay_s / dt + 1e-9))
+    step_res = max(1, math.ceil(resolution_s / dt - 1e-9))
+    hi_steps = math.floor(max_delay_s / dt + 1e-9)
     workers = max(1, workers or os.cpu_count() or 1)
     probes: dict[int, Probe] = {}
 

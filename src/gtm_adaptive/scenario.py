@@ -32,8 +32,8 @@ from typing import Any
 
 import numpy as np
 
-from gtm_adaptive.errors import ScenarioError, UserError
 from gtm_adaptive.delay import delay_steps
+from gtm_adaptive.errors import ScenarioError, UserError
 from gtm_adaptive.paths import aircraft_dir, scenarios_dir
 
 AXES = ("p", "q", "r")

@@ -11,9 +11,14 @@ import sys
 import time
 from pathlib import Path
 
+from gtm_adaptive.commands._common import (
+    Progress,
+    add_scenario_arguments,
+    load_scenario_arg,
+    print_json,
+    sigterm_as_interrupt,
+)
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.commands._common import (Progress, add_scenario_arguments, load_scenario_arg,
-                                           print_json, sigterm_as_interrupt)
 
 EXIT = {"completed": 0, "departed": 1, "interrupted": 130}
 

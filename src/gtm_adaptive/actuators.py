@@ -33,8 +33,14 @@ class Actuators:
         self._setters = [manager.get_node(name, False).set_double_value for name in COMMANDS]
         self._inv = (1.0 / self.delta_max).tolist()
 
-    def write(self, delta: np.ndarray) -> None:
-        """Command ``delta`` (rad), clipped to the normalised range."""
-        for set_value, d, inv in zip(self._setters, delta.tolist(), self._inv):
-            x = d * inv
-            set_value(1.0 if x > 1.0 else -1.0 if x < -1.0 else x)
+    def write(self, delta) -> None:
+        """Command ``delta`` (rad, a sequence of 3 floats), clipped to the normalised range."""
+        da, de, dr = delta
+        ia, ie, ir = self._inv
+        set_a, set_e, set_r = self._setters
+        x = float(da) * ia
+        set_a(min(max(x, -1.0), 1.0))
+        x = float(de) * ie
+        set_e(min(max(x, -1.0), 1.0))
+        x = float(dr) * ir
+        set_r(min(max(x, -1.0), 1.0))

@@ -42,36 +42,47 @@ class TransportDelay:
     ----------
     steps : float
         Delay in steps (from :func:`delay_steps`).
-    initial : ndarray
+    initial : array_like
         Output until the delay has passed, and the buffer's fill.
 
     Attributes
     ----------
-    out : ndarray
-        Output: the delayed command of the current step.
+    value : tuple of float
+        Output: the delayed command of the current step (``out`` is it as an array).
     """
 
     def __init__(self, steps: float, initial) -> None:
-        initial = np.asarray(initial, dtype=float)
-        self.n = int(math.floor(steps))
+        initial = tuple(np.asarray(initial, dtype=float).tolist())
+        self.n = math.floor(steps)
         self.frac = float(steps - self.n)
+        self._keep = 1.0 - self.frac
         size = self.n + 2
-        self._buf = np.tile(initial, (size, 1))
+        self._buf = [initial] * size
         self._size = size
         self._k = 0
-        self.out = initial.copy()
+        self.value = initial
 
-    def step(self, u: np.ndarray) -> np.ndarray:
-        """Push this step's command; returns the command that reaches the aircraft now."""
+    @property
+    def out(self) -> np.ndarray:
+        return np.array(self.value)
+
+    def push(self, u) -> tuple[float, ...]:
+        """Push this step's command (a sequence of floats); returns the command that reaches
+        the aircraft now."""
         size = self._size
         k = self._k
-        self._buf[k % size] = u
-        older = self._buf[(k - self.n) % size]
+        buf = self._buf
+        buf[k % size] = u
+        older = buf[(k - self.n) % size]
         if self.frac:
-            oldest = self._buf[(k - self.n - 1) % size]
-            np.multiply(older, 1.0 - self.frac, out=self.out)
-            self.out += self.frac * oldest
+            oldest = buf[(k - self.n - 1) % size]
+            keep, f = self._keep, self.frac
+            self.value = tuple(a * keep + f * b for a, b in zip(older, oldest))
         else:
-            self.out[:] = older
+            self.value = tuple(older)
         self._k = k + 1
-        return self.out
+        return self.value
+
+    def step(self, u) -> np.ndarray:
+        """:meth:`push`, the delayed command returned as an array."""
+        return np.array(self.push(tuple(np.asarray(u, dtype=float).tolist())))

@@ -21,6 +21,7 @@ get every finished step and are closed.
 from __future__ import annotations
 
 import math
+import struct
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,11 +29,30 @@ import numpy as np
 from gtm_adaptive.actuators import Actuators
 from gtm_adaptive.delay import TransportDelay
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
-from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, FCC, AXES, FlightData
+from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
 from gtm_adaptive.sensors import Sensors
 
 DELAYED = slice(FCC.index("delta_a_rad"), FCC.index("delta_r_rad") + 1)
 BATCH_S = 0.5  # sinks receive rows every half second of flight
+SURFACES = ("aileron", "elevator", "rudder")
+
+
+class RowStore:
+    """Writes one row of floats per step into a preallocated C-contiguous float64 array.
+
+    A row of ``n`` floats goes into the array's memory in one call (``struct.pack_into``), which
+    is several times faster than assigning a sequence to a numpy row.
+    """
+
+    def __init__(self, array: np.ndarray) -> None:
+        if array.dtype != np.float64 or not array.flags.c_contiguous or array.ndim != 2:
+            raise ValueError("a row store needs a C-contiguous 2-D float64 array")
+        self.array = array
+        self.row_bytes = array.shape[1] * 8
+        self.pack = struct.Struct(f"={array.shape[1]}d").pack_into
+
+    def put(self, k: int, *values: float) -> None:
+        self.pack(self.array, k * self.row_bytes, *values)
 
 
 @dataclass
@@ -65,6 +85,21 @@ class Limits:
     def from_scenario(cls, lim) -> Limits:
         return cls(lim.max_rate_rad_s, lim.max_bank_rad, lim.max_pitch_rad, lim.max_alpha_rad,
                    lim.min_alpha_rad, lim.max_beta_rad, lim.min_altitude_ft)
+
+    def exceeded(self, v) -> bool:
+        """Whether the aircraft row ``v`` (a sequence of floats) is outside the bounds or not
+        finite; the fast test of every step (:meth:`check` gives the reason).
+
+        Every bound is a chained comparison, false for NaN, so a NaN fails it too.
+        """
+        p, q, r, alpha, beta, phi, theta, _, _, alt = v[0:10]
+        m = self.max_rate
+        b = self.max_bank
+        t = self.max_pitch
+        s = self.max_beta
+        return not (-m <= p <= m and -m <= q <= m and -m <= r <= m and -b <= phi <= b
+                    and -t <= theta <= t and self.min_alpha <= alpha <= self.max_alpha
+                    and -s <= beta <= s and self.min_altitude_ft <= alt < math.inf)
 
     def check(self, row: np.ndarray) -> str:
         """Reason for departure, or ``""`` while inside the bounds."""
@@ -144,13 +179,14 @@ class Flight:
         sc = self.scenario
         self.dt = 1.0 / sc.rate_hz
         self.n_steps = sc.n_steps
-        self.batch = max(1, int(round(BATCH_S * sc.rate_hz)))
+        self.batch = max(1, round(BATCH_S * sc.rate_hz))
         self.delay_steps = sc.delay_steps
         self.limits = Limits.from_scenario(sc.limits)
         self.model = nominal_model(sc)
         self.params = fcc_parameters(sc)
         t = np.arange(self.n_steps + 1) * self.dt
         self.commands = np.ascontiguousarray(sc.commands.rate_command_array(t))
+        self._command_rows = [tuple(c) for c in self.commands.tolist()]
         self.fdm = None
         self.status = FlightStatus()
 
@@ -177,11 +213,13 @@ class Flight:
         self.delay = TransportDelay(self.delay_steps, self.model.delta_trim_rad)
         self.k = 0
         self._flushed = 0
-        self._sat = np.zeros(3, dtype=bool)
+        self._sat = (False, False, False)
         self._damaged = False
         self.status = FlightStatus()
         self._rows = (self.data.arrays[AIRCRAFT.topic], self.data.arrays[FCC.topic],
                       self.data.arrays[ADAPTIVE.topic])
+        self._stores = tuple(RowStore(a) for a in self._rows)
+        self._puts = tuple((st.array, st.pack, st.row_bytes) for st in self._stores)
         for sink in self.sinks:
             sink.open(self.data, scenario_resolved=sc.resolved(), scenario_name=sc.name,
                       scenario_text=sc.source_text, scenario_filename=sc.source_name,
@@ -194,32 +232,31 @@ class Flight:
         """Fly one step; returns the status (``running`` until the flight ends)."""
         k = self.k
         data = self.data
-        ac, fc, ad = self._rows
+        fcc = self.fcc
+        (ac, ac_put, ac_bytes), (fc, fc_put, fc_bytes), (ad, ad_put, ad_bytes) = self._puts
         t = k * self.dt
         data.t[k] = t
-        ac_row = ac[k]
-        self.sensors.read(ac_row)
-        reason = self.limits.check(ac_row)
-        fc_row = fc[k]
-        delta_cmd = self.fcc.step(self.commands[k], self.sensors.omega, self.sensors.sigma,
-                                  fc_row, ad[k])
-        delta = self.delay.step(delta_cmd)
-        fc_row[DELAYED] = delta
+        values, omega, sigma = self.sensors.sample()
+        ac_put(ac, k * ac_bytes, *values)
+        out = fcc.compute(self._command_rows[k], omega, sigma)
+        delta = self.delay.push(out[15:18])
+        fc_put(fc, k * fc_bytes, *out[0:18], *delta)
+        ad_put(ad, k * ad_bytes, *out[18:25])
         data.n = k + 1
-        self._events(t, ac_row)
-        for axis, rec in self.fcc.windows:
-            record = rec._asdict() if hasattr(rec, "_asdict") else dict(vars(rec))
-            data.windows.setdefault(axis, []).append((t, record))
-            for sink in self.sinks:
-                sink.window(axis, t, record)
-        if reason:
-            return self._finish("departed", t, reason)
+        if fcc.sat != self._sat or (not self._damaged and values[19] > 0.0):
+            self._events(t, values)
+        if fcc.windows:
+            self._windows(t, fcc.windows)
+        if self.limits.exceeded(values):
+            reason = self.limits.check(np.array(values))
+            if reason:
+                return self._finish("departed", t, reason)
         if k >= self.n_steps:
             return self._finish("completed", t, "")
         self.actuators.write(delta)
         self.fdm.run()
-        self.k = k + 1
-        if self.k - self._flushed >= self.batch:
+        self.k = k = k + 1
+        if k - self._flushed >= self.batch:
             self._flush()
         return self.status
 
@@ -245,17 +282,26 @@ class Flight:
         return self.status
 
     # -- internals -----------------------------------------------------------------------------
-    def _events(self, t: float, ac_row: np.ndarray) -> None:
-        sat = self.fcc.saturated
-        if not self._damaged and ac_row[19] > 0.0:
+    def _events(self, t: float, values) -> None:
+        """Damage and saturation start/end events of the step (aircraft row ``values``)."""
+        if not self._damaged and values[19] > 0.0:
             self._damaged = True
-            self._event(t, "damage", {"severity": float(ac_row[19])})
-        if (sat != self._sat).any():
-            for j in np.flatnonzero(sat != self._sat):
-                kind = "saturation_start" if sat[j] else "saturation_end"
-                self._event(t, kind, {"axis": AXES[j],
-                                      "surface": ("aileron", "elevator", "rudder")[j]})
-            self._sat[:] = sat
+            self._event(t, "damage", {"severity": float(values[19])})
+        sat = self.fcc.sat
+        if sat != self._sat:
+            for j in range(3):
+                if sat[j] != self._sat[j]:
+                    kind = "saturation_start" if sat[j] else "saturation_end"
+                    self._event(t, kind, {"axis": AXES[j], "surface": SURFACES[j]})
+            self._sat = sat
+
+    def _windows(self, t: float, windows) -> None:
+        """Tuner windows that ended this step, to the flight data and the sinks."""
+        for axis, rec in windows:
+            record = rec._asdict() if hasattr(rec, "_asdict") else dict(vars(rec))
+            self.data.windows.setdefault(axis, []).append((t, record))
+            for sink in self.sinks:
+                sink.window(axis, t, record)
 
     def _event(self, t: float, kind: str, detail: dict) -> None:
         self.data.events.append((t, kind, detail))

@@ -75,9 +75,9 @@ class Sensors:
     Attributes
     ----------
     omega : ndarray, shape (3,)
-        Output: measured body rates (rad/s).
+        Output of :meth:`read`: measured body rates (rad/s).
     sigma : ndarray, shape (4,)
-        Output: measured alpha, beta, phi (rad) and throttle (norm).
+        Output of :meth:`read`: measured alpha, beta, phi (rad) and throttle (norm).
     """
 
     def __init__(self, fdm, *, noise: bool = False, seed: int = 0,
@@ -94,17 +94,32 @@ class Sensors:
         self._sigma_index = list(SIGMA_INDEX)
         self._noise = None
         if noise:
-            self._noise = sensor_noise(seed, capacity, rate_noise_rad_s, angle_noise_rad)
+            self._noise = sensor_noise(seed, capacity, rate_noise_rad_s, angle_noise_rad).tolist()
         self._k = 0
 
-    def read(self, row: np.ndarray) -> None:
-        """Fill the aircraft log row and the FCC measurements for the current step."""
-        for i, get in enumerate(self._getters):
-            row[i] = get()
-        self.omega[:] = row[OMEGA]
-        self.sigma[:] = row[self._sigma_index]
-        if self._noise is not None:
-            n = self._noise[self._k]
-            self.omega += n[:3]
-            self.sigma += n[3:]
+    def sample(self) -> tuple[list[float], tuple[float, float, float],
+                              tuple[float, float, float, float]]:
+        """Read the aircraft state of the current step.
+
+        Returns
+        -------
+        values : list of float
+            The aircraft log row (the truth), in the order of :data:`PROPERTIES`.
+        omega, sigma : tuple of float
+            The FCC's measurements (with the step's noise when noise is on).
+        """
+        v = [get() for get in self._getters]
+        a, b, c, d = self._sigma_index
+        if self._noise is None:
+            self._k += 1
+            return v, (v[0], v[1], v[2]), (v[a], v[b], v[c], v[d])
+        n0, n1, n2, n3, n4, n5, n6 = self._noise[self._k]
         self._k += 1
+        return v, (v[0] + n0, v[1] + n1, v[2] + n2), (v[a] + n3, v[b] + n4, v[c] + n5, v[d] + n6)
+
+    def read(self, row: np.ndarray) -> None:
+        """Fill the aircraft log row and the FCC measurements (arrays) for the current step."""
+        values, omega, sigma = self.sample()
+        row[:] = values
+        self.omega[:] = omega
+        self.sigma[:] = sigma

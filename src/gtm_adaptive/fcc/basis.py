@@ -31,8 +31,10 @@ class RatesAnglesBasis:
 
     Attributes
     ----------
-    beta : ndarray, shape (7,)
-        Output: the basis at the current step.
+    angles_trim : tuple of 3 float
+        Parameter: alpha, beta, phi at the trim.
+    values : tuple of 7 float
+        Output: the basis at the current step; ``beta`` is it as an array.
     """
 
     size = 7
@@ -40,18 +42,23 @@ class RatesAnglesBasis:
     def __init__(self, scale: float, sigma_trim) -> None:
         self.scale = float(scale)
         self.sigma_trim = np.array(sigma_trim, dtype=float)
-        self.beta = np.zeros(self.size)
-        self.beta[0] = self.scale
+        self.angles_trim = tuple(self.sigma_trim[:3].tolist())
+        self.values = (self.scale,) + (0.0,) * 6
 
-    def output(self, omega: np.ndarray, sigma: np.ndarray) -> float:
-        """Fill ``beta`` for the current step; returns ``beta' beta``."""
-        b = self.beta
+    @property
+    def beta(self) -> np.ndarray:
+        return np.array(self.values)
+
+    def output(self, omega, sigma) -> float:
+        """Set ``values`` for the current step; returns ``beta' beta`` (summed left to right)."""
         s = self.scale
-        b[1:4] = omega
-        b[4:7] = sigma[:3]
-        b[4:7] -= self.sigma_trim[:3]
-        b[1:7] *= s
-        return float(b @ b)
+        b = (s, *(float(w) * s for w in omega),
+             *((float(x) - t) * s for x, t in zip(sigma, self.angles_trim)))
+        self.values = b
+        acc = b[0] * b[0]
+        for x in b[1:]:
+            acc += x * x
+        return acc
 
 
 def make_basis(name: str, scale: float, sigma_trim) -> RatesAnglesBasis:

@@ -11,11 +11,18 @@ Per step, with the rate command ``omega_c`` and the sensed ``omega``, ``sigma``:
 then the states advance over the step: the reference model (exact for a held command), the PI
 integral (Euler, held on saturated axes), the weights (Euler, eq 10) and the metrics tuner, which
 at the end of each window sets the adaptive gain of its axis for the next window.
+
+The FCC is three axes of a few dozen multiply-adds: :meth:`FlightControlComputer.compute` does
+them on plain Python floats, one fused pass over the blocks' parameters and states (the blocks
+keep them, and their own ``output``/``advance`` methods compute the same equations one block at
+a time). Every sum runs left to right in IEEE double precision, so a flight is reproduced bit
+for bit on any machine.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from math import sqrt
 
 import numpy as np
 
@@ -91,10 +98,16 @@ class FlightControlComputer:
 
     Attributes
     ----------
-    delta_cmd : ndarray, shape (3,)
-        Output of the last step: surface command (rad).
-    saturated : ndarray of bool, shape (3,)
+    out : tuple of float
+        Output of the last step, :data:`OUTPUT_SIZE` floats: the first 18 columns of the
+        ``flightdata.FCC`` row (command, reference, error, u_e, u_ad, surface command), then the
+        ``flightdata.ADAPTIVE`` row (gains, weight norms, beta'beta).
+    sat : tuple of 3 bool
         Output: axes whose command is at its limit.
+    delta_cmd, saturated, omega_e : ndarray, shape (3,)
+        The last step's surface command, saturation flags and tracking error as arrays.
+    beta_sq : float
+        The last step's ``beta' beta``.
     windows : list of (axis, record)
         Tuner windows that ended during the last step (usually empty).
     """
@@ -121,8 +134,9 @@ class FlightControlComputer:
 
             for axis in params.tuned_axes:
                 j = AXIS_INDEX[axis]
-                common = dict(kp=params.kp[j], ki=params.ki[j], p12=self.p12[j], p22=self.p22[j],
-                              window_steps=params.window_steps, gamma_init=float(gamma[j]))
+                common = {"kp": params.kp[j], "ki": params.ki[j], "p12": self.p12[j],
+                          "p22": self.p22[j], "window_steps": params.window_steps,
+                          "gamma_init": float(gamma[j])}
                 if params.adaptation == "tuned":
                     tuner = MetricsTuner(target_pm_deg=params.target_pm_deg,
                                          gamma_min=params.gamma_min, gamma_max=params.gamma_max,
@@ -134,64 +148,195 @@ class FlightControlComputer:
         self.followers = ([j for j in range(3) if j not in tuned]
                           if params.adaptation == "tuned" and params.gamma_apply_to == "all"
                           else [])
-        self.omega_e = np.zeros(3)
-        self.omega_dot_d = np.zeros(3)
-        self.beta_sq = 0.0
         self.windows: list[tuple[str, object]] = []
-        self.delta_cmd = self.inversion.delta
-        self.saturated = self.inversion.saturated
+        self.out: tuple[float, ...] = (0.0,) * OUTPUT_SIZE
+        self.sat = (False, False, False)
+        self._constants()
+
+    def _constants(self) -> None:
+        """The blocks' parameters as flat tuples of floats, in the order :meth:`compute` uses."""
+        ref, pi, inv, mrac, basis = self.ref, self.pi, self.inversion, self.mrac, self.basis
+        self._c_ref = ref.bandwidth + ref.decay
+        self._c_pi = pi.kp_t + pi.ki_t + (pi.dt,)
+        self._c_basis = (basis.scale,) + basis.angles_trim
+        self._c_inv = (sum(inv.a1_rows, ()) + sum(inv.a2_rows, ()) + sum(inv.b_inv_rows, ())
+                       + inv.sigma_trim_t + inv.delta_trim_t + inv.delta_max_t)
+        self._c_mrac = mrac.p12_t + mrac.p22_t + (-mrac.dt, mrac.weight_limit)
+
+    @property
+    def delta_cmd(self) -> np.ndarray:
+        return np.array(self.out[15:18])
+
+    @property
+    def saturated(self) -> np.ndarray:
+        return np.array(self.sat, dtype=bool)
+
+    @property
+    def omega_e(self) -> np.ndarray:
+        return np.array(self.out[6:9])
+
+    @property
+    def beta_sq(self) -> float:
+        return self.out[24]
 
     def reset(self) -> None:
         self.ref.reset()
         self.pi.reset()
         self.mrac.reset()
-        self.mrac.gamma[:] = 0.0 if not self.adaptive else self.params.gamma
+        self.mrac.gamma[:] = [0.0] * 3 if not self.adaptive else list(self.params.gamma)
         for _, _, tuner in self.tuners:
             tuner.reset()
+        self.out = (0.0,) * OUTPUT_SIZE
+        self.sat = (False, False, False)
 
-    def step(self, omega_c: np.ndarray, omega: np.ndarray, sigma: np.ndarray,
-             fcc_row: np.ndarray, adaptive_row: np.ndarray) -> np.ndarray:
+    def step(self, omega_c, omega, sigma, fcc_row: np.ndarray,
+             adaptive_row: np.ndarray) -> np.ndarray:
+        """:meth:`compute`, with the step's signals written into log rows.
+
+        The signals go into ``fcc_row`` and ``adaptive_row`` (layouts of ``flightdata.FCC`` and
+        ``flightdata.ADAPTIVE``; the delayed command, columns 18:21 of the FCC row, is the
+        caller's). Returns the surface command (rad) as an array.
+        """
+        out = self.compute(omega_c, omega, sigma)
+        fcc_row[0:18] = out[0:18]
+        adaptive_row[0:7] = out[18:25]
+        return np.array(out[15:18])
+
+    def compute(self, omega_c, omega, sigma) -> tuple[float, ...]:
         """Compute this step's surface command and advance the FCC's states over the step.
 
-        The step's signals are written into ``fcc_row`` and ``adaptive_row`` (layouts of
-        ``flightdata.FCC`` and ``flightdata.ADAPTIVE``; the delayed command, columns 18:21 of
-        the FCC row, is the caller's). The gain written is the one in effect during the step.
+        Parameters
+        ----------
+        omega_c : sequence of 3 float
+            Rate command (rad/s).
+        omega : sequence of 3 float
+            Sensed body rates p, q, r (rad/s).
+        sigma : sequence of 4 float
+            Sensed alpha, beta, phi (rad) and throttle (norm).
+
+        Returns
+        -------
+        tuple of float
+            :attr:`out`; the surface command is ``out[15:18]``. The gain and weight norms in it
+            are the ones in effect during the step; :attr:`sat` holds the saturation flags.
         """
-        ref, pi, mrac, inv = self.ref, self.pi, self.mrac, self.inversion
-        # outputs of the current step
-        np.subtract(ref.omega_m, omega, out=self.omega_e)
-        fcc_row[0:3] = omega_c
-        fcc_row[3:6] = ref.omega_m
-        fcc_row[6:9] = self.omega_e
-        ref.output(omega_c)
-        pi.output(self.omega_e)
-        beta = self.basis.beta
-        self.beta_sq = self.basis.output(omega, sigma)
-        mrac.output(beta)
-        d = self.omega_dot_d
-        np.add(ref.omega_m_dot, pi.u_e, out=d)
-        d -= mrac.u_ad
-        inv.output(d, omega, sigma)
-        fcc_row[9:12] = pi.u_e
-        fcc_row[12:15] = mrac.u_ad
-        fcc_row[15:18] = inv.delta
-        adaptive_row[0:3] = mrac.gamma
-        adaptive_row[3:6] = mrac.wnorm
-        adaptive_row[6] = self.beta_sq
-        # states over the step (the adaptive law uses this step's z before it advances)
+        ref, pi, inv, mrac, basis = self.ref, self.pi, self.inversion, self.mrac, self.basis
+        cp, cq, cr = omega_c
+        p, q, r = omega
+        al, be, ph, th = sigma
+        # -- outputs of the current step ---------------------------------------------------------
+        # tracking error omega_e = omega_m - omega
+        mp, mq, mr = ref.m
+        ep = mp - p
+        eq = mq - q
+        er = mr - r
+        # reference model (eq 20): omega_m_dot = w (omega_c - omega_m)
+        wp, wq, wr, dcp, dcq, dcr = self._c_ref
+        mdp = (cp - mp) * wp
+        mdq = (cq - mq) * wq
+        mdr = (cr - mr) * wr
+        # PI (eq 21): u_e = kp omega_e + ki z
+        kpp, kpq, kpr, kip, kiq, kir, dt = self._c_pi
+        zp, zq, zr = pi.state
+        uep = kpp * ep + kip * zp
+        ueq = kpq * eq + kiq * zq
+        uer = kpr * er + kir * zr
+        pi.ue = (uep, ueq, uer)
+        # basis (eq 7): beta = s [1, p, q, r, alpha - alpha*, beta - beta*, phi - phi*]
+        s, alt, bet, pht = self._c_basis
+        b1 = p * s
+        b2 = q * s
+        b3 = r * s
+        b4 = (al - alt) * s
+        b5 = (be - bet) * s
+        b6 = (ph - pht) * s
+        basis.values = (s, b1, b2, b3, b4, b5, b6)
+        beta_sq = s * s + b1 * b1 + b2 * b2 + b3 * b3 + b4 * b4 + b5 * b5 + b6 * b6
+        # MRAC output (eq 7): u_ad = W' beta
+        (w0p, w0q, w0r, w1p, w1q, w1r, w2p, w2q, w2r, w3p, w3q, w3r, w4p, w4q, w4r,
+         w5p, w5q, w5r, w6p, w6q, w6r) = mrac.weights
+        uap = s * w0p + b1 * w1p + b2 * w2p + b3 * w3p + b4 * w4p + b5 * w5p + b6 * w6p
+        uaq = s * w0q + b1 * w1q + b2 * w2q + b3 * w3q + b4 * w4q + b5 * w5q + b6 * w6q
+        uar = s * w0r + b1 * w1r + b2 * w2r + b3 * w3r + b4 * w4r + b5 * w5r + b6 * w6r
+        mrac.uad = (uap, uaq, uar)
+        # desired acceleration (eq 22) and dynamic inversion (eq 23)
+        (a11, a12, a13, a21, a22, a23, a31, a32, a33,
+         c11, c12, c13, c14, c21, c22, c23, c24, c31, c32, c33, c34,
+         n11, n12, n13, n21, n22, n23, n31, n32, n33,
+         sa0, sb0, sp0, st0, dp0, dq0, dr0, xp, xq, xr) = self._c_inv
+        da = al - sa0
+        db = be - sb0
+        dh = ph - sp0
+        dt_ = th - st0
+        vp = (mdp + uep - uap) - ((a11 * p + a12 * q + a13 * r)
+                                  + (c11 * da + c12 * db + c13 * dh + c14 * dt_))
+        vq = (mdq + ueq - uaq) - ((a21 * p + a22 * q + a23 * r)
+                                  + (c21 * da + c22 * db + c23 * dh + c24 * dt_))
+        vr = (mdr + uer - uar) - ((a31 * p + a32 * q + a33 * r)
+                                  + (c31 * da + c32 * db + c33 * dh + c34 * dt_))
+        dp = (n11 * vp + n12 * vq + n13 * vr) + dp0
+        dq = (n21 * vp + n22 * vq + n23 * vr) + dq0
+        dr = (n31 * vp + n32 * vq + n33 * vr) + dr0
+        sat_p = abs(dp) >= xp
+        sat_q = abs(dq) >= xq
+        sat_r = abs(dr) >= xr
+        if sat_p or sat_q or sat_r:
+            dp = min(max(dp, -xp), xp)
+            dq = min(max(dq, -xq), xq)
+            dr = min(max(dr, -xr), xr)
+        inv.out = (dp, dq, dr)
+        inv.sat = self.sat = (sat_p, sat_q, sat_r)
+        gamma = mrac.gamma
+        gp, gq, gr = gamma
+        norms = mrac.norms
+        self.out = out = (cp, cq, cr, mp, mq, mr, ep, eq, er, uep, ueq, uer, uap, uaq, uar,
+                          dp, dq, dr, gp, gq, gr, *norms, beta_sq)
+        # -- states over the step (the adaptive law uses this step's z before it advances) ------
         if self.adaptive:
-            mrac.advance(beta, pi.z, self.omega_e)
-        pi.advance(self.omega_e, inv.saturated)
-        ref.advance(omega_c)
+            # eq 10, Euler: W += -dt Gamma beta (P12 z + P22 omega_e)
+            p12p, p12q, p12r, p22p, p22q, p22r, mdt, limit = self._c_mrac
+            sp_ = ((p12p * zp + p22p * ep) * gp) * mdt
+            sq_ = ((p12q * zq + p22q * eq) * gq) * mdt
+            sr_ = ((p12r * zr + p22r * er) * gr) * mdt
+            w = (w0p + s * sp_, w0q + s * sq_, w0r + s * sr_,
+                 w1p + b1 * sp_, w1q + b1 * sq_, w1r + b1 * sr_,
+                 w2p + b2 * sp_, w2q + b2 * sq_, w2r + b2 * sr_,
+                 w3p + b3 * sp_, w3q + b3 * sq_, w3r + b3 * sr_,
+                 w4p + b4 * sp_, w4q + b4 * sq_, w4r + b4 * sr_,
+                 w5p + b5 * sp_, w5q + b5 * sq_, w5r + b5 * sr_,
+                 w6p + b6 * sp_, w6q + b6 * sq_, w6r + b6 * sr_)
+            mrac.weights = w
+            w0p, w0q, w0r, w1p, w1q, w1r, w2p, w2q, w2r, w3p, w3q, w3r, w4p, w4q, w4r, \
+                w5p, w5q, w5r, w6p, w6q, w6r = w
+            norms = (sqrt(w0p * w0p + w1p * w1p + w2p * w2p + w3p * w3p + w4p * w4p + w5p * w5p
+                          + w6p * w6p),
+                     sqrt(w0q * w0q + w1q * w1q + w2q * w2q + w3q * w3q + w4q * w4q + w5q * w5q
+                          + w6q * w6q),
+                     sqrt(w0r * w0r + w1r * w1r + w2r * w2r + w3r * w3r + w4r * w4r + w5r * w5r
+                          + w6r * w6r))
+            mrac.norms = norms
+            if norms[0] > limit or norms[1] > limit or norms[2] > limit:
+                mrac.project()
+        # PI integral (Euler), held on saturated axes
+        pi.state = (zp if sat_p else zp + ep * dt, zq if sat_q else zq + eq * dt,
+                    zr if sat_r else zr + er * dt)
+        # reference model, exact for the command held over the step
+        ref.m = ((mp - cp) * dcp + cp, (mq - cq) * dcq + cq, (mr - cr) * dcr + cr)
+        ref.m_dot = (mdp, mdq, mdr)
+        # metrics tuner: at the end of a window it sets the gain for the next one
         windows = self.windows
         if windows:
             windows.clear()
         for axis, j, tuner in self.tuners:
-            if tuner.update(self.beta_sq):
-                mrac.gamma[j] = tuner.gamma
+            if tuner.update(beta_sq):
+                gamma[j] = tuner.gamma
                 windows.append((axis, tuner.last))
         if windows and self.followers:
             g = min(tuner.gamma for _, _, tuner in self.tuners)
             for j in self.followers:
-                mrac.gamma[j] = g
-        return inv.delta
+                gamma[j] = g
+        return out
+
+
+OUTPUT_SIZE = 25
+"""Length of :attr:`FlightControlComputer.out` (18 FCC columns + 7 adaptive columns)."""

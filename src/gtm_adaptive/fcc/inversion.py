@@ -6,11 +6,18 @@ the surface command that yields the desired acceleration ``omega_dot_d`` is::
     delta = delta_trim + B*^-1 (omega_dot_d - A1* (omega - omega_trim) - A2* (sigma - sigma_trim))
 
 ``omega_trim`` is zero (straight and level trim). Surfaces saturate at ``delta_max``.
+
+The matrices are held as rows of plain floats and every product is summed left to right in
+IEEE double precision (no fused multiply-add), so the result is the same on every machine.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+
+def _rows(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
+    return tuple(tuple(row) for row in m.tolist())
 
 
 class DynamicInversion:
@@ -33,36 +40,71 @@ class DynamicInversion:
 
     Attributes
     ----------
-    delta : ndarray, shape (3,)
-        Output: the (clipped) command.
-    saturated : ndarray of bool, shape (3,)
-        Output: which axes hit their limit this step.
+    a1_rows, a2_rows, b_inv_rows : tuple of tuples of float
+        Parameters: A1*, A2* and B*^-1 by rows.
+    sigma_trim_t, delta_trim_t, delta_max_t : tuple of float
+        Parameters: the trim and the limits.
+    out : tuple of 3 float
+        Output: the (clipped) command; ``delta`` is it as an array.
+    sat : tuple of 3 bool
+        Output: which axes hit their limit this step; ``saturated`` is it as an array.
     """
 
     def __init__(self, a1, a2, b, sigma_trim, delta_trim, delta_max) -> None:
-        self.a1 = np.array(a1, dtype=float)
-        self.a2 = np.array(a2, dtype=float)
+        a1 = np.array(a1, dtype=float)
+        a2 = np.array(a2, dtype=float)
         b = np.array(b, dtype=float)
-        if self.a1.shape != (3, 3) or self.a2.shape != (3, 4) or b.shape != (3, 3):
+        if a1.shape != (3, 3) or a2.shape != (3, 4) or b.shape != (3, 3):
             raise ValueError("nominal model must have A1 3x3, A2 3x4, B 3x3")
         if np.linalg.cond(b) > 1e8:
             raise ValueError("nominal control matrix B* is singular: cannot invert")
+        self.a1 = a1
+        self.a2 = a2
         self.b_inv = np.linalg.inv(b)
-        self.sigma_trim = np.array(sigma_trim, dtype=float)
-        self.delta_trim = np.array(delta_trim, dtype=float)
-        self.delta_max = np.array(delta_max, dtype=float)
-        self.delta = self.delta_trim.copy()
-        self.saturated = np.zeros(3, dtype=bool)
-        self._acc = np.zeros(3)
-        self._dsig = np.zeros(4)
+        self.a1_rows = _rows(self.a1)
+        self.a2_rows = _rows(self.a2)
+        self.b_inv_rows = _rows(self.b_inv)
+        self.sigma_trim_t = tuple(np.array(sigma_trim, dtype=float).tolist())
+        self.delta_trim_t = tuple(np.array(delta_trim, dtype=float).tolist())
+        self.delta_max_t = tuple(np.array(delta_max, dtype=float).tolist())
+        self.out = self.delta_trim_t
+        self.sat = (False, False, False)
 
-    def output(self, omega_dot_d: np.ndarray, omega: np.ndarray, sigma: np.ndarray) -> None:
-        acc = self._acc
-        np.dot(self.a1, omega, out=acc)
-        np.subtract(sigma, self.sigma_trim, out=self._dsig)
-        acc += self.a2 @ self._dsig
-        np.subtract(omega_dot_d, acc, out=acc)
-        np.dot(self.b_inv, acc, out=self.delta)
-        self.delta += self.delta_trim
-        np.greater_equal(np.abs(self.delta), self.delta_max, out=self.saturated)
-        np.clip(self.delta, -self.delta_max, self.delta_max, out=self.delta)
+    @property
+    def sigma_trim(self) -> np.ndarray:
+        return np.array(self.sigma_trim_t)
+
+    @property
+    def delta_trim(self) -> np.ndarray:
+        return np.array(self.delta_trim_t)
+
+    @property
+    def delta_max(self) -> np.ndarray:
+        return np.array(self.delta_max_t)
+
+    @property
+    def delta(self) -> np.ndarray:
+        return np.array(self.out)
+
+    @property
+    def saturated(self) -> np.ndarray:
+        return np.array(self.sat, dtype=bool)
+
+    def output(self, omega_dot_d, omega, sigma) -> tuple[float, float, float]:
+        """The clipped command for the desired acceleration ``omega_dot_d``."""
+        omega = [float(x) for x in omega]
+        dsig = [float(s) - t for s, t in zip(sigma, self.sigma_trim_t)]
+        x = [float(d) - (_dot(a1, omega) + _dot(a2, dsig))
+             for d, a1, a2 in zip(omega_dot_d, self.a1_rows, self.a2_rows)]
+        delta = [_dot(bi, x) + d0 for bi, d0 in zip(self.b_inv_rows, self.delta_trim_t)]
+        self.sat = tuple(abs(d) >= m for d, m in zip(delta, self.delta_max_t))
+        self.out = tuple(min(max(d, -m), m) for d, m in zip(delta, self.delta_max_t))
+        return self.out
+
+
+def _dot(a, b) -> float:
+    """``sum(a_i b_i)`` summed left to right."""
+    s = a[0] * b[0]
+    for x, y in zip(a[1:], b[1:]):
+        s += x * y
+    return s

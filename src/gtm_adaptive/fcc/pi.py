@@ -3,6 +3,9 @@
 ``u_e = K_p omega_e + K_i z`` with ``z = integral of omega_e``. The integrator of an axis holds
 its value while that axis' control surface is saturated. The integral ``z`` is also the first half
 of the adaptive law's error vector ``e = [z, omega_e]`` (eq 24).
+
+State and signals are plain Python floats, one per axis; the array attributes are copies for
+inspection.
 """
 
 from __future__ import annotations
@@ -23,34 +26,53 @@ class PIController:
 
     Attributes
     ----------
-    z : ndarray, shape (3,)
-        State: integral of the tracking error (rad).
-    u_e : ndarray, shape (3,)
-        Output: the PI acceleration command (rad/s²).
+    kp_t, ki_t : tuple of 3 float
+        Parameters: the gains (``kp``, ``ki`` are them as arrays).
+    state : tuple of 3 float
+        State: integral of the tracking error (rad); ``z`` is it as an array.
+    ue : tuple of 3 float
+        Output: the PI acceleration command (rad/s²); ``u_e`` is it as an array.
     """
 
     def __init__(self, kp, ki, dt: float) -> None:
-        self.kp = np.asarray(kp, dtype=float).copy()
-        self.ki = np.asarray(ki, dtype=float).copy()
-        if self.kp.shape != (3,) or self.ki.shape != (3,):
+        kp = np.asarray(kp, dtype=float)
+        ki = np.asarray(ki, dtype=float)
+        if kp.shape != (3,) or ki.shape != (3,):
             raise ValueError("PI gains must be three numbers each")
+        self.kp_t = tuple(kp.tolist())
+        self.ki_t = tuple(ki.tolist())
         self.dt = float(dt)
-        self.z = np.zeros(3)
-        self.u_e = np.zeros(3)
-        self._dz = np.zeros(3)
+        self.state = (0.0, 0.0, 0.0)
+        self.ue = (0.0, 0.0, 0.0)
+
+    @property
+    def kp(self) -> np.ndarray:
+        return np.array(self.kp_t)
+
+    @property
+    def ki(self) -> np.ndarray:
+        return np.array(self.ki_t)
+
+    @property
+    def z(self) -> np.ndarray:
+        return np.array(self.state)
+
+    @property
+    def u_e(self) -> np.ndarray:
+        return np.array(self.ue)
 
     def reset(self) -> None:
-        self.z[:] = 0.0
-        self.u_e[:] = 0.0
+        self.state = (0.0, 0.0, 0.0)
+        self.ue = (0.0, 0.0, 0.0)
 
-    def output(self, omega_e: np.ndarray) -> None:
+    def output(self, omega_e) -> tuple[float, float, float]:
         """``u_e = kp * omega_e + ki * z`` for the current step."""
-        np.multiply(self.kp, omega_e, out=self.u_e)
-        np.multiply(self.ki, self.z, out=self._dz)
-        self.u_e += self._dz
+        self.ue = tuple(kp * e + ki * z
+                        for kp, e, ki, z in zip(self.kp_t, omega_e, self.ki_t, self.state))
+        return self.ue
 
-    def advance(self, omega_e: np.ndarray, saturated: np.ndarray) -> None:
+    def advance(self, omega_e, saturated) -> None:
         """Integrate the error over the step, except on saturated axes (anti-windup)."""
-        np.multiply(omega_e, self.dt, out=self._dz)
-        self._dz[saturated] = 0.0
-        self.z += self._dz
+        dt = self.dt
+        self.state = tuple(z if s else z + e * dt
+                           for z, e, s in zip(self.state, omega_e, saturated))

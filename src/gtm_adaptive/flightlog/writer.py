@@ -25,7 +25,10 @@ Encoding speed
 Messages are built per batch: the rows of a batch are turned to JSON numbers in one call
 (``orjson`` when it is installed, else a precomputed ``%``-format template with ``repr``), then
 slotted into a per-channel template. Windows and events are held until the next flush and
-written in time order with the step messages.
+written in time order with the step messages. The chunk of a batch is assembled in one pass
+(:class:`ChunkedWriter`: message records packed with ``struct``, the message indexes packed per
+channel in one call) instead of one library call per message; the file is the same standard
+MCAP that :class:`mcap.writer.Writer` writes (same records, indexes, statistics and summary).
 """
 
 from __future__ import annotations
@@ -35,14 +38,33 @@ import json
 import math
 import os
 import platform
+import struct
 import subprocess
 import time
+import zlib
 from collections.abc import Mapping, Sequence
 from importlib import metadata as importlib_metadata
 from pathlib import Path
 
 import numpy as np
-from mcap.writer import CompressionType, Writer
+import zstandard
+from mcap.data_stream import RecordBuilder
+from mcap.opcode import Opcode
+from mcap.records import (
+    Attachment,
+    AttachmentIndex,
+    Channel,
+    Chunk,
+    ChunkIndex,
+    DataEnd,
+    Footer,
+    Header,
+    Metadata,
+    MetadataIndex,
+    Schema,
+    Statistics,
+    SummaryOffset,
+)
 
 from gtm_adaptive import __version__
 from gtm_adaptive.errors import UserError
@@ -158,7 +180,9 @@ class RowEncoder:
         body = ",".join(f'"{name}":%s' for name in names)
         self._template_s = "{" + body + "}"
         self._template_b = self._template_s.encode()
+        self.template = self._template_b  # one message, a ``%s`` per number
         self._template_r = self._template_s.replace("%s", "%r")
+        self._batch_templates: dict[int, bytes] = {}
 
     def encode(self, block: np.ndarray) -> list[bytes]:
         """JSON messages of the rows of ``block`` (shape ``(n, width)``, float64)."""
@@ -167,8 +191,13 @@ class RowEncoder:
         if self.use_orjson:
             raw = orjson.dumps(np.ascontiguousarray(block, dtype=np.float64),
                                option=orjson.OPT_SERIALIZE_NUMPY)
-            template = self._template_b
-            return [template % tuple(row.split(b",")) for row in raw[2:-2].split(b"],[")]
+            # every number of the batch into one template of n messages, split at the newlines
+            # (JSON numbers and the field names hold none)
+            n = block.shape[0]
+            template = self._batch_templates.get(n)
+            if template is None:
+                template = self._batch_templates[n] = b"\n".join([self._template_b] * n)
+            return (template % tuple(raw[2:-2].replace(b"],[", b",").split(b","))).split(b"\n")
         finite = np.isfinite(block).all(axis=1).tolist()
         out = []
         tr, ts = self._template_r, self._template_s
@@ -254,6 +283,248 @@ def check_writable(path: Path) -> None:
         raise FlightLogError(f"cannot write the flight log {path}: permission denied")
 
 
+MAGIC = b"\x89MCAP0\r\n"
+_MESSAGE_HEAD_DTYPE = np.dtype([("opcode", "u1"), ("length", "<u8"), ("channel", "<u2"),
+                                ("sequence", "<u4"), ("log_time", "<u8"),
+                                ("publish_time", "<u8")])  # a message record's head, packed
+_MESSAGE_HEAD_SIZE = _MESSAGE_HEAD_DTYPE.itemsize
+_INDEX_HEAD = struct.Struct("<BQHI")  # opcode, record length, channel, entries length
+_FOOTER_HEAD = struct.Struct("<BQQQ")
+
+
+class ChunkedWriter:
+    """A chunked, zstd-compressed, fully indexed MCAP writer that takes messages in bulk.
+
+    It writes the layout of :class:`mcap.writer.Writer` with its defaults (chunk, message,
+    attachment and metadata indexes, statistics, repeated schemas and channels, summary
+    offsets, CRCs of the chunks and of the summary), built from :mod:`mcap.records`; only the
+    messages and their indexes are packed here, a chunk at a time.
+
+    Parameters
+    ----------
+    stream : binary file
+        Where the file goes (left open by :meth:`finish`).
+    chunk_size : int
+        A chunk also ends when it grows beyond this many bytes.
+    compression_level : int
+        zstd level of the chunks.
+
+    Notes
+    -----
+    Schemas and channels go into the first chunk (as the library writer does); metadata and
+    attachments go straight to the file. :meth:`flush` ends the chunk in progress.
+    """
+
+    def __init__(self, stream, *, chunk_size: int = CHUNK_SIZE_CAP,
+                 compression_level: int = 1) -> None:
+        self._stream = stream
+        self._rb = RecordBuilder()
+        self._chunk_size = chunk_size
+        self._zstd = zstandard.ZstdCompressor(level=compression_level)
+        self._schemas: dict[int, Schema] = {}
+        self._channels: dict[int, Channel] = {}
+        self._chunk_indexes: list[ChunkIndex] = []
+        self._attachment_indexes: list[AttachmentIndex] = []
+        self._metadata_indexes: list[MetadataIndex] = []
+        self._counts: dict[int, int] = {}
+        self._message_count = 0
+        self._start_time = 0
+        self._end_time = 0
+        self._attachment_count = 0
+        self._metadata_count = 0
+        self._new_chunk()
+
+    # -- chunk in progress -------------------------------------------------------------------
+    def _new_chunk(self) -> None:
+        self._parts: list[bytes] = []
+        self._size = 0
+        self._batches: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # channel, time, offset
+        self._chunk_messages = 0
+        self._chunk_start = 0
+        self._chunk_end = 0
+
+    def _record(self, record) -> bytes:
+        record.write(self._rb)
+        return self._rb.end()
+
+    def _write_direct(self, record) -> int:
+        """Write one record to the file; returns its offset."""
+        offset = self._stream.tell()
+        self._stream.write(self._record(record))
+        return offset
+
+    # -- library-writer interface --------------------------------------------------------------
+    def start(self, profile: str = "", library: str = "") -> None:
+        self._stream.write(MAGIC)
+        self._stream.write(self._record(Header(profile, library)))
+
+    def register_schema(self, name: str, encoding: str, data: bytes) -> int:
+        sid = len(self._schemas) + 1
+        schema = Schema(id=sid, data=data, encoding=encoding, name=name)
+        self._schemas[sid] = schema
+        self._append(self._record(schema))
+        return sid
+
+    def register_channel(self, topic: str, message_encoding: str, schema_id: int,
+                         metadata: Mapping[str, str] | None = None) -> int:
+        cid = len(self._channels) + 1
+        channel = Channel(id=cid, topic=topic, message_encoding=message_encoding,
+                          schema_id=schema_id, metadata=dict(metadata or {}))
+        self._channels[cid] = channel
+        self._append(self._record(channel))
+        return cid
+
+    def add_metadata(self, name: str, data: Mapping[str, str]) -> None:
+        self._metadata_count += 1
+        rec = self._record(Metadata(name=name, metadata=dict(data)))
+        offset = self._stream.tell()
+        self._stream.write(rec)
+        self._metadata_indexes.append(MetadataIndex(offset=offset, length=len(rec), name=name))
+
+    def add_attachment(self, create_time: int, log_time: int, name: str, media_type: str,
+                       data: bytes) -> None:
+        self._attachment_count += 1
+        rec = self._record(Attachment(create_time=create_time, log_time=log_time, name=name,
+                                      media_type=media_type, data=data))
+        offset = self._stream.tell()
+        self._stream.write(rec)
+        self._attachment_indexes.append(AttachmentIndex(
+            offset=offset, length=len(rec), create_time=create_time, log_time=log_time,
+            data_size=len(data), name=name, media_type=media_type))
+
+    def add_message(self, channel_id: int, log_time: int, data: bytes, publish_time: int,
+                    sequence: int = 0) -> None:
+        """One message (the bulk path is :meth:`add_messages`)."""
+        self.add_messages([channel_id], [log_time], [data], [publish_time], [sequence])
+
+    def add_messages(self, channel_ids: Sequence[int], log_times: Sequence[int],
+                     datas: Sequence[bytes], publish_times: Sequence[int],
+                     sequences: Sequence[int]) -> None:
+        """Append messages, given as columns (one entry per message, in file order), to the
+        chunk in progress."""
+        m = len(datas)
+        if m == 0:
+            return
+        heads = np.empty(m, dtype=_MESSAGE_HEAD_DTYPE)
+        sizes = np.fromiter(map(len, datas), dtype=np.int64, count=m)
+        heads["opcode"] = 5
+        heads["length"] = sizes + 22
+        heads["channel"] = channel_ids
+        heads["sequence"] = sequences
+        heads["log_time"] = log_times
+        heads["publish_time"] = publish_times
+        hb = heads.tobytes()
+        h = _MESSAGE_HEAD_SIZE
+        self._parts.extend(itertools.chain.from_iterable(
+            zip([hb[i:i + h] for i in range(0, m * h, h)], datas)))
+        # offsets of the messages in the chunk, for the message indexes
+        offsets = np.empty(m, dtype=np.int64)
+        offsets[0] = self._size
+        np.cumsum(sizes[:-1] + h, out=offsets[1:])
+        offsets[1:] += self._size
+        self._size = int(offsets[-1] + h + sizes[-1])
+        self._batches.append((heads["channel"], heads["log_time"], offsets))
+        t = heads["log_time"]
+        lo, hi = int(t.min()), int(t.max())
+        if self._chunk_messages == 0 or lo < self._chunk_start:
+            self._chunk_start = lo
+        self._chunk_end = max(self._chunk_end, hi)
+        if self._message_count == 0 or lo < self._start_time:
+            self._start_time = lo
+        self._end_time = max(self._end_time, hi)
+        self._chunk_messages += m
+        self._message_count += m
+        if self._size > self._chunk_size:
+            self._end_chunk()
+
+    def _append(self, record: bytes) -> None:
+        self._parts.append(record)
+        self._size += len(record)
+
+    def _end_chunk(self) -> None:
+        if self._chunk_messages == 0:
+            return
+        raw = b"".join(self._parts)
+        data = self._zstd.compress(raw)
+        chunk = Chunk(compression="zstd", data=data, message_start_time=self._chunk_start,
+                      message_end_time=self._chunk_end, uncompressed_crc=zlib.crc32(raw),
+                      uncompressed_size=len(raw))
+        stream = self._stream
+        start = stream.tell()
+        rec = self._record(chunk)
+        stream.write(rec)
+        index_start = start + len(rec)
+        cids = np.concatenate([b[0] for b in self._batches])
+        times = np.concatenate([b[1] for b in self._batches])
+        offs = np.concatenate([b[2] for b in self._batches])
+        offsets = {}
+        pieces = []
+        pos = index_start
+        # channels in the order of their first message in the chunk, entries in file order
+        _, first = np.unique(cids, return_index=True)
+        for cid in cids[np.sort(first)].tolist():
+            sel = cids == cid
+            entries = np.empty((int(sel.sum()), 2), dtype="<u8")
+            entries[:, 0] = times[sel]
+            entries[:, 1] = offs[sel]
+            counts = self._counts
+            counts[cid] = counts.get(cid, 0) + len(entries)
+            offsets[cid] = pos
+            n = 16 * len(entries)
+            pieces.append(_INDEX_HEAD.pack(Opcode.MESSAGE_INDEX, 6 + n, cid, n))
+            pieces.append(entries.tobytes())
+            pos += _INDEX_HEAD.size + n
+        stream.write(b"".join(pieces))
+        self._chunk_indexes.append(ChunkIndex(
+            message_start_time=self._chunk_start, message_end_time=self._chunk_end,
+            chunk_start_offset=start, chunk_length=len(rec), message_index_offsets=offsets,
+            message_index_length=pos - index_start, compression="zstd",
+            compressed_size=len(data), uncompressed_size=len(raw)))
+        self._new_chunk()
+
+    def flush(self) -> None:
+        """End the chunk in progress and hand everything written to the operating system."""
+        self._end_chunk()
+        self._stream.flush()
+
+    def finish(self) -> None:
+        """End the last chunk and write the data end, the summary and the footer."""
+        self._end_chunk()
+        stream = self._stream
+        stream.write(self._record(DataEnd(0)))
+        summary_start = stream.tell()
+        groups: list[tuple[int, list]] = [
+            (Opcode.SCHEMA, list(self._schemas.values())),
+            (Opcode.CHANNEL, list(self._channels.values())),
+            (Opcode.STATISTICS, [Statistics(
+                attachment_count=self._attachment_count, channel_count=len(self._channels),
+                channel_message_counts=dict(self._counts), chunk_count=len(self._chunk_indexes),
+                message_count=self._message_count, metadata_count=self._metadata_count,
+                message_start_time=self._start_time if self._message_count else 0,
+                message_end_time=self._end_time, schema_count=len(self._schemas))]),
+            (Opcode.CHUNK_INDEX, self._chunk_indexes),
+            (Opcode.ATTACHMENT_INDEX, self._attachment_indexes),
+            (Opcode.METADATA_INDEX, self._metadata_indexes),
+        ]
+        summary = bytearray()
+        offsets = []
+        for opcode, records in groups:
+            start = len(summary)
+            for r in records:
+                summary += self._record(r)
+            offsets.append(SummaryOffset(group_opcode=opcode, group_start=summary_start + start,
+                                         group_length=len(summary) - start))
+        offset_start = summary_start + len(summary)
+        for o in offsets:
+            summary += self._record(o)
+        crc = zlib.crc32(summary)
+        crc = zlib.crc32(_FOOTER_HEAD.pack(Opcode.FOOTER, 20, summary_start, offset_start), crc)
+        stream.write(bytes(summary))
+        stream.write(self._record(Footer(summary_start=summary_start,
+                                         summary_offset_start=offset_start, summary_crc=crc)))
+        stream.write(MAGIC)
+
+
 class McapSink:
     """Sink writing a flight to an MCAP file.
 
@@ -281,11 +552,13 @@ class McapSink:
             raise FlightLogError(f"cannot write the flight log {self.path}: "
                                  f"{exc.strerror or exc}") from None
         self._use_orjson = use_orjson
-        self._writer: Writer | None = None
+        self._writer: ChunkedWriter | None = None
         self._closed = False
         self._step_ids: list[tuple[int, RowEncoder, str]] = []
         self._tuner_ids: dict[str, tuple[int, RowEncoder]] = {}
         self._event_id = 0
+        self._step_template: bytes | None = None  # the messages of one row, with orjson
+        self._batch_templates: dict[int, bytes] = {}
         self._pending: list[tuple[int, int, bytes]] = []  # (log_time_ns, channel_id, data)
         self.steps_written = 0
         self.encode_s = 0.0  # time spent in flush(), s (for cost reports)
@@ -298,7 +571,7 @@ class McapSink:
         """Start the file: header, schemas, channels, metadata and the scenario attachment."""
         if self._closed:
             raise RuntimeError("the flight log is closed")
-        w = Writer(self._fh, chunk_size=CHUNK_SIZE_CAP, compression=CompressionType.ZSTD)
+        w = ChunkedWriter(self._fh, chunk_size=CHUNK_SIZE_CAP)
         w.start(profile=PROFILE, library=f"gtm-adaptive {__version__}")
         self._writer = w
         for spec in STEP_CHANNELS:
@@ -306,6 +579,9 @@ class McapSink:
             cid = w.register_channel(spec.topic, "json", sid)
             self._step_ids.append((cid, RowEncoder(spec.fields, use_orjson=self._use_orjson),
                                    spec.topic))
+        encoders = [enc for _, enc, _ in self._step_ids]
+        if all(enc.use_orjson for enc in encoders):
+            self._step_template = b"\n".join(enc.template for enc in encoders)
         for axis in tuned_axes:
             spec = tuner_spec(axis)
             sid = w.register_schema(spec.topic, "jsonschema", json_schema(spec))
@@ -402,39 +678,62 @@ class McapSink:
         bounds = [start, *sorted({int(e) for e in edges if start < e < stop}), stop]
         return list(itertools.pairwise(bounds))
 
-    def _write_rows(self, data: FlightData, start: int, stop: int) -> None:
-        w = self._writer
-        add = w.add_message
+    def _encode_steps(self, data: FlightData, start: int, stop: int) -> list[bytes]:
+        """The step messages of rows ``[start, stop)``, row after row, in channel order."""
         tcol = data.t[start:stop, None]
-        per_channel = []
-        for cid, enc, topic in self._step_ids:
-            block = np.concatenate((tcol, data.arrays[topic][start:stop]), axis=1)
-            per_channel.append((cid, enc.encode(block)))
-        ns = np.rint(data.t[start:stop] * 1e9).astype(np.int64).tolist()
+        if self._step_template is not None:
+            # every number of the batch in one orjson call, into one template of the batch
+            block = np.concatenate([x for _, _, topic in self._step_ids
+                                    for x in (tcol, data.arrays[topic][start:stop])], axis=1)
+            raw = orjson.dumps(block.ravel(), option=orjson.OPT_SERIALIZE_NUMPY)
+            m = stop - start
+            template = self._batch_templates.get(m)
+            if template is None:
+                template = self._batch_templates[m] = b"\n".join([self._step_template] * m)
+            return (template % tuple(raw[1:-1].split(b","))).split(b"\n")
+        per_channel = [enc.encode(np.concatenate((tcol, data.arrays[topic][start:stop]), axis=1))
+                       for _, enc, topic in self._step_ids]
+        return list(itertools.chain.from_iterable(zip(*per_channel)))
+
+    def _write_rows(self, data: FlightData, start: int, stop: int) -> None:
+        msgs = self._encode_steps(data, start, stop)
+        ns_array = np.rint(data.t[start:stop] * 1e9).astype(np.int64)
+        ns = ns_array.tolist()
         t_last = ns[-1]
         # windows and events up to the last row go in time order between the step messages
         due = [p for p in self._pending if p[0] <= t_last]
         if due:
             self._pending = [p for p in self._pending if p[0] > t_last]
             due.sort(key=lambda p: p[0])
-        j = 0
-        for k, n in enumerate(ns):
-            while j < len(due) and due[j][0] < n:
-                pn, pc, pd = due[j]
-                add(pc, pn, pd, pn)
-                j += 1
-            seq = start + k
-            for cid, msgs in per_channel:
-                add(cid, n, msgs[k], n, seq)
-        for pn, pc, pd in due[j:]:
-            add(pc, pn, pd, pn)
+        ids = [cid for cid, _, _ in self._step_ids]
+        k = len(ids)
+        m = stop - start
+        if not due:  # every step's messages, channel after channel
+            times = np.repeat(ns_array, k)
+            self._writer.add_messages(ids * m, times, msgs, times,
+                                      np.repeat(np.arange(start, stop), k))
+        else:
+            rows = []
+            add = rows.append
+            j = 0
+            for i, n in enumerate(ns):
+                while j < len(due) and due[j][0] < n:
+                    pn, pc, pd = due[j]
+                    add((pc, pn, pd, pn, 0))
+                    j += 1
+                for c, cid in enumerate(ids):
+                    add((cid, n, msgs[i * k + c], n, start + i))
+            for pn, pc, pd in due[j:]:
+                add((pc, pn, pd, pn, 0))
+            self._writer.add_messages(*map(list, zip(*rows)))
         self.steps_written = max(self.steps_written, stop)
 
     def _write_pending(self) -> None:
         if not self._pending:
             return
-        for pn, pc, pd in sorted(self._pending, key=lambda p: p[0]):
-            self._writer.add_message(pc, pn, pd, pn)
+        rows = sorted(self._pending, key=lambda p: p[0])
+        self._writer.add_messages([p[1] for p in rows], [p[0] for p in rows],
+                                  [p[2] for p in rows], [p[0] for p in rows], [0] * len(rows))
         self._pending = []
 
 

@@ -210,7 +210,7 @@ class RerunSink:
         self._marked: dict[str, tuple[float, float]] = {}
         self._tuned: tuple[str, ...] = ()
         self._target_pm: float | None = None
-        self._window_t: list[float] = []
+        self._windows: list[tuple[str, float, float, float, float]] = []  # held, not yet sent
         self._closed = False
         self._data: FlightData | None = None
         self.send_s = 0.0  # wall time spent sending, s (for cost reports)
@@ -256,21 +256,36 @@ class RerunSink:
             self._send(data)
 
     def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
-        """Plot one tuner window: alpha0, phase margin (with the target), delay margin."""
+        """Plot one tuner window: alpha0, phase margin (with the target), delay margin.
+
+        Windows are held and go out as columns with the next send of rows (or at close).
+        """
+        self._windows.append((axis, float(t_s), float(record["alpha0"]),
+                              float(record["pm_est_deg"]), float(record["tdm_est_s"])))
+
+    def _send_windows(self) -> None:
+        """Send the held windows, one column per plot entity."""
+        if not self._windows:
+            return
         rr, rec = self._rr, self.rec
         t0 = time.perf_counter()
-        rec.set_time(bp.TIMELINE, duration=float(t_s))
-        rec.log(f"{bp.ALPHA0_PLOT}/{axis}", rr.Scalars(float(record["alpha0"])))
-        rec.log(f"{bp.PM_PLOT}/{axis}", rr.Scalars(float(record["pm_est_deg"])))
-        rec.log(f"{bp.TDM_PLOT}/{axis}", rr.Scalars(float(record["tdm_est_s"])))
+        held, self._windows = self._windows, []
+        times_all = [w[1] for w in held]
+        for axis in dict.fromkeys(w[0] for w in held):
+            rows = [w for w in held if w[0] == axis]
+            times = [rr.TimeColumn(bp.TIMELINE, duration=[w[1] for w in rows])]
+            for plot, col in ((bp.ALPHA0_PLOT, 2), (bp.PM_PLOT, 3), (bp.TDM_PLOT, 4)):
+                vals = np.array([w[col] for w in rows])
+                rec.send_columns(f"{plot}/{axis}", indexes=times,
+                                 columns=rr.Scalars.columns(scalars=vals))
+                if plot == bp.PM_PLOT and self._target_pm is not None:
+                    vals = np.append(vals, float(self._target_pm))
+                self._grow(plot, vals)
         if self._target_pm is not None:
-            rec.log(f"{bp.PM_PLOT}/target", rr.Scalars(float(self._target_pm)))
-        for plot, key in ((bp.ALPHA0_PLOT, "alpha0"), (bp.PM_PLOT, "pm_est_deg"),
-                          (bp.TDM_PLOT, "tdm_est_s")):
-            vals = [float(record[key])]
-            if plot == bp.PM_PLOT and self._target_pm is not None:
-                vals.append(float(self._target_pm))
-            self._grow(plot, np.array(vals))
+            rec.send_columns(f"{bp.PM_PLOT}/target",
+                             indexes=[rr.TimeColumn(bp.TIMELINE, duration=times_all)],
+                             columns=rr.Scalars.columns(
+                                 scalars=np.full(len(times_all), float(self._target_pm))))
         self._mark_damage()
         self.send_s += time.perf_counter() - t0
 
@@ -295,6 +310,7 @@ class RerunSink:
         try:
             if self._data is not None:
                 self._send(self._data)
+            self._send_windows()
             if status is not None:
                 t_end = status.get("t_end_s")
                 if isinstance(t_end, (int, float)) and math.isfinite(float(t_end)):
@@ -311,6 +327,7 @@ class RerunSink:
 
     def _send(self, data: FlightData) -> None:
         self._data = data
+        self._send_windows()
         a, b = self._sent, self._flushed
         if b <= a:
             return

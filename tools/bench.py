@@ -1,0 +1,245 @@
+"""Benchmark of the flight loop against bare JSBSim, in one run on one machine.
+
+Measures, on the same aircraft, step and damaged scenario (``damaged_metrics_driven.toml``):
+
+(a) bare JSBSim: ``fdm.run()`` plus reading every property the sensors read and writing the
+    three commands the actuators write, through held property nodes (the commands written are
+    the ones the closed loop sent, so the aircraft flies the same flight);
+(b) the closed loop: sensors, flight-control computer with the metrics tuner, transport delay,
+    actuators, no sinks;
+(c) (b) with the MCAP flight log (to a temporary file);
+(d) (c) with a Rerun recording to a temporary ``.rrd`` file;
+(e) one delay-margin search (:func:`gtm_adaptive.delay_margin.search`), wall time.
+
+Only the stepping is timed (loading and trimming the aircraft are not); a flight's time includes
+closing its sinks. Repetitions of (a)-(d) are interleaved, so that a slow spell of a shared
+machine hits every measure alike, and the median of each is reported. The FCC's own cost is
+timed by stepping a fresh :class:`~gtm_adaptive.fcc.computer.FlightControlComputer` over the
+sensed signals of the closed-loop flight.
+
+Usage::
+
+    python tools/bench.py            # 60 s flights, 5 repetitions
+    python tools/bench.py --quick    # a short smoke run
+    python tools/bench.py --json     # one JSON object
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from gtm_adaptive.actuators import COMMANDS
+from gtm_adaptive.fcc.computer import FlightControlComputer
+from gtm_adaptive.flight import DELAYED, Flight
+from gtm_adaptive.flightdata import AIRCRAFT, FCC
+from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.scenario import load_scenario
+from gtm_adaptive.sensors import PROPERTIES, SIGMA_INDEX
+
+SCENARIO = "damaged_metrics_driven.toml"
+MEASURES = ("bare", "closed_loop", "mcap", "rerun")
+
+
+def machine() -> dict[str, object]:
+    """CPU model, cores and the versions that set the speed."""
+    import jsbsim
+
+    cpu = platform.processor() or "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "numpy": np.__version__, "jsbsim": getattr(jsbsim, "__version__", "unknown"),
+            "platform": platform.platform()}
+
+
+def fly(scenario, sinks=()) -> tuple[float, Flight]:
+    """Wall time (s) of stepping one flight to its end (sinks closed), and the flight."""
+    flight = Flight(scenario, sinks=list(sinks))
+    flight.reset()
+    step = flight.step
+    t0 = time.perf_counter()
+    while step().status == "running":
+        pass
+    return time.perf_counter() - t0, flight
+
+
+def bare(scenario, commands_norm: list[tuple[float, float, float]]) -> float:
+    """Wall time (s) of the same flight in JSBSim alone: run, read the sensed properties, write
+    the recorded commands."""
+    flight = Flight(scenario)
+    flight.reset()  # the same aircraft, damage and trim
+    fdm = flight.fdm
+    pm = fdm.get_property_manager()
+    getters = [pm.get_node(p, False).get_double_value for p in PROPERTIES.values()]
+    setters = [pm.get_node(c, False).set_double_value for c in COMMANDS]
+    row = [0.0] * len(getters)
+    run = fdm.run
+    sa, se, sr = setters
+    t0 = time.perf_counter()
+    for ca, ce, cr in commands_norm:
+        for i, get in enumerate(getters):
+            row[i] = get()
+        sa(ca)
+        se(ce)
+        sr(cr)
+        run()
+    return time.perf_counter() - t0
+
+
+def fcc_alone(flight: Flight, reps: int = 3) -> float:
+    """Median wall time (s) per step of the FCC alone (:meth:`FlightControlComputer.compute`,
+    as the flight calls it) over the sensed signals of ``flight``."""
+    data = flight.data
+    n = data.n
+    ac = data.arrays[AIRCRAFT.topic][:n]
+    omegas = [tuple(r) for r in ac[:, 0:3].tolist()]
+    sigmas = [tuple(r) for r in ac[:, list(SIGMA_INDEX)].tolist()]
+    commands = [tuple(c) for c in flight.commands[:n].tolist()]
+    times = []
+    for _ in range(reps):
+        fcc = FlightControlComputer(flight.params, flight.model, flight.actuators.delta_max)
+        compute = fcc.compute
+        t0 = time.perf_counter()
+        for c, o, s in zip(commands, omegas, sigmas):
+            compute(c, o, s)
+        times.append((time.perf_counter() - t0) / n)
+    return statistics.median(times)
+
+
+def delay_margin_wall(scenario) -> tuple[float, float]:
+    """Wall time (s) of one delay-margin search and the tolerated delay (s) it found."""
+    from gtm_adaptive.delay_margin import search
+
+    t0 = time.perf_counter()
+    result = search(scenario, resolution_s=0.005)
+    return time.perf_counter() - t0, result.tolerated_delay_s
+
+
+def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, object]:
+    path = scenarios_dir() / SCENARIO
+    scenario = load_scenario(path, overrides=(f"duration_s={duration_s!r}",))
+    rate = scenario.rate_hz
+    # the closed loop once, for warm-up and for the commands the bare run replays
+    _, ref = fly(scenario)
+    steps = ref.data.n
+    if ref.status.status != "completed":
+        raise SystemExit(f"the benchmark flight did not complete: {ref.status.as_dict()}")
+    inv = 1.0 / ref.actuators.delta_max
+    commands_norm = [tuple(float(x) for x in np.clip(d * inv, -1.0, 1.0))
+                     for d in ref.data.arrays[FCC.topic][: steps - 1, DELAYED]]
+    bare_steps = len(commands_norm)
+    from gtm_adaptive.flightlog import McapSink
+    from gtm_adaptive.viewer import RerunSink
+
+    times: dict[str, list[float]] = {m: [] for m in MEASURES}
+    with tempfile.TemporaryDirectory(prefix="gtm-bench-") as tmp:
+        for rep in range(reps):
+            times["bare"].append(bare(scenario, commands_norm) / bare_steps)
+            times["closed_loop"].append(fly(scenario)[0] / steps)
+            mcap = McapSink(Path(tmp) / f"bench-{rep}.mcap")
+            times["mcap"].append(fly(scenario, [mcap])[0] / steps)
+            mcap = McapSink(Path(tmp) / f"bench-{rep}-rr.mcap")
+            rrd = RerunSink("save", Path(tmp) / f"bench-{rep}.rrd")
+            times["rerun"].append(fly(scenario, [mcap, rrd])[0] / steps)
+            print(f"  repetition {rep + 1}/{reps}: "
+                + ", ".join(f"{m} {1e6 * times[m][-1]:.1f} us" for m in MEASURES),
+                file=sys.stderr)
+    per_step = {m: statistics.median(v) for m, v in times.items()}
+    fcc_s = fcc_alone(ref)
+    out: dict[str, object] = {
+        "scenario": SCENARIO, "duration_s": duration_s, "rate_hz": rate, "steps": steps,
+        "repetitions": reps,
+    }
+    for m in MEASURES:
+        out[f"{m}_steps_per_s"] = 1.0 / per_step[m]
+        out[f"{m}_us_per_step"] = 1e6 * per_step[m]
+        out[f"{m}_x_real_time"] = 1.0 / (per_step[m] * rate)
+    out["closed_loop_over_bare"] = per_step["bare"] / per_step["closed_loop"]
+    out["mcap_over_bare"] = per_step["bare"] / per_step["mcap"]
+    out["rerun_over_bare"] = per_step["bare"] / per_step["rerun"]
+    out["rerun_over_mcap"] = per_step["mcap"] / per_step["rerun"]
+    out["fcc_us_per_step"] = 1e6 * fcc_s
+    out["loop_minus_bare_us_per_step"] = 1e6 * (per_step["closed_loop"] - per_step["bare"])
+    out["mcap_cost_us_per_step"] = 1e6 * (per_step["mcap"] - per_step["closed_loop"])
+    out["rerun_cost_us_per_step"] = 1e6 * (per_step["rerun"] - per_step["mcap"])
+    out["delay_margin_wall_s"] = None
+    out["delay_margin_tolerated_s"] = None
+    if with_delay_margin:
+        dm_scenario = load_scenario(path)  # the scenario's own flight length
+        out["delay_margin_duration_s"] = dm_scenario.duration_s
+        wall, tolerated = delay_margin_wall(dm_scenario)
+        out["delay_margin_wall_s"] = wall
+        out["delay_margin_tolerated_s"] = tolerated
+    out["targets"] = {
+        "mcap_over_bare >= 0.33": out["mcap_over_bare"] >= 0.33,
+        "mcap_x_real_time >= 250": out["mcap_x_real_time"] >= 250.0,
+        "rerun_over_mcap >= 0.80": out["rerun_over_mcap"] >= 0.80,
+    }
+    out["machine"] = machine()
+    return out
+
+
+def table(r: dict[str, object]) -> str:
+    labels = {"bare": "(a) bare JSBSim", "closed_loop": "(b) closed loop (FCC + tuner)",
+              "mcap": "(c) (b) + MCAP log", "rerun": "(d) (c) + Rerun .rrd"}
+    lines = [(f"{r['scenario']}, {r['duration_s']:g} s at {r['rate_hz']:g} Hz "
+              f"({r['steps']} steps), median of {r['repetitions']}"),
+             f"{'measure':32s} {'steps/s':>9s} {'us/step':>8s} {'x real time':>12s} {'vs (a)':>7s}"]
+    for m in MEASURES:
+        ratio = r["bare_steps_per_s"] and r[f"{m}_steps_per_s"] / r["bare_steps_per_s"]
+        lines.append(f"{labels[m]:32s} {r[f'{m}_steps_per_s']:9.0f} {r[f'{m}_us_per_step']:8.1f} "
+                     f"{r[f'{m}_x_real_time']:12.0f} {ratio:7.2f}")
+    lines.append(f"FCC alone: {r['fcc_us_per_step']:.1f} us/step; closed loop minus bare: "
+                 f"{r['loop_minus_bare_us_per_step']:.1f} us/step; MCAP: "
+                 f"{r['mcap_cost_us_per_step']:.1f} us/step; Rerun: "
+                 f"{r['rerun_cost_us_per_step']:.1f} us/step; (d)/(c) = "
+                 f"{r['rerun_over_mcap']:.2f}")
+    if r["delay_margin_wall_s"] is not None:
+        lines.append(f"(e) delay-margin search ({r['delay_margin_duration_s']:g} s flights, "
+                     f"resolution 0.005 s): {r['delay_margin_wall_s']:.1f} s wall, tolerated "
+                     f"{r['delay_margin_tolerated_s']:.4f} s")
+    lines.append("targets: " + ", ".join(f"{k}: {'yes' if v else 'NO'}"
+                                         for k, v in r["targets"].items()))
+    m = r["machine"]
+    lines.append(f"machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}, numpy "
+                 f"{m['numpy']}, JSBSim {m['jsbsim']}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--quick", action="store_true",
+                   help="smoke run: 10 s flights, 2 repetitions")
+    p.add_argument("--duration", type=float, default=None, help="flight length, s (default 60)")
+    p.add_argument("--reps", type=int, default=None, help="repetitions (default 5)")
+    p.add_argument("--no-delay-margin", action="store_true", help="skip (e)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    args = p.parse_args(argv)
+    duration = args.duration or (10.0 if args.quick else 60.0)
+    reps = args.reps or (2 if args.quick else 5)
+    r = run(duration, reps, not args.no_delay_margin)
+    if args.json:
+        json.dump(r, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+    else:
+        print(table(r))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -108,6 +108,23 @@ def test_sigterm_mid_flight_finalises_the_log(tmp_path):
     assert "interrupted" in [k for _, k, _ in rec.events]
 
 
+def test_hard_kill_keeps_every_whole_chunk(tmp_path):
+    log = tmp_path / "kill.mcap"
+    proc = subprocess.Popen([str(BIN / "gtm-adaptive"), "fly", DAMAGED, "--realtime", "4",
+                             "--mcap", str(log), "--quiet"], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    time.sleep(3.0)
+    proc.kill()
+    proc.wait(timeout=30)
+    rec = read_flight(log)
+    assert rec.status is None and rec.warnings
+    # about 8 s of flight had been flown; at most the unfinished half-second batch is lost
+    t_last = rec.data.t[rec.data.n - 1]
+    assert t_last > 2.0
+    assert rec.data.n % 60 == 0  # whole batches of 0.5 s at 120 Hz
+    assert np.all(np.isfinite(rec.data.arrays["/fcc"][: rec.data.n]))
+
+
 def test_rerun_files_pass_rerun_checks(tmp_path):
     env = dict(os.environ, XDG_CONFIG_HOME=str(tmp_path / "config"))
     rrd, log, rrd2 = tmp_path / "live.rrd", tmp_path / "f.mcap", tmp_path / "replay.rrd"

@@ -108,3 +108,21 @@ def test_scenario_gains_and_target_are_used(capsys):
     # flags override the scenario
     out = run_json(capsys, path, "--kp", "4.0")
     assert out["gains"]["kp"] == 4.0 and out["gains"]["ki"] == pytest.approx(blsa.pi_gains(2.5)[1])
+
+
+def test_off_nominal_margins_side_by_side(capsys):
+    """Eq 29 with JSBSim's damaged linearization: beside G*, close to it for pitch."""
+    from gtm_adaptive.cli import main
+
+    assert main(["margins", "--off-nominal", "--json", "--gammas", "100,1000"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    plant = out["off_nominal_plant"]
+    # the damage changes pitch damping and elevator power by well under 5 %
+    assert plant["a_true"] != plant["a_nom"] and abs(plant["b_true"] / plant["b_nom"] - 1) < 0.05
+    for row in out["rows"]:
+        assert row["pm_offnominal_deg"] != row["pm_deg"]
+        assert abs(row["pm_offnominal_deg"] - row["pm_deg"]) < 1.0
+    assert main(["margins", "--off-nominal", "--axis", "p", "--json", "--gammas", "100"]) == 0
+    roll = json.loads(capsys.readouterr().out)["rows"][0]
+    # roll loses damping and aileron power with the wing tip: eq 29 differs from G* there
+    assert roll["pm_offnominal_deg"] < roll["pm_deg"] - 0.5

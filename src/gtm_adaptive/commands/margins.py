@@ -63,6 +63,10 @@ def add_parser(subparsers) -> None:
                    help=f"target phase margin to solve for (default {DEFAULT_TARGET_PM_DEG:g} "
                         "deg, or the scenario's tuner.target_pm_deg)")
     p.add_argument("--plot", metavar="FILE.png", help="draw Figs 2 and 4 into this PNG file")
+    p.add_argument("--off-nominal", action="store_true",
+                   help="add the margins of the off-nominal open loop (eq 29) of the damaged "
+                        "aircraft, from JSBSim's linearizations of the damaged and undamaged "
+                        "aircraft at the scenario's trim (or the design point)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
@@ -166,6 +170,7 @@ def run(args) -> int:
             where = "--target-pm"
         raise blsa.UnreachableMarginError(f"{where}: {exc}") from None
     rows = blsa.margins_table(kp, ki, p12, p22, grid, alpha0=alpha0)
+    plants = _off_nominal(args, rows, g) if args.off_nominal else None
     if args.plot:
         _plot(Path(args.plot), g, alpha0 if alpha0 is not None else DEFAULT_ALPHA0, limit,
               target)
@@ -189,15 +194,39 @@ def run(args) -> int:
                 "gamma": None if alpha0 is None else target.gamma_alpha0 / alpha0,
             },
             "rows": rows,
+            "off_nominal_plant": plants,
             "plot": args.plot,
         }
         print_json(out)
         return 0
-    _print_text(g, alpha0, limit, target, rows, args.plot)
+    _print_text(g, alpha0, limit, target, rows, args.plot, plants)
     return 0
 
 
-def _print_text(g, alpha0, limit, target, rows, plot) -> None:
+def _off_nominal(args, rows: list[dict], g: dict) -> dict:
+    """Add eq 29's margins, with the damaged aircraft's own linearization, to every row."""
+    from gtm_adaptive.plant import FlightCondition, linearize
+
+    if args.scenario:
+        from gtm_adaptive.scenario import load_scenario
+
+        tr = load_scenario(args.scenario, overrides=args.overrides).trim
+        cond = FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas)
+    else:
+        cond = FlightCondition()
+    j = AXES.index(g["axis"])
+    nominal, damaged = linearize(cond), linearize(cond, damaged=True)
+    plant = {"a_true": float(damaged.A1[j, j]), "b_true": float(damaged.B[j, j]),
+             "a_nom": float(nominal.A1[j, j]), "b_nom": float(nominal.B[j, j])}
+    for r in rows:
+        m = blsa.offnominal_margins(g["kp"], g["ki"], r["gamma_alpha0"], g["p12"], g["p22"],
+                                    **plant)
+        r["pm_offnominal_deg"] = m.pm_deg
+        r["tdm_offnominal_s"] = m.tdm_s
+    return plant
+
+
+def _print_text(g, alpha0, limit, target, rows, plot, plants=None) -> None:
     axis = g["axis"]
     print(f"BLSA margins of the ideal open loop G*(s) (eq 30), {AXIS_NAMES[axis]} axis ({axis})")
     src = f" from {g['scenario']}" if g["scenario"] else ""
@@ -213,20 +242,30 @@ def _print_text(g, alpha0, limit, target, rows, plot) -> None:
         line += f"; Gamma = {target.gamma_alpha0 / alpha0:.4g} at alpha0 = {alpha0:g}"
     print(line)
     print()
+    if plants:
+        print(f"  off-nominal loop (eq 29), damaged aircraft: a = {plants['a_true']:.4g} 1/s, "
+              f"b = {plants['b_true']:.4g}; nominal a* = {plants['a_nom']:.4g} 1/s, "
+              f"b* = {plants['b_nom']:.4g} (rad/s^2 per rad)")
+    extra_h = f" {'PM eq 29':>9} {'TDM eq 29':>9}" if plants else ""
+    extra_u = f" {'(deg)':>9} {'(s)':>9}" if plants else ""
+
+    def extra(r) -> str:
+        return f" {r['pm_offnominal_deg']:9.2f} {r['tdm_offnominal_s']:9.4f}" if plants else ""
+
     if alpha0 is not None:
         print(f"  Fig 2 at alpha0 = {alpha0:g}")
         print(f"  {'Gamma':>10} {'Gamma*alpha0':>13} {'phase margin':>13} {'w_g':>9} "
-              f"{'TDM':>8}")
-        print(f"  {'':>10} {'':>13} {'(deg)':>13} {'(rad/s)':>9} {'(s)':>8}")
+              f"{'TDM':>8}{extra_h}")
+        print(f"  {'':>10} {'':>13} {'(deg)':>13} {'(rad/s)':>9} {'(s)':>8}{extra_u}")
         for r in rows:
             print(f"  {r['gamma']:10.4g} {r['gamma_alpha0']:13.4g} {r['pm_deg']:13.2f} "
-                  f"{r['wg_rad_s']:9.3f} {r['tdm_s']:8.4f}")
+                  f"{r['wg_rad_s']:9.3f} {r['tdm_s']:8.4f}{extra(r)}")
     else:
-        print(f"  {'Gamma*alpha0':>13} {'phase margin':>13} {'w_g':>9} {'TDM':>8}")
-        print(f"  {'':>13} {'(deg)':>13} {'(rad/s)':>9} {'(s)':>8}")
+        print(f"  {'Gamma*alpha0':>13} {'phase margin':>13} {'w_g':>9} {'TDM':>8}{extra_h}")
+        print(f"  {'':>13} {'(deg)':>13} {'(rad/s)':>9} {'(s)':>8}{extra_u}")
         for r in rows:
             print(f"  {r['gamma_alpha0']:13.4g} {r['pm_deg']:13.2f} {r['wg_rad_s']:9.3f} "
-                  f"{r['tdm_s']:8.4f}")
+                  f"{r['tdm_s']:8.4f}{extra(r)}")
     if plot:
         print(f"\n  plot: {plot}")
 

@@ -987,15 +987,18 @@ def _differences(v) -> str:
         "factor does not."),
         ("- **The roll axis** shares the one scalar Γ (eq 10, `tuner.apply_to = \"all\"`). With "
         "its faster PI (ω_n = 3.5 rad/s) its own estimate at the adjusted Γα₀ is "
-        f"{v['roll_tdm']:.3f} s, next to the pitch estimate: the adjusted flight's first "
-        "unstable delay is a roll-dominated oscillation, consistent with both estimates."),
+        f"{v['roll_tdm']:.3f} s, next to the pitch estimate, and the adjusted flight's first "
+        "unstable delay shows its largest error in roll. Roll is not what sets the limit, "
+        "though: with the roll PI designed at 2.0 or 2.5 rad/s instead, the search gives the "
+        "same tolerated delay (`--set 'controller.pi_omega_n_rad_s=[2.5, 2.5, 2.5]'`), so the "
+        "limit is that of the pitch loop the tuner analyses."),
         "- **Stable is not benign for the fixed gain.** The criterion asks only that the error "
         "settles by the end of the flight. The largest 1 s RMS tracking error (deg/s, all axes) "
         "of the flights: " + ", ".join(f"{k} {val:.2f}" for k, val in v["transient"].items())
         + ". At its tolerated delay the fixed-gain flight rides through a large oscillation "
         "before it settles; a criterion that also bounded the transient would give the fixed "
-        "gain less delay and raise the ratio. The project keeps the criterion above (stated "
-        "before the results were known) and reports this instead.",
+        "gain less delay and raise the ratio. The project keeps the criterion above, which "
+        "follows the paper's Fig 13 (settling against growth), and reports this instead.",
         ("- **Actuators**: the paper's loop has none. The shipped paper scenarios use fast "
         "actuators without rate limits; with the aircraft's transport actuators (20 rad/s lag, "
         "40–60 deg/s rate limits) the high-gain fixed case loses nearly all its delay margin "

@@ -107,13 +107,13 @@ class Margins:
 # gains and the Lyapunov matrix
 
 
-def _positive(name: str, value: float) -> float:
+def _positive(name: str, value: float, error: type[UserError] = UserError) -> float:
     try:
         v = float(value)
     except (TypeError, ValueError):
-        raise UserError(f"{name} must be a positive number, got {value!r}") from None
+        raise error(f"{name} must be a positive number, got {value!r}") from None
     if not (math.isfinite(v) and v > 0.0):
-        raise UserError(f"{name} must be a positive finite number, got {value!r}")
+        raise error(f"{name} must be a positive finite number, got {value!r}")
     return v
 
 

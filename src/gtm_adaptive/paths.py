@@ -6,6 +6,7 @@ an editable install or a plain checkout uses the folders at the top of the repos
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 _PACKAGE = Path(__file__).resolve().parent
@@ -41,3 +42,30 @@ def aircraft_dir() -> Path:
 def scenarios_dir() -> Path:
     """The project's ``scenarios/`` folder (shipped scenario files)."""
     return _data_dir("scenarios")
+
+
+def check_writable(path: Path, what: str, error: type[Exception]) -> None:
+    """Refuse, before any work, an output path that cannot be written.
+
+    Missing parent folders are created.
+
+    Parameters
+    ----------
+    path : Path
+        The file to be written.
+    what : str
+        What it is, for the message ("the flight log").
+    error : exception class
+        Raised with a message naming the path and why.
+    """
+    if path.is_dir():
+        raise error(f"cannot write {what} {path}: it is a directory")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise error(f"cannot write {what} {path}: cannot create its folder {path.parent} "
+                    f"({exc.strerror or exc})") from None
+    if not os.access(path.parent, os.W_OK | os.X_OK):
+        raise error(f"cannot write {what} {path}: permission denied on {path.parent}")
+    if path.exists() and not os.access(path, os.W_OK):
+        raise error(f"cannot write {what} {path}: permission denied")

@@ -25,6 +25,27 @@ def load_scenario_arg(args):
     return load_scenario(path, overrides=args.overrides)
 
 
+def output_folder(folder, flag: str):
+    """Create an output folder now, so that a bad path fails before any flight is flown."""
+    import os
+    from pathlib import Path
+
+    from gtm_adaptive.errors import UserError
+
+    out = Path(folder)
+    if out.exists() and not out.is_dir():
+        raise UserError(f"{flag} {out}: exists and is not a folder; allowed: a folder (created "
+                        "if missing)")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{flag} {out}: cannot create the folder: {exc.strerror or exc}") \
+            from None
+    if not os.access(out, os.W_OK):
+        raise UserError(f"{flag} {out}: the folder is not writable")
+    return out
+
+
 def print_json(obj) -> None:
     json.dump(obj, sys.stdout, indent=2, allow_nan=False, default=float)
     sys.stdout.write("\n")

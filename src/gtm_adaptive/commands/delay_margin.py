@@ -23,6 +23,7 @@ from gtm_adaptive.commands._common import (
     Progress,
     add_scenario_arguments,
     load_scenario_arg,
+    output_folder,
     print_json,
     sigterm_as_interrupt,
 )
@@ -82,14 +83,7 @@ def keep_folder(args, scenario) -> Path | None:
     if args.no_keep:
         return None
     folder = Path(args.keep) if args.keep else Path(scenario.outputs.directory) / "delay-margin"
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"--keep {folder}: cannot create the folder: {exc.strerror or exc}") \
-            from None
-    if not os.access(folder, os.W_OK):
-        raise UserError(f"--keep {folder}: the folder is not writable")
-    return folder
+    return output_folder(folder, "--keep")
 
 
 def _finite_or_none(value):

@@ -18,7 +18,7 @@ import sys
 import time
 from pathlib import Path
 
-from gtm_adaptive.commands._common import sigterm_as_interrupt
+from gtm_adaptive.commands._common import output_folder, sigterm_as_interrupt
 from gtm_adaptive.errors import UserError
 
 
@@ -41,18 +41,7 @@ def add_parser(sub) -> None:
 
 
 def _out_dir(text: str) -> Path:
-    out = Path(text)
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out}: exists and is not a folder; allowed: a folder (created "
-                        "if missing)")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"--out {out}: cannot create the folder: {exc.strerror or exc}") \
-            from None
-    if not os.access(out, os.W_OK):
-        raise UserError(f"--out {out}: the folder is not writable")
-    return out
+    return output_folder(text, "--out")
 
 
 def run(args) -> int:

@@ -135,13 +135,7 @@ def _check_window(window_steps: int) -> int:
 
 
 def _check_positive(field: str, value: float) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ScenarioError(f"{field} must be a positive number, got {value!r}") from None
-    if not (math.isfinite(v) and v > 0.0):
-        raise ScenarioError(f"{field} must be a positive finite number, got {value!r}")
-    return v
+    return blsa._positive(field, value, ScenarioError)
 
 
 class _WindowedGain:

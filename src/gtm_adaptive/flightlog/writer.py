@@ -66,7 +66,7 @@ from mcap.records import (
     SummaryOffset,
 )
 
-from gtm_adaptive import __version__
+from gtm_adaptive import __version__, paths
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, ChannelSpec, FlightData, tuner_spec
 
@@ -265,22 +265,8 @@ def channels_metadata(tuned_axes: Sequence[str]) -> dict[str, str]:
 
 
 def check_writable(path: Path) -> None:
-    """Refuse a log path that cannot be written (raises :class:`FlightLogError`).
-
-    Missing parent folders are created.
-    """
-    if path.is_dir():
-        raise FlightLogError(f"cannot write the flight log {path}: it is a directory")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise FlightLogError(f"cannot write the flight log {path}: cannot create its folder "
-                             f"{path.parent} ({exc.strerror or exc})") from None
-    if not os.access(path.parent, os.W_OK | os.X_OK):
-        raise FlightLogError(f"cannot write the flight log {path}: permission denied on "
-                             f"{path.parent}")
-    if path.exists() and not os.access(path, os.W_OK):
-        raise FlightLogError(f"cannot write the flight log {path}: permission denied")
+    """Refuse a log path that cannot be written (raises :class:`FlightLogError`)."""
+    paths.check_writable(path, "the flight log", FlightLogError)
 
 
 MAGIC = b"\x89MCAP0\r\n"

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gtm_adaptive import paths
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, TUNER_FIELDS, FlightData
 from gtm_adaptive.viewer import blueprint as bp
@@ -455,13 +456,5 @@ def _fmt(v: object) -> str:
 
 
 def _check_writable(path: Path) -> None:
-    if path.is_dir():
-        raise ViewerError(f"cannot write the Rerun recording {path}: it is a directory")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise ViewerError(f"cannot write the Rerun recording {path}: cannot create "
-                          f"{path.parent} ({exc.strerror or exc})") from None
-    if not os.access(path.parent, os.W_OK | os.X_OK) or (
-            path.exists() and not os.access(path, os.W_OK)):
-        raise ViewerError(f"cannot write the Rerun recording {path}: permission denied")
+    paths.check_writable(path, "the Rerun recording", ViewerError)
+

@@ -1,11 +1,18 @@
-"""MCAP flight log: round trip bit for bit, truncated files, foreign files, unwritable paths."""
+"""MCAP flight log: round trip bit for bit, truncated files, foreign files, unwritable paths, and
+the writer process of the background mode (same bytes as in-process, errors, signals, a flight
+process that dies)."""
 
 from __future__ import annotations
 
 import json
 import os
+import resource
+import signal
 import subprocess
 import sys
+import textwrap
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +22,8 @@ from mcap.writer import Writer
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, FlightData
 from gtm_adaptive.flightlog import PROFILE, FlightLogError, McapSink, read_flight
-from gtm_adaptive.flightlog.writer import RowEncoder
+from gtm_adaptive.flightlog.background import RING_ROWS
+from gtm_adaptive.flightlog.writer import MAGIC, RowEncoder
 
 RATE = 120.0
 N = 3001  # 25 s at 120 Hz
@@ -61,8 +69,9 @@ def windows_for(seed: int = 1) -> list[tuple[str, float, dict[str, float]]]:
 
 
 def write_flight(path: Path, data: FlightData, *, use_orjson: bool | None = None,
-                 close: bool = True) -> McapSink:
-    sink = McapSink(path, use_orjson=use_orjson)
+                 close: bool = True, background: bool = True) -> McapSink:
+    sink = McapSink(path, use_orjson=use_orjson, background=background)
+    assert sink.background == background
     sink.open(data, scenario_resolved=RESOLVED, scenario_name="synthetic",
               scenario_text=SCENARIO_TEXT, scenario_filename="scenarios/synthetic.toml",
               tuned_axes=["p", "q"], target_pm_deg=45.0)
@@ -230,9 +239,9 @@ def test_truncated_file_reads_whole_chunks(tmp_path: Path, log_path: Path,
 
 
 def test_unfinished_log_without_footer(tmp_path: Path, flight: FlightData) -> None:
-    """A writer killed after its last flush: every flushed row is on disk."""
+    """An in-process writer killed after its last flush: every flushed row is on disk."""
     path = tmp_path / "killed.mcap"
-    sink = write_flight(path, flight, close=False)
+    sink = write_flight(path, flight, close=False, background=False)
     snapshot = tmp_path / "snapshot.mcap"
     snapshot.write_bytes(path.read_bytes())  # what a hard kill would leave
     sink.close(STATUS)
@@ -245,7 +254,7 @@ def test_unfinished_log_without_footer(tmp_path: Path, flight: FlightData) -> No
 def test_rows_aligned_across_channels_when_cut_mid_channel(tmp_path: Path,
                                                            flight: FlightData) -> None:
     path = tmp_path / "uneven.mcap"
-    sink = McapSink(path)
+    sink = McapSink(path, background=False)
     sink.open(flight, scenario_resolved=RESOLVED, scenario_name="s", scenario_text="",
               scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
     sink.flush(flight, 0, 100)
@@ -351,3 +360,190 @@ def test_rerun_mcap_check_accepts_the_log(tmp_path: Path, log_path: Path) -> Non
     res = subprocess.run([rerun_cli(), "mcap", "check", str(log_path)], env=env,
                          capture_output=True, text=True, timeout=120, check=False)
     assert res.returncode == 0, res.stdout + res.stderr
+
+
+# -- background mode: the writer process ------------------------------------------------------
+
+def open_sink(path: Path, data: FlightData, **kw) -> McapSink:
+    sink = McapSink(path, **kw)
+    sink.open(data, scenario_resolved=RESOLVED, scenario_name="s", scenario_text="",
+              scenario_filename="s.toml", tuned_axes=["p"], target_pm_deg=45.0)
+    return sink
+
+
+def wait_for_footer(path: Path, timeout_s: float = 60.0) -> None:
+    """Wait until the file ends with the MCAP magic (its writer has finished it)."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if path.exists() and path.stat().st_size > 16:
+            with open(path, "rb") as fh:
+                fh.seek(-len(MAGIC), os.SEEK_END)
+                if fh.read() == MAGIC:
+                    return
+        time.sleep(0.05)
+    pytest.fail(f"{path} was not finished within {timeout_s} s")
+
+
+def test_background_and_in_process_modes_write_the_same_bytes(
+        tmp_path: Path, flight: FlightData, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(time, "time_ns", lambda: 1_700_000_000_000_000_000)  # attachment time
+    a, b = tmp_path / "process.mcap", tmp_path / "inline.mcap"
+    write_flight(a, flight, background=True)
+    write_flight(b, flight, background=False)
+    assert a.read_bytes() == b.read_bytes()
+    # without orjson too, and with one long batch cut into one-second chunks
+    for bg, name in ((True, "p2.mcap"), (False, "i2.mcap")):
+        sink = open_sink(tmp_path / name, flight, use_orjson=False, background=bg)
+        sink.window("p", 3.0, dict.fromkeys(TUNER_FIELDS, 0.5))
+        sink.event(2.0, "damage", {"severity": 0.25})
+        sink.flush(flight, 0, 900)
+        sink.flush(flight, 900, 1000)
+        sink.close(STATUS)
+    assert (tmp_path / "p2.mcap").read_bytes() == (tmp_path / "i2.mcap").read_bytes()
+
+
+def test_without_a_writer_process_the_sink_writes_in_process(
+        tmp_path: Path, flight: FlightData, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(sys, "executable", str(tmp_path / "no-such-python"))
+    sink = open_sink(tmp_path / "fallback.mcap", flight)
+    assert not sink.background and sink.wait_until_ready() == 0.0
+    sink.flush(flight, 0, 120)
+    sink.close(STATUS)
+    rec = read_flight(tmp_path / "fallback.mcap")
+    assert rec.data.n == 120 and rec.status == STATUS
+
+
+def test_background_checks_arguments_in_the_flight(tmp_path: Path, flight: FlightData) -> None:
+    sink = open_sink(tmp_path / "args.mcap", flight)
+    with pytest.raises(ValueError, match="not a tuned axis"):
+        sink.window("r", 1.0, dict.fromkeys(TUNER_FIELDS, 0.0))
+    with pytest.raises(ValueError, match="unknown event kind"):
+        sink.event(1.0, "explosion", {})
+    sink.close(STATUS)
+    assert read_flight(tmp_path / "args.mcap").status == STATUS
+
+
+def test_writer_error_is_raised_in_the_flight(tmp_path: Path, flight: FlightData) -> None:
+    """A writer that cannot write (here: a file size limit, like a full disk) makes the next
+    flush or the close raise a FlightLogError naming the file, once."""
+    path = tmp_path / "full.mcap"
+    soft, hard = resource.getrlimit(resource.RLIMIT_FSIZE)
+    # a limit above the ring (sized in the flight), below the log; inherited by the writer
+    resource.setrlimit(resource.RLIMIT_FSIZE, (1_000_000, hard))
+    try:
+        sink = McapSink(path)
+    finally:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (soft, hard))
+    assert sink.background
+    sink.open(flight, scenario_resolved=RESOLVED, scenario_name="s", scenario_text="",
+              scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
+    with pytest.raises(FlightLogError, match=r"full\.mcap: File too large"):
+        for start in range(0, N, BATCH):
+            sink.flush(flight, start, min(N, start + BATCH))
+        sink.close(STATUS)
+    sink.flush(flight, 0, BATCH)  # reported once: the sink ignores further rows
+    sink.close(STATUS)
+    assert sink._proc.proc.returncode == 0  # the writer let the file go and exited
+
+
+def test_writer_that_dies_is_reported(tmp_path: Path, flight: FlightData) -> None:
+    sink = open_sink(tmp_path / "dead.mcap", flight)
+    sink.flush(flight, 0, BATCH)
+    sink.wait_until_ready()
+    os.kill(sink._proc.pid, signal.SIGKILL)
+    sink._proc.proc.wait(timeout=30)
+    with pytest.raises(FlightLogError, match="ended unexpectedly"):
+        sink.flush(flight, BATCH, 2 * BATCH)
+        sink.close(STATUS)
+
+
+def test_writer_ignores_sigint_and_sigterm(tmp_path: Path, flight: FlightData) -> None:
+    """Ctrl-C reaches the whole process group: the writer keeps writing until the flight
+    closes it, also when the signal comes while it is starting."""
+    path = tmp_path / "signals.mcap"
+    sink = McapSink(path)
+    pid = sink._proc.pid
+    os.kill(pid, signal.SIGINT)  # before it is ready: the signals are held until ignored
+    sink.open(flight, scenario_resolved=RESOLVED, scenario_name="s", scenario_text="",
+              scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
+    sink.flush(flight, 0, 600)
+    sink.wait_until_ready()
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGINT):
+        os.kill(pid, sig)
+    sink.flush(flight, 600, N)
+    sink.close(STATUS)
+    assert sink._proc.proc.returncode == 0
+    rec = read_flight(path)
+    assert rec.status == STATUS and rec.data.n == N
+    assert np.array_equal(_bits(rec.data.arrays["/fcc"]), _bits(flight.arrays["/fcc"]))
+
+
+def test_flush_waits_when_the_ring_is_full(tmp_path: Path, flight: FlightData) -> None:
+    """A writer that falls behind holds the flight back: never more than the ring is
+    outstanding, and nothing is lost."""
+    path = tmp_path / "slow.mcap"
+    sink = open_sink(path, flight)
+    proc = sink._proc
+    sink.wait_until_ready()
+    os.kill(proc.pid, signal.SIGSTOP)  # a writer that makes no progress (a stalled disk)
+    try:
+        def fly() -> None:
+            for start in range(0, N, BATCH):
+                sink.flush(flight, start, min(N, start + BATCH))
+
+        flyer = threading.Thread(target=fly)
+        flyer.start()
+        deadline = time.monotonic() + 30
+        while proc._pos - proc._freed + BATCH <= RING_ROWS and time.monotonic() < deadline:
+            time.sleep(0.01)
+        time.sleep(0.2)
+        assert flyer.is_alive()  # N rows do not fit: the flush waits for the writer
+        assert proc._pos - proc._freed <= RING_ROWS
+    finally:
+        os.kill(proc.pid, signal.SIGCONT)
+    flyer.join(timeout=60)
+    assert not flyer.is_alive()
+    sink.close(STATUS)
+    rec = read_flight(path)
+    assert rec.data.n == N and rec.status == STATUS
+
+
+PARENT_DIES = textwrap.dedent("""
+    import os, signal, sys
+    import numpy as np
+    from gtm_adaptive.flightdata import FlightData
+    from gtm_adaptive.flightlog import McapSink
+
+    data = FlightData(1200)
+    data.t[:] = np.arange(1200) / 120.0
+    rng = np.random.default_rng(7)
+    for a in data.arrays.values():
+        a[:] = rng.standard_normal(a.shape)
+    data.n = 1200
+    sink = McapSink(sys.argv[1])
+    sink.open(data, scenario_resolved={"name": "x"}, scenario_name="x", scenario_text="",
+              scenario_filename="x.toml", tuned_axes=[], target_pm_deg=None)
+    sink.event(1.0, "damage", {"severity": 0.25})
+    for start in range(0, 600, 60):
+        sink.flush(data, start, start + 60)
+    os.kill(os.getpid(), signal.SIGKILL)  # dies without closing its sink
+""")
+
+
+def test_flight_process_death_leaves_a_finished_file(tmp_path: Path) -> None:
+    """The flight's process killed (SIGKILL): the writer writes every row it was handed and
+    finishes the file without the flight's status."""
+    path = tmp_path / "orphan.mcap"
+    run = subprocess.run([sys.executable, "-c", PARENT_DIES, str(path)], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert run.returncode == -signal.SIGKILL, run.stderr
+    wait_for_footer(path)
+    rec = read_flight(path)
+    assert not rec.truncated and rec.status is None
+    assert any("no flight status record" in w for w in rec.warnings)
+    assert rec.data.n == 600
+    rng = np.random.default_rng(7)
+    for spec in STEP_CHANNELS:
+        want = rng.standard_normal((1200, len(spec.fields)))
+        assert np.array_equal(rec.data.arrays[spec.topic], want[:600])
+    assert [k for _, k, _ in rec.events] == ["damage"]

@@ -14,6 +14,7 @@ import pytest
 from gtm_adaptive.cli import main
 from gtm_adaptive.flight import Flight
 from gtm_adaptive.flightlog import McapSink, read_flight
+from gtm_adaptive.flightlog.writer import MAGIC
 from gtm_adaptive.paths import scenarios_dir
 
 DAMAGED = str(scenarios_dir() / "damaged_metrics_driven.toml")
@@ -116,13 +117,21 @@ def test_hard_kill_keeps_every_whole_chunk(tmp_path):
     time.sleep(3.0)
     proc.kill()
     proc.wait(timeout=30)
+    # the log's writer process outlives the flight: it writes every batch it was handed and
+    # finishes the file, without the flight's status
+    deadline = time.monotonic() + 60
+    while not log.read_bytes().endswith(MAGIC):
+        assert time.monotonic() < deadline, "the log writer did not finish the file"
+        time.sleep(0.05)
     rec = read_flight(log)
-    assert rec.status is None and rec.warnings
+    assert not rec.truncated
+    assert rec.status is None and any("no flight status" in w for w in rec.warnings)
     # about 8 s of flight had been flown; at most the unfinished half-second batch is lost
     t_last = rec.data.t[rec.data.n - 1]
     assert t_last > 2.0
     assert rec.data.n % 60 == 0  # whole batches of 0.5 s at 120 Hz
     assert np.all(np.isfinite(rec.data.arrays["/fcc"][: rec.data.n]))
+    assert [k for _, k, _ in rec.events if k == "damage"] == ["damage"]
 
 
 def test_rerun_files_pass_rerun_checks(tmp_path):

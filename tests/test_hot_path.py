@@ -217,7 +217,7 @@ def test_step_messages_of_a_batch_equal_the_channel_encoders(tmp_path):
         a[:] = rng.normal(size=a.shape)
     data.arrays[FCC.topic][7, 4] = math.nan
     data.n = 130
-    sink = McapSink(tmp_path / "x.mcap")
+    sink = McapSink(tmp_path / "x.mcap", background=False)
     sink.open(data, scenario_resolved={}, scenario_name="s", scenario_text="",
               scenario_filename="s.toml", tuned_axes=(), target_pm_deg=None)
     per_channel = [enc.encode(np.concatenate((data.t[5:125, None],

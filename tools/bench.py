@@ -7,12 +7,15 @@ Measures, on the same aircraft, step and damaged scenario (``damaged_metrics_dri
     the ones the closed loop sent, so the aircraft flies the same flight);
 (b) the closed loop: sensors, flight-control computer with the metrics tuner, transport delay,
     actuators, no sinks;
-(c) (b) with the MCAP flight log (to a temporary file);
+(c) (b) with the MCAP flight log (to a temporary file), as ``fly`` writes it: encoded,
+    compressed and written by the log's writer process; (c0) the same log written in the
+    flight's own process (``McapSink(path, background=False)``), for comparison;
 (d) (c) with a Rerun recording to a temporary ``.rrd`` file;
 (e) one delay-margin search (:func:`gtm_adaptive.delay_margin.search`), wall time.
 
-Only the stepping is timed (loading and trimming the aircraft are not); a flight's time includes
-closing its sinks. Repetitions of (a)-(d) are interleaved, so that a slow spell of a shared
+Only the stepping is timed (loading and trimming the aircraft, and the start of the log's writer
+process, reported on its own, are not); a flight's time includes closing its sinks (for the
+writer process: until it has finished the file and exited). Repetitions of (a)-(d) are interleaved, so that a slow spell of a shared
 machine hits every measure alike, and the median of each is reported. The FCC's own cost is
 timed by stepping a fresh :class:`~gtm_adaptive.fcc.computer.FlightControlComputer` over the
 sensed signals of the closed-loop flight.
@@ -47,7 +50,7 @@ from gtm_adaptive.scenario import load_scenario
 from gtm_adaptive.sensors import PROPERTIES, SIGMA_INDEX
 
 SCENARIO = "damaged_metrics_driven.toml"
-MEASURES = ("bare", "closed_loop", "mcap", "rerun")
+MEASURES = ("bare", "closed_loop", "mcap", "mcap_sync", "rerun")
 
 
 def machine() -> dict[str, object]:
@@ -71,6 +74,8 @@ def fly(scenario, sinks=()) -> tuple[float, Flight]:
     """Wall time (s) of stepping one flight to its end (sinks closed), and the flight."""
     flight = Flight(scenario, sinks=list(sinks))
     flight.reset()
+    for sink in sinks:  # a writer process started with its sink: up before the clock starts
+        getattr(sink, "wait_until_ready", float)()
     step = flight.step
     t0 = time.perf_counter()
     while step().status == "running":
@@ -147,12 +152,18 @@ def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, obje
     from gtm_adaptive.viewer import RerunSink
 
     times: dict[str, list[float]] = {m: [] for m in MEASURES}
+    startup: list[float] = []
     with tempfile.TemporaryDirectory(prefix="gtm-bench-") as tmp:
         for rep in range(reps):
             times["bare"].append(bare(scenario, commands_norm) / bare_steps)
             times["closed_loop"].append(fly(scenario)[0] / steps)
             mcap = McapSink(Path(tmp) / f"bench-{rep}.mcap")
+            startup.append(mcap.wait_until_ready())
             times["mcap"].append(fly(scenario, [mcap])[0] / steps)
+            if not mcap.background:
+                raise SystemExit("the MCAP writer process could not be started")
+            mcap = McapSink(Path(tmp) / f"bench-{rep}-sync.mcap", background=False)
+            times["mcap_sync"].append(fly(scenario, [mcap])[0] / steps)
             mcap = McapSink(Path(tmp) / f"bench-{rep}-rr.mcap")
             rrd = RerunSink("save", Path(tmp) / f"bench-{rep}.rrd")
             times["rerun"].append(fly(scenario, [mcap, rrd])[0] / steps)
@@ -171,11 +182,14 @@ def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, obje
         out[f"{m}_x_real_time"] = 1.0 / (per_step[m] * rate)
     out["closed_loop_over_bare"] = per_step["bare"] / per_step["closed_loop"]
     out["mcap_over_bare"] = per_step["bare"] / per_step["mcap"]
+    out["mcap_sync_over_bare"] = per_step["bare"] / per_step["mcap_sync"]
     out["rerun_over_bare"] = per_step["bare"] / per_step["rerun"]
     out["rerun_over_mcap"] = per_step["mcap"] / per_step["rerun"]
     out["fcc_us_per_step"] = 1e6 * fcc_s
     out["loop_minus_bare_us_per_step"] = 1e6 * (per_step["closed_loop"] - per_step["bare"])
     out["mcap_cost_us_per_step"] = 1e6 * (per_step["mcap"] - per_step["closed_loop"])
+    out["mcap_sync_cost_us_per_step"] = 1e6 * (per_step["mcap_sync"] - per_step["closed_loop"])
+    out["log_writer_startup_s"] = statistics.median(startup)
     out["rerun_cost_us_per_step"] = 1e6 * (per_step["rerun"] - per_step["mcap"])
     out["delay_margin_wall_s"] = None
     out["delay_margin_tolerated_s"] = None
@@ -196,7 +210,8 @@ def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, obje
 
 def table(r: dict[str, object]) -> str:
     labels = {"bare": "(a) bare JSBSim", "closed_loop": "(b) closed loop (FCC + tuner)",
-              "mcap": "(c) (b) + MCAP log", "rerun": "(d) (c) + Rerun .rrd"}
+              "mcap": "(c) (b) + MCAP log", "mcap_sync": "(c0) (c), log in-process",
+              "rerun": "(d) (c) + Rerun .rrd"}
     lines = [(f"{r['scenario']}, {r['duration_s']:g} s at {r['rate_hz']:g} Hz "
               f"({r['steps']} steps), median of {r['repetitions']}"),
              f"{'measure':32s} {'steps/s':>9s} {'us/step':>8s} {'x real time':>12s} {'vs (a)':>7s}"]
@@ -206,9 +221,12 @@ def table(r: dict[str, object]) -> str:
                      f"{r[f'{m}_x_real_time']:12.0f} {ratio:7.2f}")
     lines.append(f"FCC alone: {r['fcc_us_per_step']:.1f} us/step; closed loop minus bare: "
                  f"{r['loop_minus_bare_us_per_step']:.1f} us/step; MCAP: "
-                 f"{r['mcap_cost_us_per_step']:.1f} us/step; Rerun: "
+                 f"{r['mcap_cost_us_per_step']:.1f} us/step (in-process "
+                 f"{r['mcap_sync_cost_us_per_step']:.1f}); Rerun: "
                  f"{r['rerun_cost_us_per_step']:.1f} us/step; (d)/(c) = "
                  f"{r['rerun_over_mcap']:.2f}")
+    lines.append(f"log writer process start-up: {1e3 * r['log_writer_startup_s']:.0f} ms "
+                 "(once per flight, from the sink's creation; overlaps loading and trimming)")
     if r["delay_margin_wall_s"] is not None:
         lines.append(f"(e) delay-margin search ({r['delay_margin_duration_s']:g} s flights, "
                      f"resolution 0.005 s): {r['delay_margin_wall_s']:.1f} s wall, tolerated "

@@ -17,8 +17,18 @@ File layout
   ``flight`` (its status). The scenario file is attached (``application/toml``).
 - Every :meth:`McapSink.flush` ends the chunk in progress and hands the bytes to the operating
   system, and a batch longer than :data:`MAX_CHUNK_S` of flight is cut into chunks of at most
-  that length; a hard kill therefore loses only the rows not yet flushed (the last batch, about
-  a second of flight) and the reader still reads every whole chunk.
+  that length; the reader reads every whole chunk of a file cut short.
+
+Where the work is done
+----------------------
+By default (``background=True``) the encoding, compression and writing run in a writer process
+(:mod:`gtm_adaptive.flightlog.background`) that runs this same encoder, so the bytes are those of
+the in-process mode (``background=False``); the flight only copies each batch into a ring in
+shared memory. A chunk reaches the operating system when the writer process has written it,
+normally well within the next batch. When the flight's process is killed the writer still
+writes every batch it was handed and finishes the file without the ``flight`` status record; a
+hard kill of both (or of the in-process writer) loses only the rows not yet written, about the
+last batch (half a second of flight).
 
 Encoding speed
 --------------
@@ -522,14 +532,24 @@ class McapSink:
     use_orjson : bool, optional
         Force (True) or avoid (False) the ``orjson`` number formatter; default: use it when
         installed. Both give the same values back.
+    background : bool, optional
+        Encode, compress and write in a writer process started here (default; see
+        :mod:`gtm_adaptive.flightlog.background`), so that logging costs the flight only a copy
+        of each batch. False: everything in the calling process. Both write the same bytes.
+        When the writer process cannot be started the sink writes in the calling process
+        (:attr:`background` then reads False).
 
     Notes
     -----
     State: the open file, the MCAP writer, the channel ids, and the windows and events waiting
-    for the next flush. ``close`` is idempotent and safe after an exception.
+    for the next flush (in the writer process in background mode). ``close`` is idempotent and
+    safe after an exception. In background mode a failure of the writer (disk full, ...) is
+    raised as :class:`FlightLogError` by the next :meth:`flush` or by :meth:`close`, once; the
+    sink then ignores further rows.
     """
 
-    def __init__(self, path: str | os.PathLike[str], *, use_orjson: bool | None = None) -> None:
+    def __init__(self, path: str | os.PathLike[str], *, use_orjson: bool | None = None,
+                 background: bool = True) -> None:
         self.path = Path(path)
         check_writable(self.path)
         try:
@@ -540,14 +560,36 @@ class McapSink:
         self._use_orjson = use_orjson
         self._writer: ChunkedWriter | None = None
         self._closed = False
+        self._opened = False
         self._step_ids: list[tuple[int, RowEncoder, str]] = []
         self._tuner_ids: dict[str, tuple[int, RowEncoder]] = {}
+        self._tuned: tuple[str, ...] = ()
         self._event_id = 0
         self._step_template: bytes | None = None  # the messages of one row, with orjson
         self._batch_templates: dict[int, bytes] = {}
         self._pending: list[tuple[int, int, bytes]] = []  # (log_time_ns, channel_id, data)
         self.steps_written = 0
         self.encode_s = 0.0  # time spent in flush(), s (for cost reports)
+        self._proc = None
+        if background and os.name == "posix":
+            from gtm_adaptive.flightlog.background import WriterProcess
+
+            try:
+                self._proc = WriterProcess(self.path, use_orjson)
+            except (OSError, ValueError, subprocess.SubprocessError):
+                self._proc = None  # no writer process: write here
+            else:
+                self._fh.close()  # the writer process opens the file again
+
+    @property
+    def background(self) -> bool:
+        """Whether a writer process does the writing."""
+        return self._proc is not None
+
+    def wait_until_ready(self) -> float:
+        """Wait until the writer process has started; returns its start-up time, s (0 in the
+        synchronous mode)."""
+        return 0.0 if self._proc is None else self._proc.wait_ready()
 
     # -- sink protocol -------------------------------------------------------------------------
 
@@ -557,6 +599,21 @@ class McapSink:
         """Start the file: header, schemas, channels, metadata and the scenario attachment."""
         if self._closed:
             raise RuntimeError("the flight log is closed")
+        args = {"scenario_resolved": _plain(scenario_resolved), "scenario_name": scenario_name,
+                "scenario_text": scenario_text, "scenario_filename": scenario_filename,
+                "tuned_axes": tuple(tuned_axes), "target_pm_deg": _plain(target_pm_deg),
+                "create_time_ns": time.time_ns()}
+        self._tuned = tuple(tuned_axes)
+        self._opened = True
+        if self._proc is None:
+            self._start(**args)
+        else:
+            self._proc.post(("open", args))
+
+    def _start(self, *, scenario_resolved: Mapping[str, object], scenario_name: str,
+               scenario_text: str, scenario_filename: str, tuned_axes: Sequence[str],
+               target_pm_deg: float | None, create_time_ns: int) -> None:
+        """Write the start of the file (the encoder's part of :meth:`open`)."""
         w = ChunkedWriter(self._fh, chunk_size=CHUNK_SIZE_CAP)
         w.start(profile=PROFILE, library=f"gtm-adaptive {__version__}")
         self._writer = w
@@ -584,48 +641,85 @@ class McapSink:
         })
         w.add_metadata("versions", versions())
         w.add_metadata("channels", channels_metadata(tuned_axes))
-        now = time.time_ns()
-        w.add_attachment(create_time=now, log_time=0,
+        w.add_attachment(create_time=create_time_ns, log_time=0,
                          name=Path(scenario_filename).name or "scenario.toml",
                          media_type="application/toml", data=scenario_text.encode())
         self._fh.flush()
 
     def flush(self, data: FlightData, start: int, stop: int) -> None:
-        """Write rows ``[start, stop)`` of every step channel and end the chunk."""
-        if self._writer is None or stop <= start:
+        """Write rows ``[start, stop)`` of every step channel and end the chunk.
+
+        Raises
+        ------
+        FlightLogError
+            In background mode: the writer process failed (reported once).
+        """
+        proc = self._proc
+        if proc is None:
+            if self._writer is None or stop <= start:
+                return
+            t0 = time.perf_counter()
+            for a, b in self._pieces(data.t, start, stop):
+                self._write_rows(data, a, b)
+                self._writer.flush()
+            self.encode_s += time.perf_counter() - t0
+            return
+        if not self._opened or self._closed or proc.reported or stop <= start:
             return
         t0 = time.perf_counter()
-        t = data.t
-        for a, b in self._pieces(t, start, stop):
-            self._write_rows(data, a, b)
-            self._writer.flush()
+        proc.check()
+        for a, b in self._pieces(data.t, start, stop):
+            for a2 in range(a, b, proc.max_rows):  # never cut at rates up to 1 kHz
+                proc.rows(data, a2, min(b, a2 + proc.max_rows))
+        proc.check()
+        self.steps_written = max(self.steps_written, stop)
         self.encode_s += time.perf_counter() - t0
 
     def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
         """Queue one tuner window of ``axis`` (fields :data:`TUNER_FIELDS`)."""
+        if self._proc is not None:
+            if self._opened and not self._closed:
+                _check_axis(axis, self._tuned)
+                self._proc.post(("window", axis, float(t_s),
+                                 {f: float(record[f]) for f in TUNER_FIELDS}))
+            return
         if self._writer is None:
             return
-        if axis not in self._tuner_ids:
-            raise ValueError(f"axis {axis!r} is not a tuned axis of this log "
-                             f"(tuned: {', '.join(self._tuner_ids) or 'none'})")
+        _check_axis(axis, self._tuner_ids)
         cid, enc = self._tuner_ids[axis]
         row = np.array([[t_s, *(float(record[f]) for f in TUNER_FIELDS)]], dtype=np.float64)
         self._pending.append((_ns(t_s), cid, enc.encode(row)[0]))
 
     def event(self, t_s: float, kind: str, detail: Mapping[str, object]) -> None:
         """Queue one flight event."""
+        if self._proc is not None:
+            if self._opened and not self._closed:
+                _check_kind(kind)
+                self._proc.post(("event", float(t_s), kind, _plain(dict(detail))))
+            return
         if self._writer is None:
             return
-        if kind not in EVENT_KINDS:
-            raise ValueError(f"unknown event kind {kind!r}; allowed: {', '.join(EVENT_KINDS)}")
+        _check_kind(kind)
         msg = json_bytes({"t_s": float(t_s), "kind": kind, "detail": dict(detail)})
         self._pending.append((_ns(t_s), self._event_id, msg))
 
     def close(self, status: Mapping[str, object] | None = None) -> None:
-        """Write what is queued and the ``flight`` record, finalise and close the file."""
+        """Write what is queued and the ``flight`` record, finalise and close the file.
+
+        In background mode, waits until the writer process has finished the file and exited.
+
+        Raises
+        ------
+        FlightLogError
+            In background mode: the writer process failed and this was not raised before.
+        """
         if self._closed:
             return
         self._closed = True
+        if self._proc is not None:
+            self._proc.close(None if status is None else _plain(dict(status)))
+            self._proc.check()
+            return
         try:
             if self._writer is not None:
                 self._write_pending()
@@ -681,8 +775,12 @@ class McapSink:
                        for _, enc, topic in self._step_ids]
         return list(itertools.chain.from_iterable(zip(*per_channel)))
 
-    def _write_rows(self, data: FlightData, start: int, stop: int) -> None:
+    def _write_rows(self, data: FlightData, start: int, stop: int,
+                    first: int | None = None) -> None:
+        """Write rows ``[start, stop)`` of ``data`` (the steps from ``first``, default
+        ``start``) with the windows and events due."""
         msgs = self._encode_steps(data, start, stop)
+        step0 = start if first is None else first
         ns_array = np.rint(data.t[start:stop] * 1e9).astype(np.int64)
         ns = ns_array.tolist()
         t_last = ns[-1]
@@ -697,7 +795,7 @@ class McapSink:
         if not due:  # every step's messages, channel after channel
             times = np.repeat(ns_array, k)
             self._writer.add_messages(ids * m, times, msgs, times,
-                                      np.repeat(np.arange(start, stop), k))
+                                      np.repeat(np.arange(step0, step0 + m), k))
         else:
             rows = []
             add = rows.append
@@ -708,11 +806,11 @@ class McapSink:
                     add((pc, pn, pd, pn, 0))
                     j += 1
                 for c, cid in enumerate(ids):
-                    add((cid, n, msgs[i * k + c], n, start + i))
+                    add((cid, n, msgs[i * k + c], n, step0 + i))
             for pn, pc, pd in due[j:]:
                 add((pc, pn, pd, pn, 0))
             self._writer.add_messages(*map(list, zip(*rows)))
-        self.steps_written = max(self.steps_written, stop)
+        self.steps_written = max(self.steps_written, step0 + m)
 
     def _write_pending(self) -> None:
         if not self._pending:
@@ -721,6 +819,17 @@ class McapSink:
         self._writer.add_messages([p[1] for p in rows], [p[0] for p in rows],
                                   [p[2] for p in rows], [p[0] for p in rows], [0] * len(rows))
         self._pending = []
+
+
+def _check_axis(axis: str, tuned: Sequence[str] | Mapping[str, object]) -> None:
+    if axis not in tuned:
+        raise ValueError(f"axis {axis!r} is not a tuned axis of this log "
+                         f"(tuned: {', '.join(tuned) or 'none'})")
+
+
+def _check_kind(kind: str) -> None:
+    if kind not in EVENT_KINDS:
+        raise ValueError(f"unknown event kind {kind!r}; allowed: {', '.join(EVENT_KINDS)}")
 
 
 def _ns(t_s: float) -> int:

@@ -1,0 +1,469 @@
+"""The flight log's writer process: MCAP encoding, compression and writing off the flight's process.
+
+A :class:`~gtm_adaptive.flightlog.writer.McapSink` in background mode (the default) starts one
+writer process when it is created. The writer process runs the same encoder as the synchronous
+mode (a :class:`~gtm_adaptive.flightlog.writer.McapSink` with ``background=False``), so the file
+is byte for byte the one the flight's own process would have written.
+
+Parent and writer share
+-----------------------
+- A ring of :data:`RING_ROWS` rows in shared memory (an anonymous memory file mapped by both):
+  ``t`` and the rows of every step channel of :mod:`gtm_adaptive.flightdata`. A flush copies its
+  rows into the ring (a few kilobytes per batch) and sends their place; the writer encodes them
+  from the ring and hands the place back. When the ring is full (a slow disk), the flush waits:
+  the writer is never more than the ring behind, and memory does not grow.
+- One ordered channel (a socket pair; small pickled messages) for ``open``, ``rows``, ``window``,
+  ``event`` and ``close`` one way and ``ready``, ``free``, ``error`` and ``closed`` the other.
+
+The writer process
+------------------
+- Runs at a lower priority than the flight (:data:`WRITER_NICE`).
+- Ignores SIGINT and SIGTERM (Ctrl-C in a terminal reaches the whole process group): the flight
+  handles them and closes its sinks, which ends the writer with the flight's status. Both
+  signals are held blocked from the moment the writer is started until it ignores them.
+- Ends on the ``close`` message, or when the flight's process is gone (end of file on the
+  channel, or the writer's parent changed): then it writes everything it received and finishes
+  the file without the ``flight`` status record (the reader reports status None).
+- Reports an error (disk full, ...) once; the flight raises it as a
+  :class:`~gtm_adaptive.flightlog.reader.FlightLogError` at its next flush or at close. After an
+  error the writer writes nothing more and only hands the ring back.
+
+It is started as a fresh interpreter that imports only the flight log modules (not the flight's
+main script, which ``multiprocessing``'s spawn start method would run again), so it never runs
+user code and starts in about a tenth of a second.
+"""
+
+from __future__ import annotations
+
+import json
+import mmap
+import os
+import select
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from multiprocessing.connection import Connection
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from gtm_adaptive.flightdata import STEP_CHANNELS, FlightData
+
+RING_ROWS = 2048
+"""Rows the ring holds (17 s of flight at 120 Hz, 0.8 MB): how far the flight may run ahead of
+the writer before a flush waits."""
+
+STALL_TIMEOUT_S = 60.0
+"""A flush waiting for ring space, or a close waiting for the writer, gives up after this long
+without any progress of the writer."""
+
+EXIT_TIMEOUT_S = 10.0
+"""Time the writer has to exit after it reported the file closed."""
+
+WRITER_NICE = 5
+"""The writer runs at a lower priority than the flight: when the flight, the viewer and the
+writer want more cores than there are, the flight goes first and the writer catches up from
+the ring."""
+
+PARENT_CHECK_S = 1.0
+"""How often an idle writer checks that the flight's process is still there, s."""
+
+_HELD_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+_THREAD_POOLS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+_BOOT = ("import json, sys; sys.path[:] = json.loads(sys.argv[1]); "
+         "from gtm_adaptive.flightlog.background import main; main()")
+_WIDTHS = tuple(len(spec.fields) for spec in STEP_CHANNELS)
+_ROW_BYTES = 8 * (1 + sum(_WIDTHS))
+
+
+class RingRows(NamedTuple):
+    """The ring seen as flight data: ``t`` and ``arrays`` indexed by ring slot."""
+
+    t: np.ndarray
+    arrays: dict[str, np.ndarray]
+
+
+class Ring:
+    """Rows of the step channels in memory shared with the writer process.
+
+    Parameters
+    ----------
+    fd : int
+        A file of at least ``rows * row bytes`` bytes (the anonymous memory file).
+    rows : int
+        Number of rows.
+    """
+
+    def __init__(self, fd: int, rows: int) -> None:
+        self.rows = rows
+        self._map = mmap.mmap(fd, rows * _ROW_BYTES)
+        arrays = {}
+        offset = 8 * rows
+        for spec, width in zip(STEP_CHANNELS, _WIDTHS):
+            arrays[spec.topic] = np.ndarray((rows, width), dtype=np.float64, buffer=self._map,
+                                            offset=offset)
+            offset += 8 * rows * width
+        self.view = RingRows(np.ndarray((rows,), dtype=np.float64, buffer=self._map), arrays)
+
+    @staticmethod
+    def create_file(rows: int) -> int:
+        """A new anonymous memory file for a ring of ``rows`` rows; returns its descriptor."""
+        size = rows * _ROW_BYTES
+        if hasattr(os, "memfd_create"):
+            fd = os.memfd_create("gtm-adaptive-flight-log")
+        else:  # pragma: no cover - systems without memfd: an unlinked temporary file
+            fd, name = tempfile.mkstemp(prefix="gtm-adaptive-ring-")
+            os.unlink(name)
+        os.ftruncate(fd, size)
+        return fd
+
+    def put(self, slot: int, data: FlightData, start: int, stop: int) -> None:
+        """Copy rows ``[start, stop)`` of ``data`` to slots ``[slot, slot + stop - start)``."""
+        end = slot + stop - start
+        self.view.t[slot:end] = data.t[start:stop]
+        for topic, ring in self.view.arrays.items():
+            ring[slot:end] = data.arrays[topic][start:stop]
+
+    def close(self) -> None:
+        self.view = None
+        self._map.close()
+
+
+def _describe(exc: BaseException) -> str:
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror
+    return f"{type(exc).__name__}: {exc}"
+
+
+class _HeldSignals:
+    """Block SIGINT and SIGTERM in this thread while the writer is started (it inherits the
+    mask, so it cannot be stopped by them before it ignores them); a signal that arrives
+    meanwhile is delivered when they are unblocked."""
+
+    def __enter__(self) -> None:
+        self._old = signal.pthread_sigmask(signal.SIG_BLOCK, _HELD_SIGNALS)
+
+    def __exit__(self, *exc: object) -> None:
+        signal.pthread_sigmask(signal.SIG_SETMASK, self._old)
+
+
+class WriterProcess:
+    """The flight's side of the writer process.
+
+    Parameters
+    ----------
+    path : Path
+        The log file (already checked and created by the sink).
+    use_orjson : bool or None
+        Passed to the writer's encoder.
+    rows : int, optional
+        Ring size, rows.
+
+    Raises
+    ------
+    OSError
+        The process could not be started (the sink then writes in its own process).
+
+    Notes
+    -----
+    Errors of the writer are kept in :attr:`error` and raised by the sink; the methods here never
+    raise for them, except :meth:`check`.
+    """
+
+    def __init__(self, path: Path, use_orjson: bool | None, *, rows: int = RING_ROWS) -> None:
+        self.path = path
+        self.error: str | None = None
+        self.reported = False
+        self.ready_s: float | None = None
+        self._pos = 0  # ring rows handed out, skipped tails included (grows without bound)
+        self._freed = 0  # ring rows handed back by the writer
+        self._closed_reply = False
+        self._broken = False
+        fd = Ring.create_file(rows)
+        try:
+            self.ring = Ring(fd, rows)
+            ours, theirs = socket.socketpair()
+        except BaseException:
+            if hasattr(self, "ring"):
+                self.ring.close()
+            os.close(fd)
+            raise
+        try:
+            # the writer imports the package from where this process does (as multiprocessing's
+            # spawn does: the same sys.path), and nothing of the flight's main script
+            cmd = [sys.executable, "-c", _BOOT, json.dumps(sys.path), str(theirs.fileno()),
+                   str(fd), str(rows), os.path.abspath(path),
+                   {None: "auto", True: "orjson", False: "plain"}[use_orjson], str(os.getpid())]
+            # the writer does no linear algebra: no thread pools (faster start and exit)
+            env = {**os.environ, **dict.fromkeys(_THREAD_POOLS, "1")}
+            self._t0 = time.perf_counter()
+            with _HeldSignals():
+                self.proc = subprocess.Popen(cmd, pass_fds=(theirs.fileno(), fd), env=env,
+                                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+        except BaseException:
+            ours.close()
+            self.ring.close()
+            raise
+        finally:
+            theirs.close()
+            os.close(fd)
+        self.conn = Connection(ours.detach())
+        self._poll = select.poll()  # one poll object: far cheaper than Connection.poll per call
+        self._poll.register(self.conn.fileno(), select.POLLIN)
+
+    @property
+    def max_rows(self) -> int:
+        """Most rows of one message: half the ring."""
+        return self.ring.rows // 2
+
+    @property
+    def pid(self) -> int:
+        return self.proc.pid
+
+    # -- channel -----------------------------------------------------------------------------
+    def _fail(self, message: str) -> None:
+        if self.error is None:
+            self.error = message
+
+    def _gone(self) -> None:
+        """The channel failed: the writer process has ended (or is ending)."""
+        self._broken = True
+        try:
+            code = self.proc.wait(timeout=1.0)
+        except subprocess.TimeoutExpired:
+            code = None
+        self._fail("the log writer process ended unexpectedly"
+                   + (f" (exit code {code})" if code is not None else ""))
+
+    def post(self, msg: tuple) -> None:
+        """Send one message (in order); a writer that is gone is recorded as an error."""
+        if self._broken:
+            return
+        try:
+            self.conn.send(msg)
+        except (OSError, ValueError):
+            self._gone()
+
+    def drain(self, timeout: float = 0.0) -> bool:
+        """Handle the writer's messages; waits up to ``timeout`` s for the first. Returns
+        whether any arrived."""
+        if self._broken:
+            return False
+        got = False
+        try:
+            while self._poll.poll(1000.0 * timeout):
+                msg = self.conn.recv()
+                got = True
+                timeout = 0.0
+                op = msg[0]
+                if op == "free":
+                    self._freed = msg[1]
+                elif op == "ready":
+                    self.ready_s = time.perf_counter() - self._t0
+                elif op == "error":
+                    self._fail(msg[1])
+                elif op == "closed":
+                    self._closed_reply = True
+                    if msg[1]:
+                        self._fail(msg[1])
+                    break
+        except (EOFError, OSError):
+            if not self._closed_reply:
+                self._gone()
+            return True
+        return got
+
+    def check(self) -> None:
+        """Raise a writer error not raised before."""
+        from gtm_adaptive.flightlog.reader import FlightLogError
+
+        self.drain()
+        if self.error is not None and not self.reported:
+            self.reported = True
+            raise FlightLogError(f"cannot write the flight log {self.path}: {self.error}")
+
+    def _wait(self, done, what: str) -> bool:
+        """Handle messages until ``done()``; gives up when the writer is gone or after
+        :data:`STALL_TIMEOUT_S` without any message. Returns ``done()``."""
+        last = time.monotonic()
+        while not done() and not self._broken:
+            if self.drain(timeout=0.2):
+                last = time.monotonic()
+            elif self.proc.poll() is not None:
+                if not self.drain() and not done():
+                    self._gone()
+            elif time.monotonic() - last > STALL_TIMEOUT_S:
+                self._fail(f"the log writer made no progress for {STALL_TIMEOUT_S:g} s "
+                           f"({what})")
+                break
+        return done()
+
+    def wait_ready(self) -> float:
+        """Wait until the writer has started; returns its start-up time, s (NaN if it failed)."""
+        self._wait(lambda: self.ready_s is not None, "starting")
+        return self.ready_s if self.ready_s is not None else float("nan")
+
+    # -- rows --------------------------------------------------------------------------------
+    def rows(self, data: FlightData, start: int, stop: int) -> None:
+        """Send rows ``[start, stop)`` (at most :attr:`max_rows`) as one chunk; waits
+        while the ring has no room for them."""
+        m = stop - start
+        rows = self.ring.rows
+        pos = self._pos
+        slot = pos % rows
+        if slot + m > rows:  # the rows of a message are contiguous: skip the ring's tail
+            pos += rows - slot
+            slot = 0
+        end = pos + m
+        if end - self._freed > rows and not self._wait(
+                lambda: end - self._freed <= rows or self.error is not None, "the ring is full"):
+            return
+        if self.error is not None:
+            return
+        self._pos = end
+        self.ring.put(slot, data, start, stop)
+        self.post(("rows", slot, start, m, end))
+
+    def _wait_exit(self, timeout: float) -> None:
+        """Wait for the writer to exit (raises :class:`subprocess.TimeoutExpired`). A process
+        descriptor, where there is one, wakes us the moment it exits, where ``Popen.wait``
+        polls with sleeps of milliseconds."""
+        if self.proc.returncode is None and hasattr(os, "pidfd_open"):
+            try:
+                fd = os.pidfd_open(self.proc.pid)
+            except OSError:
+                pass
+            else:
+                try:
+                    select.select([fd], [], [], timeout)
+                finally:
+                    os.close(fd)
+        self.proc.wait(timeout=timeout)
+
+    def close(self, status: dict | None) -> None:
+        """Send the close message, wait for the file to be finished and the writer to exit
+        (a writer that makes no progress is killed)."""
+        try:
+            self.drain()
+            self.post(("close", status))
+            self._wait(lambda: self._closed_reply, "finishing the file")
+            if not self._closed_reply and self.proc.poll() is None:
+                self.proc.kill()
+            try:
+                self._wait_exit(EXIT_TIMEOUT_S)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=EXIT_TIMEOUT_S)
+                self._fail(f"the log writer did not exit within {EXIT_TIMEOUT_S:g} s")
+        finally:
+            self.conn.close()
+            self.ring.close()
+
+
+# -- the writer process ----------------------------------------------------------------------
+
+class _Writer:
+    """The writer process's state: the encoder, the ring, the first error."""
+
+    def __init__(self, conn: Connection, ring: Ring, path: str, use_orjson: bool | None,
+                 parent: int) -> None:
+        from gtm_adaptive.flightlog.writer import McapSink
+
+        self.conn = conn
+        self.ring = ring
+        self.parent = parent
+        self.error: str | None = None
+        self.sink = None
+        try:
+            self.sink = McapSink(path, use_orjson=use_orjson, background=False)
+        except Exception as exc:  # noqa: BLE001 - reported to the flight
+            self.fail(exc)
+        self.send(("ready",))
+
+    def send(self, msg: tuple) -> None:
+        try:
+            self.conn.send(msg)
+        except OSError:  # the flight is gone; what it sent is still written
+            pass
+
+    def fail(self, exc: BaseException) -> None:
+        if self.error is None:
+            self.error = _describe(exc)
+            self.send(("error", self.error))
+
+    def handle(self, msg: tuple) -> None:
+        op = msg[0]
+        if self.error is None:
+            sink = self.sink
+            try:
+                if op == "rows":
+                    _, slot, start, m, _ = msg
+                    sink._write_rows(self.ring.view, slot, slot + m, start)
+                    sink._writer.flush()
+                elif op == "open":
+                    sink._start(**msg[1])
+                elif op == "window":
+                    sink.window(*msg[1:])
+                elif op == "event":
+                    sink.event(*msg[1:])
+            except Exception as exc:  # noqa: BLE001 - reported to the flight
+                self.fail(exc)
+        if op == "rows":
+            self.send(("free", msg[4]))
+
+    def run(self) -> None:
+        """Serve messages until ``close`` or until the flight's process is gone."""
+        conn = self.conn
+        status = None
+        while True:
+            try:
+                if not conn.poll(PARENT_CHECK_S):
+                    if os.getppid() != self.parent:
+                        break
+                    continue
+                msg = conn.recv()
+            except (EOFError, OSError):
+                break  # the flight is gone: finish the file without its status
+            if msg[0] == "close":
+                status = msg[1]
+                break
+            self.handle(msg)
+        sink = self.sink
+        if sink is not None:
+            try:
+                if self.error is None:
+                    sink.close(status)
+                else:  # the file is already broken: only let it go
+                    sink._fh.close()
+            except Exception as exc:  # noqa: BLE001 - reported to the flight
+                self.fail(exc)
+        self.send(("closed", self.error))
+
+
+def main() -> None:
+    """Entry of the writer process: ``sys.path channel ring rows path orjson parent`` on the
+    command line."""
+    for sig in _HELD_SIGNALS:
+        signal.signal(sig, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD_SIGNALS)
+    try:
+        os.nice(WRITER_NICE)
+    except OSError:  # pragma: no cover - not allowed here: same priority as the flight
+        pass
+    conn_fd, ring_fd, rows, path, use_orjson, parent = sys.argv[2:8]
+    conn = Connection(int(conn_fd))
+    ring = Ring(int(ring_fd), int(rows))
+    os.close(int(ring_fd))
+    writer = _Writer(conn, ring, path, {"auto": None, "orjson": True, "plain": False}[use_orjson],
+                     int(parent))
+    try:
+        writer.run()
+    finally:
+        conn.close()
+        ring.close()
+    # the file is closed and the flight told: skip the interpreter's teardown (tens of ms)
+    os._exit(0)

@@ -19,6 +19,8 @@ from gtm_adaptive.viewer import blueprint as bp
 from gtm_adaptive.viewer.rerun_sink import (
     analytics_disabled,
     ensure_analytics_off,
+    RerunSink,
+    ViewerError,
     euler_to_quaternion_xyzw,
 )
 
@@ -179,3 +181,11 @@ def test_analytics_off_unless_opted_in(tmp_path: Path, monkeypatch: pytest.Monke
     monkeypatch.delenv(ANALYTICS_OPT_IN_ENV)
     ensure_analytics_off()
     assert json.loads(cfg.read_text())["analytics_enabled"] is False
+
+
+def test_spawn_without_a_display_is_refused_clearly(monkeypatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    monkeypatch.setattr(sys, "platform", "linux")
+    with pytest.raises(ViewerError, match="--rerun-serve"):
+        RerunSink("spawn")

@@ -42,6 +42,9 @@ GREY, BLUE, ORANGE, RED = (150, 150, 150), (60, 120, 230), (245, 140, 30), (230,
 AXIS_COLOURS = {"p": (230, 80, 80), "q": (80, 180, 80), "r": (80, 120, 230)}
 
 
+FLUSH_TIMEOUT_S = 10.0  # longest wait for a viewer (spawn, serve) to take the last data
+
+
 class ViewerError(UserError):
     """The Rerun viewer cannot be started or its output file cannot be written."""
 
@@ -194,7 +197,13 @@ class RerunSink:
             if mode == "save":
                 self.rec.save(str(self.path))
             elif mode == "spawn":
-                self.rec.spawn(port=grpc_port)
+                if sys.platform.startswith("linux") and not (
+                        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+                    raise ViewerError("no display here for the native viewer (neither DISPLAY "
+                                      "nor WAYLAND_DISPLAY is set); use --rerun-serve to watch "
+                                      "in a browser, or --rerun-save FILE.rrd")
+                # the viewer installed with the SDK, even when its folder is not on PATH
+                rr.spawn(port=grpc_port, executable_path=rerun_executable(), recording=self.rec)
             else:
                 self.grpc_url = self.rec.serve_grpc(grpc_port=grpc_port)
                 rr.serve_web_viewer(web_port=web_port, open_browser=False,
@@ -319,7 +328,8 @@ class RerunSink:
                 self.rec.log(bp.EVENTS, self._rr.TextLog(
                     "flight " + ", ".join(f"{k}={_fmt(v)}" for k, v in status.items()),
                     level="INFO"))
-            self.rec.flush()
+            # a file is flushed to the end; a viewer that has gone away must not hang the flight
+            self.rec.flush(**({} if self.mode == "save" else {"timeout_sec": FLUSH_TIMEOUT_S}))
         finally:
             if self.mode == "save":
                 self.rec.disconnect()

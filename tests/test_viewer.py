@@ -19,8 +19,6 @@ from gtm_adaptive.viewer import blueprint as bp
 from gtm_adaptive.viewer.rerun_sink import (
     analytics_disabled,
     ensure_analytics_off,
-    RerunSink,
-    ViewerError,
     euler_to_quaternion_xyzw,
 )
 

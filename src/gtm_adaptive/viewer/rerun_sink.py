@@ -346,13 +346,11 @@ class RerunSink:
         t0 = time.perf_counter()
         rows = slice(a, b)
         times = [rr.TimeColumn(bp.TIMELINE, duration=data.t[rows])]
-        n = b - a
         with np.errstate(over="ignore", invalid="ignore"):
             series = _series(data, rows)
         for entity, vals in series.items():
-            k = vals.shape[1]
-            cols = rr.Scalars.columns(scalars=np.ascontiguousarray(vals).ravel()).partition(
-                np.full(n, k, dtype=np.int64))
+            # a 2-D (n, k) array is n rows of k scalars (a partition, built in one pass)
+            cols = rr.Scalars.columns(scalars=np.ascontiguousarray(vals))
             rec.send_columns(entity, indexes=times, columns=cols)
             self._grow(entity, vals)
         ac = data.arrays[AIRCRAFT.topic][rows]

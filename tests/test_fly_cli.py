@@ -73,6 +73,30 @@ def test_replay_refly_is_exactly_zero(tmp_path, capsys):
     assert out["status"] == "completed"
 
 
+TRANSPORT_ACTUATORS = ["--set", "aircraft.actuator_bandwidth_rad_s=20",
+                       "--set", "aircraft.elevator_rate_limit_deg_s=40",
+                       "--set", "aircraft.aileron_rate_limit_deg_s=55",
+                       "--set", "aircraft.spoiler_rate_limit_deg_s=60",
+                       "--set", "aircraft.rudder_rate_limit_deg_s=50"]
+
+
+def test_a_departing_flight_ends_clearly_and_its_log_is_complete(tmp_path, capsys):
+    # fixed Gamma = 1000 with the aircraft's transport actuators departs with no added delay
+    log = tmp_path / "dep.mcap"
+    code = main(["fly", str(scenarios_dir() / "damaged_fixed_gain.toml"), *TRANSPORT_ACTUATORS,
+                 "--json", "--quiet", "--mcap", str(log)])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 1 and out["status"] == "departed" and out["reason"]
+    assert out["duration_s"] < 40.0
+    rec = read_flight(log)
+    assert not rec.truncated and rec.status["status"] == "departed"
+    assert rec.data.n == out["steps"]
+    kinds = [k for _, k, _ in rec.events]
+    assert "departure" in kinds and kinds[-1] == "end_of_flight"
+    assert main(["replay", str(log), "--refly", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["refly"]["max_abs_diff_rad"] == 0.0
+
+
 def test_replay_refly_finds_a_changed_controller(tmp_path, capsys):
     from gtm_adaptive.commands.replay import recorded_scenario
     from gtm_adaptive.refly import refly

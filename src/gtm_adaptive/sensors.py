@@ -71,13 +71,6 @@ class Sensors:
         Standard deviations of the rate and angle noise.
     capacity : int
         Number of steps the noise is drawn for up front.
-
-    Attributes
-    ----------
-    omega : ndarray, shape (3,)
-        Output of :meth:`read`: measured body rates (rad/s).
-    sigma : ndarray, shape (4,)
-        Output of :meth:`read`: measured alpha, beta, phi (rad) and throttle (norm).
     """
 
     def __init__(self, fdm, *, noise: bool = False, seed: int = 0,
@@ -89,8 +82,6 @@ class Sensors:
         if missing:
             raise RuntimeError(f"aircraft lacks sensed properties: {', '.join(missing)}")
         self._getters = [n.get_double_value for n in self._nodes]
-        self.omega = np.zeros(3)
-        self.sigma = np.zeros(4)
         self._sigma_index = list(SIGMA_INDEX)
         self._noise = None
         if noise:
@@ -116,10 +107,3 @@ class Sensors:
         n0, n1, n2, n3, n4, n5, n6 = self._noise[self._k]
         self._k += 1
         return v, (v[0] + n0, v[1] + n1, v[2] + n2), (v[a] + n3, v[b] + n4, v[c] + n5, v[d] + n6)
-
-    def read(self, row: np.ndarray) -> None:
-        """Fill the aircraft log row and the FCC measurements (arrays) for the current step."""
-        values, omega, sigma = self.sample()
-        row[:] = values
-        self.omega[:] = omega
-        self.sigma[:] = sigma

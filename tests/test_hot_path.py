@@ -39,12 +39,13 @@ def random_model(rng):
         delta_trim_rad=np.array([0.001, -0.03, 0.002]))
 
 
-def params(adaptation="fixed", weight_limit=1e6, tuned=()):
+def params(adaptation="fixed", weight_limit=1e6, tuned=(), state_scale=1.0):
     return FCCParameters(
         dt=DT, reference_bandwidth=(3.5, 2.5, 2.0), kp=KP, ki=KI, lyapunov_q=(1.0, 2.0, 1.0),
         adaptation=adaptation, gamma=(800.0, 1000.0, 600.0), basis="rates_angles",
         basis_scale=0.6, weight_limit=weight_limit, tuned_axes=tuned, gamma_apply_to="all",
-        target_pm_deg=45.0, window_steps=20, gamma_min=1.0, gamma_max=1e4)
+        target_pm_deg=45.0, window_steps=20, gamma_min=1.0, gamma_max=1e4,
+        basis_state_scale=state_scale)
 
 
 def inputs(rng, n):
@@ -72,7 +73,9 @@ def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma):
         e = omega_m - om
         omega_m_dot = w * (c - omega_m)                                    # eq 20
         u_e = kp * e + ki * z                                              # eq 21
-        beta = p.basis_scale * np.concatenate(([1.0], om, sg[:3] - model.sigma_trim[:3]))
+        beta = p.basis_scale * np.concatenate(
+            ([1.0], p.basis_state_scale * om,
+             p.basis_state_scale * (sg[:3] - model.sigma_trim[:3])))
         u_ad = weights.T @ beta                                            # eq 7
         acc_d = omega_m_dot + u_e - u_ad                                   # eq 22
         delta = model.delta_trim_rad + b_inv @ (acc_d - model.A1 @ om
@@ -90,13 +93,14 @@ def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma):
     return np.array(out)
 
 
-@pytest.mark.parametrize("adaptation, weight_limit", [("fixed", 1e6), ("fixed", 0.05),
-                                                      ("off", 1e6)])
-def test_fused_step_matches_the_equations_in_numpy(adaptation, weight_limit):
+@pytest.mark.parametrize("adaptation, weight_limit, state_scale",
+                         [("fixed", 1e6, 1.0), ("fixed", 0.05, 1.0), ("off", 1e6, 1.0),
+                          ("fixed", 1e6, 0.0), ("fixed", 1e6, 2.5)])
+def test_fused_step_matches_the_equations_in_numpy(adaptation, weight_limit, state_scale):
     rng = np.random.default_rng(3)
     model = random_model(rng)
     delta_max = np.array([0.4, 0.3, 0.5])
-    p = params(adaptation, weight_limit)
+    p = params(adaptation, weight_limit, state_scale=state_scale)
     cmd, omega, sigma = inputs(rng, 400)
     fcc = FlightControlComputer(p, model, delta_max)
     got = np.array([fcc.compute(tuple(c), tuple(o), tuple(s))
@@ -113,13 +117,13 @@ def test_fused_step_equals_its_blocks_bit_for_bit():
     rng = np.random.default_rng(4)
     model = random_model(rng)
     delta_max = np.array([0.4, 0.3, 0.5])
-    p = params("fixed", 0.08)
+    p = params("fixed", 0.08, state_scale=0.5)
     fcc = FlightControlComputer(p, model, delta_max)
     ref = ReferenceModel(p.reference_bandwidth, DT)
     pi = PIController(p.kp, p.ki, DT)
     inv = DynamicInversion(model.A1, model.A2, model.B, model.sigma_trim, model.delta_trim_rad,
                            delta_max)
-    basis = RatesAnglesBasis(p.basis_scale, model.sigma_trim)
+    basis = RatesAnglesBasis(p.basis_scale, model.sigma_trim, p.basis_state_scale)
     mrac = MRAC(7, fcc.p12, fcc.p22, p.gamma, DT, p.weight_limit)
     cmd, omega, sigma = inputs(rng, 300)
     for c, o, s in zip(cmd.tolist(), omega.tolist(), sigma.tolist()):

@@ -134,6 +134,7 @@ def fcc_parameters(scenario) -> FCCParameters:
         kp=tuple(c.kp_resolved), ki=tuple(c.ki_resolved),
         lyapunov_q=tuple(c.lyapunov_q),
         adaptation=a.mode, gamma=tuple(a.gamma), basis=a.basis, basis_scale=a.basis_scale,
+        basis_state_scale=a.basis_state_scale,
         weight_limit=a.weight_limit, tuned_axes=tuple(t.axes), gamma_apply_to=t.apply_to,
         target_pm_deg=t.target_pm_deg, window_steps=scenario.window_steps,
         gamma_min=t.gamma_min, gamma_max=t.gamma_max,

@@ -199,6 +199,11 @@ _SECTIONS: dict[str, tuple[_Key, ...]] = {
            "(about s^2, the bias term dominates) and so the meaning of a fixed gamma: 0.6 gives "
            "alpha_0 about 0.37 on the damaged pitch doublet, where gamma = 1000 is the paper's "
            "low-margin case (about 21.5 deg).", "", 0.0, None, lo_open=True),
+        _f("basis_state_scale", 1.0, "Weight k of the state neurons against the bias neuron: "
+           "beta = s [1, k p, k q, k r, k (alpha - alpha_trim), ...]. 1 takes the rates (rad/s) "
+           "and angle deviations (rad) as they are; 0 leaves the bias alone, for which the BLSA "
+           "linear equivalent (eq 27) is exact. The README's basis study shows how it moves the "
+           "tolerated delay.", "", 0.0, 1.0e3),
         _f("weight_limit", 1000.0, "Projection bound on the norm of each axis' weight vector "
            "W_j (inf: no bound).", "", 0.0, math.inf, lo_open=True),
         _c("integration", "euler", ("euler",),
@@ -453,6 +458,7 @@ class Adaptation:
     gamma: tuple[float, float, float]
     basis: str
     basis_scale: float
+    basis_state_scale: float
     weight_limit: float
     integration: str
 

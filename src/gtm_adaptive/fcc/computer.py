@@ -53,8 +53,8 @@ class FCCParameters:
         ``"off"``, ``"fixed"`` or ``"tuned"``.
     gamma : tuple of 3 float
         Fixed adaptive gains, or the tuned axes' initial gains.
-    basis, basis_scale : str, float
-        Basis choice and scale (see :mod:`gtm_adaptive.fcc.basis`).
+    basis, basis_scale, basis_state_scale : str, float, float
+        Basis choice, scale and weight of its state neurons (see :mod:`gtm_adaptive.fcc.basis`).
     weight_limit : float
         Bound on each weight column's norm.
     tuned_axes : tuple of str
@@ -82,6 +82,7 @@ class FCCParameters:
     window_steps: int
     gamma_min: float
     gamma_max: float
+    basis_state_scale: float = 1.0
 
 
 class FlightControlComputer:
@@ -121,7 +122,8 @@ class FlightControlComputer:
         self.pi = PIController(params.kp, params.ki, dt)
         self.inversion = DynamicInversion(model.A1, model.A2, model.B, model.sigma_trim,
                                           model.delta_trim_rad, delta_max)
-        self.basis = make_basis(params.basis, params.basis_scale, model.sigma_trim)
+        self.basis = make_basis(params.basis, params.basis_scale, model.sigma_trim,
+                                params.basis_state_scale)
         p = [blsa.lyapunov_p(params.kp[j], params.ki[j], params.lyapunov_q[j]) for j in range(3)]
         self.p12 = np.array([pj[0, 1] for pj in p])
         self.p22 = np.array([pj[1, 1] for pj in p])
@@ -158,7 +160,7 @@ class FlightControlComputer:
         ref, pi, inv, mrac, basis = self.ref, self.pi, self.inversion, self.mrac, self.basis
         self._c_ref = ref.bandwidth + ref.decay
         self._c_pi = pi.kp_t + pi.ki_t + (pi.dt,)
-        self._c_basis = (basis.scale,) + basis.angles_trim
+        self._c_basis = (basis.scale, basis.scale * basis.state_scale) + basis.angles_trim
         self._c_inv = (sum(inv.a1_rows, ()) + sum(inv.a2_rows, ()) + sum(inv.b_inv_rows, ())
                        + inv.sigma_trim_t + inv.delta_trim_t + inv.delta_max_t)
         self._c_mrac = mrac.p12_t + mrac.p22_t + (-mrac.dt, mrac.weight_limit)
@@ -242,14 +244,14 @@ class FlightControlComputer:
         ueq = kpq * eq + kiq * zq
         uer = kpr * er + kir * zr
         pi.ue = (uep, ueq, uer)
-        # basis (eq 7): beta = s [1, p, q, r, alpha - alpha*, beta - beta*, phi - phi*]
-        s, alt, bet, pht = self._c_basis
-        b1 = p * s
-        b2 = q * s
-        b3 = r * s
-        b4 = (al - alt) * s
-        b5 = (be - bet) * s
-        b6 = (ph - pht) * s
+        # basis (eq 7): beta = s [1, k p, k q, k r, k (alpha - alpha*), k (beta - beta*), ...]
+        s, sk, alt, bet, pht = self._c_basis
+        b1 = p * sk
+        b2 = q * sk
+        b3 = r * sk
+        b4 = (al - alt) * sk
+        b5 = (be - bet) * sk
+        b6 = (ph - pht) * sk
         basis.values = (s, b1, b2, b3, b4, b5, b6)
         beta_sq = s * s + b1 * b1 + b2 * b2 + b3 * b3 + b4 * b4 + b5 * b5 + b6 * b6
         # MRAC output (eq 7): u_ad = W' beta

@@ -62,9 +62,26 @@ def test_checks_are_stated_and_the_trends_hold(quick_run):
 def test_beyond_the_paper_sections(quick_run):
     _, _, text = quick_run
     for title in ("### The tuner window T", "### The tuner on all three axes",
-                  "### Actuator dynamics"):
+                  "### Actuator dynamics",
+                  "### Where the delay margin beyond the estimate comes from"):
         assert title in text
     assert "Stability criterion" in text and "no departure" in text
+
+
+def test_margin_origin_study_separates_control_law_from_aircraft(quick_run):
+    _, _, text = quick_run
+    rows = {}
+    for line in text.splitlines():
+        m = re.match(r"\| (\d+(?:\.\d+)?)(?: \(default\))? \| [\d.]+ / [\d.]+ \| (.*) \|$", line)
+        if m:
+            cells = [re.match(r"([\d.]+) / ([\d.]+)", c.strip()).groups()
+                     for c in m.group(2).split(" | ")]
+            rows[float(m.group(1))] = [(float(a), float(f)) for a, f in cells]
+    assert set(rows) == {0.0, 1.0}
+    # every cell: the adjusted gain tolerates more delay than the fixed one
+    assert all(a > f for cells in rows.values() for a, f in cells)
+    # the state neurons add margin to the fixed gain on the ideal plant (column 2)
+    assert rows[1.0][1][1] > rows[0.0][1][1]
 
 
 def test_bad_out_is_a_clear_error(tmp_path, capsys):

@@ -76,10 +76,16 @@ class DelayMarginResult:
 def judge(data, status: str, dt: float) -> tuple[bool, float, float]:
     """Apply the stability criterion to a flight's data; returns (stable, tail RMS, growth)."""
     n = data.n
-    tail = round(TAIL_S / dt)
     err = np.degrees(data.arrays[FCC.topic][:n, FCC.index("err_p_rad_s"):
                                             FCC.index("err_r_rad_s") + 1])
-    if status == "departed" or n < 2 * tail:
+    return judge_errors(err, status, dt)
+
+
+def judge_errors(err_dps: np.ndarray, status: str, dt: float) -> tuple[bool, float, float]:
+    """The stability criterion on a rate tracking error history (n, 3) in deg/s."""
+    tail = round(TAIL_S / dt)
+    err = err_dps
+    if status == "departed" or len(err) < 2 * tail:
         return False, math.nan, math.nan
     last = float(np.sqrt(np.mean(err[-tail:] ** 2)))
     before = float(np.sqrt(np.mean(err[-2 * tail:-tail] ** 2)))

@@ -50,6 +50,9 @@ WINDOWS_FULL = (0.1, 0.2, 0.35, 0.65, 1.0, 1.5, 2.0)
 WINDOWS_QUICK = (0.2, 0.65, 2.0)
 #: Flight lengths of the flight-length check (s), full run only.
 DURATIONS_FULL = (30.0, 40.0, 80.0)
+#: Weights k of the basis' state neurons in the margin-origin study (1 is the default).
+STATE_SCALES_FULL = (0.0, 0.5, 1.0, 2.0)
+STATE_SCALES_QUICK = (0.0, 1.0)
 
 _NO_RATE_LIMIT = 10000.0
 _TRANSPORT_RATE_LIMITS = {"aileron": 55.0, "spoiler": 60.0, "elevator": 40.0, "rudder": 50.0}
@@ -152,6 +155,10 @@ class Options:
     def durations(self) -> tuple[float, ...]:
         return () if self.quick else DURATIONS_FULL
 
+    @property
+    def state_scales(self) -> tuple[float, ...]:
+        return STATE_SCALES_QUICK if self.quick else STATE_SCALES_FULL
+
 
 class Experiments:
     """Runs flights and searches for the report, each once (results are cached by their inputs)."""
@@ -198,6 +205,17 @@ class Experiments:
             self.log(f"delay margin of {label}: {_bracket_text(result)} "
                      f"({time.monotonic() - t0:.1f} s)")
         return self._searches[key]
+
+    def linear_delay_margin(self, label: str, path: str, overrides: Sequence[str],
+                            plant: str) -> tuple[float | None, float | None]:
+        """Bracket of the same flight against the linear rate model (:mod:`linear_flight`)."""
+        from gtm_adaptive.linear_flight import linear_delay_margin
+
+        t0 = time.monotonic()
+        _, bracket = linear_delay_margin(self.scenario(path, overrides), plant=plant)
+        self.log(f"delay margin of {label}, linear {plant} model: {_fmt(bracket[0])} / "
+                 f"{_fmt(bracket[1])} s ({time.monotonic() - t0:.1f} s)")
+        return bracket
 
     def probe_at(self, path: str, overrides: Sequence[str], delay_s: float) -> bool:
         """Is the flight stable with exactly ``delay_s`` (interpolated between steps)?"""
@@ -717,6 +735,19 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
             "fix": ex.delay_margin(f"fixed, {dur:g} s", FIXED, ov).bracket_s})
     v["length_rows"] = length_rows
 
+    origin_rows = []
+    for k in opts.state_scales:
+        ov = [] if k == 1.0 else [f"adaptation.basis_state_scale={k:g}"]
+        row = {"k": k, "overrides": ov}
+        for key, path in (("adj", ADJUSTED), ("fix", FIXED)):
+            label = f"{key}, state weight {k:g}"
+            dm = ex.delay_margin(label, path, ov)
+            row[key] = {"jsbsim": dm.bracket_s, "est": dm.tdm_estimate_s,
+                        "nominal": ex.linear_delay_margin(label, path, ov, "nominal"),
+                        "damaged": ex.linear_delay_margin(label, path, ov, "damaged")}
+        origin_rows.append(row)
+    v["origin_rows"] = origin_rows
+
     # --- checks and the report -------------------------------------------------------------------
     rep.table = _table(v, m, adj, fix, g50, g700, adj_td, fix_td, fix_hi, dm_adj, dm_fix, td,
                        base)
@@ -827,7 +858,9 @@ def _checks(v, adj_td: FlightRun, fix_td: FlightRun, td: float) -> list[dict]:
             f"({lo_f:.3f} s against {v['est_fix']:.3f} s) while the adjusted flight tolerates "
             f"about its estimate ({lo_a:.3f} s against {v['est_adj']:.3f} s), so the ratio "
             "of the tolerated delays stays below the ratio of the estimates "
-            f"({v['est_adj'] / v['est_fix']:.2f}); see 'Where this aircraft differs'")})
+            f"({v['est_adj'] / v['est_fix']:.2f}). The fixed gain's surplus comes from the "
+            "basis' state neurons, not from the aircraft; see 'Where the delay margin beyond "
+            "the estimate comes from'")})
     est_a, est_f = v["est_adj"], v["est_fix"]
     parts, ok_all, why = [], True, []
     for name, est, lo, hi, flown in (("adjusted", est_a, lo_a, hi_a, v["est_flight_stable_adj"]),
@@ -952,6 +985,7 @@ def _markdown(rep: Report, v, m, td, base, opts: Options) -> str:
     L.extend(_window_section(v["window_rows"], rep.figures["window study"]))
     L.extend(_tuner_section(v["tuner_rows"]))
     L.extend(_actuator_section(v["act_rows"]))
+    L.extend(_origin_section(v["origin_rows"]))
     L.append(f"_Run time: {rep.elapsed_s:.0f} s._")
     L.append("")
     return "\n".join(L)
@@ -969,22 +1003,22 @@ def _differences(v) -> str:
         "ideal open loop G* (eq 30) with the paper's PI gains, and the basis is scaled so that "
         "α₀ ≈ 0.36, where Γ = 1000 is the paper's low-margin case."),
         (f"- **The tolerated delays differ**: {lo_a:.3f} s adjusted and {lo_f:.3f} s fixed "
-        "against the paper's 0.22 s and 0.07 s. G* assumes perfect model matching (the dynamic "
-        "inversion cancels the aircraft exactly) and actuators that follow their commands. The "
-        "real loop is neither, and the likely reasons (not isolated one by one here) are: the "
-        "nominal-model inversion leaves the damaged aircraft's own "
-        "static stability and pitch damping partly uncancelled, and with a delay that "
-        "instantaneous aerodynamic damping acts before the delayed commands do, which adds "
-        "margin that G* does not count; actuator lag and rate limits take margin away (the "
-        "actuator study below). Which of these dominates depends on the gain: at Γ = 1000 the "
-        f"crossover is ≈ 8.4 rad/s and the flight tolerates {lo_f / est_f:.1f}× its estimate; "
-        f"at the adjusted Γ (crossover ≈ 4.7 rad/s) it tolerates {lo_a / est_a:.2f}× its "
-        "estimate, i.e. about exactly the estimate."),
+         "against the paper's 0.22 s and 0.07 s. The fixed gain tolerates "
+         f"{lo_f / est_f:.1f}× its estimate, the adjusted gain {lo_a / est_a:.2f}×, i.e. about "
+         "exactly its estimate. The study *Where the delay margin beyond the estimate comes "
+         "from* (below) isolates the cause. The same control law flown against the ideal plant "
+         "(a linear model that the inversion cancels exactly) tolerates the same delays as the "
+         "aircraft, so the aircraft contributes little. With the bias neuron alone, for which "
+         "eq 27 is exact, both gains tolerate a little less than their estimates, because the "
+         "sampling and actuators are not in G*. What lifts the fixed gain far above its "
+         "estimate is the basis' state neurons: an adapted state feedback outside eq 27, "
+         "which adapts about six times faster at Γ = 1000 than at the adjusted Γ ≈ 160."),
         (f"- **So the ratio is {lo_a / lo_f:.1f}, not 3**: the estimates' ratio is "
-        f"{est_a / est_f:.1f} (paper 4), but the extra margin of the real aircraft benefits the "
-        "fixed gain more than the adjusted one. The trend of the paper holds (the adjusted gain "
-        "tolerates far more delay, and the estimate is conservative for the fixed gain); the "
-        "factor does not."),
+         f"{est_a / est_f:.1f} (paper 4), and the state neurons add margin to the fixed gain "
+         "that they do not add to the adjusted one. The paper's trends hold: the adjusted "
+         "gain tolerates far more delay, and the estimate is conservative for the fixed gain. "
+         "The factor of 3 does not hold with the default state weight. The study shows how "
+         "the factor depends on that weight, which the paper does not give."),
         ("- **The roll axis** shares the one scalar Γ (eq 10, `tuner.apply_to = \"all\"`). With "
         "its faster PI (ω_n = 3.5 rad/s) its own estimate at the adjusted Γα₀ is "
         f"{v['roll_tdm']:.3f} s, next to the pitch estimate, and the adjusted flight's first "
@@ -1099,4 +1133,83 @@ def _actuator_section(rows) -> list[str]:
              "Lag costs both gains margin; rate limits are what break the high-gain fixed case, "
              "whose fast adaptive signal saturates the actuator rates.")
     L.append("")
+    return L
+
+
+def _lo(bracket) -> float:
+    """Tolerated delay of a bracket (0 when the flight is unstable without delay)."""
+    return bracket[0] if bracket[0] is not None else 0.0
+
+
+def _ratio_text(a: float, f: float) -> str:
+    return f"{a / f:.1f}" if f > 0 else "∞"
+
+
+def _origin_section(rows) -> list[str]:
+    if not rows:
+        return []
+    L = ["### Where the delay margin beyond the estimate comes from", "",
+         ("G* (eq 30) assumes two things: that the inversion cancels the aircraft exactly, and "
+          "that the adaptive law acts like its linear equivalent, eq 27 (d u_ad/dt = −Γα₀ bᵀPe). "
+          "Two switches take them apart. The **plant**: the JSBSim aircraft, or the linear rate "
+          "model of eq 18 flown in its place (`gtm_adaptive.linear_flight`; α, β, φ held at "
+          "trim), either *nominal* (the inversion cancels it exactly: the ideal plant of G*) or "
+          "*damaged* from 2 s (the paper's own setting, a linear damaged aircraft). The **state "
+          "weight k** of the basis (`--set adaptation.basis_state_scale=k`): k = 0 leaves the "
+          "bias neuron alone, for which eq 27 is exact; k = 1 is the default. Everything else "
+          "(controller, delay, 120 Hz sampling, 100 rad/s actuators, criterion) is the same in "
+          "every cell. Each cell gives the tolerated delay adjusted / fixed Γ = 1000 in s, and "
+          "their ratio:"), "",
+         ("| state weight k | BLSA estimate adjusted / fixed (s) | JSBSim aircraft | linear "
+          "nominal (ideal plant) | linear damaged |"),
+         "|---|---|---|---|---|"]
+    for r in rows:
+        a, f = r["adj"], r["fix"]
+        cells = []
+        for plant in ("jsbsim", "nominal", "damaged"):
+            ta, tf = _lo(a[plant]), _lo(f[plant])
+            cells.append(f"{ta:.3f} / {tf:.3f} ({_ratio_text(ta, tf)})")
+        L.append(f"| {r['k']:g}{' (default)' if r['k'] == 1.0 else ''} | "
+                 f"{_fmt(a['est'], '.4f')} / {_fmt(f['est'], '.4f')} | " + " | ".join(cells)
+                 + " |")
+    L.append("")
+    by_k = {r["k"]: r for r in rows}
+    if 0.0 in by_k and 1.0 in by_k:
+        r0, r1 = by_k[0.0], by_k[1.0]
+        ea, ef = r1["adj"]["est"], r1["fix"]["est"]
+        i0a, i0f = _lo(r0["adj"]["nominal"]), _lo(r0["fix"]["nominal"])
+        i1a, i1f = _lo(r1["adj"]["nominal"]), _lo(r1["fix"]["nominal"])
+        j1a, j1f = _lo(r1["adj"]["jsbsim"]), _lo(r1["fix"]["jsbsim"])
+        L.append(
+            f"- **With k = 0 on the ideal plant** nothing is left outside G* but the sampling "
+            f"and the actuators. The flights tolerate {i0a:.3f} s and {i0f:.3f} s against "
+            f"estimates of {ea:.3f} s and {ef:.3f} s: the sample-and-hold (half a step, 4 ms) "
+            "and the 100 rad/s actuators (about 0.01 s of lag at the crossover) are not in G*, "
+            "so on its own the estimate is not conservative.")
+        L.append(
+            f"- **The state neurons** (k = 0 → 1, ideal plant) raise the fixed gain's tolerated "
+            f"delay from {i0f:.3f} s to {i1f:.3f} s and the adjusted gain's from {i0a:.3f} s "
+            f"to {i1a:.3f} s. Their weights form an adapted state feedback that eq 27 leaves "
+            "out (it is inside its bound Δ). The weights adapt Γ times as fast, so this "
+            "feedback is far stronger with Γ = 1000 than with the adjusted Γ ≈ 160.")
+        L.append(
+            f"- **The aircraft** adds little. At k = 1, JSBSim gives {j1a:.3f} s / {j1f:.3f} s "
+            f"against the ideal plant's {i1a:.3f} s / {i1f:.3f} s.")
+        cons = [r for r in rows if _lo(r["fix"]["jsbsim"]) >= r["fix"]["est"]]
+        span = ""
+        if cons:
+            ratios = [_lo(r["adj"]["jsbsim"]) / _lo(r["fix"]["jsbsim"]) for r in cons]
+            ks = ", ".join(f"{r['k']:g}" for r in cons)
+            span = (f" On the aircraft, the fixed gain's estimate stays below its tolerated "
+                    f"delay for k = {ks}. Over those weights the JSBSim ratio spans "
+                    f"{min(ratios):.1f}–{max(ratios):.1f}.")
+        L.append(
+            f"- **So the ratio** is set by the control law, not by the aircraft. The estimates "
+            f"stand {ea / ef:.1f} to 1 (paper 4). The state neurons give the fixed gain a margin "
+            f"well beyond its estimate, and they give the adjusted gain almost none. That "
+            f"brings the tolerated ratio down to {_ratio_text(j1a, j1f)}.{span} The paper "
+            "gives neither its basis nor how much its state terms weigh, so this weight is a "
+            "free choice. The project keeps k = 1 (the rates and angles in their own units) "
+            "rather than pick a k for the paper's ratio.")
+        L.append("")
     return L

@@ -1,0 +1,136 @@
+"""A scenario flown against the linear rate model instead of JSBSim (paper eq 18).
+
+The same flight-control computer, reference commands, transport delay and stability criterion as
+:class:`gtm_adaptive.flight.Flight` and :mod:`gtm_adaptive.delay_margin`; only the plant is
+:class:`gtm_adaptive.plant.linear.LinearRatePlant`:
+
+- ``plant="nominal"``: the undamaged model throughout. The dynamic inversion cancels it exactly,
+  so this is the ideal plant that the BLSA open loop G* (eq 30) assumes. Differences between
+  its tolerated delay and the BLSA estimate belong to the control law (the adaptive law against
+  its linear equivalent, eq 27), the sampling and the actuators, not to the aircraft.
+- ``plant="damaged"``: the damaged model from the scenario's damage time, the paper's own setting
+  (a linear damaged aircraft behind an inversion on the nominal model).
+
+Used by ``gtm-adaptive reproduce`` to tell apart what the aircraft and what the control law
+contribute to the tolerated delay.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from gtm_adaptive.delay_margin import judge_errors
+from gtm_adaptive.flight import fcc_parameters, flight_condition, nominal_model
+
+PLANTS = ("nominal", "damaged")
+_DAMAGED_CACHE: dict = {}
+
+
+@dataclass(frozen=True)
+class LinearFlightResult:
+    """Outcome of :func:`fly_linear`."""
+
+    plant: str
+    delay_s: float
+    status: str
+    stable: bool
+    tail_rms_dps: float
+    growth: float
+    peak_error_dps: float
+
+
+def damaged_model(scenario):
+    """The damaged aircraft's linear rate model at the scenario's trim condition (cached)."""
+    from gtm_adaptive.plant import linearize
+
+    key = flight_condition(scenario)
+    if key not in _DAMAGED_CACHE:
+        _DAMAGED_CACHE[key] = linearize(key, damaged=True)
+    return _DAMAGED_CACHE[key]
+
+
+def fly_linear(scenario, *, plant: str = "nominal", delay_steps: int | None = None,
+               ) -> LinearFlightResult:
+    """Fly ``scenario`` against the linear rate model.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The flight (commands, controller, adaptation, tuner, damage time, actuator bandwidth).
+        Actuator rate limits and the JSBSim-only settings do not apply.
+    plant : {"nominal", "damaged"}
+        The model flown (see the module docstring).
+    delay_steps : int, optional
+        Added transport delay in steps (default: the scenario's own).
+
+    Returns
+    -------
+    LinearFlightResult
+    """
+    from gtm_adaptive.delay import TransportDelay
+    from gtm_adaptive.fcc.computer import FlightControlComputer
+    from gtm_adaptive.plant.linear import LinearRatePlant
+
+    if plant not in PLANTS:
+        raise ValueError(f"plant = {plant!r}; allowed: {', '.join(PLANTS)}")
+    params = fcc_parameters(scenario)
+    dt = params.dt
+    nom = nominal_model(scenario)
+    dmg = damaged_model(scenario) if plant == "damaged" and scenario.damage.enabled else None
+    model = LinearRatePlant(nom, dt, scenario.aircraft.actuator_bandwidth_rad_s, damaged=dmg,
+                            damage_time_s=scenario.damage.time_s)
+    fcc = FlightControlComputer(params, nom, model.delta_max)
+    steps = scenario.delay_steps if delay_steps is None else delay_steps
+    delay = TransportDelay(steps, nom.delta_trim_rad)
+    n = scenario.n_steps
+    t = np.arange(n + 1) * dt
+    commands = [tuple(c) for c in scenario.commands.rate_command_array(t).tolist()]
+    sigma = model.sigma
+    limit = scenario.limits.max_rate_rad_s
+    err = np.empty((n + 1, 3))
+    status = "completed"
+    omega = model.omega
+    for k in range(n + 1):
+        out = fcc.compute(commands[k], omega, sigma)
+        err[k] = out[6:9]
+        if k == n:
+            break
+        omega = model.step(delay.push(out[15:18]))
+        if not (abs(omega[0]) <= limit and abs(omega[1]) <= limit and abs(omega[2]) <= limit):
+            status = "departed"
+            err = err[:k + 1]
+            break
+    err_dps = np.degrees(err)
+    stable, tail, growth = judge_errors(err_dps, status, dt)
+    return LinearFlightResult(plant, steps * dt, status, stable, tail, growth,
+                              float(np.max(np.abs(err_dps))))
+
+
+def linear_delay_margin(scenario, *, plant: str = "nominal", max_delay_s: float = 0.5
+                        ) -> tuple[float, tuple[float | None, float | None]]:
+    """Bisect, to one step, the added delay the linear-model flight tolerates.
+
+    Returns
+    -------
+    tolerated_delay_s : float
+        The last stable delay (0 if the flight is unstable without delay).
+    bracket_s : (float or None, float or None)
+        Last stable and first unstable delay; None where there is none within ``max_delay_s``.
+    """
+    dt = 1.0 / scenario.rate_hz
+    hi = math.floor(max_delay_s / dt + 1e-9)
+    if not fly_linear(scenario, plant=plant, delay_steps=0).stable:
+        return 0.0, (None, 0.0)
+    if fly_linear(scenario, plant=plant, delay_steps=hi).stable:
+        return hi * dt, (hi * dt, None)
+    lo = 0
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if fly_linear(scenario, plant=plant, delay_steps=mid).stable:
+            lo = mid
+        else:
+            hi = mid
+    return lo * dt, (lo * dt, hi * dt)

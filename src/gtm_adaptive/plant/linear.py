@@ -1,0 +1,100 @@
+"""The linear angular-rate model flown as a plant (paper eq 18), beside JSBSim.
+
+The paper evaluated its controller on a linear model of the damaged aircraft. This block flies the
+same kind of model: the rate equation of a :class:`~gtm_adaptive.plant.linearize.RateModel`
+with the trim state sigma held at its trim value (eq 18 treats sigma as the trim state to keep)::
+
+    omega_dot = A1 omega + A2 (sigma_0 - sigma*) + B (delta_act - delta*)
+
+and first-order actuators ``delta_act_dot = w_a (delta - delta_act)`` behind it. From the time of
+the damage the damaged model's matrices and trim (``*``) replace the nominal ones, with sigma
+still held at the nominal trim ``sigma_0`` where the flight started: the change of trim is the
+damage's moment step, the changed matrices its changed dynamics.
+
+With the *nominal* model as the plant, the flight-control computer's dynamic inversion (eq 23,
+on the same nominal model) cancels the plant exactly, so the loop is the ideal one of eq 30 plus
+the step's sample-and-hold, the actuators and the added delay: what remains of G*'s assumptions
+is only the adaptive law's own linear equivalent (eq 27).
+
+Each step is exact for a command held over the step (zero-order hold): the augmented system is
+discretised once with a matrix exponential.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import expm
+
+
+def _discretise(model, sigma0, bandwidth: float, dt: float) -> tuple[np.ndarray, np.ndarray,
+                                                                    np.ndarray]:
+    """(Phi, Gamma_u, c) with x+ = Phi x + Gamma_u delta + c, x = [omega, delta_act]."""
+    m = np.zeros((10, 10))
+    m[0:3, 0:3] = model.A1
+    m[0:3, 3:6] = model.B
+    m[3:6, 3:6] = -bandwidth * np.eye(3)
+    m[3:6, 6:9] = bandwidth * np.eye(3)
+    # constant input: the moment of the held sigma and of the trim offsets
+    m[0:3, 9] = model.A2 @ (np.asarray(sigma0) - model.sigma_trim) - model.B @ model.delta_trim_rad
+    e = expm(m * dt)
+    return e[0:6, 0:6].copy(), e[0:6, 6:9].copy(), e[0:6, 9].copy()
+
+
+class LinearRatePlant:
+    """Angular rates of a linear rate model with first-order actuators.
+
+    Parameters
+    ----------
+    nominal : RateModel
+        The model flown until the damage (and the trim the flight starts at).
+    dt : float
+        Step (s).
+    actuator_bandwidth_rad_s : float
+        Bandwidth of the first-order actuators (rad/s).
+    damaged : RateModel, optional
+        The model flown from ``damage_time_s`` on.
+    damage_time_s : float
+        Time of the switch (ignored without ``damaged``).
+
+    Attributes
+    ----------
+    omega : tuple of 3 float
+        Output: the body rates p, q, r (rad/s) at the current step.
+    sigma : tuple of 4 float
+        Output: the held trim state [alpha, beta, phi, throttle].
+    delta_max : ndarray, shape (3,)
+        Parameter: the command limits (rad), the nominal model's command scales.
+    x : ndarray, shape (6,)
+        State: rates and actuator positions.
+    """
+
+    def __init__(self, nominal, dt: float, actuator_bandwidth_rad_s: float, damaged=None,
+                 damage_time_s: float = 0.0) -> None:
+        if not actuator_bandwidth_rad_s > 0:
+            raise ValueError("actuator_bandwidth_rad_s must be > 0")
+        self.dt = float(dt)
+        sigma0 = nominal.sigma_trim
+        self.sigma = tuple(float(v) for v in sigma0)
+        self.delta_max = np.asarray(nominal.command_scale_rad, dtype=float)
+        self.delta_trim = np.asarray(nominal.delta_trim_rad, dtype=float)
+        self._nominal = _discretise(nominal, sigma0, actuator_bandwidth_rad_s, dt)
+        self._damaged = (_discretise(damaged, sigma0, actuator_bandwidth_rad_s, dt)
+                         if damaged is not None else None)
+        self.damage_step = (round(damage_time_s / dt) if damaged is not None else None)
+        self.reset()
+
+    def reset(self) -> None:
+        """Trimmed: zero rates, actuators at the nominal trim."""
+        self.k = 0
+        self.x = np.concatenate((np.zeros(3), self.delta_trim))
+        self.omega = (0.0, 0.0, 0.0)
+
+    def step(self, delta) -> tuple[float, float, float]:
+        """Hold the command ``delta`` (rad, clipped to the limits) over one step; returns omega."""
+        d = np.clip(np.asarray(delta, dtype=float), -self.delta_max, self.delta_max)
+        damaged = self.damage_step is not None and self.k >= self.damage_step
+        phi, gam, c = self._damaged if damaged else self._nominal
+        self.x = phi @ self.x + gam @ d + c
+        self.k += 1
+        self.omega = (float(self.x[0]), float(self.x[1]), float(self.x[2]))
+        return self.omega

@@ -1,0 +1,96 @@
+"""The linear rate model as a plant, and the FCC flown against it."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from gtm_adaptive import blsa
+from gtm_adaptive.fcc.basis import RatesAnglesBasis
+from gtm_adaptive.linear_flight import fly_linear, linear_delay_margin
+from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.plant.linear import LinearRatePlant
+from gtm_adaptive.scenario import load_scenario
+
+DT = 1.0 / 120.0
+
+
+def toy_model(A1, B, delta_trim=(0.0, 0.0, 0.0)):
+    return SimpleNamespace(A1=np.asarray(A1, float), A2=np.zeros((3, 4)),
+                           B=np.asarray(B, float), sigma_trim=np.array([0.05, 0.0, 0.0, 0.6]),
+                           delta_trim_rad=np.asarray(delta_trim, float),
+                           command_scale_rad=np.radians([20.0, 30.0, 30.0]))
+
+
+def test_actuator_and_rate_follow_the_exact_solution():
+    # omega_dot = a omega + b x, x_dot = w (u - x): a step in u, compared with the closed form
+    a, b, w = -1.5, 2.0, 20.0
+    plant = LinearRatePlant(toy_model(np.diag([a, a, a]), np.diag([b, b, b])), DT, w)
+    u = 0.1
+    for _ in range(60):
+        plant.step((u, u, u))
+    t = 60 * DT
+    x = u * (1 - math.exp(-w * t))
+    omega = b * u * ((math.exp(a * t) - 1) / a - (math.exp(a * t) - math.exp(-w * t)) / (a + w))
+    assert plant.x[3] == pytest.approx(x, rel=1e-12)
+    assert plant.omega[0] == pytest.approx(omega, rel=1e-10)
+
+
+def test_trim_is_an_equilibrium_and_commands_are_clipped():
+    model = toy_model(np.diag([-1.0, -1.0, -0.3]), np.diag([7.0, -3.0, -1.7]),
+                      delta_trim=(0.01, -0.02, 0.0))
+    plant = LinearRatePlant(model, DT, 100.0)
+    for _ in range(100):
+        plant.step(model.delta_trim_rad)
+    assert np.allclose(plant.omega, 0.0, atol=1e-15)
+    plant.step((10.0, -10.0, 0.0))
+    assert plant.x[3] <= model.command_scale_rad[0] and plant.x[4] >= -model.command_scale_rad[1]
+
+
+def test_damage_switches_the_model_at_its_time():
+    nominal = toy_model(np.diag([-1.0] * 3), np.eye(3))
+    damaged = toy_model(np.diag([-1.0] * 3), np.eye(3), delta_trim=(0.05, 0.0, 0.0))
+    plant = LinearRatePlant(nominal, DT, 100.0, damaged=damaged, damage_time_s=0.5)
+    for k in range(120):
+        plant.step((0.0, 0.0, 0.0))
+        if k + 1 <= 60:
+            assert plant.omega == (0.0, 0.0, 0.0)
+    assert plant.omega[0] < -0.01  # the damaged trim needs 0.05 rad more: the aircraft rolls
+
+
+def test_bias_only_basis_has_no_state_terms():
+    basis = RatesAnglesBasis(0.6, [0.05, 0.0, 0.0, 0.6], state_scale=0.0)
+    assert basis.output((0.1, -0.2, 0.3), (0.2, 0.1, 0.4, 0.6)) == pytest.approx(0.36)
+    assert basis.values[1:] == (0.0,) * 6
+
+
+def _scenario(name, *overrides):
+    return load_scenario(scenarios_dir() / name, overrides=["duration_s=25", *overrides])
+
+
+def test_fcc_on_the_ideal_plant_tracks_the_reference_model():
+    """The inversion cancels the nominal model exactly: the rates follow omega_m closely."""
+    r = fly_linear(_scenario("damaged_no_adaptation.toml"), plant="nominal", delay_steps=0)
+    assert r.status == "completed" and r.stable
+    # a 3 deg/s doublet; what is left is the actuators' lag behind omega_m_dot (a few hundredths of a second)
+    assert r.peak_error_dps < 0.2
+
+
+def test_bias_only_law_on_the_ideal_plant_is_bounded_by_the_blsa_estimate():
+    """With eq 27 exact, the tolerated delay is the G* estimate less the sampling and lag."""
+    sc = _scenario("damaged_fixed_gain.toml", "adaptation.basis_state_scale=0")
+    c = sc.controller
+    p = blsa.lyapunov_p(c.kp[1], c.ki[1], c.lyapunov_q[1])
+    est = blsa.ideal_margins(c.kp[1], c.ki[1], 1000.0 * 0.36, p[0, 1], p[1, 1]).tdm_s
+    tolerated, (lo, hi) = linear_delay_margin(sc, plant="nominal", max_delay_s=0.2)
+    assert hi is not None and hi - lo == pytest.approx(DT)
+    # half a step of sample-and-hold and about 0.01 s of actuator lag at the crossover
+    assert est - 0.03 <= tolerated < est
+
+
+def test_unknown_plant_is_refused():
+    with pytest.raises(ValueError, match="nominal, damaged"):
+        fly_linear(_scenario("nominal.toml"), plant="jsbsim")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 from types import SimpleNamespace
 
@@ -9,8 +10,9 @@ import numpy as np
 import pytest
 
 from gtm_adaptive import blsa
+from gtm_adaptive.delay_margin import search
 from gtm_adaptive.fcc.basis import RatesAnglesBasis
-from gtm_adaptive.linear_flight import fly_linear, linear_delay_margin
+from gtm_adaptive.linear_flight import fly_linear
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.plant.linear import LinearRatePlant
 from gtm_adaptive.scenario import load_scenario
@@ -85,12 +87,38 @@ def test_bias_only_law_on_the_ideal_plant_is_bounded_by_the_blsa_estimate():
     c = sc.controller
     p = blsa.lyapunov_p(c.kp[1], c.ki[1], c.lyapunov_q[1])
     est = blsa.ideal_margins(c.kp[1], c.ki[1], 1000.0 * 0.36, p[0, 1], p[1, 1]).tdm_s
-    tolerated, (lo, hi) = linear_delay_margin(sc, plant="nominal", max_delay_s=0.2)
-    assert hi is not None and hi - lo == pytest.approx(DT)
+    r = search(sc, plant="linear-nominal", resolution_s=DT, max_delay_s=0.2, workers=1)
+    lo, hi = r.bracket_s
+    assert hi is not None and hi - lo == pytest.approx(DT) and r.plant == "linear-nominal"
+    assert r.tdm_estimate_s == pytest.approx(est, rel=0.02) and not r.logs
     # half a step of sample-and-hold and about 0.01 s of actuator lag at the crossover
-    assert est - 0.03 <= tolerated < est
+    assert est - 0.03 <= r.tolerated_delay_s < est
+
+
+def test_state_neurons_add_margin_at_high_gain_on_the_ideal_plant():
+    """Eq 27 leaves out the state neurons; with them the fixed gain tolerates more delay."""
+    def tolerated(k):  # the shipped 40 s flight: the slow settling near the limit needs it
+        sc = _scenario("damaged_fixed_gain.toml", "duration_s=40",
+                       f"adaptation.basis_state_scale={k}")
+        return search(sc, plant="linear-nominal", resolution_s=DT, max_delay_s=0.2,
+                      workers=1).tolerated_delay_s
+    assert tolerated(1) > tolerated(0) + 3 * DT
 
 
 def test_unknown_plant_is_refused():
     with pytest.raises(ValueError, match="nominal, damaged"):
         fly_linear(_scenario("nominal.toml"), plant="jsbsim")
+    with pytest.raises(ValueError, match="linear-nominal"):
+        search(_scenario("nominal.toml"), plant="linear")
+
+
+def test_delay_margin_command_on_the_linear_plant(capsys, tmp_path):
+    from gtm_adaptive.cli import main
+
+    rc = main(["delay-margin", "--plant", "linear-damaged", "--set", "duration_s=25",
+               "--resolution-s", "0.02", "--json", "--quiet"])
+    out = json.loads(capsys.readouterr().out)
+    assert rc == 0 and out["plant"] == "linear-damaged" and out["logs"] == {}
+    assert 0.05 < out["tolerated_delay_s"] < out["bracket_s"][1]
+    rc = main(["delay-margin", "--plant", "linear-nominal", "--keep", str(tmp_path), "--quiet"])
+    assert rc == 2 and "--keep" in capsys.readouterr().err

@@ -12,6 +12,9 @@ Stability criterion of a probe (stated in every output): the flight is *stable* 
    ``GROWTH_LIMIT`` times that of the ``TAIL_S`` seconds before, or below ``FLOOR_DPS`` (an
    error that small is settled, whatever its trend).
 
+Probes fly the JSBSim aircraft, or (``plant="linear-nominal"`` / ``"linear-damaged"``) the linear
+rate model of :mod:`gtm_adaptive.linear_flight` with the same FCC, delay and criterion.
+
 This is the distinction of the paper's Fig 13: within the tolerated delay the tracking error
 stays bounded and settles after the doublet; beyond it the error grows until the aircraft
 departs. A growing oscillation that has not yet departed by the end of the flight, or a sustained
@@ -34,6 +37,9 @@ TAIL_S = 5.0
 GROWTH_LIMIT = 1.0
 BOUND_DPS = 0.5
 FLOOR_DPS = 0.05
+
+#: What a probe flies: the JSBSim aircraft or the linear rate model (nominal or damaged).
+PLANTS = ("jsbsim", "linear-nominal", "linear-damaged")
 
 CRITERION = (f"stable = no departure, and the RMS rate tracking error (p, q, r) over the last "
              f"{TAIL_S:g} s is below {FLOOR_DPS:g} deg/s, or below {BOUND_DPS:g} deg/s and at "
@@ -65,6 +71,7 @@ class DelayMarginResult:
     resolution_s: float
     probes: list[Probe] = field(default_factory=list)
     logs: dict[str, str] = field(default_factory=dict)
+    plant: str = "jsbsim"
 
     def as_dict(self) -> dict:
         d = asdict(self)
@@ -102,12 +109,19 @@ def _tdm_estimate(data) -> float | None:
     return float(np.median(values)) if values else None
 
 
-def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None) -> Probe:
+def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None,
+          plant: str = "jsbsim") -> Probe:
     """Fly the scenario with ``delay_s`` (runs in a worker process)."""
     from gtm_adaptive.flight import Flight
     from gtm_adaptive.scenario import parse_scenario
 
     sc = parse_scenario(scenario_toml, source=source, overrides=[f"delay_s={delay_s!r}"])
+    if plant != "jsbsim":
+        from gtm_adaptive.linear_flight import fly_linear
+
+        r = fly_linear(sc, plant=plant.removeprefix("linear-"))
+        return Probe(delay_s, r.stable, r.status, r.reason, r.tail_rms_dps, r.growth,
+                     r.tdm_estimate_s)
     sinks = []
     if log_path:
         from gtm_adaptive.flightlog import McapSink
@@ -121,7 +135,7 @@ def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None 
 
 def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
            workers: int | None = None, keep_dir: str | Path | None = None,
-           progress=None) -> DelayMarginResult:
+           progress=None, plant: str = "jsbsim") -> DelayMarginResult:
     """Bisect the tolerated delay of ``scenario``.
 
     Parameters
@@ -139,7 +153,12 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
         Folder for the MCAP logs of the last stable and first unstable flights.
     progress : callable, optional
         ``progress(done, total)`` after each round (total is an estimate).
+    plant : {"jsbsim", "linear-nominal", "linear-damaged"}
+        What the probes fly (:data:`PLANTS`). The linear plants write no flight logs, so
+        ``keep_dir`` applies to ``"jsbsim"`` only.
     """
+    if plant not in PLANTS:
+        raise ValueError(f"plant = {plant!r}; allowed: {', '.join(PLANTS)}")
     dt = scenario.dt_s
     text = scenario.to_toml()
     source = f"{scenario.source_name or scenario.name} (delay-margin probe)"
@@ -151,7 +170,8 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
     def run(steps_list: list[int], pool) -> None:
         todo = [k for k in steps_list if k not in probes]
         for k, p in zip(todo, pool.map(probe, [text] * len(todo), [k * dt for k in todo],
-                                       [source] * len(todo))):
+                                       [source] * len(todo), [None] * len(todo),
+                                       [plant] * len(todo))):
             probes[k] = p
 
     rounds = 2 + max(1, math.ceil(math.log(max(hi_steps, 2) / step_res, workers + 1)))
@@ -184,8 +204,8 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
         tolerated_delay_s=(lo * dt) if lo is not None else 0.0,
         bracket_s=(lo * dt if lo is not None else None, hi * dt if hi is not None else None),
         tdm_estimate_s=probes[0].tdm_estimate_s, resolution_s=step_res * dt,
-        probes=list(probes.values()))
-    if keep_dir is not None:
+        probes=list(probes.values()), plant=plant)
+    if keep_dir is not None and plant == "jsbsim":
         keep = Path(keep_dir)
         keep.mkdir(parents=True, exist_ok=True)
         for label, k in (("stable", lo), ("unstable", hi)):

@@ -11,8 +11,9 @@ The same flight-control computer, reference commands, transport delay and stabil
 - ``plant="damaged"``: the damaged model from the scenario's damage time, the paper's own setting
   (a linear damaged aircraft behind an inversion on the nominal model).
 
-Used by ``gtm-adaptive reproduce`` to tell apart what the aircraft and what the control law
-contribute to the tolerated delay.
+``gtm-adaptive delay-margin --plant linear-nominal`` (or ``linear-damaged``) bisects the delay
+on it, and ``gtm-adaptive reproduce`` uses it to tell apart what the aircraft and what the
+control law contribute to the tolerated delay.
 """
 
 from __future__ import annotations
@@ -36,10 +37,12 @@ class LinearFlightResult:
     plant: str
     delay_s: float
     status: str
+    reason: str
     stable: bool
     tail_rms_dps: float
     growth: float
     peak_error_dps: float
+    tdm_estimate_s: float | None
 
 
 def damaged_model(scenario):
@@ -91,46 +94,28 @@ def fly_linear(scenario, *, plant: str = "nominal", delay_steps: int | None = No
     sigma = model.sigma
     limit = scenario.limits.max_rate_rad_s
     err = np.empty((n + 1, 3))
-    status = "completed"
+    status, reason = "completed", ""
     omega = model.omega
+    estimates: list[float] = []
+    seen: set[str] = set()
     for k in range(n + 1):
         out = fcc.compute(commands[k], omega, sigma)
         err[k] = out[6:9]
+        for axis, rec in fcc.windows:  # the first window of each axis flies the initial gain
+            if axis in seen and math.isfinite(rec.tdm_est_s):
+                estimates.append(rec.tdm_est_s)
+            seen.add(axis)
         if k == n:
             break
         omega = model.step(delay.push(out[15:18]))
         if not (abs(omega[0]) <= limit and abs(omega[1]) <= limit and abs(omega[2]) <= limit):
             status = "departed"
+            reason = (f"body rate beyond {math.degrees(limit):.0f} deg/s at "
+                      f"{(k + 1) * dt:.2f} s")
             err = err[:k + 1]
             break
     err_dps = np.degrees(err)
     stable, tail, growth = judge_errors(err_dps, status, dt)
-    return LinearFlightResult(plant, steps * dt, status, stable, tail, growth,
-                              float(np.max(np.abs(err_dps))))
-
-
-def linear_delay_margin(scenario, *, plant: str = "nominal", max_delay_s: float = 0.5
-                        ) -> tuple[float, tuple[float | None, float | None]]:
-    """Bisect, to one step, the added delay the linear-model flight tolerates.
-
-    Returns
-    -------
-    tolerated_delay_s : float
-        The last stable delay (0 if the flight is unstable without delay).
-    bracket_s : (float or None, float or None)
-        Last stable and first unstable delay; None where there is none within ``max_delay_s``.
-    """
-    dt = 1.0 / scenario.rate_hz
-    hi = math.floor(max_delay_s / dt + 1e-9)
-    if not fly_linear(scenario, plant=plant, delay_steps=0).stable:
-        return 0.0, (None, 0.0)
-    if fly_linear(scenario, plant=plant, delay_steps=hi).stable:
-        return hi * dt, (hi * dt, None)
-    lo = 0
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if fly_linear(scenario, plant=plant, delay_steps=mid).stable:
-            lo = mid
-        else:
-            hi = mid
-    return lo * dt, (lo * dt, hi * dt)
+    return LinearFlightResult(plant, steps * dt, status, reason, stable, tail, growth,
+                              float(np.max(np.abs(err_dps))),
+                              float(np.median(estimates)) if estimates else None)

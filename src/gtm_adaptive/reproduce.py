@@ -193,29 +193,18 @@ class Experiments:
             self.log(f"flew {label}: {st.status}")
         return self._flights[key]
 
-    def delay_margin(self, label: str, path: str,
-                     overrides: Sequence[str] = ()) -> DelayMarginResult:
-        key = (path, tuple(overrides))
+    def delay_margin(self, label: str, path: str, overrides: Sequence[str] = (),
+                     plant: str = "jsbsim") -> DelayMarginResult:
+        key = (path, tuple(overrides), plant)
         if key not in self._searches:
             t0 = time.monotonic()
             sc = self.scenario(path, overrides)
             result = search(sc, resolution_s=self.options.resolution, max_delay_s=0.5,
-                            workers=self.options.workers)
+                            workers=self.options.workers, plant=plant)
             self._searches[key] = result
-            self.log(f"delay margin of {label}: {_bracket_text(result)} "
-                     f"({time.monotonic() - t0:.1f} s)")
+            self.log(f"delay margin of {label}{'' if plant == 'jsbsim' else ', ' + plant}: "
+                     f"{_bracket_text(result)} ({time.monotonic() - t0:.1f} s)")
         return self._searches[key]
-
-    def linear_delay_margin(self, label: str, path: str, overrides: Sequence[str],
-                            plant: str) -> tuple[float | None, float | None]:
-        """Bracket of the same flight against the linear rate model (:mod:`linear_flight`)."""
-        from gtm_adaptive.linear_flight import linear_delay_margin
-
-        t0 = time.monotonic()
-        _, bracket = linear_delay_margin(self.scenario(path, overrides), plant=plant)
-        self.log(f"delay margin of {label}, linear {plant} model: {_fmt(bracket[0])} / "
-                 f"{_fmt(bracket[1])} s ({time.monotonic() - t0:.1f} s)")
-        return bracket
 
     def probe_at(self, path: str, overrides: Sequence[str], delay_s: float) -> bool:
         """Is the flight stable with exactly ``delay_s`` (interpolated between steps)?"""
@@ -743,8 +732,8 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
             label = f"{key}, state weight {k:g}"
             dm = ex.delay_margin(label, path, ov)
             row[key] = {"jsbsim": dm.bracket_s, "est": dm.tdm_estimate_s,
-                        "nominal": ex.linear_delay_margin(label, path, ov, "nominal"),
-                        "damaged": ex.linear_delay_margin(label, path, ov, "damaged")}
+                        "nominal": ex.delay_margin(label, path, ov, "linear-nominal").bracket_s,
+                        "damaged": ex.delay_margin(label, path, ov, "linear-damaged").bracket_s}
         origin_rows.append(row)
     v["origin_rows"] = origin_rows
 
@@ -1152,8 +1141,8 @@ def _origin_section(rows) -> list[str]:
          ("G* (eq 30) assumes two things: that the inversion cancels the aircraft exactly, and "
           "that the adaptive law acts like its linear equivalent, eq 27 (d u_ad/dt = −Γα₀ bᵀPe). "
           "Two switches take them apart. The **plant**: the JSBSim aircraft, or the linear rate "
-          "model of eq 18 flown in its place (`gtm_adaptive.linear_flight`; α, β, φ held at "
-          "trim), either *nominal* (the inversion cancels it exactly: the ideal plant of G*) or "
+          "model of eq 18 flown in its place (`gtm-adaptive delay-margin --plant "
+          "linear-nominal` or `linear-damaged`; α, β, φ held at trim), either *nominal* (the inversion cancels it exactly: the ideal plant of G*) or "
           "*damaged* from 2 s (the paper's own setting, a linear damaged aircraft). The **state "
           "weight k** of the basis (`--set adaptation.basis_state_scale=k`): k = 0 leaves the "
           "bias neuron alone, for which eq 27 is exact; k = 1 is the default. Everything else "
@@ -1193,8 +1182,8 @@ def _origin_section(rows) -> list[str]:
             "out (it is inside its bound Δ). The weights adapt Γ times as fast, so this "
             "feedback is far stronger with Γ = 1000 than with the adjusted Γ ≈ 160.")
         L.append(
-            f"- **The aircraft** adds little. At k = 1, JSBSim gives {j1a:.3f} s / {j1f:.3f} s "
-            f"against the ideal plant's {i1a:.3f} s / {i1f:.3f} s.")
+            f"- **The aircraft** changes little. At k = 1, JSBSim gives {j1a:.3f} s / "
+            f"{j1f:.3f} s against the ideal plant's {i1a:.3f} s / {i1f:.3f} s.")
         cons = [r for r in rows if _lo(r["fix"]["jsbsim"]) >= r["fix"]["est"]]
         span = ""
         if cons:
@@ -1206,7 +1195,7 @@ def _origin_section(rows) -> list[str]:
         L.append(
             f"- **So the ratio** is set by the control law, not by the aircraft. The estimates "
             f"stand {ea / ef:.1f} to 1 (paper 4). The state neurons give the fixed gain a margin "
-            f"well beyond its estimate, and they give the adjusted gain almost none. That "
+            f"well beyond its estimate, and the adjusted gain much less. That "
             f"brings the tolerated ratio down to {_ratio_text(j1a, j1f)}.{span} The paper "
             "gives neither its basis nor how much its state terms weigh, so this weight is a "
             "free choice. The project keeps k = 1 (the rates and angles in their own units) "

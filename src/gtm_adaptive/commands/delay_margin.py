@@ -6,7 +6,12 @@ to ``--resolution-s`` (or one step, if larger). The stability criterion of a pro
 with the result (see :mod:`gtm_adaptive.delay_margin`). The last stable and the first unstable
 flights are kept as MCAP files (``--keep``). ``--json`` prints ``tolerated_delay_s``,
 ``bracket_s`` (stable, unstable), ``tdm_estimate_s`` (the BLSA estimate of the same flight without
-delay), ``probes``, ``criterion`` and ``logs``.
+delay), ``probes``, ``criterion``, ``plant`` and ``logs``.
+
+``--plant linear-nominal`` flies the same FCC against the undamaged linear rate model, which the
+dynamic inversion cancels exactly (the ideal plant of the BLSA open loop, eq 30);
+``--plant linear-damaged`` against the damaged linear model from the damage time (the paper's
+own setting). Both hold alpha, beta, phi at trim, have no actuator rate limits and write no logs.
 
 Exit code: 0 a delay was bracketed, 1 the flight is unstable already without added delay, 2 bad
 input, 130 interrupted.
@@ -27,8 +32,15 @@ from gtm_adaptive.commands._common import (
     print_json,
     sigterm_as_interrupt,
 )
+from gtm_adaptive.delay_margin import PLANTS
 from gtm_adaptive.errors import UserError
 
+PLANT_TEXT = {
+    "jsbsim": "the JSBSim aircraft",
+    "linear-nominal": "linear rate model, undamaged (the inversion cancels it exactly: the ideal "
+                      "plant of eq 30); no flight logs",
+    "linear-damaged": "linear rate model, damaged from the damage time; no flight logs",
+}
 DEFAULT_RESOLUTION_S = 0.005
 DEFAULT_MAX_DELAY_S = 0.5
 #: The largest delay a scenario accepts (``delay_s``).
@@ -49,6 +61,9 @@ def add_parser(sub) -> None:
     p.add_argument("--max-delay-s", type=float, default=DEFAULT_MAX_DELAY_S, metavar="S",
                    help=f"largest delay tried (default {DEFAULT_MAX_DELAY_S:g} s, at most "
                         f"{MAX_DELAY_LIMIT_S:g} s)")
+    p.add_argument("--plant", choices=PLANTS, default="jsbsim",
+                   help="what the probes fly: the JSBSim aircraft (default) or the linear rate "
+                        "model, nominal (exactly inverted) or damaged")
     p.add_argument("--workers", type=int, default=None, metavar="N",
                    help=f"flights in parallel (default: the machine's cores, {os.cpu_count()})")
     keep = p.add_mutually_exclusive_group()
@@ -80,6 +95,11 @@ def check_arguments(resolution_s: float, max_delay_s: float, workers: int | None
 
 def keep_folder(args, scenario) -> Path | None:
     """Where the bracket's flights are written (created now, so a bad path fails before flying)."""
+    if getattr(args, "plant", "jsbsim") != "jsbsim":
+        if args.keep:
+            raise UserError(f"--keep: --plant {args.plant} writes no flight logs; allowed with "
+                            "--plant jsbsim only")
+        return None
     if args.no_keep:
         return None
     folder = Path(args.keep) if args.keep else Path(scenario.outputs.directory) / "delay-margin"
@@ -112,7 +132,7 @@ def run(args) -> int:
         try:
             result = search(scenario, resolution_s=args.resolution_s,
                             max_delay_s=args.max_delay_s, workers=args.workers,
-                            keep_dir=folder, progress=progress)
+                            keep_dir=folder, progress=progress, plant=args.plant)
         finally:
             progress.close()
     out = result_json(result)
@@ -128,6 +148,7 @@ def format_result(d: dict, scenario, dt: float) -> str:
     lo, hi = d["bracket_s"]
     source = scenario.source_name
     lines = [f"delay margin of {scenario.name}" + (f" ({source})" if source != "<string>" else ""),
+             f"  plant: {PLANT_TEXT[d.get('plant', 'jsbsim')]}",
              f"  criterion: {d['criterion']}"]
     if lo is None:
         first = next((p for p in d["probes"] if p["delay_s"] == 0.0), None)

@@ -77,7 +77,7 @@ def test_fcc_on_the_ideal_plant_tracks_the_reference_model():
     """The inversion cancels the nominal model exactly: the rates follow omega_m closely."""
     r = fly_linear(_scenario("damaged_no_adaptation.toml"), plant="nominal", delay_steps=0)
     assert r.status == "completed" and r.stable
-    # a 3 deg/s doublet; what is left is the actuators' lag behind omega_m_dot (a few hundredths of a second)
+    # a 3 deg/s doublet; what is left is the actuators' lag behind omega_m_dot
     assert r.peak_error_dps < 0.2
 
 

@@ -7,9 +7,9 @@ neurons of the rates and of the trim-state deviations::
 
 with * the trim values. The scale ``s`` sets alpha0 (the window mean of beta'beta, eq 26), which
 the BLSA analysis multiplies with Gamma. The bias neuron dominates beta'beta (the rates and angle
-deviations are a few hundredths of a radian), so alpha0 ~ s**2 changes little over a manoeuvre. The default
-``s = 0.6`` gives alpha0 ~ 0.37 on the damaged pitch doublet: the value at which the paper's fixed
-Gamma = 1000 is its low-margin case (Gamma alpha0 ~ 370, phase margin ~ 21.5 deg).
+deviations are a few hundredths of a radian), so alpha0 ~ s**2 changes little over a manoeuvre.
+The default ``s = 0.6`` gives alpha0 ~ 0.37 on the damaged pitch doublet: the value at which the
+paper's fixed Gamma = 1000 is its low-margin case (Gamma alpha0 ~ 370, phase margin ~ 21.5 deg).
 
 The state weight ``k`` (default 1: rates in rad/s and angle deviations in rad as they are) sets
 how much the state neurons weigh against the bias. With ``k = 0`` only the bias is left: u_ad is

@@ -75,10 +75,25 @@ def _scenario(name, *overrides):
 
 def test_fcc_on_the_ideal_plant_tracks_the_reference_model():
     """The inversion cancels the nominal model exactly: the rates follow omega_m closely."""
-    r = fly_linear(_scenario("damaged_no_adaptation.toml"), plant="nominal", delay_steps=0)
+    r = fly_linear(_scenario("nominal.toml", 'adaptation.mode="off"'), plant="nominal",
+                   delay_steps=0)
     assert r.status == "completed" and r.stable
     # a 3 deg/s doublet; what is left is the actuators' lag behind omega_m_dot
     assert r.peak_error_dps < 0.2
+
+
+@pytest.mark.parametrize("damaged_dynamics", [True, False])
+def test_damage_brings_its_moment_with_or_without_its_dynamics(damaged_dynamics):
+    """Damaged model: w' = -5 w + 2 (0 - 0.05); ideal plant: w' = -w + 2 (0 - 0.05)."""
+    nominal = toy_model(np.diag([-1.0] * 3), np.eye(3))
+    damaged = toy_model(np.diag([-5.0] * 3), 2.0 * np.eye(3), delta_trim=(0.05, 0.0, 0.0))
+    plant = LinearRatePlant(nominal, DT, 100.0, damaged=damaged, damage_time_s=0.0,
+                            damaged_dynamics=damaged_dynamics)
+    for _ in range(120):
+        plant.step((0.0, 0.0, 0.0))
+    a = -5.0 if damaged_dynamics else -1.0
+    assert plant.omega[0] == pytest.approx(0.1 / a * (1.0 - math.exp(a * 1.0)), rel=1e-9)
+    assert plant.omega[1:] == (0.0, 0.0)
 
 
 def test_bias_only_law_on_the_ideal_plant_is_bounded_by_the_blsa_estimate():

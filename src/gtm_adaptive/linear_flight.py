@@ -4,10 +4,12 @@ The same flight-control computer, reference commands, transport delay and stabil
 :class:`gtm_adaptive.flight.Flight` and :mod:`gtm_adaptive.delay_margin`; only the plant is
 :class:`gtm_adaptive.plant.linear.LinearRatePlant`:
 
-- ``plant="nominal"``: the undamaged model throughout. The dynamic inversion cancels it exactly,
-  so this is the ideal plant that the BLSA open loop G* (eq 30) assumes. Differences between
-  its tolerated delay and the BLSA estimate belong to the control law (the adaptive law against
-  its linear equivalent, eq 27), the sampling and the actuators, not to the aircraft.
+- ``plant="nominal"``: the undamaged model's dynamics throughout, which the dynamic inversion
+  cancels exactly: the ideal plant that the BLSA open loop G* (eq 30) assumes. The damage enters
+  only as its moment step at the damage time (a matched constant uncertainty, which excites all
+  three axes). Differences between its tolerated delay and the BLSA estimate belong to the
+  control law (the adaptive law against its linear equivalent, eq 27), the sampling and the
+  actuators, not to the aircraft.
 - ``plant="damaged"``: the damaged model from the scenario's damage time, the paper's own setting
   (a linear damaged aircraft behind an inversion on the nominal model).
 
@@ -82,9 +84,10 @@ def fly_linear(scenario, *, plant: str = "nominal", delay_steps: int | None = No
     params = fcc_parameters(scenario)
     dt = params.dt
     nom = nominal_model(scenario)
-    dmg = damaged_model(scenario) if plant == "damaged" and scenario.damage.enabled else None
+    dmg = damaged_model(scenario) if scenario.damage.enabled else None
     model = LinearRatePlant(nom, dt, scenario.aircraft.actuator_bandwidth_rad_s, damaged=dmg,
-                            damage_time_s=scenario.damage.time_s)
+                            damage_time_s=scenario.damage.time_s,
+                            damaged_dynamics=plant == "damaged")
     fcc = FlightControlComputer(params, nom, model.delta_max)
     steps = scenario.delay_steps if delay_steps is None else delay_steps
     delay = TransportDelay(steps, nom.delta_trim_rad)

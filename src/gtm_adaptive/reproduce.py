@@ -736,6 +736,8 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
                         "damaged": ex.delay_margin(label, path, ov, "linear-damaged").bracket_s}
         origin_rows.append(row)
     v["origin_rows"] = origin_rows
+    v["mimo_pred"] = mimo_predictions(sc_adj, _median(adj.window_values("gamma_alpha0")),
+                                      1000.0 * _median(fix.window_values("alpha0")))
 
     # --- checks and the report -------------------------------------------------------------------
     rep.table = _table(v, m, adj, fix, g50, g700, adj_td, fix_td, fix_hi, dm_adj, dm_fix, td,
@@ -974,7 +976,7 @@ def _markdown(rep: Report, v, m, td, base, opts: Options) -> str:
     L.extend(_window_section(v["window_rows"], rep.figures["window study"]))
     L.extend(_tuner_section(v["tuner_rows"]))
     L.extend(_actuator_section(v["act_rows"]))
-    L.extend(_origin_section(v["origin_rows"]))
+    L.extend(_origin_section(v["origin_rows"], v.get("mimo_pred")))
     L.append(f"_Run time: {rep.elapsed_s:.0f} s._")
     L.append("")
     return "\n".join(L)
@@ -995,13 +997,10 @@ def _differences(v) -> str:
          "against the paper's 0.22 s and 0.07 s. The fixed gain tolerates "
          f"{lo_f / est_f:.1f}× its estimate, the adjusted gain {lo_a / est_a:.2f}×, i.e. about "
          "exactly its estimate. The study *Where the delay margin beyond the estimate comes "
-         "from* (below) isolates the cause. The same control law flown against the ideal plant "
-         "(a linear model that the inversion cancels exactly) tolerates the same delays as the "
-         "aircraft, so the aircraft contributes little. With the bias neuron alone, for which "
-         "eq 27 is exact, both gains tolerate a little less than their estimates, because the "
-         "sampling and actuators are not in G*. What lifts the fixed gain far above its "
-         "estimate is the basis' state neurons: an adapted state feedback outside eq 27, "
-         "which adapts about six times faster at Γ = 1000 than at the adjusted Γ ≈ 160."),
+         "from* (below) isolates the cause." + _origin_summary(v.get("origin_rows", ()))
+         + " What lifts the fixed gain far above its estimate is the basis' state neurons. "
+         "They are an adapted state feedback outside eq 27, and at Γ = 1000 it adapts about six "
+         "times faster than at the adjusted Γ ≈ 160."),
         (f"- **So the ratio is {lo_a / lo_f:.1f}, not 3**: the estimates' ratio is "
          f"{est_a / est_f:.1f} (paper 4), and the state neurons add margin to the fixed gain "
          "that they do not add to the adjusted one. The paper's trends hold: the adjusted "
@@ -1030,6 +1029,21 @@ def _differences(v) -> str:
         "estimate is no longer conservative for the fixed gain."),
     ]
     return "\n".join(text)
+
+
+def _origin_summary(rows) -> str:
+    """One sentence on the ideal plant against the aircraft, from the margin-origin study."""
+    by_k = {r["k"]: r for r in rows}
+    if 0.0 not in by_k or 1.0 not in by_k:
+        return ""
+    r0, r1 = by_k[0.0], by_k[1.0]
+    return (f" The same control law flown against the ideal plant (a linear model that the "
+            f"inversion cancels exactly) tolerates {_lo(r1['adj']['nominal']):.3f} s and "
+            f"{_lo(r1['fix']['nominal']):.3f} s, against the aircraft's "
+            f"{_lo(r1['adj']['jsbsim']):.3f} s and {_lo(r1['fix']['jsbsim']):.3f} s. With the "
+            "bias neuron alone, for which eq 27 is exact, it tolerates "
+            f"{_lo(r0['adj']['nominal']):.3f} s and {_lo(r0['fix']['nominal']):.3f} s, less "
+            "than the estimates, because the sampling and the actuators are not in G*.")
 
 
 def roll_tdm_at_adjusted_gain(scenario) -> float:
@@ -1134,7 +1148,29 @@ def _ratio_text(a: float, f: float) -> str:
     return f"{a / f:.1f}" if f > 0 else "∞"
 
 
-def _origin_section(rows) -> list[str]:
+def mimo_predictions(scenario, gamma_alpha0_adj: float, gamma_alpha0_fix: float) -> dict:
+    """Three-axis delay margins (:mod:`gtm_adaptive.mimo`) of the two gains' linear-equivalent
+    loops, with the scenario's actuators and hold, on the ideal plant and the damaged model."""
+    from gtm_adaptive import mimo
+    from gtm_adaptive.flight import fcc_parameters, nominal_model
+    from gtm_adaptive.linear_flight import damaged_model
+
+    par = fcc_parameters(scenario)
+    pj = [blsa.lyapunov_p(par.kp[j], par.ki[j], par.lyapunov_q[j]) for j in range(3)]
+    gains = {"kp": par.kp, "ki": par.ki, "p12": [m[0, 1] for m in pj],
+             "p22": [m[1, 1] for m in pj]}
+    nominal = nominal_model(scenario)
+    plants = {"nominal": nominal, "damaged": damaged_model(scenario)}
+    out = {}
+    for key, g in (("adj", gamma_alpha0_adj), ("fix", gamma_alpha0_fix)):
+        out[key] = {name: mimo.mimo_margins(
+            model, nominal, gamma_alpha0=g, hold_s=scenario.dt_s,
+            actuator_bandwidth_rad_s=scenario.aircraft.actuator_bandwidth_rad_s,
+            **gains).tdm_s for name, model in plants.items()}
+    return out
+
+
+def _origin_section(rows, pred=None) -> list[str]:
     if not rows:
         return []
     L = ["### Where the delay margin beyond the estimate comes from", "",
@@ -1170,21 +1206,35 @@ def _origin_section(rows) -> list[str]:
         i0a, i0f = _lo(r0["adj"]["nominal"]), _lo(r0["fix"]["nominal"])
         i1a, i1f = _lo(r1["adj"]["nominal"]), _lo(r1["fix"]["nominal"])
         j1a, j1f = _lo(r1["adj"]["jsbsim"]), _lo(r1["fix"]["jsbsim"])
+        d0a, d0f = _lo(r0["adj"]["damaged"]), _lo(r0["fix"]["damaged"])
+        text = (f"- **With k = 0 on the ideal plant** all that G* leaves out is the sampling, "
+                "the actuators, and the inversion's own feedback A1* ω, which the delay holds "
+                f"back too. The flights tolerate {i0a:.3f} s and {i0f:.3f} s against estimates "
+                f"of {ea:.3f} s and {ef:.3f} s. The sample-and-hold (half a step, 4 ms) and the "
+                "100 rad/s actuators (about 0.01 s of lag at the crossover) are not in G*, so "
+                "on its own the estimate is not conservative.")
+        if pred:
+            pa, pf = pred["adj"], pred["fix"]
+            text += (" The three-axis analysis of the same linear-equivalent loop, with the "
+                     "actuators and the hold (`gtm-adaptive margins --mimo`), predicts "
+                     f"{pa['nominal']:.3f} s and {pf['nominal']:.3f} s on the ideal plant and "
+                     f"{pa['damaged']:.3f} s and {pf['damaged']:.3f} s on the damaged model. "
+                     f"The flights' brackets are {_fmt(r0['adj']['nominal'][0])}–"
+                     f"{_fmt(r0['adj']['nominal'][1])} s and {_fmt(r0['fix']['nominal'][0])}–"
+                     f"{_fmt(r0['fix']['nominal'][1])} s (ideal plant), and "
+                     f"{_fmt(d0a)}–{_fmt(r0['adj']['damaged'][1])} s and {_fmt(d0f)}–"
+                     f"{_fmt(r0['fix']['damaged'][1])} s (damaged model).")
+        L.append(text)
         L.append(
-            f"- **With k = 0 on the ideal plant** nothing is left outside G* but the sampling "
-            f"and the actuators. The flights tolerate {i0a:.3f} s and {i0f:.3f} s against "
-            f"estimates of {ea:.3f} s and {ef:.3f} s: the sample-and-hold (half a step, 4 ms) "
-            "and the 100 rad/s actuators (about 0.01 s of lag at the crossover) are not in G*, "
-            "so on its own the estimate is not conservative.")
-        L.append(
-            f"- **The state neurons** (k = 0 → 1, ideal plant) raise the fixed gain's tolerated "
+            f"- **The state neurons** (k = 0 → 1, ideal plant) change the fixed gain's tolerated "
             f"delay from {i0f:.3f} s to {i1f:.3f} s and the adjusted gain's from {i0a:.3f} s "
             f"to {i1a:.3f} s. Their weights form an adapted state feedback that eq 27 leaves "
             "out (it is inside its bound Δ). The weights adapt Γ times as fast, so this "
             "feedback is far stronger with Γ = 1000 than with the adjusted Γ ≈ 160.")
         L.append(
-            f"- **The aircraft** changes little. At k = 1, JSBSim gives {j1a:.3f} s / "
-            f"{j1f:.3f} s against the ideal plant's {i1a:.3f} s / {i1f:.3f} s.")
+            f"- **The aircraft** against the ideal plant, at k = 1: JSBSim gives {j1a:.3f} s / "
+            f"{j1f:.3f} s where the ideal plant gives {i1a:.3f} s / {i1f:.3f} s "
+            f"({(j1a - i1a) * 1000:+.0f} ms and {(j1f - i1f) * 1000:+.0f} ms).")
         cons = [r for r in rows if _lo(r["fix"]["jsbsim"]) >= r["fix"]["est"]]
         span = ""
         if cons:
@@ -1194,10 +1244,13 @@ def _origin_section(rows) -> list[str]:
                     f"delay for k = {ks}. Over those weights the JSBSim ratio spans "
                     f"{min(ratios):.1f}–{max(ratios):.1f}.")
         L.append(
-            f"- **So the ratio** is set by the control law, not by the aircraft. The estimates "
-            f"stand {ea / ef:.1f} to 1 (paper 4). The state neurons give the fixed gain a margin "
-            f"well beyond its estimate, and the adjusted gain much less. That "
-            f"brings the tolerated ratio down to {_ratio_text(j1a, j1f)}.{span} The paper "
+            f"- **So the ratio** is set mostly by the control law. The estimates stand "
+            f"{ea / ef:.1f} to 1 (paper 4). On the ideal plant the tolerated delays stand "
+            f"{_ratio_text(i0a, i0f)} to 1 with the bias alone and {_ratio_text(i1a, i1f)} to 1 "
+            f"with the state neurons, which move the fixed gain by {(i1f - i0f) * 1000:+.0f} ms "
+            f"and the adjusted gain by {(i1a - i0a) * 1000:+.0f} ms. The aircraft brings it to "
+            f"{_ratio_text(j1a, j1f)}."
+            f"{span} The paper "
             "gives neither its basis nor how much its state terms weigh, so this weight is a "
             "free choice. The project keeps k = 1 (the rates and angles in their own units) "
             "rather than pick a k for the paper's ratio.")

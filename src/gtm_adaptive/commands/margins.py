@@ -6,6 +6,13 @@ reachable phase margin) and the ``Gamma alpha0`` of a target margin, for one axi
 by default the pitch axis with ``w_n = 2.5 rad/s``, ``zeta = 1/sqrt(2)``, ``Q = I`` (the gains of
 the default scenario), or those of a scenario file. ``--plot FILE.png`` draws Figs 2 and 4;
 ``--json`` prints one JSON object with ``pm_max_deg`` and ``rows``.
+
+``--mimo`` adds the three axes taken together (:mod:`gtm_adaptive.mimo`, beyond the paper): the
+loop broken at the surface commands, with every axis' PI gains from SCENARIO (default: the
+shipped default scenario) and the one scalar ``Gamma alpha0`` on all axes. Per row: the delay
+margin common to the three channels on the undamaged model without actuators (the ideal plant),
+the same on the damaged model with the scenario's actuators and sample-and-hold, and that damaged
+loop's simultaneous (singular-value) phase margin.
 """
 
 from __future__ import annotations
@@ -67,6 +74,9 @@ def add_parser(subparsers) -> None:
                    help="add the margins of the off-nominal open loop (eq 29) of the damaged "
                         "aircraft, from JSBSim's linearizations of the damaged and undamaged "
                         "aircraft at the scenario's trim (or the design point)")
+    p.add_argument("--mimo", action="store_true",
+                   help="add the three-axis margins at the surface commands (uniform delay "
+                        "margin, ideal and damaged with actuators; singular-value phase margin)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
@@ -171,6 +181,7 @@ def run(args) -> int:
         raise blsa.UnreachableMarginError(f"{where}: {exc}") from None
     rows = blsa.margins_table(kp, ki, p12, p22, grid, alpha0=alpha0)
     plants = _off_nominal(args, rows, g) if args.off_nominal else None
+    three = _mimo(args, rows) if args.mimo else None
     if args.plot:
         _plot(Path(args.plot), g, alpha0 if alpha0 is not None else DEFAULT_ALPHA0, limit,
               target)
@@ -195,12 +206,38 @@ def run(args) -> int:
             },
             "rows": rows,
             "off_nominal_plant": plants,
+            "mimo": three,
             "plot": args.plot,
         }
         print_json(out)
         return 0
-    _print_text(g, alpha0, limit, target, rows, args.plot, plants)
+    _print_text(g, alpha0, limit, target, rows, args.plot, plants, three)
     return 0
+
+
+def _mimo(args, rows: list[dict]) -> dict:
+    """Add the three-axis margins (:func:`gtm_adaptive.mimo.mimo_margins`) to every row."""
+    from gtm_adaptive import mimo
+    from gtm_adaptive.flight import fcc_parameters, nominal_model
+    from gtm_adaptive.linear_flight import damaged_model
+    from gtm_adaptive.scenario import default_scenario_path, load_scenario
+
+    path = args.scenario or default_scenario_path()
+    sc = load_scenario(path, overrides=args.overrides if args.scenario else ())
+    par = fcc_parameters(sc)
+    pj = [blsa.lyapunov_p(par.kp[j], par.ki[j], par.lyapunov_q[j]) for j in range(3)]
+    gains = {"kp": list(par.kp), "ki": list(par.ki), "p12": [float(m[0, 1]) for m in pj],
+             "p22": [float(m[1, 1]) for m in pj]}
+    nominal, damaged = nominal_model(sc), damaged_model(sc)
+    bandwidth = float(sc.aircraft.actuator_bandwidth_rad_s)
+    for r in rows:
+        ideal = mimo.mimo_margins(nominal, nominal, gamma_alpha0=r["gamma_alpha0"], **gains)
+        hurt = mimo.mimo_margins(damaged, nominal, gamma_alpha0=r["gamma_alpha0"],
+                                 actuator_bandwidth_rad_s=bandwidth, hold_s=sc.dt_s, **gains)
+        r["mimo_ideal"] = ideal.as_dict()
+        r["mimo_damaged"] = hurt.as_dict()
+    return {"scenario": str(path), **gains, "actuator_bandwidth_rad_s": bandwidth,
+            "hold_s": sc.dt_s}
 
 
 def _off_nominal(args, rows: list[dict], g: dict) -> dict:
@@ -226,7 +263,7 @@ def _off_nominal(args, rows: list[dict], g: dict) -> dict:
     return plant
 
 
-def _print_text(g, alpha0, limit, target, rows, plot, plants=None) -> None:
+def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -> None:
     axis = g["axis"]
     print(f"BLSA margins of the ideal open loop G*(s) (eq 30), {AXIS_NAMES[axis]} axis ({axis})")
     src = f" from {g['scenario']}" if g["scenario"] else ""
@@ -246,11 +283,27 @@ def _print_text(g, alpha0, limit, target, rows, plot, plants=None) -> None:
         print(f"  off-nominal loop (eq 29), damaged aircraft: a = {plants['a_true']:.4g} 1/s, "
               f"b = {plants['b_true']:.4g}; nominal a* = {plants['a_nom']:.4g} 1/s, "
               f"b* = {plants['b_nom']:.4g} (rad/s^2 per rad)")
-    extra_h = f" {'PM eq 29':>9} {'TDM eq 29':>9}" if plants else ""
-    extra_u = f" {'(deg)':>9} {'(s)':>9}" if plants else ""
+    if three:
+        print(f"  three axes at the surface commands (gains of {three['scenario']}): TDM 3ax = "
+              "delay common to the three channels, ideal plant / damaged model with "
+              f"{three['actuator_bandwidth_rad_s']:g} rad/s actuators and half a "
+              f"{three['hold_s'] * 1000:.2f} ms hold; sv-PM = simultaneous phase margin of the "
+              "damaged loop")
+    extra_h = (f" {'PM eq 29':>9} {'TDM eq 29':>9}" if plants else "") + (
+        f" {'TDM 3ax':>8} {'TDM 3ax':>8} {'sv-PM':>6}" if three else "")
+    extra_u = (f" {'(deg)':>9} {'(s)':>9}" if plants else "") + (
+        f" {'ideal':>8} {'damaged':>8} {'(deg)':>6}" if three else "")
+
+    def _num(v, spec: str, width: int) -> str:
+        return f"{v:{width}{spec}}" if v is not None else f"{'-':>{width}}"
 
     def extra(r) -> str:
-        return f" {r['pm_offnominal_deg']:9.2f} {r['tdm_offnominal_s']:9.4f}" if plants else ""
+        text = f" {r['pm_offnominal_deg']:9.2f} {r['tdm_offnominal_s']:9.4f}" if plants else ""
+        if three:
+            i, d = r["mimo_ideal"], r["mimo_damaged"]
+            text += (f" {_num(i['tdm_s'], '.4f', 8)} {_num(d['tdm_s'], '.4f', 8)} "
+                     f"{_num(d['sv_pm_deg'], '.1f', 6)}")
+        return text
 
     if alpha0 is not None:
         print(f"  Fig 2 at alpha0 = {alpha0:g}")

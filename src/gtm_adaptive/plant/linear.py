@@ -11,10 +11,12 @@ the damage the damaged model's matrices and trim (``*``) replace the nominal one
 still held at the nominal trim ``sigma_0`` where the flight started: the change of trim is the
 damage's moment step, the changed matrices its changed dynamics.
 
-With the *nominal* model as the plant, the flight-control computer's dynamic inversion (eq 23,
-on the same nominal model) cancels the plant exactly, so the loop is the ideal one of eq 30 plus
-the step's sample-and-hold, the actuators and the added delay: what remains of G*'s assumptions
-is only the adaptive law's own linear equivalent (eq 27).
+With ``damaged_dynamics=False`` only the moment step comes from the damaged model: the plant
+keeps the nominal matrices, which the flight-control computer's dynamic inversion (eq 23, on the
+same nominal model) cancels exactly. That is the ideal plant of eq 30 (perfect model matching)
+with a matched, constant uncertainty for the adaptive law to learn, which excites all three axes
+as the damage does. What remains of G*'s assumptions is the adaptive law's own linear
+equivalent (eq 27), the sample-and-hold, the actuators and the added delay.
 
 Each step is exact for a command held over the step (zero-order hold): the augmented system is
 discretised once with a matrix exponential.
@@ -26,9 +28,12 @@ import numpy as np
 from scipy.linalg import expm
 
 
-def _discretise(model, sigma0, bandwidth: float, dt: float) -> tuple[np.ndarray, np.ndarray,
-                                                                    np.ndarray]:
-    """(Phi, Gamma_u, c) with x+ = Phi x + Gamma_u delta + c, x = [omega, delta_act]."""
+def _discretise(model, sigma0, bandwidth: float, dt: float, moment=None,
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(Phi, Gamma_u, c) with x+ = Phi x + Gamma_u delta + c, x = [omega, delta_act].
+
+    ``moment`` (rad/s^2, shape (3,)) is a constant angular acceleration added to the model's.
+    """
     m = np.zeros((10, 10))
     m[0:3, 0:3] = model.A1
     m[0:3, 3:6] = model.B
@@ -36,6 +41,8 @@ def _discretise(model, sigma0, bandwidth: float, dt: float) -> tuple[np.ndarray,
     m[3:6, 6:9] = bandwidth * np.eye(3)
     # constant input: the moment of the held sigma and of the trim offsets
     m[0:3, 9] = model.A2 @ (np.asarray(sigma0) - model.sigma_trim) - model.B @ model.delta_trim_rad
+    if moment is not None:
+        m[0:3, 9] += np.asarray(moment, dtype=float)
     e = expm(m * dt)
     return e[0:6, 0:6].copy(), e[0:6, 6:9].copy(), e[0:6, 9].copy()
 
@@ -55,6 +62,9 @@ class LinearRatePlant:
         The model flown from ``damage_time_s`` on.
     damage_time_s : float
         Time of the switch (ignored without ``damaged``).
+    damaged_dynamics : bool
+        From the damage on, fly the damaged model's matrices (default) or keep the nominal ones
+        and add only its moment step.
 
     Attributes
     ----------
@@ -69,7 +79,7 @@ class LinearRatePlant:
     """
 
     def __init__(self, nominal, dt: float, actuator_bandwidth_rad_s: float, damaged=None,
-                 damage_time_s: float = 0.0) -> None:
+                 damage_time_s: float = 0.0, damaged_dynamics: bool = True) -> None:
         if not actuator_bandwidth_rad_s > 0:
             raise ValueError("actuator_bandwidth_rad_s must be > 0")
         self.dt = float(dt)
@@ -78,8 +88,15 @@ class LinearRatePlant:
         self.delta_max = np.asarray(nominal.command_scale_rad, dtype=float)
         self.delta_trim = np.asarray(nominal.delta_trim_rad, dtype=float)
         self._nominal = _discretise(nominal, sigma0, actuator_bandwidth_rad_s, dt)
-        self._damaged = (_discretise(damaged, sigma0, actuator_bandwidth_rad_s, dt)
-                         if damaged is not None else None)
+        self._damaged = None
+        if damaged is not None:
+            if damaged_dynamics:
+                self._damaged = _discretise(damaged, sigma0, actuator_bandwidth_rad_s, dt)
+            else:
+                # the damaged aircraft's moment at the nominal trim, on the nominal dynamics
+                step = (np.asarray(damaged.A2) @ (np.asarray(sigma0) - damaged.sigma_trim)
+                        + np.asarray(damaged.B) @ (self.delta_trim - damaged.delta_trim_rad))
+                self._damaged = _discretise(nominal, sigma0, actuator_bandwidth_rad_s, dt, step)
         self.damage_step = (round(damage_time_s / dt) if damaged is not None else None)
         self.reset()
 

@@ -1,0 +1,195 @@
+"""Three-axis margins of the BLSA loop, broken at the surface commands (beyond the paper).
+
+The paper analyses one axis at a time (eqs 29-32) and leaves multivariable margins to future
+work. Here the three axes are taken together, with the BLSA bound of the adaptive law (eq 27) on
+each axis and the aircraft's linear rate model (eq 18) as the plant::
+
+    plant       omega = (s I - A1)^-1 B A(s) delta          A(s) = w_a / (s + w_a) or 1
+    controller  delta = B*^-1 (nu - A1* omega),   nu = -diag(c_j(s)) omega
+                c_j(s) = k_p,j + k_i,j / s + g_j (P22,j s + P12,j) / s^2
+
+(``omega_e = -omega`` for the loop; the reference and trim terms are inputs outside it). The
+return ratio at the plant input is ``L(s) = -K(s) P(s)`` with ``delta = K omega``. The transport
+delay of the simulation sits exactly there, in all three channels at once, so:
+
+* **uniform delay margin**: the smallest ``tau`` with ``det(I + L(jw) e^(-j w tau)) = 0``, i.e.
+  the smallest ``(pi + arg lambda) / w`` over the frequencies where an eigenvalue ``lambda`` of
+  ``L(jw)`` has unit magnitude (the eigen-loci; exact for a delay common to the channels, given a
+  stable loop without delay). A sample-and-hold of step ``T`` is counted as ``T/2`` more delay.
+* **singular-value (disk) margins**: with ``a = min_w sigma_min(I + L(jw))``, the loop stays
+  stable under simultaneous, independent gain changes in ``[1/(1+a), 1/(1-a)]`` or phase changes
+  up to ``+-2 asin(a/2)`` in every channel (the multiloop margins of Lehtomaki et al.).
+
+With the nominal model as the plant and no actuator (``A = 1``) the inversion cancels it and each
+eigenvalue of ``L`` is one axis' loop as seen at the plant input. That is not G* (eq 30), which
+is cut after the inversion: the uniform delay margin here also counts the inversion's own delayed
+feedback ``A1* omega(t - tau)``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from gtm_adaptive.errors import UserError
+
+#: Frequency grid of the eigen-loci and singular-value scans (rad/s).
+DEFAULT_GRID = np.logspace(-2, 3, 6000)
+
+
+@dataclass(frozen=True)
+class MimoMargins:
+    """Three-axis margins of the BLSA loop at the plant input.
+
+    Attributes
+    ----------
+    tdm_s : float
+        Uniform delay margin (s), the sample-and-hold's ``T/2`` deducted; ``inf`` if no
+        eigenvalue crosses the unit circle.
+    w_c_rad_s : float
+        Frequency of that crossing (rad/s).
+    sv_alpha : float
+        ``min_w sigma_min(I + L(jw))``.
+    sv_gm_low, sv_gm_high : float
+        Simultaneous gain margin factors ``1/(1+a)`` and ``1/(1-a)`` (``inf`` if ``a >= 1``).
+    sv_pm_deg : float
+        Simultaneous phase margin ``2 asin(a/2)`` (deg).
+    """
+
+    tdm_s: float
+    w_c_rad_s: float
+    sv_alpha: float
+    sv_gm_low: float
+    sv_gm_high: float
+    sv_pm_deg: float
+
+    def as_dict(self) -> dict:
+        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                for k, v in self.__dict__.items()}
+
+
+def controller_gains(kp, ki, p12, p22, gamma_alpha0):
+    """The per-axis gains as arrays of shape (3,), checked."""
+    arrays = []
+    for name, v in (("kp", kp), ("ki", ki), ("p12", p12), ("p22", p22),
+                    ("gamma_alpha0", gamma_alpha0)):
+        a = np.broadcast_to(np.asarray(v, dtype=float), (3,)).copy()
+        if not np.all(np.isfinite(a)) or np.any(a < 0) or (name != "gamma_alpha0"
+                                                            and np.any(a == 0)):
+            raise UserError(f"{name} must be {'>= 0' if name == 'gamma_alpha0' else '> 0'} "
+                            f"and finite on every axis, got {a.tolist()}")
+        arrays.append(a)
+    return arrays
+
+
+def return_ratio(w, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
+                 actuator_bandwidth_rad_s: float | None = None) -> np.ndarray:
+    """``L(jw)`` at the plant input, shape ``(len(w), 3, 3)``.
+
+    Parameters
+    ----------
+    w : array_like
+        Frequencies (rad/s), > 0.
+    plant, nominal : RateModel
+        The aircraft flown (``A1``, ``B``) and the model the inversion uses.
+    kp, ki, p12, p22, gamma_alpha0 : float or array_like of 3
+        PI gains, Lyapunov entries and ``Gamma alpha0`` per axis [p, q, r].
+    actuator_bandwidth_rad_s : float, optional
+        First-order actuators in front of the plant (none if omitted).
+    """
+    kp, ki, p12, p22, g = controller_gains(kp, ki, p12, p22, gamma_alpha0)
+    w = np.asarray(w, dtype=float)
+    a1, b = np.asarray(plant.A1, float), np.asarray(plant.B, float)
+    a1n, bn_inv = np.asarray(nominal.A1, float), np.linalg.inv(np.asarray(nominal.B, float))
+    s = 1j * w[:, None, None]
+    p = np.linalg.solve(s * np.eye(3) - a1, np.broadcast_to(b, (w.size, 3, 3)))
+    if actuator_bandwidth_rad_s is not None:
+        p = p * (actuator_bandwidth_rad_s / (s + actuator_bandwidth_rad_s))
+    s1 = s[:, :, 0]
+    c = kp + ki / s1 + g * (p22 * s1 + p12) / (s1 * s1)         # (n, 3)
+    k_ctl = bn_inv @ (-(c[:, :, None] * np.eye(3)) - a1n)        # delta = K omega
+    return -k_ctl @ p
+
+
+def _sorted_eigs(m: np.ndarray) -> np.ndarray:
+    """Eigenvalues of each matrix of a stack, sorted by magnitude (continuous in w)."""
+    ev = np.linalg.eigvals(m)
+    return np.take_along_axis(ev, np.argsort(np.abs(ev), axis=-1), axis=-1)
+
+
+def uniform_delay_margin(loop, w) -> tuple[float, float]:
+    """Smallest delay common to all channels that destabilises ``loop`` (eigen-loci).
+
+    Parameters
+    ----------
+    loop : callable
+        ``loop(w_array) -> L(jw)`` of shape ``(n, 3, 3)``.
+    w : array_like
+        Scan grid (rad/s); each crossing found on it is refined by ``brentq``.
+
+    Returns
+    -------
+    tau_s, w_c : float
+        The margin and its crossing frequency (``inf``, nan without a crossing).
+    """
+    w = np.asarray(w, dtype=float)
+    ev = _sorted_eigs(loop(w))
+    mag = np.abs(ev) - 1.0
+    best, w_best = math.inf, math.nan
+    for rank in range(ev.shape[1]):
+        f = mag[:, rank]
+        for k in np.nonzero(np.sign(f[:-1]) * np.sign(f[1:]) <= 0)[0]:
+            def h(x, rank=rank):
+                return float(np.abs(_sorted_eigs(loop(np.array([x]))[0])[rank]) - 1.0)
+            wc = w[k] if f[k] == 0 else brentq(h, w[k], w[k + 1], xtol=1e-12)
+            lam = _sorted_eigs(loop(np.array([wc]))[0])[rank]
+            tau = ((np.angle(lam) + math.pi) % (2.0 * math.pi)) / wc
+            if tau < best:
+                best, w_best = float(tau), float(wc)
+    return best, w_best
+
+
+def singular_value_margins(l_jw: np.ndarray) -> tuple[float, float, float, float]:
+    """``(a, gm_low, gm_high, pm_deg)`` from ``a = min sigma_min(I + L)`` over the grid."""
+    eye = np.eye(l_jw.shape[1])
+    a = float(np.min(np.linalg.svd(eye + l_jw, compute_uv=False)[:, -1]))
+    gm_low = 1.0 / (1.0 + a)
+    gm_high = 1.0 / (1.0 - a) if a < 1.0 else math.inf
+    pm = math.degrees(2.0 * math.asin(min(a, 2.0) / 2.0))
+    return a, gm_low, gm_high, pm
+
+
+def mimo_margins(plant, nominal, kp, ki, p12, p22, gamma_alpha0, *,
+                 actuator_bandwidth_rad_s: float | None = None, hold_s: float = 0.0,
+                 w=None) -> MimoMargins:
+    """Uniform delay margin and singular-value margins of the three-axis BLSA loop.
+
+    Parameters
+    ----------
+    plant, nominal : RateModel
+        The aircraft flown and the inversion's model (the same for the ideal plant).
+    kp, ki, p12, p22, gamma_alpha0 : float or array_like of 3
+        Per-axis gains [p, q, r]; a scalar ``Gamma alpha0`` is the paper's one scalar Gamma.
+    actuator_bandwidth_rad_s : float, optional
+        First-order actuators (none if omitted).
+    hold_s : float
+        Sample-and-hold step ``T``; ``T/2`` is deducted from the delay margin.
+    w : array_like, optional
+        Scan grid (default :data:`DEFAULT_GRID`).
+
+    Returns
+    -------
+    MimoMargins
+    """
+    grid = DEFAULT_GRID if w is None else np.asarray(w, dtype=float)
+
+    def loop(x):
+        return return_ratio(x, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
+                            actuator_bandwidth_rad_s)
+
+    tau, wc = uniform_delay_margin(loop, grid)
+    a, lo, hi, pm = singular_value_margins(loop(grid))
+    return MimoMargins(tau - 0.5 * hold_s, wc, a, lo, hi, pm)

@@ -98,6 +98,7 @@ def test_margins_command_mimo_columns(capsys):
     assert out["mimo"]["scenario"].endswith("damaged_metrics_driven.toml")
     assert r100["mimo_ideal"]["tdm_s"] > r1000["mimo_ideal"]["tdm_s"]
     assert r1000["mimo_damaged"]["tdm_s"] < r1000["mimo_ideal"]["tdm_s"]
+    assert r1000["mimo_ideal_lags"]["tdm_s"] < r1000["mimo_ideal"]["tdm_s"]
     assert 0 < r1000["mimo_damaged"]["sv_pm_deg"] < r100["mimo_damaged"]["sv_pm_deg"]
     assert main(["margins", "--mimo", "--gammas", "1000"]) == 0
     assert "TDM 3ax" in capsys.readouterr().out

@@ -10,9 +10,9 @@ the default scenario), or those of a scenario file. ``--plot FILE.png`` draws Fi
 ``--mimo`` adds the three axes taken together (:mod:`gtm_adaptive.mimo`, beyond the paper): the
 loop broken at the surface commands, with every axis' PI gains from SCENARIO (default: the
 shipped default scenario) and the one scalar ``Gamma alpha0`` on all axes. Per row: the delay
-margin common to the three channels on the undamaged model without actuators (the ideal plant),
-the same on the damaged model with the scenario's actuators and sample-and-hold, and that damaged
-loop's simultaneous (singular-value) phase margin.
+margin common to the three channels on the undamaged model (the ideal plant) without and with
+the scenario's actuators and sample-and-hold, the same on the damaged model with them, and that
+damaged loop's simultaneous (singular-value) phase margin.
 """
 
 from __future__ import annotations
@@ -231,10 +231,14 @@ def _mimo(args, rows: list[dict]) -> dict:
     nominal, damaged = nominal_model(sc), damaged_model(sc)
     bandwidth = float(sc.aircraft.actuator_bandwidth_rad_s)
     for r in rows:
+        lags = {"actuator_bandwidth_rad_s": bandwidth, "hold_s": sc.dt_s}
         ideal = mimo.mimo_margins(nominal, nominal, gamma_alpha0=r["gamma_alpha0"], **gains)
-        hurt = mimo.mimo_margins(damaged, nominal, gamma_alpha0=r["gamma_alpha0"],
-                                 actuator_bandwidth_rad_s=bandwidth, hold_s=sc.dt_s, **gains)
+        lagged = mimo.mimo_margins(nominal, nominal, gamma_alpha0=r["gamma_alpha0"], **lags,
+                                   **gains)
+        hurt = mimo.mimo_margins(damaged, nominal, gamma_alpha0=r["gamma_alpha0"], **lags,
+                                 **gains)
         r["mimo_ideal"] = ideal.as_dict()
+        r["mimo_ideal_lags"] = lagged.as_dict()
         r["mimo_damaged"] = hurt.as_dict()
     return {"scenario": str(path), **gains, "actuator_bandwidth_rad_s": bandwidth,
             "hold_s": sc.dt_s}
@@ -285,14 +289,14 @@ def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -
               f"b* = {plants['b_nom']:.4g} (rad/s^2 per rad)")
     if three:
         print(f"  three axes at the surface commands (gains of {three['scenario']}): TDM 3ax = "
-              "delay common to the three channels, ideal plant / damaged model with "
-              f"{three['actuator_bandwidth_rad_s']:g} rad/s actuators and half a "
+              "delay common to the three channels: ideal plant; ideal plant and damaged model "
+              f"with {three['actuator_bandwidth_rad_s']:g} rad/s actuators and half a "
               f"{three['hold_s'] * 1000:.2f} ms hold; sv-PM = simultaneous phase margin of the "
               "damaged loop")
     extra_h = (f" {'PM eq 29':>9} {'TDM eq 29':>9}" if plants else "") + (
-        f" {'TDM 3ax':>8} {'TDM 3ax':>8} {'sv-PM':>6}" if three else "")
+        f" {'TDM 3ax':>8} {'+lags':>8} {'TDM 3ax':>8} {'sv-PM':>6}" if three else "")
     extra_u = (f" {'(deg)':>9} {'(s)':>9}" if plants else "") + (
-        f" {'ideal':>8} {'damaged':>8} {'(deg)':>6}" if three else "")
+        f" {'ideal':>8} {'ideal':>8} {'damaged':>8} {'(deg)':>6}" if three else "")
 
     def _num(v, spec: str, width: int) -> str:
         return f"{v:{width}{spec}}" if v is not None else f"{'-':>{width}}"
@@ -300,9 +304,9 @@ def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -
     def extra(r) -> str:
         text = f" {r['pm_offnominal_deg']:9.2f} {r['tdm_offnominal_s']:9.4f}" if plants else ""
         if three:
-            i, d = r["mimo_ideal"], r["mimo_damaged"]
-            text += (f" {_num(i['tdm_s'], '.4f', 8)} {_num(d['tdm_s'], '.4f', 8)} "
-                     f"{_num(d['sv_pm_deg'], '.1f', 6)}")
+            i, il, d = r["mimo_ideal"], r["mimo_ideal_lags"], r["mimo_damaged"]
+            text += (f" {_num(i['tdm_s'], '.4f', 8)} {_num(il['tdm_s'], '.4f', 8)} "
+                     f"{_num(d['tdm_s'], '.4f', 8)} {_num(d['sv_pm_deg'], '.1f', 6)}")
         return text
 
     if alpha0 is not None:

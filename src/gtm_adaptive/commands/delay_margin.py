@@ -8,8 +8,9 @@ flights are kept as MCAP files (``--keep``). ``--json`` prints ``tolerated_delay
 ``bracket_s`` (stable, unstable), ``tdm_estimate_s`` (the BLSA estimate of the same flight without
 delay), ``probes``, ``criterion``, ``plant`` and ``logs``.
 
-``--plant linear-nominal`` flies the same FCC against the undamaged linear rate model, which the
-dynamic inversion cancels exactly (the ideal plant of the BLSA open loop, eq 30);
+``--plant linear-nominal`` flies the same FCC against the linear rate model with the undamaged
+dynamics, which the dynamic inversion cancels exactly (the ideal plant of the BLSA open loop,
+eq 30), and the damage only as its moment step (a matched constant uncertainty);
 ``--plant linear-damaged`` against the damaged linear model from the damage time (the paper's
 own setting). Both hold alpha, beta, phi at trim, have no actuator rate limits and write no logs.
 
@@ -37,8 +38,9 @@ from gtm_adaptive.errors import UserError
 
 PLANT_TEXT = {
     "jsbsim": "the JSBSim aircraft",
-    "linear-nominal": "linear rate model, undamaged (the inversion cancels it exactly: the ideal "
-                      "plant of eq 30); no flight logs",
+    "linear-nominal": "linear rate model with the undamaged dynamics, which the inversion cancels "
+                      "exactly (the ideal plant of eq 30), and the damage as its moment step; no "
+                      "flight logs",
     "linear-damaged": "linear rate model, damaged from the damage time; no flight logs",
 }
 DEFAULT_RESOLUTION_S = 0.005
@@ -63,7 +65,8 @@ def add_parser(sub) -> None:
                         f"{MAX_DELAY_LIMIT_S:g} s)")
     p.add_argument("--plant", choices=PLANTS, default="jsbsim",
                    help="what the probes fly: the JSBSim aircraft (default) or the linear rate "
-                        "model, nominal (exactly inverted) or damaged")
+                        "model, with the undamaged dynamics (exactly inverted; the damage as a "
+                        "moment step) or the damaged ones")
     p.add_argument("--workers", type=int, default=None, metavar="N",
                    help=f"flights in parallel (default: the machine's cores, {os.cpu_count()})")
     keep = p.add_mutually_exclusive_group()

@@ -102,3 +102,19 @@ def test_margins_command_mimo_columns(capsys):
     assert 0 < r1000["mimo_damaged"]["sv_pm_deg"] < r100["mimo_damaged"]["sv_pm_deg"]
     assert main(["margins", "--mimo", "--gammas", "1000"]) == 0
     assert "TDM 3ax" in capsys.readouterr().out
+
+
+def test_closed_loop_poles_match_the_return_ratio():
+    """det(I + L(s)) vanishes at the closed-loop poles; a sign-reversed plant is unstable."""
+    g = per_axis(57.4)
+    plant = SimpleNamespace(A1=np.array([[-1.6, 0.2, 0.7], [0.0, -0.9, 0.0], [-0.15, 0.0, -0.3]]),
+                            B=np.array([[7.5, 0.4, 1.3], [-0.1, -3.1, 0.0], [0.7, 0.0, -1.8]]))
+    nominal = SimpleNamespace(A1=np.diag([-1.7, -0.94, -0.3]), B=np.diag([7.7, -3.1, -1.7]))
+    poles = mimo.closed_loop_poles(plant, nominal, actuator_bandwidth_rad_s=100.0, **g)
+    assert np.max(poles.real) < 0
+    for s in poles[np.abs(poles) > 0.5][:6]:
+        lam = mimo.return_ratio_at(np.array([s]), plant, nominal,
+                                   actuator_bandwidth_rad_s=100.0, **g)[0]
+        assert abs(np.linalg.det(np.eye(3) + lam)) < 1e-6 * np.linalg.norm(lam) ** 3
+    flipped = SimpleNamespace(A1=plant.A1, B=-plant.B)
+    assert mimo.mimo_margins(flipped, nominal, **g).tdm_s == 0.0

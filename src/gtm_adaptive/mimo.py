@@ -15,7 +15,8 @@ delay of the simulation sits exactly there, in all three channels at once, so:
 * **uniform delay margin**: the smallest ``tau`` with ``det(I + L(jw) e^(-j w tau)) = 0``, i.e.
   the smallest ``(pi + arg lambda) / w`` over the frequencies where an eigenvalue ``lambda`` of
   ``L(jw)`` has unit magnitude (the eigen-loci; exact for a delay common to the channels, given a
-  stable loop without delay). A sample-and-hold of step ``T`` is counted as ``T/2`` more delay.
+  stable loop without delay, which :func:`closed_loop_poles` checks: an unstable loop has margin
+  0). A sample-and-hold of step ``T`` is counted as ``T/2`` more delay.
 * **singular-value (disk) margins**: with ``a = min_w sigma_min(I + L(jw))``, the loop stays
   stable under simultaneous, independent gain changes in ``[1/(1+a), 1/(1-a)]`` or phase changes
   up to ``+-2 asin(a/2)`` in every channel (the multiloop margins of Lehtomaki et al.).
@@ -47,8 +48,8 @@ class MimoMargins:
     Attributes
     ----------
     tdm_s : float
-        Uniform delay margin (s), the sample-and-hold's ``T/2`` deducted; ``inf`` if no
-        eigenvalue crosses the unit circle.
+        Uniform delay margin (s), the sample-and-hold's ``T/2`` deducted; 0 if the loop is
+        unstable without delay, ``inf`` if no eigenvalue crosses the unit circle.
     w_c_rad_s : float
         Frequency of that crossing (rad/s).
     sv_alpha : float
@@ -100,18 +101,55 @@ def return_ratio(w, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
     actuator_bandwidth_rad_s : float, optional
         First-order actuators in front of the plant (none if omitted).
     """
-    kp, ki, p12, p22, g = controller_gains(kp, ki, p12, p22, gamma_alpha0)
     w = np.asarray(w, dtype=float)
+    return return_ratio_at(1j * w, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
+                           actuator_bandwidth_rad_s)
+
+
+def return_ratio_at(s, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
+                    actuator_bandwidth_rad_s: float | None = None) -> np.ndarray:
+    """``L(s)`` at complex points ``s``, shape ``(len(s), 3, 3)``; see :func:`return_ratio`."""
+    kp, ki, p12, p22, g = controller_gains(kp, ki, p12, p22, gamma_alpha0)
+    s_pts = np.asarray(s, dtype=complex)
     a1, b = np.asarray(plant.A1, float), np.asarray(plant.B, float)
     a1n, bn_inv = np.asarray(nominal.A1, float), np.linalg.inv(np.asarray(nominal.B, float))
-    s = 1j * w[:, None, None]
-    p = np.linalg.solve(s * np.eye(3) - a1, np.broadcast_to(b, (w.size, 3, 3)))
+    s = s_pts[:, None, None]
+    p = np.linalg.solve(s * np.eye(3) - a1, np.broadcast_to(b, (s_pts.size, 3, 3)))
     if actuator_bandwidth_rad_s is not None:
         p = p * (actuator_bandwidth_rad_s / (s + actuator_bandwidth_rad_s))
     s1 = s[:, :, 0]
     c = kp + ki / s1 + g * (p22 * s1 + p12) / (s1 * s1)         # (n, 3)
     k_ctl = bn_inv @ (-(c[:, :, None] * np.eye(3)) - a1n)        # delta = K omega
     return -k_ctl @ p
+
+
+def closed_loop_poles(plant, nominal, kp, ki, p12, p22, gamma_alpha0,
+                      actuator_bandwidth_rad_s: float | None = None) -> np.ndarray:
+    """Poles of the loop without delay, from its state-space form.
+
+    States ``omega``, the actuators (if any), the PI integral ``z`` (``z' = omega_e = -omega``)
+    and ``u_ad`` (``u_ad' = -g (P12 z + P22 omega_e)``, eq 27); ``delta = B*^-1 (K_i z
+    - K_p omega - u_ad - A1* omega)``.
+    """
+    kp, ki, p12, p22, g = controller_gains(kp, ki, p12, p22, gamma_alpha0)
+    a1, b = np.asarray(plant.A1, float), np.asarray(plant.B, float)
+    a1n, bn_inv = np.asarray(nominal.A1, float), np.linalg.inv(np.asarray(nominal.B, float))
+    eye, zero = np.eye(3), np.zeros((3, 3))
+    sel = eye[g > 0]                 # u_ad states of the adapting axes only (g = 0: no state)
+    m = sel.shape[0]
+    zm, zmt, zmm = np.zeros((m, 3)), np.zeros((3, m)), np.zeros((m, m))
+    # delta = D_w omega + D_z z + D_u v, u_ad = sel' v
+    d_w, d_z, d_u = bn_inv @ (-np.diag(kp) - a1n), bn_inv @ np.diag(ki), -bn_inv @ sel.T
+    v_w, v_z = sel @ np.diag(g * p22), -sel @ np.diag(g * p12)
+    if actuator_bandwidth_rad_s is None:
+        rows = [[a1 + b @ d_w, b @ d_z, b @ d_u], [-eye, zero, zmt], [v_w, v_z, zmm]]
+    else:
+        w_a = float(actuator_bandwidth_rad_s)
+        rows = [[a1, b, zero, zmt],
+                [w_a * d_w, -w_a * eye, w_a * d_z, w_a * d_u],
+                [-eye, zero, zero, zmt],
+                [v_w, zm, v_z, zmm]]
+    return np.linalg.eigvals(np.block(rows))
 
 
 def _sorted_eigs(m: np.ndarray) -> np.ndarray:
@@ -190,6 +228,10 @@ def mimo_margins(plant, nominal, kp, ki, p12, p22, gamma_alpha0, *,
         return return_ratio(x, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
                             actuator_bandwidth_rad_s)
 
-    tau, wc = uniform_delay_margin(loop, grid)
     a, lo, hi, pm = singular_value_margins(loop(grid))
-    return MimoMargins(tau - 0.5 * hold_s, wc, a, lo, hi, pm)
+    poles = closed_loop_poles(plant, nominal, kp, ki, p12, p22, gamma_alpha0,
+                              actuator_bandwidth_rad_s)
+    if np.max(poles.real) >= 0.0:
+        return MimoMargins(0.0, math.nan, a, lo, hi, pm)
+    tau, wc = uniform_delay_margin(loop, grid)
+    return MimoMargins(max(0.0, tau - 0.5 * hold_s), wc, a, lo, hi, pm)

@@ -102,10 +102,10 @@ def judge_errors(err_dps: np.ndarray, status: str, dt: float) -> tuple[bool, flo
     return stable, last, growth
 
 
-def _tdm_estimate(data) -> float | None:
-    """Median BLSA time-delay margin estimate over the windows after the first (tuned axes)."""
-    values = [r["tdm_est_s"] for rows in data.windows.values() for _, r in rows[1:]]
-    values = [v for v in values if math.isfinite(v)]
+def median_tdm_estimate(tdm_by_axis) -> float | None:
+    """Median BLSA time-delay margin estimate over each axis' windows after its first (which
+    flies the initial gain); ``tdm_by_axis`` maps an axis to its windows' estimates in order."""
+    values = [v for seq in tdm_by_axis.values() for v in list(seq)[1:] if math.isfinite(v)]
     return float(np.median(values)) if values else None
 
 
@@ -130,7 +130,9 @@ def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None 
     flight = Flight(sc, sinks=sinks)
     st = flight.run()
     stable, tail, growth = judge(flight.data, st.status, flight.dt)
-    return Probe(delay_s, stable, st.status, st.reason, tail, growth, _tdm_estimate(flight.data))
+    tdm = median_tdm_estimate({axis: [r["tdm_est_s"] for _, r in rows]
+                               for axis, rows in flight.data.windows.items()})
+    return Probe(delay_s, stable, st.status, st.reason, tail, growth, tdm)
 
 
 def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,

@@ -153,11 +153,20 @@ _MODEL_CACHE: dict = {}
 
 def nominal_model(scenario):
     """The undamaged aircraft's linear rate model at the scenario's trim (cached per condition)."""
+    return _rate_model(scenario, damaged=False)
+
+
+def damaged_model(scenario):
+    """The damaged aircraft's linear rate model at the scenario's trim condition (cached)."""
+    return _rate_model(scenario, damaged=True)
+
+
+def _rate_model(scenario, *, damaged: bool):
     from gtm_adaptive.plant import linearize
 
-    key = (flight_condition(scenario), scenario.rate_hz)
+    key = (flight_condition(scenario), scenario.rate_hz, damaged)
     if key not in _MODEL_CACHE:
-        _MODEL_CACHE[key] = linearize(key[0])
+        _MODEL_CACHE[key] = linearize(key[0], damaged=damaged)
     return _MODEL_CACHE[key]
 
 

@@ -25,11 +25,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gtm_adaptive.delay_margin import judge_errors
-from gtm_adaptive.flight import fcc_parameters, flight_condition, nominal_model
+from gtm_adaptive.delay_margin import judge_errors, median_tdm_estimate
+from gtm_adaptive.flight import damaged_model, fcc_parameters, nominal_model
 
 PLANTS = ("nominal", "damaged")
-_DAMAGED_CACHE: dict = {}
 
 
 @dataclass(frozen=True)
@@ -45,16 +44,6 @@ class LinearFlightResult:
     growth: float
     peak_error_dps: float
     tdm_estimate_s: float | None
-
-
-def damaged_model(scenario):
-    """The damaged aircraft's linear rate model at the scenario's trim condition (cached)."""
-    from gtm_adaptive.plant import linearize
-
-    key = flight_condition(scenario)
-    if key not in _DAMAGED_CACHE:
-        _DAMAGED_CACHE[key] = linearize(key, damaged=True)
-    return _DAMAGED_CACHE[key]
 
 
 def fly_linear(scenario, *, plant: str = "nominal", delay_steps: int | None = None,
@@ -99,15 +88,12 @@ def fly_linear(scenario, *, plant: str = "nominal", delay_steps: int | None = No
     err = np.empty((n + 1, 3))
     status, reason = "completed", ""
     omega = model.omega
-    estimates: list[float] = []
-    seen: set[str] = set()
+    tdm_by_axis: dict[str, list[float]] = {}
     for k in range(n + 1):
         out = fcc.compute(commands[k], omega, sigma)
         err[k] = out[6:9]
-        for axis, rec in fcc.windows:  # the first window of each axis flies the initial gain
-            if axis in seen and math.isfinite(rec.tdm_est_s):
-                estimates.append(rec.tdm_est_s)
-            seen.add(axis)
+        for axis, rec in fcc.windows:
+            tdm_by_axis.setdefault(axis, []).append(rec.tdm_est_s)
         if k == n:
             break
         omega = model.step(delay.push(out[15:18]))
@@ -120,5 +106,4 @@ def fly_linear(scenario, *, plant: str = "nominal", delay_steps: int | None = No
     err_dps = np.degrees(err)
     stable, tail, growth = judge_errors(err_dps, status, dt)
     return LinearFlightResult(plant, steps * dt, status, reason, stable, tail, growth,
-                              float(np.max(np.abs(err_dps))),
-                              float(np.median(estimates)) if estimates else None)
+                              float(np.max(np.abs(err_dps))), median_tdm_estimate(tdm_by_axis))

@@ -72,6 +72,30 @@ class MimoMargins:
                 for k, v in self.__dict__.items()}
 
 
+def loop_gains(params) -> dict[str, list[float]]:
+    """``kp``, ``ki``, ``p12``, ``p22`` per axis of an :class:`FCCParameters`, as keywords."""
+    from gtm_adaptive import blsa
+
+    pj = [blsa.lyapunov_p(params.kp[j], params.ki[j], params.lyapunov_q[j]) for j in range(3)]
+    return {"kp": list(params.kp), "ki": list(params.ki), "p12": [float(m[0, 1]) for m in pj],
+            "p22": [float(m[1, 1]) for m in pj]}
+
+
+def scenario_margins(scenario, gamma_alpha0: float, *, damaged: bool = False,
+                     lags: bool = False) -> MimoMargins:
+    """:func:`mimo_margins` of a scenario's loop: its three axes' gains, the inversion on the
+    undamaged model, the plant undamaged (the ideal plant) or ``damaged``, and with ``lags`` the
+    scenario's actuators and sample-and-hold."""
+    from gtm_adaptive.flight import damaged_model, fcc_parameters, nominal_model
+
+    nominal = nominal_model(scenario)
+    plant = damaged_model(scenario) if damaged else nominal
+    extra = ({"actuator_bandwidth_rad_s": float(scenario.aircraft.actuator_bandwidth_rad_s),
+              "hold_s": scenario.dt_s} if lags else {})
+    return mimo_margins(plant, nominal, gamma_alpha0=gamma_alpha0,
+                        **loop_gains(fcc_parameters(scenario)), **extra)
+
+
 def controller_gains(kp, ki, p12, p22, gamma_alpha0):
     """The per-axis gains as arrays of shape (3,), checked."""
     arrays = []

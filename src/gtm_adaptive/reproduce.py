@@ -1152,22 +1152,11 @@ def mimo_predictions(scenario, gamma_alpha0_adj: float, gamma_alpha0_fix: float)
     """Three-axis delay margins (:mod:`gtm_adaptive.mimo`) of the two gains' linear-equivalent
     loops, with the scenario's actuators and hold, on the ideal plant and the damaged model."""
     from gtm_adaptive import mimo
-    from gtm_adaptive.flight import fcc_parameters, nominal_model
-    from gtm_adaptive.linear_flight import damaged_model
 
-    par = fcc_parameters(scenario)
-    pj = [blsa.lyapunov_p(par.kp[j], par.ki[j], par.lyapunov_q[j]) for j in range(3)]
-    gains = {"kp": par.kp, "ki": par.ki, "p12": [m[0, 1] for m in pj],
-             "p22": [m[1, 1] for m in pj]}
-    nominal = nominal_model(scenario)
-    plants = {"nominal": nominal, "damaged": damaged_model(scenario)}
-    out = {}
-    for key, g in (("adj", gamma_alpha0_adj), ("fix", gamma_alpha0_fix)):
-        out[key] = {name: mimo.mimo_margins(
-            model, nominal, gamma_alpha0=g, hold_s=scenario.dt_s,
-            actuator_bandwidth_rad_s=scenario.aircraft.actuator_bandwidth_rad_s,
-            **gains).tdm_s for name, model in plants.items()}
-    return out
+    return {key: {name: mimo.scenario_margins(scenario, g, damaged=name == "damaged",
+                                              lags=True).tdm_s
+                  for name in ("nominal", "damaged")}
+            for key, g in (("adj", gamma_alpha0_adj), ("fix", gamma_alpha0_fix))}
 
 
 def _origin_section(rows, pred=None) -> list[str]:

@@ -218,29 +218,18 @@ def run(args) -> int:
 def _mimo(args, rows: list[dict]) -> dict:
     """Add the three-axis margins (:func:`gtm_adaptive.mimo.mimo_margins`) to every row."""
     from gtm_adaptive import mimo
-    from gtm_adaptive.flight import fcc_parameters, nominal_model
-    from gtm_adaptive.linear_flight import damaged_model
+    from gtm_adaptive.flight import fcc_parameters
     from gtm_adaptive.scenario import default_scenario_path, load_scenario
 
     path = args.scenario or default_scenario_path()
     sc = load_scenario(path, overrides=args.overrides if args.scenario else ())
-    par = fcc_parameters(sc)
-    pj = [blsa.lyapunov_p(par.kp[j], par.ki[j], par.lyapunov_q[j]) for j in range(3)]
-    gains = {"kp": list(par.kp), "ki": list(par.ki), "p12": [float(m[0, 1]) for m in pj],
-             "p22": [float(m[1, 1]) for m in pj]}
-    nominal, damaged = nominal_model(sc), damaged_model(sc)
-    bandwidth = float(sc.aircraft.actuator_bandwidth_rad_s)
     for r in rows:
-        lags = {"actuator_bandwidth_rad_s": bandwidth, "hold_s": sc.dt_s}
-        ideal = mimo.mimo_margins(nominal, nominal, gamma_alpha0=r["gamma_alpha0"], **gains)
-        lagged = mimo.mimo_margins(nominal, nominal, gamma_alpha0=r["gamma_alpha0"], **lags,
-                                   **gains)
-        hurt = mimo.mimo_margins(damaged, nominal, gamma_alpha0=r["gamma_alpha0"], **lags,
-                                 **gains)
-        r["mimo_ideal"] = ideal.as_dict()
-        r["mimo_ideal_lags"] = lagged.as_dict()
-        r["mimo_damaged"] = hurt.as_dict()
-    return {"scenario": str(path), **gains, "actuator_bandwidth_rad_s": bandwidth,
+        g = r["gamma_alpha0"]
+        r["mimo_ideal"] = mimo.scenario_margins(sc, g).as_dict()
+        r["mimo_ideal_lags"] = mimo.scenario_margins(sc, g, lags=True).as_dict()
+        r["mimo_damaged"] = mimo.scenario_margins(sc, g, damaged=True, lags=True).as_dict()
+    return {"scenario": str(path), **mimo.loop_gains(fcc_parameters(sc)),
+            "actuator_bandwidth_rad_s": float(sc.aircraft.actuator_bandwidth_rad_s),
             "hold_s": sc.dt_s}
 
 

@@ -1,0 +1,88 @@
+"""Digests of the shipped scenarios' flights: the log payloads and the summary of each.
+
+The regression test (``tests/test_regression.py``) flies every shipped scenario and compares
+these digests with ``tests/data/regression_digests.json``. A change that is meant to change
+flights (a new aerodynamic model, a fixed bug) regenerates them on purpose::
+
+    python tools/regression_digests.py --write
+
+and says so in its commit message. Without ``--write`` the tool prints the digests and whether
+they match the stored ones.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+STORED = HERE.parent / "tests" / "data" / "regression_digests.json"
+
+
+def flight_digests(scenario_path: Path) -> dict[str, str]:
+    """Fly one scenario with an in-process MCAP log; digest its messages and its summary.
+
+    Returns
+    -------
+    dict
+        ``payloads``: SHA-256 over every message of the log (topic, log time, sequence, data) in
+        file order; ``summary``: SHA-256 of the summary as canonical JSON; ``steps`` and
+        ``status`` as text, so that a mismatch is readable.
+    """
+    from mcap.reader import make_reader
+
+    from gtm_adaptive.flight import Flight
+    from gtm_adaptive.flightlog import McapSink
+    from gtm_adaptive.scenario import load_scenario
+    from gtm_adaptive.summary import summarize
+
+    sc = load_scenario(scenario_path)
+    with tempfile.TemporaryDirectory() as tmp:
+        log = Path(tmp) / "flight.mcap"
+        flight = Flight(sc, sinks=[McapSink(log, background=False)])
+        status = flight.run()
+        h = hashlib.sha256()
+        with open(log, "rb") as fh:
+            for _schema, channel, message in make_reader(fh).iter_messages(log_time_order=False):
+                h.update(channel.topic.encode())
+                h.update(message.log_time.to_bytes(8, "little"))
+                h.update(message.sequence.to_bytes(4, "little"))
+                h.update(len(message.data).to_bytes(4, "little"))
+                h.update(message.data)
+    summary = summarize(flight.data, status.as_dict(), flight.actuators.delta_max, flight.dt)
+    text = json.dumps(summary, sort_keys=True, allow_nan=True)
+    return {"status": status.status, "steps": str(status.steps),
+            "payloads": h.hexdigest(), "summary": hashlib.sha256(text.encode()).hexdigest()}
+
+
+def all_digests() -> dict[str, dict[str, str]]:
+    from gtm_adaptive.scenario import shipped_scenarios
+    from gtm_adaptive.paths import scenarios_dir
+
+    return {name: flight_digests(scenarios_dir() / name) for name in shipped_scenarios()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--write", action="store_true",
+                    help=f"store the digests in {STORED.relative_to(HERE.parent)}")
+    args = ap.parse_args(argv)
+    digests = all_digests()
+    print(json.dumps(digests, indent=2))
+    if args.write:
+        STORED.write_text(json.dumps(digests, indent=2, sort_keys=True) + "\n")
+        print(f"written to {STORED}", file=sys.stderr)
+        return 0
+    stored = json.loads(STORED.read_text()) if STORED.exists() else {}
+    same = stored == digests
+    print("matches the stored digests" if same else "DIFFERS from the stored digests",
+          file=sys.stderr)
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from gtm_adaptive.cli import main
-from gtm_adaptive.delay_margin import CRITERION, TAIL_S, judge, probe, search
+from gtm_adaptive.delay_margin import probe, search
 from gtm_adaptive.flightdata import FCC, FlightData
+from gtm_adaptive.outcome import CRITERION, TAIL_S, judge
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.scenario import load_scenario
 

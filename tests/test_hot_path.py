@@ -22,9 +22,10 @@ from gtm_adaptive.fcc.inversion import DynamicInversion
 from gtm_adaptive.fcc.mrac import MRAC
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
-from gtm_adaptive.flight import Limits, RowStore
+from gtm_adaptive.flight import RowStore
 from gtm_adaptive.flightdata import FCC, FlightData
 from gtm_adaptive.flightlog.writer import ChunkedWriter, McapSink, RowEncoder
+from gtm_adaptive.outcome import Limits
 
 DT = 1 / 120
 KP = (4.95, 3.54, 3.54)

@@ -60,8 +60,8 @@ def flight_digests(scenario_path: Path) -> dict[str, str]:
 
 
 def all_digests() -> dict[str, dict[str, str]]:
-    from gtm_adaptive.scenario import shipped_scenarios
     from gtm_adaptive.paths import scenarios_dir
+    from gtm_adaptive.scenario import shipped_scenarios
 
     return {name: flight_digests(scenarios_dir() / name) for name in shipped_scenarios()}
 

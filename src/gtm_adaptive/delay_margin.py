@@ -2,23 +2,11 @@
 
 Each probe is a whole flight of the scenario with ``delay_s`` set; the delay is searched by
 bisection over whole steps (the delay block is exact for multiples of the step) down to
-``resolution_s`` or one step, whichever is larger.
-
-Stability criterion of a probe (stated in every output): the flight is *stable* when
-
-1. it does not depart (no state outside the scenario's ``[limits]``, nothing non-finite), and
-2. its tracking error has settled at the end: over the last ``TAIL_S`` seconds the RMS of the
-   rate tracking error (all three axes, deg/s) is below ``BOUND_DPS`` and at most
-   ``GROWTH_LIMIT`` times that of the ``TAIL_S`` seconds before, or below ``FLOOR_DPS`` (an
-   error that small is settled, whatever its trend).
+``resolution_s`` or one step, whichever is larger. A probe is judged by the stability criterion
+of :mod:`gtm_adaptive.outcome` (:data:`~gtm_adaptive.outcome.CRITERION`, stated in every output).
 
 Probes fly the JSBSim aircraft, or (``plant="linear-nominal"`` / ``"linear-damaged"``) the linear
 rate model of :mod:`gtm_adaptive.linear_flight` with the same FCC, delay and criterion.
-
-This is the distinction of the paper's Fig 13: within the tolerated delay the tracking error
-stays bounded and settles after the doublet; beyond it the error grows until the aircraft
-departs. A growing oscillation that has not yet departed by the end of the flight, or a sustained
-limit cycle (bounded by the actuators' rate limits), is unstable by rule 2.
 """
 
 from __future__ import annotations
@@ -29,22 +17,10 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-import numpy as np
-
-from gtm_adaptive.flightdata import FCC
-
-TAIL_S = 5.0
-GROWTH_LIMIT = 1.0
-BOUND_DPS = 0.5
-FLOOR_DPS = 0.05
+from gtm_adaptive.outcome import CRITERION, judge, median_tdm_estimate
 
 #: What a probe flies: the JSBSim aircraft or the linear rate model (nominal or damaged).
 PLANTS = ("jsbsim", "linear-nominal", "linear-damaged")
-
-CRITERION = (f"stable = no departure, and the RMS rate tracking error (p, q, r) over the last "
-             f"{TAIL_S:g} s is below {FLOOR_DPS:g} deg/s, or below {BOUND_DPS:g} deg/s and at "
-             f"most {GROWTH_LIMIT:g}x that of the {TAIL_S:g} s before")
-
 
 @dataclass(frozen=True)
 class Probe:
@@ -78,35 +54,6 @@ class DelayMarginResult:
         d["bracket_s"] = list(self.bracket_s)
         d["probes"] = sorted(d["probes"], key=lambda p: p["delay_s"])
         return d
-
-
-def judge(data, status: str, dt: float) -> tuple[bool, float, float]:
-    """Apply the stability criterion to a flight's data; returns (stable, tail RMS, growth)."""
-    n = data.n
-    err = np.degrees(data.arrays[FCC.topic][:n, FCC.index("err_p_rad_s"):
-                                            FCC.index("err_r_rad_s") + 1])
-    return judge_errors(err, status, dt)
-
-
-def judge_errors(err_dps: np.ndarray, status: str, dt: float) -> tuple[bool, float, float]:
-    """The stability criterion on a rate tracking error history (n, 3) in deg/s."""
-    tail = round(TAIL_S / dt)
-    err = err_dps
-    if status == "departed" or len(err) < 2 * tail:
-        return False, math.nan, math.nan
-    last = float(np.sqrt(np.mean(err[-tail:] ** 2)))
-    before = float(np.sqrt(np.mean(err[-2 * tail:-tail] ** 2)))
-    growth = last / before if before > 0 else math.inf if last > 0 else 0.0
-    stable = math.isfinite(last) and (
-        last < FLOOR_DPS or (last < BOUND_DPS and growth <= GROWTH_LIMIT))
-    return stable, last, growth
-
-
-def median_tdm_estimate(tdm_by_axis) -> float | None:
-    """Median BLSA time-delay margin estimate over each axis' windows after its first (which
-    flies the initial gain); ``tdm_by_axis`` maps an axis to its windows' estimates in order."""
-    values = [v for seq in tdm_by_axis.values() for v in list(seq)[1:] if math.isfinite(v)]
-    return float(np.median(values)) if values else None
 
 
 def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None,

@@ -20,7 +20,6 @@ get every finished step and are closed.
 
 from __future__ import annotations
 
-import math
 import struct
 from dataclasses import dataclass, field
 
@@ -30,6 +29,7 @@ from gtm_adaptive.actuators import Actuators
 from gtm_adaptive.delay import TransportDelay
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
+from gtm_adaptive.outcome import FlightStatus, Limits
 from gtm_adaptive.sensors import Sensors
 
 DELAYED = slice(FCC.index("delta_a_rad"), FCC.index("delta_r_rad") + 1)
@@ -53,75 +53,6 @@ class RowStore:
 
     def put(self, k: int, *values: float) -> None:
         self.pack(self.array, k * self.row_bytes, *values)
-
-
-@dataclass
-class FlightStatus:
-    """How a flight ended."""
-
-    status: str = "running"  # running | completed | departed | interrupted
-    t_end_s: float = 0.0
-    reason: str = ""
-    steps: int = 0
-
-    def as_dict(self) -> dict:
-        return {"status": self.status, "t_end_s": self.t_end_s, "reason": self.reason,
-                "steps": self.steps}
-
-
-@dataclass
-class Limits:
-    """Departure bounds in radians (from the scenario's ``[limits]`` in degrees)."""
-
-    max_rate: float
-    max_bank: float
-    max_pitch: float
-    max_alpha: float
-    min_alpha: float
-    max_beta: float
-    min_altitude_ft: float
-
-    @classmethod
-    def from_scenario(cls, lim) -> Limits:
-        return cls(lim.max_rate_rad_s, lim.max_bank_rad, lim.max_pitch_rad, lim.max_alpha_rad,
-                   lim.min_alpha_rad, lim.max_beta_rad, lim.min_altitude_ft)
-
-    def exceeded(self, v) -> bool:
-        """Whether the aircraft row ``v`` (a sequence of floats) is outside the bounds or not
-        finite; the fast test of every step (:meth:`check` gives the reason).
-
-        Every bound is a chained comparison, false for NaN, so a NaN fails it too.
-        """
-        p, q, r, alpha, beta, phi, theta, _, _, alt = v[0:10]
-        m = self.max_rate
-        b = self.max_bank
-        t = self.max_pitch
-        s = self.max_beta
-        return not (-m <= p <= m and -m <= q <= m and -m <= r <= m and -b <= phi <= b
-                    and -t <= theta <= t and self.min_alpha <= alpha <= self.max_alpha
-                    and -s <= beta <= s and self.min_altitude_ft <= alt < math.inf)
-
-    def check(self, row: np.ndarray) -> str:
-        """Reason for departure, or ``""`` while inside the bounds."""
-        p, q, r, alpha, beta, phi, theta = row[0:7].tolist()
-        if not all(map(math.isfinite, (p, q, r, alpha, beta, phi, theta, row[9]))):
-            return "non-finite state"
-        m = self.max_rate
-        if abs(p) > m or abs(q) > m or abs(r) > m:
-            return (f"body rate beyond {math.degrees(m):.0f} deg/s (p, q, r = "
-                    f"{math.degrees(p):.1f}, {math.degrees(q):.1f}, {math.degrees(r):.1f} deg/s)")
-        if abs(phi) > self.max_bank:
-            return f"bank {math.degrees(phi):.1f} deg beyond {math.degrees(self.max_bank):.0f}"
-        if abs(theta) > self.max_pitch:
-            return f"pitch {math.degrees(theta):.1f} deg beyond {math.degrees(self.max_pitch):.0f}"
-        if alpha > self.max_alpha or alpha < self.min_alpha:
-            return (f"alpha {math.degrees(alpha):.1f} deg outside "
-                    f"[{math.degrees(self.min_alpha):.0f}, {math.degrees(self.max_alpha):.0f}]")
-        if abs(beta) > self.max_beta:
-            return f"sideslip {math.degrees(beta):.1f} deg beyond {math.degrees(self.max_beta):.0f}"
-        if row[9] < self.min_altitude_ft:
-            return f"altitude {row[9]:.0f} ft below {self.min_altitude_ft:.0f} ft"
-        return ""
 
 
 def fcc_parameters(scenario) -> FCCParameters:

@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gtm_adaptive.delay_margin import judge_errors, median_tdm_estimate
 from gtm_adaptive.flight import damaged_model, fcc_parameters, nominal_model
+from gtm_adaptive.outcome import judge_errors, median_tdm_estimate
 
 PLANTS = ("nominal", "damaged")
 

@@ -74,11 +74,9 @@ class MimoMargins:
 
 def loop_gains(params) -> dict[str, list[float]]:
     """``kp``, ``ki``, ``p12``, ``p22`` per axis of an :class:`FCCParameters`, as keywords."""
-    from gtm_adaptive import blsa
+    from gtm_adaptive.fcc.loop import LoopConstants
 
-    pj = [blsa.lyapunov_p(params.kp[j], params.ki[j], params.lyapunov_q[j]) for j in range(3)]
-    return {"kp": list(params.kp), "ki": list(params.ki), "p12": [float(m[0, 1]) for m in pj],
-            "p22": [float(m[1, 1]) for m in pj]}
+    return LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q).keywords()
 
 
 def scenario_margins(scenario, gamma_alpha0: float, *, damaged: bool = False,

@@ -25,9 +25,12 @@ from pathlib import Path
 import numpy as np
 
 from gtm_adaptive import blsa
-from gtm_adaptive.delay_margin import CRITERION, DelayMarginResult, judge, probe, search
+from gtm_adaptive.delay_margin import DelayMarginResult, probe, search
+from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
+from gtm_adaptive.outcome import CRITERION, judge
 from gtm_adaptive.plotting import pyplot
+from gtm_adaptive.stats import finite_median as _median
 
 ADJUSTED = "scenarios/damaged_metrics_driven.toml"
 FIXED = "scenarios/damaged_fixed_gain.toml"
@@ -252,11 +255,8 @@ def fig_margins(out: Path, scenario, alpha0: float, paper_gammas=(50.0, 700.0)) 
     """Figs 2 and 4, drawn by ``gtm-adaptive margins``' own plotting functions."""
     from gtm_adaptive.commands import margins as margins_cmd
 
-    c = scenario.controller
     j = AXES.index("q")
-    kp, ki = float(c.kp[j]), float(c.ki[j])
-    p = blsa.lyapunov_p(kp, ki, c.lyapunov_q[j])
-    p12, p22 = float(p[0, 1]), float(p[1, 1])
+    kp, ki, p12, p22 = LoopConstants.from_controller(scenario.controller)[j].gains
     limit = blsa.max_phase_margin(kp, ki, p12, p22)
     target = blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, kp, ki, p12, p22)
     g = {"axis": "q", "kp": kp, "ki": ki, "p12": p12, "p22": p22,
@@ -492,12 +492,6 @@ def fig_window_study(path: Path, rows: list[dict]) -> str:
 
 # ---------------------------------------------------------------------------------------------
 # Numbers
-
-
-def _median(values) -> float:
-    a = np.asarray(values, dtype=float)
-    a = a[np.isfinite(a)]
-    return float(np.median(a)) if a.size else math.nan
 
 
 def peak_rms_dps(run: FlightRun, window_s: float = 1.0) -> float:
@@ -1048,15 +1042,10 @@ def _origin_summary(rows) -> str:
 
 def roll_tdm_at_adjusted_gain(scenario) -> float:
     """BLSA estimate of the roll axis at the Γα₀ the pitch tuner holds (the one scalar Γ)."""
-    c = scenario.controller
-    target = blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, c.kp[1], c.ki[1],
-                                     *_p12_p22(c, 1))
-    return blsa.ideal_margins(c.kp[0], c.ki[0], target.gamma_alpha0, *_p12_p22(c, 0)).tdm_s
-
-
-def _p12_p22(c, j: int) -> tuple[float, float]:
-    p = blsa.lyapunov_p(c.kp[j], c.ki[j], c.lyapunov_q[j])
-    return float(p[0, 1]), float(p[1, 1])
+    loops = LoopConstants.from_controller(scenario.controller)
+    target = blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, *loops.q.gains)
+    kp, ki, p12, p22 = loops.p.gains
+    return blsa.ideal_margins(kp, ki, target.gamma_alpha0, p12, p22).tdm_s
 
 
 def _window_section(rows, fig_name) -> list[str]:

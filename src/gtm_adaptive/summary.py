@@ -6,17 +6,11 @@ import math
 
 import numpy as np
 
+from gtm_adaptive import stats
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
 
 SURFACES = ("aileron_left_rad", "aileron_right_rad", "spoiler_left_rad", "spoiler_right_rad",
             "elevator_rad", "stabilizer_rad", "rudder_rad")
-
-
-def _stats(values: list[float]) -> dict | None:
-    if not values:
-        return None
-    a = np.asarray(values, dtype=float)
-    return {"min": float(a.min()), "median": float(np.median(a)), "max": float(a.max())}
 
 
 def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | None = None) -> dict:
@@ -56,7 +50,7 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
     rms, mx, uad, gam = {}, {}, {}, {}
     for j, a in enumerate(AXES):
         e = data.column(FCC, f"err_{a}_rad_s")
-        rms[a] = deg(float(np.sqrt(np.mean(e * e)))) if n else 0.0
+        rms[a] = deg(stats.rms(e)) if n else 0.0
         mx[a] = deg(float(np.max(np.abs(e)))) if n else 0.0
         uad[a] = float(np.max(np.abs(data.column(FCC, f"uad_{a}_rad_s2")))) if n else 0.0
         g = data.column(ADAPTIVE, f"gamma_{a}")
@@ -74,8 +68,8 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
     pm, tdm = {}, {}
     for axis, rows in data.windows.items():
         later = rows[1:]
-        pm[axis] = _stats([r["pm_est_deg"] for _, r in later])
-        tdm[axis] = _stats([r["tdm_est_s"] for _, r in later])
+        pm[axis] = stats.finite_range([r["pm_est_deg"] for _, r in later])
+        tdm[axis] = stats.finite_range([r["tdm_est_s"] for _, r in later])
     if pm:
         out["pm_estimate_deg"] = pm
         out["tdm_estimate_s"] = tdm

@@ -23,6 +23,7 @@ from pathlib import Path
 
 from gtm_adaptive import blsa
 from gtm_adaptive.errors import UserError
+from gtm_adaptive.fcc.loop import AxisLoop
 from gtm_adaptive.plotting import pyplot
 
 AXES = ("p", "q", "r")
@@ -148,11 +149,11 @@ def _gains(args) -> dict:
     if args.kp is not None or args.ki is not None:
         omega_n = zeta = None
     q = args.q_weight if args.q_weight is not None else scn.get("q", 1.0)
-    p = blsa.lyapunov_p(kp, ki, q)
+    loop = AxisLoop.from_gains(kp, ki, q)
     target = args.target_pm if args.target_pm is not None else scn.get(
         "target", DEFAULT_TARGET_PM_DEG)
     return {"axis": args.axis, "kp": kp, "ki": ki, "omega_n": omega_n, "zeta": zeta, "q": q,
-            "p12": float(p[0, 1]), "p22": float(p[1, 1]), "target_pm_deg": target,
+            "p12": loop.p12, "p22": loop.p22, "target_pm_deg": target,
             "scenario": scn.get("source"), "scenario_gamma": scn.get("gamma")}
 
 

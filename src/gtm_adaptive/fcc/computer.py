@@ -28,6 +28,7 @@ import numpy as np
 
 from gtm_adaptive.fcc.basis import make_basis
 from gtm_adaptive.fcc.inversion import DynamicInversion
+from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.mrac import MRAC
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
@@ -114,8 +115,6 @@ class FlightControlComputer:
     """
 
     def __init__(self, params: FCCParameters, model, delta_max) -> None:
-        from gtm_adaptive import blsa
-
         self.params = params
         dt = params.dt
         self.ref = ReferenceModel(params.reference_bandwidth, dt)
@@ -124,9 +123,9 @@ class FlightControlComputer:
                                           model.delta_trim_rad, delta_max)
         self.basis = make_basis(params.basis, params.basis_scale, model.sigma_trim,
                                 params.basis_state_scale)
-        p = [blsa.lyapunov_p(params.kp[j], params.ki[j], params.lyapunov_q[j]) for j in range(3)]
-        self.p12 = np.array([pj[0, 1] for pj in p])
-        self.p22 = np.array([pj[1, 1] for pj in p])
+        self.loops = loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
+        self.p12 = np.array(loops.column("p12"))
+        self.p22 = np.array(loops.column("p22"))
         gamma = np.zeros(3) if params.adaptation == "off" else np.array(params.gamma, float)
         self.adaptive = params.adaptation != "off"
         self.mrac = MRAC(self.basis.size, self.p12, self.p22, gamma, dt, params.weight_limit)

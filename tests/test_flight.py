@@ -16,7 +16,7 @@ def fly(name, *overrides):
     sc = load_scenario(scenarios_dir() / name, overrides=SHORT + overrides)
     flight = Flight(sc)
     status = flight.run()
-    return flight, summarize(flight.data, status.as_dict(), flight.actuators.delta_max, flight.dt)
+    return flight, summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
 
 
 @pytest.fixture(scope="module")

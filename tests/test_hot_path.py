@@ -14,12 +14,13 @@ import pytest
 import zstandard
 from mcap.writer import CompressionType, Writer
 
-from gtm_adaptive.blsa import lyapunov_p
 from gtm_adaptive.delay import TransportDelay
 from gtm_adaptive.fcc.basis import RatesAnglesBasis
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
 from gtm_adaptive.fcc.inversion import DynamicInversion
-from gtm_adaptive.fcc.mrac import MRAC
+from gtm_adaptive.fcc.laws import law_module
+from gtm_adaptive.fcc.laws.mrac import MRAC
+from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
 from gtm_adaptive.flight import RowStore
@@ -59,14 +60,14 @@ def inputs(rng, n):
 
 
 def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma):
-    """Eqs 20-23 and 10 evaluated with numpy arrays, straight from the paper."""
+    """Eqs 20-23 evaluated with numpy arrays, straight from the paper, and the adaptive law's own
+    equation (its ``reference_update``)."""
     w = np.array(p.reference_bandwidth)
     decay = np.exp(-w * p.dt)
     kp, ki = np.array(p.kp), np.array(p.ki)
-    pj = [lyapunov_p(p.kp[j], p.ki[j], p.lyapunov_q[j]) for j in range(3)]
-    p12 = np.array([m[0, 1] for m in pj])
-    p22 = np.array([m[1, 1] for m in pj])
     gamma = np.zeros(3) if p.adaptation == "off" else np.array(p.gamma)
+    loops = LoopConstants.from_gains(p.kp, p.ki, p.lyapunov_q)
+    law = law_module(p.law).LAW(7, loops, gamma, p.dt, p.weight_limit, dict(p.law_settings))
     b_inv = np.linalg.inv(model.B)
     omega_m, z, weights = np.zeros(3), np.zeros(3), np.zeros((7, 3))
     out = []
@@ -85,10 +86,7 @@ def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma):
         delta = np.clip(delta, -delta_max, delta_max)
         out.append(np.concatenate((c, omega_m, e, u_e, u_ad, delta, gamma,
                                    np.linalg.norm(weights, axis=0), [beta @ beta])))
-        weights = weights - p.dt * np.outer(beta, gamma * (p12 * z + p22 * e))  # eq 10
-        norms = np.linalg.norm(weights, axis=0)
-        over = norms > p.weight_limit
-        weights[:, over] *= p.weight_limit / norms[over]
+        weights = law.reference_update(weights, beta, z, e, gamma)            # e.g. eq 10
         z = z + np.where(sat, 0.0, e * p.dt)
         omega_m = c + (omega_m - c) * decay
     return np.array(out)
@@ -125,7 +123,7 @@ def test_fused_step_equals_its_blocks_bit_for_bit():
     inv = DynamicInversion(model.A1, model.A2, model.B, model.sigma_trim, model.delta_trim_rad,
                            delta_max)
     basis = RatesAnglesBasis(p.basis_scale, model.sigma_trim, p.basis_state_scale)
-    mrac = MRAC(7, fcc.p12, fcc.p22, p.gamma, DT, p.weight_limit)
+    mrac = MRAC(7, fcc.loops, p.gamma, DT, p.weight_limit)
     cmd, omega, sigma = inputs(rng, 300)
     for c, o, s in zip(cmd.tolist(), omega.tolist(), sigma.tolist()):
         out = fcc.compute(c, o, s)
@@ -142,8 +140,8 @@ def test_fused_step_equals_its_blocks_bit_for_bit():
         mrac.advance(basis.values, pi.state, e)
         pi.advance(e, inv.sat)
         ref.advance(c)
-    assert fcc.mrac.weights == mrac.weights
-    assert np.array_equal(fcc.mrac.w, mrac.w) and np.array_equal(fcc.pi.z, pi.z)
+    assert fcc.law.weights == mrac.weights
+    assert np.array_equal(fcc.law.w, mrac.w) and np.array_equal(fcc.pi.z, pi.z)
 
 
 def test_array_interface_gives_the_fused_result():

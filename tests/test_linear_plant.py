@@ -12,7 +12,9 @@ import pytest
 from gtm_adaptive import blsa
 from gtm_adaptive.delay_margin import search
 from gtm_adaptive.fcc.basis import RatesAnglesBasis
-from gtm_adaptive.linear_flight import fly_linear
+from gtm_adaptive.flight import Flight
+from gtm_adaptive.flightdata import FCC
+from gtm_adaptive.outcome import judge
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.plant.linear import LinearRatePlant
 from gtm_adaptive.scenario import load_scenario
@@ -75,11 +77,32 @@ def _scenario(name, *overrides):
 
 def test_fcc_on_the_ideal_plant_tracks_the_reference_model():
     """The inversion cancels the nominal model exactly: the rates follow omega_m closely."""
-    r = fly_linear(_scenario("nominal.toml", 'adaptation.mode="off"'), plant="nominal",
-                   delay_steps=0)
-    assert r.status == "completed" and r.stable
+    flight = Flight(_scenario("nominal.toml", 'adaptation.mode="off"'), plant="linear-nominal")
+    status = flight.run()
+    assert status.status == "completed" and judge(flight.data, status.status, flight.dt)[0]
+    err = flight.data.arrays[FCC.topic][:flight.data.n, FCC.index("err_p_rad_s"):
+                                        FCC.index("err_r_rad_s") + 1]
     # a 3 deg/s doublet; what is left is the actuators' lag behind omega_m_dot
-    assert r.peak_error_dps < 0.2
+    assert 0.0 < np.degrees(np.max(np.abs(err))) < 0.2
+
+
+def test_linear_plant_gives_the_aircraft_row_of_its_state():
+    """Rates and surfaces from its state, the rest held at the nominal trim."""
+    sc = _scenario("damaged_metrics_driven.toml")
+    flight = Flight(sc, plant="linear-damaged")
+    flight.run()
+    data, trim = flight.data, flight.trim
+    row = data.arrays["/aircraft"][:data.n]
+    from gtm_adaptive.flightdata import AIRCRAFT
+
+    col = {f: row[:, AIRCRAFT.index(f)] for f in AIRCRAFT.fields}
+    assert np.all(col["alpha_rad"] == np.radians(trim.alpha_deg))
+    assert np.all(col["altitude_ft"] == trim.altitude_ft)
+    assert np.array_equal(col["aileron_left_rad"], -col["aileron_right_rad"])
+    assert np.max(np.abs(col["q_rad_s"])) > 0.01          # the doublet is flown
+    k = round(sc.damage.time_s / flight.dt)
+    assert np.all(col["damage_norm"][:k] == 0.0) and np.all(col["damage_norm"][k + 1:] == 1.0)
+    assert [e[1] for e in data.events].count("damage") == 1
 
 
 @pytest.mark.parametrize("damaged_dynamics", [True, False])
@@ -121,8 +144,8 @@ def test_state_neurons_add_margin_at_high_gain_on_the_ideal_plant():
 
 
 def test_unknown_plant_is_refused():
-    with pytest.raises(ValueError, match="nominal, damaged"):
-        fly_linear(_scenario("nominal.toml"), plant="jsbsim")
+    with pytest.raises(ValueError, match="jsbsim, linear-nominal, linear-damaged"):
+        Flight(_scenario("nominal.toml"), plant="linear")
     with pytest.raises(ValueError, match="linear-nominal"):
         search(_scenario("nominal.toml"), plant="linear")
 
@@ -131,9 +154,12 @@ def test_delay_margin_command_on_the_linear_plant(capsys, tmp_path):
     from gtm_adaptive.cli import main
 
     rc = main(["delay-margin", "--plant", "linear-damaged", "--set", "duration_s=25",
-               "--resolution-s", "0.02", "--json", "--quiet"])
+               "--resolution-s", "0.02", "--json", "--quiet", "--keep", str(tmp_path)])
     out = json.loads(capsys.readouterr().out)
-    assert rc == 0 and out["plant"] == "linear-damaged" and out["logs"] == {}
+    assert rc == 0 and out["plant"] == "linear-damaged"
     assert 0.05 < out["tolerated_delay_s"] < out["bracket_s"][1]
-    rc = main(["delay-margin", "--plant", "linear-nominal", "--keep", str(tmp_path), "--quiet"])
-    assert rc == 2 and "--keep" in capsys.readouterr().err
+    # the bracket's two flights are logged and replay like any other flight
+    from gtm_adaptive.flightlog import read_flight
+
+    rec = read_flight(out["logs"]["stable"])
+    assert rec.status["status"] == "completed" and rec.data.n == 25 * 120 + 1

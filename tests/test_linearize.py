@@ -14,6 +14,7 @@ import pytest
 
 from gtm_adaptive import cli
 from gtm_adaptive.plant import FlightCondition, linearize, load_fdm, trim
+from gtm_adaptive.plant.damage import Damage
 
 CONDITION = FlightCondition(15000.0, 0.6)
 ACCELS = ["accelerations/pdot-rad_sec2", "accelerations/qdot-rad_sec2",
@@ -28,7 +29,7 @@ def nominal():
 
 @pytest.fixture(scope="module")
 def damaged():
-    return linearize(CONDITION, damaged=True)
+    return linearize(CONDITION, damage=Damage.named("left_wingtip"))
 
 
 def test_shapes_and_trim(nominal):
@@ -90,10 +91,10 @@ def _rate_derivatives(fdm, h=1e-3):
 def test_cross_check_against_finite_differences(nominal, damaged, damaged_case):
     model = damaged if damaged_case else nominal
     fdm = load_fdm()
-    trim(fdm, CONDITION, damaged=damaged_case)
+    trim(fdm, CONDITION, damage=Damage.named("left_wingtip") if damaged_case else None)
     b_fd = _frozen_control_derivatives(fdm, model.command_scale_rad)
     np.testing.assert_allclose(model.B, b_fd, rtol=0.03, atol=0.02 * np.abs(model.B).max())
-    trim(fdm, CONDITION, damaged=damaged_case)
+    trim(fdm, CONDITION, damage=Damage.named("left_wingtip") if damaged_case else None)
     a1_fd = _rate_derivatives(fdm)
     np.testing.assert_allclose(model.A1, a1_fd, rtol=0.03, atol=0.02 * np.abs(model.A1).max())
 

@@ -47,7 +47,7 @@ def fly_linear(gamma, seconds=60.0):
     for k in range(n):
         t = k * DT
         cmd = np.array([0.0, 0.05 * np.sign(np.sin(2 * np.pi * t / 10.0)), 0.0])
-        w_tilde = fcc.mrac.w - w_star
+        w_tilde = fcc.law.w - w_star
         e_i, e_p = fcc.pi.z, fcc.ref.omega_m - omega
         v[k] = sum(
             np.array([e_i[j], e_p[j]]) @ fcc_p(fcc, j) @ np.array([e_i[j], e_p[j]])
@@ -60,9 +60,8 @@ def fly_linear(gamma, seconds=60.0):
 
 
 def fcc_p(fcc, j):
-    from gtm_adaptive.blsa import lyapunov_p
-
-    return lyapunov_p(fcc.params.kp[j], fcc.params.ki[j], fcc.params.lyapunov_q[j])
+    a = fcc.loops[j]
+    return np.array([[a.p11, a.p12], [a.p12, a.p22]])
 
 
 @pytest.fixture(scope="module")

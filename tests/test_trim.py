@@ -9,6 +9,7 @@ import pytest
 from gtm_adaptive import cli
 from gtm_adaptive.errors import TrimError, UserError
 from gtm_adaptive.plant import FlightCondition, load_fdm, trim
+from gtm_adaptive.plant.damage import Damage
 
 FT_TO_M = 0.3048
 
@@ -61,7 +62,7 @@ def test_trim_keeps_a_scheduled_loss(fdm):
 
 
 def test_damaged_trim(fdm):
-    result = trim(fdm, FlightCondition(15000.0, 0.6), damaged=True)
+    result = trim(fdm, FlightCondition(15000.0, 0.6), damage=Damage.named("left_wingtip"))
     assert result.damaged
     assert result.weight_lbs == pytest.approx(218500.0 - 3065.0, rel=1e-4)
     assert result.aileron_deg > 1.0  # right roll command against the left-wing-down moment

@@ -9,6 +9,8 @@ import pytest
 
 from gtm_adaptive import blsa
 from gtm_adaptive.errors import ScenarioError
+from gtm_adaptive.fcc.laws.mrac import MRAC
+from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.tuner import FixedGain, MetricsTuner, WindowRecord, window_steps_for
 
 KP, KI = blsa.pi_gains(2.5)
@@ -17,11 +19,22 @@ P12, P22 = float(_P[0, 1]), float(_P[1, 1])
 N = 6  # steps per window in these tests
 
 
+def pitch_analysis(kp=KP, ki=KI):
+    """The MRAC law's BLSA analysis of the pitch axis with these PI gains."""
+    loops = LoopConstants.from_gains([kp] * 3, [ki] * 3)
+    return MRAC(7, loops, [1000.0] * 3, 1.0 / 120.0, math.inf).analysis(1)
+
+
 def make(**over) -> MetricsTuner:
-    kw = {"kp": KP, "ki": KI, "p12": P12, "p22": P22, "target_pm_deg": 45.0,
+    kw = {"analysis": pitch_analysis(), "target_pm_deg": 45.0,
           "window_steps": N, "gamma_init": 1000.0, "gamma_min": 10.0, "gamma_max": 5000.0}
     kw.update(over)
     return MetricsTuner(**kw)
+
+
+def g_star_of(tuner) -> float:
+    """(Gamma alpha0)* of the tuner's target, from its law's closed form."""
+    return tuner.analysis.gamma_alpha0_star(tuner.target_pm_deg)
 
 
 def feed(tuner, window_values):
@@ -39,7 +52,7 @@ def test_gamma_follows_the_target_window_by_window():
     rng = np.random.default_rng(3)
     tuner = make()
     g_star = blsa.solve_gamma_alpha0(45.0, KP, KI, P12, P22).gamma_alpha0
-    assert tuner.gamma_alpha0_star == pytest.approx(g_star)
+    assert g_star_of(tuner) == pytest.approx(g_star)
     assert tuner.gamma == 1000.0 and tuner.last is None
     means = [0.37, 0.5, 0.2, 1.3, 0.05, 0.37]
     gamma_in_effect = 1000.0
@@ -88,7 +101,7 @@ def test_estimates_are_the_ideal_margins_of_the_gain_in_effect():
 
 def test_gamma_is_clamped_at_both_bounds():
     tuner = make(gamma_min=50.0, gamma_max=400.0)
-    g_star = tuner.gamma_alpha0_star
+    g_star = g_star_of(tuner)
     feed(tuner, [10.0] * N)          # strong excitation: g*/alpha0 = 5.7 < gamma_min
     assert g_star / 10.0 < 50.0
     assert tuner.gamma == 50.0 and tuner.last.gamma_next == 50.0
@@ -110,7 +123,7 @@ def test_vanishing_alpha0_gives_gamma_max():
     feed(tuner, [2e-4] * N)          # above the floor: g*/alpha0 is clamped at gamma_max
     assert tuner.gamma == 5000.0
     feed(tuner, [0.1] * N)
-    assert tuner.gamma == pytest.approx(tuner.gamma_alpha0_star / 0.1)
+    assert tuner.gamma == pytest.approx(g_star_of(tuner) / 0.1)
 
 
 def test_non_finite_alpha0_falls_back_to_gamma_min():
@@ -133,7 +146,7 @@ def test_reset_returns_to_the_initial_state():
 
 
 def test_fixed_gain_reports_margins_without_changing_gamma():
-    fixed = FixedGain(kp=KP, ki=KI, p12=P12, p22=P22, window_steps=N, gamma_init=1000.0)
+    fixed = FixedGain(analysis=pitch_analysis(), window_steps=N, gamma_init=1000.0)
     for k, mean in enumerate((0.37, 0.1, 2.0)):
         flags = feed(fixed, [mean] * N)
         assert flags[-1] and not any(flags[:-1])
@@ -145,7 +158,8 @@ def test_fixed_gain_reports_margins_without_changing_gamma():
 
 
 def test_accepts_numpy_scalars():
-    tuner = make(p12=np.float64(P12), p22=np.float64(P22), window_steps=np.int64(N))
+    tuner = make(analysis=pitch_analysis(np.float64(KP), np.float64(KI)),
+                 window_steps=np.int64(N))
     assert tuner.window_steps == N
     feed(tuner, np.full(N, 0.37))
     assert tuner.last.alpha0 == pytest.approx(0.37)

@@ -41,13 +41,13 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive.actuators import COMMANDS
+from gtm_adaptive.plant.actuators import COMMANDS
 from gtm_adaptive.fcc.computer import FlightControlComputer
 from gtm_adaptive.flight import DELAYED, Flight
 from gtm_adaptive.flightdata import AIRCRAFT, FCC
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.scenario import load_scenario
-from gtm_adaptive.sensors import PROPERTIES, SIGMA_INDEX
+from gtm_adaptive.plant.sensors import PROPERTIES, SIGMA_INDEX
 
 SCENARIO = "damaged_metrics_driven.toml"
 MEASURES = ("bare", "closed_loop", "mcap", "mcap_sync", "rerun")
@@ -88,7 +88,7 @@ def bare(scenario, commands_norm: list[tuple[float, float, float]]) -> float:
     the recorded commands."""
     flight = Flight(scenario)
     flight.reset()  # the same aircraft, damage and trim
-    fdm = flight.fdm
+    fdm = flight.plant.fdm
     pm = fdm.get_property_manager()
     getters = [pm.get_node(p, False).get_double_value for p in PROPERTIES.values()]
     setters = [pm.get_node(c, False).set_double_value for c in COMMANDS]
@@ -117,7 +117,7 @@ def fcc_alone(flight: Flight, reps: int = 3) -> float:
     commands = [tuple(c) for c in flight.commands[:n].tolist()]
     times = []
     for _ in range(reps):
-        fcc = FlightControlComputer(flight.params, flight.model, flight.actuators.delta_max)
+        fcc = FlightControlComputer(flight.params, flight.model, flight.delta_max)
         compute = fcc.compute
         t0 = time.perf_counter()
         for c, o, s in zip(commands, omegas, sigmas):
@@ -144,7 +144,7 @@ def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, obje
     steps = ref.data.n
     if ref.status.status != "completed":
         raise SystemExit(f"the benchmark flight did not complete: {ref.status.as_dict()}")
-    inv = 1.0 / ref.actuators.delta_max
+    inv = 1.0 / ref.delta_max
     commands_norm = [tuple(float(x) for x in np.clip(d * inv, -1.0, 1.0))
                      for d in ref.data.arrays[FCC.topic][: steps - 1, DELAYED]]
     bare_steps = len(commands_norm)

@@ -53,7 +53,7 @@ def flight_digests(scenario_path: Path) -> dict[str, str]:
                 h.update(message.sequence.to_bytes(4, "little"))
                 h.update(len(message.data).to_bytes(4, "little"))
                 h.update(message.data)
-    summary = summarize(flight.data, status.as_dict(), flight.actuators.delta_max, flight.dt)
+    summary = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
     text = json.dumps(summary, sort_keys=True, allow_nan=True)
     return {"status": status.status, "steps": str(status.steps),
             "payloads": h.hexdigest(), "summary": hashlib.sha256(text.encode()).hexdigest()}

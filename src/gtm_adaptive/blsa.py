@@ -65,6 +65,8 @@ __all__ = [
     "gamma_alpha0_on_unit_gain_curve",
     "ideal_margins",
     "ideal_open_loop",
+    "loop_margins",
+    "loop_open_loop",
     "lyapunov_p",
     "margins_table",
     "max_phase_margin",
@@ -334,6 +336,94 @@ def ideal_margins(kp: float, ki: float, gamma_alpha0: float, p12: float,
     kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
     g = _non_negative("gamma_alpha0", gamma_alpha0)
     return _ideal_margins(kp, ki, g, p12, p22)
+
+
+def loop_open_loop(kp: float, ki: float, gamma_alpha0: float, p12: float, p22: float,
+                   leakage: float = 0.0):
+    """The ideal open loop of an adaptive law with a leakage, as a python-control transfer function.
+
+    A law whose linear equivalent over a window is ``d(u_ad)/dt = -g b' P e - lambda u_ad``
+    (MRAC: ``lambda = 0``; sigma-modification, e-modification and the optimal control modification
+    add a leakage) gives, on the ideal plant, ``u_ad = -g (P22 s + P12) / (s (s + lambda)) w_e``
+    and the loop from ``w_e`` to ``w``::
+
+        L(s) = [(k_p s + k_i)(s + lambda) + g (P22 s + P12)] / [s^2 (s + lambda)]
+
+    which is eq 30's ``G*`` for ``lambda = 0``.
+
+    Parameters
+    ----------
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis, > 0.
+    gamma_alpha0 : float
+        ``g = Gamma alpha0 >= 0``.
+    leakage : float
+        ``lambda >= 0`` (1/s).
+
+    Returns
+    -------
+    control.TransferFunction
+    """
+    import control
+
+    kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
+    g = _non_negative("gamma_alpha0", gamma_alpha0)
+    lam = _non_negative("leakage", leakage)
+    if lam == 0.0:
+        return ideal_open_loop(kp, ki, g, p12, p22)
+    num = [kp, kp * lam + ki + g * p22, ki * lam + g * p12]
+    return control.tf(num, [1.0, lam, 0.0, 0.0])
+
+
+def _leaky_margins(kp: float, ki: float, g: float, p12: float, p22: float,
+                   lam: float) -> Margins:
+    """Margins of :func:`loop_open_loop` for validated inputs with ``lambda > 0`` (closed form).
+
+    With ``N = n2 s^2 + n1 s + n0`` and ``D = s^2 (s + lambda)``, ``|N(jw)| = |D(jw)|`` is the
+    cubic ``x^3 + (lambda^2 - n2^2) x^2 + (2 n0 n2 - n1^2) x - n0^2 = 0`` in ``x = w^2``, and the
+    phase margin at a crossover is ``atan2(n1 w, n0 - n2 w^2) - atan2(w, lambda)``.
+    """
+    n2, n1, n0 = kp, kp * lam + ki + g * p22, ki * lam + g * p12
+    xs = [x for x in _cubic_real_roots(lam * lam - n2 * n2, 2.0 * n0 * n2 - n1 * n1, -n0 * n0)
+          if x > 0.0]
+    best_pm, best_w, tdm = math.inf, math.nan, math.inf
+    for x in xs:
+        w = math.sqrt(x)
+        pm = math.atan2(n1 * w, n0 - n2 * x) - math.atan2(w, lam)
+        pm = (pm + math.pi) % (2.0 * math.pi) - math.pi
+        if abs(pm) < abs(best_pm):
+            best_pm, best_w = pm, w
+        tdm = min(tdm, pm / w)
+    return Margins(math.degrees(best_pm), best_w, tdm, g)
+
+
+def loop_margins(kp: float, ki: float, gamma_alpha0: float, p12: float, p22: float,
+                 leakage: float = 0.0) -> Margins:
+    """Phase margin, crossover and time-delay margin of :func:`loop_open_loop`, analytic.
+
+    ``leakage = 0`` is :func:`ideal_margins` (eq 30) exactly.
+
+    Parameters
+    ----------
+    kp, ki, p12, p22 : float
+        PI gains and Lyapunov entries of the axis, > 0.
+    gamma_alpha0 : float
+        ``g = Gamma alpha0 >= 0``.
+    leakage : float
+        ``lambda >= 0`` (1/s).
+
+    Returns
+    -------
+    Margins
+        As :func:`ideal_margins`: the crossover with the smallest ``|phi_m|``, and the smallest
+        ``phi_i / w_i`` as ``tdm_s``.
+    """
+    kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
+    g = _non_negative("gamma_alpha0", gamma_alpha0)
+    lam = _non_negative("leakage", leakage)
+    if lam == 0.0:
+        return _ideal_margins(kp, ki, g, p12, p22)
+    return _leaky_margins(kp, ki, g, p12, p22, lam)
 
 
 def max_phase_margin(kp: float, ki: float, p12: float, p22: float) -> Margins:

@@ -1,26 +1,38 @@
 """The largest added transport delay a nonlinear flight tolerates (paper §V, Fig 10 left).
 
-Each probe is a whole flight of the scenario with ``delay_s`` set; the delay is searched by
-bisection over whole steps (the delay block is exact for multiples of the step) down to
-``resolution_s`` or one step, whichever is larger. A probe is judged by the stability criterion
-of :mod:`gtm_adaptive.outcome` (:data:`~gtm_adaptive.outcome.CRITERION`, stated in every output).
+Each probe is a whole flight of the scenario with ``delay_s`` set, judged by the stability
+criterion of :mod:`gtm_adaptive.outcome` (:data:`~gtm_adaptive.outcome.CRITERION`, stated in
+every output). The delay is searched over whole steps (the delay block is exact for multiples of
+the step) down to ``resolution_s`` or one step, whichever is larger.
 
-Probes fly the JSBSim aircraft, or (``plant="linear-nominal"`` / ``"linear-damaged"``) the linear
-rate model of :mod:`gtm_adaptive.linear_flight` with the same FCC, delay and criterion.
+The search is a fixed-arity bisection: each round probes the :data:`CUTS` delays that split the
+bracket into equal parts and keeps the part between the last stable and the first unstable of
+them. The probes a round asks for depend only on the results so far, never on how many run at
+once, so the tolerated delay is one number for a scenario and a resolution, whatever the number
+of worker processes (which only sets how many of a round's probes fly at the same time).
+
+Probes fly the JSBSim aircraft or the linear rate model (``plant``: a name of
+:data:`gtm_adaptive.assembly.PLANTS`), with the same FCC, delay and criterion.
 """
 
 from __future__ import annotations
 
 import math
 import os
+import signal
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from gtm_adaptive.assembly import PLANTS
 from gtm_adaptive.outcome import CRITERION, judge, median_tdm_estimate
 
-#: What a probe flies: the JSBSim aircraft or the linear rate model (nominal or damaged).
-PLANTS = ("jsbsim", "linear-nominal", "linear-damaged")
+#: Interior probes per bisection round (the bracket is split into ``CUTS + 1`` parts).
+CUTS = 2
+
+__all__ = ["CUTS", "PLANTS", "DelayMarginResult", "Probe", "default_workers", "probe",
+           "search"]
+
 
 @dataclass(frozen=True)
 class Probe:
@@ -56,6 +68,19 @@ class DelayMarginResult:
         return d
 
 
+def default_workers() -> int:
+    """Worker processes by default: the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _worker_init() -> None:
+    """Pool workers leave Ctrl-C to the parent, which stops the pool and reports once."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None,
           plant: str = "jsbsim") -> Probe:
     """Fly the scenario with ``delay_s`` (runs in a worker process)."""
@@ -63,18 +88,12 @@ def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None 
     from gtm_adaptive.scenario import parse_scenario
 
     sc = parse_scenario(scenario_toml, source=source, overrides=[f"delay_s={delay_s!r}"])
-    if plant != "jsbsim":
-        from gtm_adaptive.linear_flight import fly_linear
-
-        r = fly_linear(sc, plant=plant.removeprefix("linear-"))
-        return Probe(delay_s, r.stable, r.status, r.reason, r.tail_rms_dps, r.growth,
-                     r.tdm_estimate_s)
     sinks = []
     if log_path:
         from gtm_adaptive.flightlog import McapSink
 
         sinks.append(McapSink(log_path))
-    flight = Flight(sc, sinks=sinks)
+    flight = Flight(sc, sinks=sinks, plant=plant)
     st = flight.run()
     stable, tail, growth = judge(flight.data, st.status, flight.dt)
     tdm = median_tdm_estimate({axis: [r["tdm_est_s"] for _, r in rows]
@@ -96,15 +115,14 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
     max_delay_s : float
         Largest delay tried; a flight stable there reports it as a lower bound.
     workers : int, optional
-        Parallel flights (default: the machine's cores). With ``w`` workers each round probes
-        ``w`` delays splitting the bracket into ``w + 1`` parts.
+        Probes flown at the same time (default: :func:`default_workers`); the result does not
+        depend on it. ``workers=1`` flies every probe in this process.
     keep_dir : path, optional
         Folder for the MCAP logs of the last stable and first unstable flights.
     progress : callable, optional
         ``progress(done, total)`` after each round (total is an estimate).
-    plant : {"jsbsim", "linear-nominal", "linear-damaged"}
-        What the probes fly (:data:`PLANTS`). The linear plants write no flight logs, so
-        ``keep_dir`` applies to ``"jsbsim"`` only.
+    plant : str
+        What the probes fly (a name of :data:`PLANTS`).
     """
     if plant not in PLANTS:
         raise ValueError(f"plant = {plant!r}; allowed: {', '.join(PLANTS)}")
@@ -113,19 +131,22 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
     source = f"{scenario.source_name or scenario.name} (delay-margin probe)"
     step_res = max(1, math.ceil(resolution_s / dt - 1e-9))
     hi_steps = math.floor(max_delay_s / dt + 1e-9)
-    workers = max(1, workers or os.cpu_count() or 1)
+    workers = max(1, workers or default_workers())
     probes: dict[int, Probe] = {}
 
     def run(steps_list: list[int], pool) -> None:
         todo = [k for k in steps_list if k not in probes]
-        for k, p in zip(todo, pool.map(probe, [text] * len(todo), [k * dt for k in todo],
-                                       [source] * len(todo), [None] * len(todo),
-                                       [plant] * len(todo))):
+        args = ([text] * len(todo), [k * dt for k in todo], [source] * len(todo),
+                [None] * len(todo), [plant] * len(todo))
+        results = pool.map(probe, *args) if pool is not None else map(probe, *args)
+        for k, p in zip(todo, results):
             probes[k] = p
 
-    rounds = 2 + max(1, math.ceil(math.log(max(hi_steps, 2) / step_res, workers + 1)))
+    rounds = 2 + max(1, math.ceil(math.log(max(hi_steps, 2) / step_res, CUTS + 1)))
     done = 0
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    pool = (ProcessPoolExecutor(max_workers=workers, initializer=_worker_init)
+            if workers > 1 else None)
+    try:
         run([0, hi_steps], pool)
         done += 1
         if progress:
@@ -136,8 +157,8 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
         elif probes[hi_steps].stable:
             lo, hi = hi_steps, None
         while lo is not None and hi is not None and hi - lo > step_res:
-            cuts = sorted({lo + round((hi - lo) * (i + 1) / (workers + 1))
-                           for i in range(workers)} - {lo, hi})
+            cuts = sorted({lo + round((hi - lo) * (i + 1) / (CUTS + 1))
+                           for i in range(CUTS)} - {lo, hi})
             run(cuts, pool)
             for k in cuts:
                 if probes[k].stable:
@@ -148,19 +169,26 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
             done += 1
             if progress:
                 progress(min(done, rounds - 1), rounds)
+    except BaseException:
+        if pool is not None:
+            pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    else:
+        if pool is not None:
+            pool.shutdown()
     result = DelayMarginResult(
         scenario=scenario.name, criterion=CRITERION,
         tolerated_delay_s=(lo * dt) if lo is not None else 0.0,
         bracket_s=(lo * dt if lo is not None else None, hi * dt if hi is not None else None),
         tdm_estimate_s=probes[0].tdm_estimate_s, resolution_s=step_res * dt,
         probes=list(probes.values()), plant=plant)
-    if keep_dir is not None and plant == "jsbsim":
+    if keep_dir is not None:
         keep = Path(keep_dir)
         keep.mkdir(parents=True, exist_ok=True)
         for label, k in (("stable", lo), ("unstable", hi)):
             if k is not None:
                 path = keep / f"{scenario.name}-delay-{label}-{k * dt:.4f}s.mcap"
-                probe(text, k * dt, source, str(path))
+                probe(text, k * dt, source, str(path), plant)
                 result.logs[label] = str(path)
     if progress:
         progress(rounds, rounds)

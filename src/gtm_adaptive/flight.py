@@ -1,21 +1,24 @@
-"""One flight: JSBSim and the flight-control computer in lockstep (the loop that wires the blocks).
+"""One flight: a plant and the flight-control computer in lockstep (the loop that wires the blocks).
 
 Per step ``k`` at time ``t_k``::
 
-    sensors  -> omega, sigma        (aircraft state at t_k)
-    FCC      -> delta_cmd           (from the rate command omega_c(t_k))
-    delay    -> delta               (delta_cmd of step k - n reaches the aircraft)
-    actuators <- delta ; JSBSim run -> state at t_(k+1)
+    plant    -> values, omega, sigma   (the aircraft row and the measurements at t_k)
+    FCC      -> delta_cmd              (from the rate command omega_c(t_k))
+    delay    -> delta                  (delta_cmd of step k - n reaches the plant)
+    plant.step(delta)                  -> the measurement at t_(k+1)
 
-Row ``k`` of the flight data holds the state at ``t_k``, the FCC's signals and the command the
-aircraft received at ``t_k``. Sinks (MCAP, Rerun) receive finished rows in batches.
+The plant is the JSBSim aircraft (its sensors, actuators and FDM), the linear rate model, or a
+recorded flight (:mod:`gtm_adaptive.plant`); the FCC is the scenario's
+(:mod:`gtm_adaptive.assembly` builds both). Row ``k`` of the flight data holds the state at
+``t_k``, the FCC's signals and the command the plant received at ``t_k``. Sinks (MCAP, Rerun)
+receive finished rows in batches.
 
 The shape follows gymnasium: :meth:`Flight.reset` puts the aircraft at the trim, :meth:`Flight.step`
 advances one step and returns the status, :meth:`Flight.run` flies to the end.
 
 A flight ends ``completed`` at ``duration_s``, ``departed`` when the state leaves the scenario's
-``[limits]`` or stops being finite, or ``interrupted`` (Ctrl-C / SIGTERM); in every case the sinks
-get every finished step and are closed.
+``[limits]`` or stops being finite (:mod:`gtm_adaptive.outcome`), or ``interrupted`` (Ctrl-C /
+SIGTERM); in every case the sinks get every finished step and are closed.
 """
 
 from __future__ import annotations
@@ -25,14 +28,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from gtm_adaptive.actuators import Actuators
-from gtm_adaptive.delay import TransportDelay
-from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
+from gtm_adaptive import assembly
+from gtm_adaptive.fcc.controller import OUT_ADAPTIVE, OUT_COMMAND, OUT_FCC
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
 from gtm_adaptive.outcome import FlightStatus, Limits
-from gtm_adaptive.sensors import Sensors
 
 DELAYED = slice(FCC.index("delta_a_rad"), FCC.index("delta_r_rad") + 1)
+DAMAGE = AIRCRAFT.index("damage_norm")
 BATCH_S = 0.5  # sinks receive rows every half second of flight
 SURFACES = ("aileron", "elevator", "rudder")
 
@@ -55,55 +57,9 @@ class RowStore:
         self.pack(self.array, k * self.row_bytes, *values)
 
 
-def fcc_parameters(scenario) -> FCCParameters:
-    """The FCC's parameters from a scenario (radians and rad/s)."""
-    c, a, t = scenario.controller, scenario.adaptation, scenario.tuner
-    dt = 1.0 / scenario.rate_hz
-    return FCCParameters(
-        dt=dt,
-        reference_bandwidth=tuple(c.reference_model_rad_s),
-        kp=tuple(c.kp_resolved), ki=tuple(c.ki_resolved),
-        lyapunov_q=tuple(c.lyapunov_q),
-        adaptation=a.mode, gamma=tuple(a.gamma), basis=a.basis, basis_scale=a.basis_scale,
-        basis_state_scale=a.basis_state_scale,
-        weight_limit=a.weight_limit, tuned_axes=tuple(t.axes), gamma_apply_to=t.apply_to,
-        target_pm_deg=t.target_pm_deg, window_steps=scenario.window_steps,
-        gamma_min=t.gamma_min, gamma_max=t.gamma_max,
-    )
-
-
-def flight_condition(scenario):
-    from gtm_adaptive.plant import FlightCondition
-
-    tr = scenario.trim
-    return FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas)
-
-
-_MODEL_CACHE: dict = {}
-
-
-def nominal_model(scenario):
-    """The undamaged aircraft's linear rate model at the scenario's trim (cached per condition)."""
-    return _rate_model(scenario, damaged=False)
-
-
-def damaged_model(scenario):
-    """The damaged aircraft's linear rate model at the scenario's trim condition (cached)."""
-    return _rate_model(scenario, damaged=True)
-
-
-def _rate_model(scenario, *, damaged: bool):
-    from gtm_adaptive.plant import linearize
-
-    key = (flight_condition(scenario), scenario.rate_hz, damaged)
-    if key not in _MODEL_CACHE:
-        _MODEL_CACHE[key] = linearize(key[0], damaged=damaged)
-    return _MODEL_CACHE[key]
-
-
 @dataclass
 class Flight:
-    """A scenario flown in JSBSim with the flight-control computer.
+    """A scenario flown by a plant with the scenario's flight-control computer.
 
     Parameters
     ----------
@@ -111,60 +67,73 @@ class Flight:
         The validated scenario.
     sinks : sequence
         Flight-data sinks (see :mod:`gtm_adaptive.flightlog`, :mod:`gtm_adaptive.viewer`).
+    plant : str or Plant
+        What flies: a name of :data:`gtm_adaptive.assembly.PLANTS` (default ``"jsbsim"``) or a
+        plant object (:class:`gtm_adaptive.plant.base.Plant`).
+
+    Attributes
+    ----------
+    data : FlightData
+        The flight's rows (empty until :meth:`reset`; always present).
+    status : FlightStatus
+        ``running`` until the flight ends.
     """
 
     scenario: object
     sinks: list = field(default_factory=list)
+    plant: object = "jsbsim"
 
     def __post_init__(self) -> None:
         sc = self.scenario
+        self.sinks = list(self.sinks)
         self.dt = 1.0 / sc.rate_hz
         self.n_steps = sc.n_steps
         self.batch = max(1, round(BATCH_S * sc.rate_hz))
-        self.delay_steps = sc.delay_steps
         self.limits = Limits.from_scenario(sc.limits)
-        self.model = nominal_model(sc)
-        self.params = fcc_parameters(sc)
+        self.params = assembly.fcc_parameters(sc)
+        self.data = FlightData(self.n_steps + 1)
+        self.status = FlightStatus()
+        if isinstance(self.plant, str):
+            self.plant = assembly.make_plant(sc, self.plant)
+        self.model = assembly.nominal_model(sc)
         t = np.arange(self.n_steps + 1) * self.dt
         self.commands = np.ascontiguousarray(sc.commands.rate_command_array(t))
         self._command_rows = [tuple(c) for c in self.commands.tolist()]
-        self.fdm = None
-        self.status = FlightStatus()
+        self.fcc = None
+
+    @property
+    def delta_max(self) -> np.ndarray:
+        """The plant's command limits (rad), known after :meth:`reset`."""
+        return self.plant.delta_max
+
+    @property
+    def trim(self):
+        """The trim the flight started from (after :meth:`reset`; None for a recorded plant)."""
+        return self.plant.trim
 
     # -- gymnasium-shaped interface -------------------------------------------------------------
     def reset(self) -> FlightData:
-        """Trim the aircraft, arm the damage, reset the FCC; returns the (empty) flight data."""
-        from gtm_adaptive.plant import load_fdm, trim
-
+        """Trim the plant (the damage armed), reset the FCC; returns the (empty) flight data."""
         sc = self.scenario
-        self.fdm = fdm = load_fdm(self.dt)
-        for name, value in sc.aircraft.jsbsim_properties().items():
-            fdm[name] = value
-        dmg = sc.damage
-        fdm["damage/trigger-time-s"] = dmg.time_s if dmg.enabled else 1e9
-        fdm["damage/severity-cmd"] = dmg.severity
-        self.trim = trim(fdm, flight_condition(sc))
         self.data = FlightData(self.n_steps + 1)
-        s = sc.sensors
-        self.sensors = Sensors(fdm, noise=s.noise, seed=s.seed,
-                               rate_noise_rad_s=s.rate_noise_rad_s,
-                               angle_noise_rad=s.angle_noise_rad, capacity=self.n_steps + 1)
-        self.actuators = Actuators(fdm)
-        self.fcc = FlightControlComputer(self.params, self.model, self.actuators.delta_max)
-        self.delay = TransportDelay(self.delay_steps, self.model.delta_trim_rad)
+        self.status = FlightStatus()
+        self._meas = self.plant.reset()
+        self._plant_step = self.plant.step
+        self.fcc = assembly.make_controller(sc, self.model, self.plant.delta_max, self.params)
+        self.delay = assembly.make_delay(sc, self.model)
         self.k = 0
         self._flushed = 0
         self._sat = (False, False, False)
         self._damaged = False
-        self.status = FlightStatus()
         self._rows = (self.data.arrays[AIRCRAFT.topic], self.data.arrays[FCC.topic],
                       self.data.arrays[ADAPTIVE.topic])
         self._stores = tuple(RowStore(a) for a in self._rows)
         self._puts = tuple((st.array, st.pack, st.row_bytes) for st in self._stores)
+        tuned = tuple(axis for axis, _, _ in self.fcc.tuners)
         for sink in self.sinks:
             sink.open(self.data, scenario_resolved=sc.resolved(), scenario_name=sc.name,
                       scenario_text=sc.source_text, scenario_filename=sc.source_name,
-                      tuned_axes=tuple(self.params.tuned_axes) if self.fcc.tuners else (),
+                      tuned_axes=tuned,
                       target_pm_deg=(self.params.target_pm_deg
                                      if self.params.adaptation == "tuned" else None))
         return self.data
@@ -177,25 +146,24 @@ class Flight:
         (ac, ac_put, ac_bytes), (fc, fc_put, fc_bytes), (ad, ad_put, ad_bytes) = self._puts
         t = k * self.dt
         data.t[k] = t
-        values, omega, sigma = self.sensors.sample()
+        values, omega, sigma = self._meas
         ac_put(ac, k * ac_bytes, *values)
         out = fcc.compute(self._command_rows[k], omega, sigma)
-        delta = self.delay.push(out[15:18])
-        fc_put(fc, k * fc_bytes, *out[0:18], *delta)
-        ad_put(ad, k * ad_bytes, *out[18:25])
+        delta = self.delay.push(out[OUT_COMMAND])
+        fc_put(fc, k * fc_bytes, *out[OUT_FCC], *delta)
+        ad_put(ad, k * ad_bytes, *out[OUT_ADAPTIVE])
         data.n = k + 1
-        if fcc.sat != self._sat or (not self._damaged and values[19] > 0.0):
+        if fcc.sat != self._sat or (not self._damaged and values[DAMAGE] > 0.0):
             self._events(t, values)
         if fcc.windows:
             self._windows(t, fcc.windows)
         if self.limits.exceeded(values):
-            reason = self.limits.check(np.array(values))
+            reason = self.limits.check(values)
             if reason:
                 return self._finish("departed", t, reason)
         if k >= self.n_steps:
             return self._finish("completed", t, "")
-        self.actuators.write(delta)
-        self.fdm.run()
+        self._meas = self._plant_step(delta)
         self.k = k = k + 1
         if k - self._flushed >= self.batch:
             self._flush()
@@ -225,9 +193,9 @@ class Flight:
     # -- internals -----------------------------------------------------------------------------
     def _events(self, t: float, values) -> None:
         """Damage and saturation start/end events of the step (aircraft row ``values``)."""
-        if not self._damaged and values[19] > 0.0:
+        if not self._damaged and values[DAMAGE] > 0.0:
             self._damaged = True
-            self._event(t, "damage", {"severity": float(values[19])})
+            self._event(t, "damage", {"severity": float(values[DAMAGE])})
         sat = self.fcc.sat
         if sat != self._sat:
             for j in range(3):

@@ -82,9 +82,9 @@ def loop_gains(params) -> dict[str, list[float]]:
 def scenario_margins(scenario, gamma_alpha0: float, *, damaged: bool = False,
                      lags: bool = False) -> MimoMargins:
     """:func:`mimo_margins` of a scenario's loop: its three axes' gains, the inversion on the
-    undamaged model, the plant undamaged (the ideal plant) or ``damaged``, and with ``lags`` the
-    scenario's actuators and sample-and-hold."""
-    from gtm_adaptive.flight import damaged_model, fcc_parameters, nominal_model
+    undamaged model, the plant undamaged (the ideal plant) or ``damaged`` (the scenario's damage
+    case at its severity), and with ``lags`` the scenario's actuators and sample-and-hold."""
+    from gtm_adaptive.assembly import damaged_model, fcc_parameters, nominal_model
 
     nominal = nominal_model(scenario)
     plant = damaged_model(scenario) if damaged else nominal

@@ -1,9 +1,11 @@
 """Re-fly a recorded flight's FCC open loop on its recorded sensor data.
 
 The flight-control computer of the recorded scenario (rebuilt from the resolved scenario in the
-log, with the nominal model linearised anew) is stepped on the recorded aircraft state, row by
-row, and its surface commands are compared with the recorded ones. An unchanged build gives a
-largest difference of exactly 0: the FCC is deterministic and the log keeps every float exactly.
+log, with the nominal model linearised anew) flies the closed loop of
+:class:`gtm_adaptive.flight.Flight` against a :class:`~gtm_adaptive.plant.recorded.RecordedPlant`:
+each step it sees the recorded aircraft row (and the scenario's noise, from its seed), and its
+surface commands are compared with the recorded ones. An unchanged build gives a largest
+difference of exactly 0: the FCC is deterministic and the log keeps every float exactly.
 """
 
 from __future__ import annotations
@@ -12,9 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gtm_adaptive.fcc.computer import FlightControlComputer
-from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, FCC
-from gtm_adaptive.sensors import OMEGA, SIGMA_INDEX, sensor_noise
+from gtm_adaptive.flightdata import AIRCRAFT, FCC
+from gtm_adaptive.plant.recorded import RecordedPlant
+from gtm_adaptive.plant.sensors import Measurement
 
 CMD = slice(FCC.index("delta_a_cmd_rad"), FCC.index("delta_r_cmd_rad") + 1)
 
@@ -33,7 +35,7 @@ class ReflyResult:
                 "first_diff_step": self.first_diff_step, "first_diff_t_s": self.first_diff_t_s}
 
 
-def refly(scenario, data) -> ReflyResult:
+def refly(scenario, data, delta_max=None) -> ReflyResult:
     """Step the scenario's FCC on ``data``'s recorded sensors; compare its commands.
 
     Parameters
@@ -42,35 +44,33 @@ def refly(scenario, data) -> ReflyResult:
         The recorded scenario (as resolved in the log).
     data : FlightData
         The recorded flight.
+    delta_max : array_like, shape (3,), optional
+        The recorded aircraft's command limits (rad); default: read from the aircraft.
     """
-    from gtm_adaptive.actuators import SCALES
-    from gtm_adaptive.flight import fcc_parameters, nominal_model
-    from gtm_adaptive.plant import load_fdm
+    from gtm_adaptive.flight import Flight
 
-    model = nominal_model(scenario)
-    fdm = load_fdm(1.0 / scenario.rate_hz)
-    delta_max = np.array([fdm.get_property_value(name) for name in SCALES])
-    fcc = FlightControlComputer(fcc_parameters(scenario), model, delta_max)
+    if delta_max is None:
+        from gtm_adaptive.plant import load_fdm
+        from gtm_adaptive.plant.actuators import command_limits_rad
+
+        delta_max = command_limits_rad(load_fdm(scenario.dt_s))
+
     n = data.n
-    ac = data.arrays[AIRCRAFT.topic]
-    recorded = data.arrays[FCC.topic][:n, CMD]
-    commands = data.arrays[FCC.topic][:n, 0:3]
-    fcc_row = np.zeros(len(FCC.fields))
-    ad_row = np.zeros(len(ADAPTIVE.fields))
-    sigma_index = list(SIGMA_INDEX)
-    s = scenario.sensors
-    noise = (sensor_noise(s.seed, n, s.rate_noise_rad_s, s.angle_noise_rad) if s.noise
-             else None)
+    if n == 0:
+        return ReflyResult(0, 0.0, None, None)
+    plant = RecordedPlant(data.arrays[AIRCRAFT.topic][:n], delta_max,
+                          Measurement.of_scenario(scenario.sensors, n))
+    flight = Flight(scenario, plant=plant)
+    flight.reset()
+    for _ in range(n):
+        if flight.step().status != "running":
+            break
+    m = flight.data.n
     diffs = np.zeros(n)
-    for k in range(n):
-        omega = ac[k, OMEGA].copy()
-        sigma = ac[k, sigma_index]
-        if noise is not None:
-            omega += noise[k, :3]
-            sigma += noise[k, 3:]
-        delta = fcc.step(commands[k], omega, sigma, fcc_row, ad_row)
-        diffs[k] = np.max(np.abs(delta - recorded[k]))
+    diffs[:m] = np.max(np.abs(flight.data.arrays[FCC.topic][:m, CMD]
+                              - data.arrays[FCC.topic][:m, CMD]), axis=1)
+    diffs[m:] = np.inf  # the re-flown loop ended before the recording did
     nz = np.flatnonzero(diffs)
     first = int(nz[0]) if nz.size else None
-    return ReflyResult(n, float(diffs.max()) if n else 0.0, first,
+    return ReflyResult(n, float(diffs.max()), first,
                        float(data.t[first]) if first is not None else None)

@@ -189,7 +189,7 @@ class Experiments:
             flight = Flight(sc)
             st = flight.run()
             stable, tail, _ = judge(flight.data, st.status, flight.dt)
-            summary = summarize(flight.data, st.as_dict(), flight.actuators.delta_max,
+            summary = summarize(flight.data, st.as_dict(), flight.delta_max,
                                 flight.dt)
             self._flights[key] = FlightRun(label, path, tuple(overrides), flight.data,
                                            st.as_dict(), flight.dt, stable, tail, summary)

@@ -34,7 +34,9 @@ import numpy as np
 
 from gtm_adaptive.delay import delay_steps
 from gtm_adaptive.errors import ScenarioError, UserError
+from gtm_adaptive.fcc.laws import DEFAULT_LAW, law_names
 from gtm_adaptive.paths import aircraft_dir, scenarios_dir
+from gtm_adaptive.plant.damage import DEFAULT_CASE, case_names
 
 AXES = ("p", "q", "r")
 DEFAULT_SCENARIO = "damaged_metrics_driven.toml"
@@ -169,6 +171,7 @@ _SECTIONS: dict[str, tuple[_Key, ...]] = {
            0.0, None),
         _f("severity", 1.0, "Fraction of the damage: 1 is the loss of 25 % of the left wing "
            "(span), 0 none; aerodynamic and mass effects scale with it.", "", 0.0, 1.0),
+        _c("case", DEFAULT_CASE, case_names(), "The damage case (gtm_adaptive.plant.damage)."),
     ),
     "controller": (
         _f3("reference_model_rad_s", (3.5, 2.5, 2.0), "First-order reference-model "
@@ -186,6 +189,7 @@ _SECTIONS: dict[str, tuple[_Key, ...]] = {
             0.0, None, lo_open=True),
     ),
     "adaptation": (
+        _c("law", DEFAULT_LAW, law_names(), "The adaptive law (gtm_adaptive.fcc.laws)."),
         _c("mode", "tuned", ("off", "fixed", "tuned"),
            "off: baseline controller (no u_ad); fixed: MRAC with constant gamma; tuned: MRAC "
            "with gamma re-computed each tuner window to hold tuner.target_pm_deg."),
@@ -340,11 +344,12 @@ class Trim:
 
 @dataclass(frozen=True)
 class Damage:
-    """``[damage]``: the left wing-tip loss."""
+    """``[damage]``: the damage case, its time and severity."""
 
     enabled: bool
     time_s: float
     severity: float
+    case: str
 
 
 @dataclass(frozen=True)
@@ -452,8 +457,9 @@ class Controller:
 
 @dataclass(frozen=True)
 class Adaptation:
-    """``[adaptation]``: the MRAC adaptive law."""
+    """``[adaptation]``: the adaptive law."""
 
+    law: str
     mode: str
     gamma: tuple[float, float, float]
     basis: str
@@ -465,6 +471,10 @@ class Adaptation:
     @property
     def enabled(self) -> bool:
         return self.mode != "off"
+
+    def law_settings(self, name: str | None = None) -> dict[str, float]:
+        """The values of a law's own keys (default: the selected law); none are declared yet."""
+        return {}
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,8 @@
 
 Bisects the delay added between the FCC's surface commands and the aircraft (paper §V, Fig 10
 left), each probe a whole flight of the scenario, probes in parallel over the machine's cores, down
-to ``--resolution-s`` (or one step, if larger). The stability criterion of a probe is printed
+to ``--resolution-s`` (or one step, if larger). The probes each round flies depend only on the
+results so far, so the result does not depend on ``--workers``. The stability criterion of a probe is printed
 with the result (see :mod:`gtm_adaptive.delay_margin`). The last stable and the first unstable
 flights are kept as MCAP files (``--keep``). ``--json`` prints ``tolerated_delay_s``,
 ``bracket_s`` (stable, unstable), ``tdm_estimate_s`` (the BLSA estimate of the same flight without
@@ -12,7 +13,7 @@ delay), ``probes``, ``criterion``, ``plant`` and ``logs``.
 dynamics, which the dynamic inversion cancels exactly (the ideal plant of the BLSA open loop,
 eq 30), and the damage only as its moment step (a matched constant uncertainty);
 ``--plant linear-damaged`` against the damaged linear model from the damage time (the paper's
-own setting). Both hold alpha, beta, phi at trim, have no actuator rate limits and write no logs.
+own setting). Both hold alpha, beta, phi at trim and have no actuator rate limits.
 
 Exit code: 0 a delay was bracketed, 1 the flight is unstable already without added delay, 2 bad
 input, 130 interrupted.
@@ -22,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 from pathlib import Path
 
 from gtm_adaptive.commands._common import (
@@ -33,15 +33,14 @@ from gtm_adaptive.commands._common import (
     print_json,
     sigterm_as_interrupt,
 )
-from gtm_adaptive.delay_margin import PLANTS
+from gtm_adaptive.delay_margin import PLANTS, default_workers
 from gtm_adaptive.errors import UserError
 
 PLANT_TEXT = {
     "jsbsim": "the JSBSim aircraft",
     "linear-nominal": "linear rate model with the undamaged dynamics, which the inversion cancels "
-                      "exactly (the ideal plant of eq 30), and the damage as its moment step; no "
-                      "flight logs",
-    "linear-damaged": "linear rate model, damaged from the damage time; no flight logs",
+                      "exactly (the ideal plant of eq 30), and the damage as its moment step",
+    "linear-damaged": "linear rate model, damaged from the damage time",
 }
 DEFAULT_RESOLUTION_S = 0.005
 DEFAULT_MAX_DELAY_S = 0.5
@@ -68,7 +67,10 @@ def add_parser(sub) -> None:
                         "model, with the undamaged dynamics (exactly inverted; the damage as a "
                         "moment step) or the damaged ones")
     p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help=f"flights in parallel (default: the machine's cores, {os.cpu_count()})")
+                   help=f"flights in parallel (default and largest: the cores this process may "
+                        f"use, {default_workers()}); the result does not depend on it")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="allow --workers above the number of cores")
     keep = p.add_mutually_exclusive_group()
     keep.add_argument("--keep", metavar="DIR",
                       help="folder for the MCAP logs of the last stable and first unstable "
@@ -80,7 +82,7 @@ def add_parser(sub) -> None:
 
 
 def check_arguments(resolution_s: float, max_delay_s: float, workers: int | None,
-                    dt: float) -> None:
+                    dt: float, oversubscribe: bool = False) -> None:
     """Refuse flag values the search cannot use; the message names the flag and what is allowed."""
     if not (math.isfinite(resolution_s) and resolution_s > 0.0):
         raise UserError(f"--resolution-s {resolution_s:g}: allowed: a positive number of seconds "
@@ -92,17 +94,23 @@ def check_arguments(resolution_s: float, max_delay_s: float, workers: int | None
     if resolution_s > max_delay_s:
         raise UserError(f"--resolution-s {resolution_s:g} is above --max-delay-s "
                         f"{max_delay_s:g}; allowed: a resolution below the largest delay")
-    if workers is not None and workers < 1:
-        raise UserError(f"--workers {workers}: allowed: an integer >= 1")
+    check_workers(workers, oversubscribe)
+
+
+def check_workers(workers: int | None, oversubscribe: bool = False) -> None:
+    """``--workers``: at least 1, and at most the cores unless ``--oversubscribe``."""
+    if workers is None:
+        return
+    cores = default_workers()
+    if workers < 1:
+        raise UserError(f"--workers {workers}: allowed: an integer from 1 to {cores}")
+    if workers > cores and not oversubscribe:
+        raise UserError(f"--workers {workers}: this machine lets the process use {cores} cores; "
+                        f"allowed: 1 to {cores} (add --oversubscribe to run more)")
 
 
 def keep_folder(args, scenario) -> Path | None:
     """Where the bracket's flights are written (created now, so a bad path fails before flying)."""
-    if getattr(args, "plant", "jsbsim") != "jsbsim":
-        if args.keep:
-            raise UserError(f"--keep: --plant {args.plant} writes no flight logs; allowed with "
-                            "--plant jsbsim only")
-        return None
     if args.no_keep:
         return None
     folder = Path(args.keep) if args.keep else Path(scenario.outputs.directory) / "delay-margin"
@@ -128,7 +136,7 @@ def run(args) -> int:
 
     scenario = load_scenario_arg(args)
     dt = scenario.dt_s
-    check_arguments(args.resolution_s, args.max_delay_s, args.workers, dt)
+    check_arguments(args.resolution_s, args.max_delay_s, args.workers, dt, args.oversubscribe)
     folder = keep_folder(args, scenario)
     progress = Progress(f"delay margin of {scenario.name}", after_s=0.5, enabled=not args.quiet)
     with sigterm_as_interrupt():

@@ -91,7 +91,7 @@ def run(args) -> int:
             status = flight.status
         finally:
             progress.close()
-    summary = summarize(flight.data, status.as_dict(), flight.actuators.delta_max, flight.dt)
+    summary = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
     logs = [str(s.path) for s in sinks if getattr(s, "path", None)]
     summary["logs"] = logs
     if args.json:

@@ -12,7 +12,12 @@ import argparse
 import numpy as np
 
 from gtm_adaptive.commands._common import print_json
-from gtm_adaptive.commands.trim import add_condition_arguments, condition_from_args, format_trim
+from gtm_adaptive.commands.trim import (
+    add_condition_arguments,
+    condition_from_args,
+    damage_from_args,
+    format_trim,
+)
 
 
 def add_parser(sub) -> None:
@@ -47,7 +52,7 @@ def format_model(model) -> str:
 def run(args: argparse.Namespace) -> int:
     from gtm_adaptive.plant import linearize
 
-    model = linearize(condition_from_args(args), damaged=args.damaged)
+    model = linearize(condition_from_args(args), damage=damage_from_args(args))
     if args.json:
         print_json(model.as_dict())
     else:

@@ -219,7 +219,7 @@ def run(args) -> int:
 def _mimo(args, rows: list[dict]) -> dict:
     """Add the three-axis margins (:func:`gtm_adaptive.mimo.mimo_margins`) to every row."""
     from gtm_adaptive import mimo
-    from gtm_adaptive.flight import fcc_parameters
+    from gtm_adaptive.assembly import fcc_parameters
     from gtm_adaptive.scenario import default_scenario_path, load_scenario
 
     path = args.scenario or default_scenario_path()
@@ -236,17 +236,13 @@ def _mimo(args, rows: list[dict]) -> dict:
 
 def _off_nominal(args, rows: list[dict], g: dict) -> dict:
     """Add eq 29's margins, with the damaged aircraft's own linearization, to every row."""
-    from gtm_adaptive.plant import FlightCondition, linearize
+    from gtm_adaptive.assembly import damaged_model, nominal_model
+    from gtm_adaptive.scenario import default_scenario_path, load_scenario
 
-    if args.scenario:
-        from gtm_adaptive.scenario import load_scenario
-
-        tr = load_scenario(args.scenario, overrides=args.overrides).trim
-        cond = FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas)
-    else:
-        cond = FlightCondition()
+    sc = (load_scenario(args.scenario, overrides=args.overrides) if args.scenario
+          else load_scenario(default_scenario_path()))
     j = AXES.index(g["axis"])
-    nominal, damaged = linearize(cond), linearize(cond, damaged=True)
+    nominal, damaged = nominal_model(sc), damaged_model(sc)
     plant = {"a_true": float(damaged.A1[j, j]), "b_true": float(damaged.B[j, j]),
              "a_nom": float(nominal.A1[j, j]), "b_nom": float(nominal.B[j, j])}
     for r in rows:

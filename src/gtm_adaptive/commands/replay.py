@@ -35,9 +35,9 @@ def recorded_scenario(recording):
 
 
 def run(args) -> int:
-    from gtm_adaptive.actuators import command_limits_rad
     from gtm_adaptive.flightlog import read_flight
     from gtm_adaptive.plant import load_fdm
+    from gtm_adaptive.plant.actuators import command_limits_rad
     from gtm_adaptive.summary import format_summary, summarize
 
     rec = read_flight(args.log)

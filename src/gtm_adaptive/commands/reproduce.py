@@ -13,13 +13,13 @@ Exit code: 0 the report was written, 2 bad input, 130 interrupted.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from pathlib import Path
 
 from gtm_adaptive.commands._common import output_folder, sigterm_as_interrupt
-from gtm_adaptive.errors import UserError
+from gtm_adaptive.commands.delay_margin import check_workers
+from gtm_adaptive.delay_margin import default_workers
 
 
 def add_parser(sub) -> None:
@@ -34,8 +34,10 @@ def add_parser(sub) -> None:
     p.add_argument("--quick", action="store_true",
                    help="reduced run for CI: 30 s flights, bisection to 0.02 s, fewer points")
     p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help=f"parallel flights per delay-margin search (default: the machine's "
-                        f"cores, {os.cpu_count()})")
+                   help=f"parallel flights per delay-margin search (default and largest: the "
+                        f"cores, {default_workers()}); the results do not depend on it")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="allow --workers above the number of cores")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
 
@@ -47,8 +49,7 @@ def _out_dir(text: str) -> Path:
 def run(args) -> int:
     from gtm_adaptive.reproduce import reproduce
 
-    if args.workers is not None and args.workers < 1:
-        raise UserError(f"--workers {args.workers}: allowed: an integer >= 1")
+    check_workers(args.workers, args.oversubscribe)
     out = _out_dir(args.out)
     t0 = time.monotonic()
 

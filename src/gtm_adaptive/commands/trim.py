@@ -10,6 +10,7 @@ import argparse
 
 from gtm_adaptive.commands._common import print_json
 from gtm_adaptive.errors import UserError
+from gtm_adaptive.plant.damage import DEFAULT_CASE, case_names
 
 
 def add_condition_arguments(p: argparse.ArgumentParser) -> None:
@@ -23,8 +24,15 @@ def add_condition_arguments(p: argparse.ArgumentParser) -> None:
     speed = p.add_mutually_exclusive_group()
     speed.add_argument("--mach", type=float, help="Mach number (default 0.6)")
     speed.add_argument("--kcas", type=float, metavar="KT", help="calibrated airspeed, kt")
-    p.add_argument("--damaged", action="store_true",
-                   help="trim the aircraft with the 25 %% left wing-tip loss")
+    damage = p.add_mutually_exclusive_group()
+    damage.add_argument("--damage", metavar="CASE", choices=case_names(),
+                        help="trim the aircraft with this damage case: "
+                             + ", ".join(case_names()))
+    damage.add_argument("--damaged", action="store_true",
+                        help=f"the same as --damage {DEFAULT_CASE} (the 25 %% left wing-tip loss)")
+    p.add_argument("--severity", type=float, metavar="S", default=None,
+                   help="severity of the damage, 0..1 (default 1, or the scenario's "
+                        "damage.severity)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -48,6 +56,27 @@ def condition_from_args(args: argparse.Namespace):
     if args.kcas is not None:
         mach, kcas = None, args.kcas
     return FlightCondition(altitude_ft=altitude, mach=mach, kcas=kcas)
+
+
+def damage_from_args(args: argparse.Namespace):
+    """The :class:`~gtm_adaptive.plant.damage.Damage` the arguments ask for, or None."""
+    from gtm_adaptive.plant.damage import Damage
+
+    name = args.damage or (DEFAULT_CASE if args.damaged else None)
+    if name is None:
+        if args.severity is not None:
+            raise UserError("--severity needs --damage CASE (or --damaged)")
+        return None
+    severity = args.severity
+    if severity is None:
+        severity = 1.0
+        if args.scenario:
+            from gtm_adaptive.scenario import load_scenario
+
+            severity = load_scenario(args.scenario, overrides=args.overrides).damage.severity
+    if not (0.0 <= severity <= 1.0):
+        raise UserError(f"--severity {severity:g}: allowed: 0 <= severity <= 1")
+    return Damage.named(name, severity)
 
 
 def add_parser(sub) -> None:
@@ -80,7 +109,8 @@ ROWS = (
 def format_trim(result) -> str:
     """The trim as a readable table."""
     d = result.as_dict()
-    state = "damaged (25 % left wing tip lost)" if result.damaged else "undamaged"
+    state = (f"damaged: {result.damage_case} at severity {result.damage_severity:g}"
+             if result.damaged else "undamaged")
     lines = [f"Trim, {state}"]
     for key, label, unit, fmt in ROWS:
         lines.append(f"  {label:<26} {fmt.format(d[key]):>12} {unit}")
@@ -94,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
     from gtm_adaptive.plant import load_fdm, trim
 
     condition = condition_from_args(args)
-    result = trim(load_fdm(), condition, damaged=args.damaged)
+    result = trim(load_fdm(), condition, damage=damage_from_args(args))
     if args.json:
         print_json(result.as_dict())
     else:

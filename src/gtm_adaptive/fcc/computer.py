@@ -9,27 +9,38 @@ Per step, with the rate command ``omega_c`` and the sensed ``omega``, ``sigma``:
     delta       = B*^-1 (omega_dot_d - A1* omega - A2* sigma)  (inversion, eq 23; with trim offsets)
 
 then the states advance over the step: the reference model (exact for a held command), the PI
-integral (Euler, held on saturated axes), the weights (Euler, eq 10) and the metrics tuner, which
-at the end of each window sets the adaptive gain of its axis for the next window.
+integral (Euler, held on saturated axes), the weights (the adaptive law of ``adaptation.law``,
+:mod:`gtm_adaptive.fcc.laws`; MRAC's eq 10 by default) and the metrics tuner, which at the end of
+each window sets the adaptive gain of its axis for the next window.
 
 The FCC is three axes of a few dozen multiply-adds: :meth:`FlightControlComputer.compute` does
 them on plain Python floats, one fused pass over the blocks' parameters and states (the blocks
 keep them, and their own ``output``/``advance`` methods compute the same equations one block at
-a time). Every sum runs left to right in IEEE double precision, so a flight is reproduced bit
-for bit on any machine.
+a time); the law's weight update is its own fused function, called once per step. Every sum runs
+left to right in IEEE double precision, so a flight is reproduced bit for bit on any machine.
+
+This is one :class:`~gtm_adaptive.fcc.controller.Controller`; an FCC of another structure (an L1
+adaptive controller) is another class with the same interface.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from math import sqrt
 
 import numpy as np
 
 from gtm_adaptive.fcc.basis import make_basis
+from gtm_adaptive.fcc.controller import (
+    OUT_ADAPTIVE,
+    OUT_BETA_SQ,
+    OUT_COMMAND,
+    OUT_ERROR,
+    OUT_FCC,
+    OUTPUT_SIZE,
+)
 from gtm_adaptive.fcc.inversion import DynamicInversion
+from gtm_adaptive.fcc.laws import law_module
 from gtm_adaptive.fcc.loop import LoopConstants
-from gtm_adaptive.fcc.mrac import MRAC
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
 
@@ -65,6 +76,10 @@ class FCCParameters:
         paper's eq 10); ``"tuned"``: they keep their own gain.
     target_pm_deg, window_steps, gamma_min, gamma_max :
         Metrics-tuner settings.
+    law : str
+        The adaptive law (a name of :data:`gtm_adaptive.fcc.laws.LAWS`).
+    law_settings : tuple of (name, value)
+        The law's own scenario keys.
     """
 
     dt: float
@@ -84,6 +99,8 @@ class FCCParameters:
     gamma_min: float
     gamma_max: float
     basis_state_scale: float = 1.0
+    law: str = "mrac"
+    law_settings: tuple[tuple[str, float], ...] = ()
 
 
 class FlightControlComputer:
@@ -128,15 +145,16 @@ class FlightControlComputer:
         self.p22 = np.array(loops.column("p22"))
         gamma = np.zeros(3) if params.adaptation == "off" else np.array(params.gamma, float)
         self.adaptive = params.adaptation != "off"
-        self.mrac = MRAC(self.basis.size, self.p12, self.p22, gamma, dt, params.weight_limit)
+        law_class = law_module(params.law).LAW
+        self.law = law_class(self.basis.size, loops, gamma, dt, params.weight_limit,
+                             dict(params.law_settings))
         self.tuners: list[tuple[str, int, object]] = []
         if self.adaptive and params.tuned_axes:
             from gtm_adaptive.fcc.tuner import FixedGain, MetricsTuner
 
             for axis in params.tuned_axes:
                 j = AXIS_INDEX[axis]
-                common = {"kp": params.kp[j], "ki": params.ki[j], "p12": self.p12[j],
-                          "p22": self.p22[j], "window_steps": params.window_steps,
+                common = {"analysis": self.law.analysis(j), "window_steps": params.window_steps,
                           "gamma_init": float(gamma[j])}
                 if params.adaptation == "tuned":
                     tuner = MetricsTuner(target_pm_deg=params.target_pm_deg,
@@ -156,17 +174,17 @@ class FlightControlComputer:
 
     def _constants(self) -> None:
         """The blocks' parameters as flat tuples of floats, in the order :meth:`compute` uses."""
-        ref, pi, inv, mrac, basis = self.ref, self.pi, self.inversion, self.mrac, self.basis
+        ref, pi, inv, basis = self.ref, self.pi, self.inversion, self.basis
         self._c_ref = ref.bandwidth + ref.decay
         self._c_pi = pi.kp_t + pi.ki_t + (pi.dt,)
         self._c_basis = (basis.scale, basis.scale * basis.state_scale) + basis.angles_trim
         self._c_inv = (sum(inv.a1_rows, ()) + sum(inv.a2_rows, ()) + sum(inv.b_inv_rows, ())
                        + inv.sigma_trim_t + inv.delta_trim_t + inv.delta_max_t)
-        self._c_mrac = mrac.p12_t + mrac.p22_t + (-mrac.dt, mrac.weight_limit)
+        self._update = self.law.fused_update
 
     @property
     def delta_cmd(self) -> np.ndarray:
-        return np.array(self.out[15:18])
+        return np.array(self.out[OUT_COMMAND])
 
     @property
     def saturated(self) -> np.ndarray:
@@ -174,17 +192,17 @@ class FlightControlComputer:
 
     @property
     def omega_e(self) -> np.ndarray:
-        return np.array(self.out[6:9])
+        return np.array(self.out[OUT_ERROR])
 
     @property
     def beta_sq(self) -> float:
-        return self.out[24]
+        return self.out[OUT_BETA_SQ]
 
     def reset(self) -> None:
         self.ref.reset()
         self.pi.reset()
-        self.mrac.reset()
-        self.mrac.gamma[:] = [0.0] * 3 if not self.adaptive else list(self.params.gamma)
+        self.law.reset()
+        self.law.gamma[:] = [0.0] * 3 if not self.adaptive else list(self.params.gamma)
         for _, _, tuner in self.tuners:
             tuner.reset()
         self.out = (0.0,) * OUTPUT_SIZE
@@ -199,9 +217,9 @@ class FlightControlComputer:
         caller's). Returns the surface command (rad) as an array.
         """
         out = self.compute(omega_c, omega, sigma)
-        fcc_row[0:18] = out[0:18]
-        adaptive_row[0:7] = out[18:25]
-        return np.array(out[15:18])
+        fcc_row[OUT_FCC] = out[OUT_FCC]
+        adaptive_row[:] = out[OUT_ADAPTIVE]
+        return np.array(out[OUT_COMMAND])
 
     def compute(self, omega_c, omega, sigma) -> tuple[float, ...]:
         """Compute this step's surface command and advance the FCC's states over the step.
@@ -218,10 +236,10 @@ class FlightControlComputer:
         Returns
         -------
         tuple of float
-            :attr:`out`; the surface command is ``out[15:18]``. The gain and weight norms in it
+            :attr:`out`; the surface command is ``out[OUT_COMMAND]``. The gain and weight norms in it
             are the ones in effect during the step; :attr:`sat` holds the saturation flags.
         """
-        ref, pi, inv, mrac, basis = self.ref, self.pi, self.inversion, self.mrac, self.basis
+        ref, pi, inv, law, basis = self.ref, self.pi, self.inversion, self.law, self.basis
         cp, cq, cr = omega_c
         p, q, r = omega
         al, be, ph, th = sigma
@@ -255,11 +273,11 @@ class FlightControlComputer:
         beta_sq = s * s + b1 * b1 + b2 * b2 + b3 * b3 + b4 * b4 + b5 * b5 + b6 * b6
         # MRAC output (eq 7): u_ad = W' beta
         (w0p, w0q, w0r, w1p, w1q, w1r, w2p, w2q, w2r, w3p, w3q, w3r, w4p, w4q, w4r,
-         w5p, w5q, w5r, w6p, w6q, w6r) = mrac.weights
+         w5p, w5q, w5r, w6p, w6q, w6r) = w = law.weights
         uap = s * w0p + b1 * w1p + b2 * w2p + b3 * w3p + b4 * w4p + b5 * w5p + b6 * w6p
         uaq = s * w0q + b1 * w1q + b2 * w2q + b3 * w3q + b4 * w4q + b5 * w5q + b6 * w6q
         uar = s * w0r + b1 * w1r + b2 * w2r + b3 * w3r + b4 * w4r + b5 * w5r + b6 * w6r
-        mrac.uad = (uap, uaq, uar)
+        law.uad = (uap, uaq, uar)
         # desired acceleration (eq 22) and dynamic inversion (eq 23)
         (a11, a12, a13, a21, a22, a23, a31, a32, a33,
          c11, c12, c13, c14, c21, c22, c23, c24, c31, c32, c33, c34,
@@ -287,37 +305,15 @@ class FlightControlComputer:
             dr = min(max(dr, -xr), xr)
         inv.out = (dp, dq, dr)
         inv.sat = self.sat = (sat_p, sat_q, sat_r)
-        gamma = mrac.gamma
+        gamma = law.gamma
         gp, gq, gr = gamma
-        norms = mrac.norms
+        norms = law.norms
         self.out = out = (cp, cq, cr, mp, mq, mr, ep, eq, er, uep, ueq, uer, uap, uaq, uar,
                           dp, dq, dr, gp, gq, gr, *norms, beta_sq)
         # -- states over the step (the adaptive law uses this step's z before it advances) ------
         if self.adaptive:
-            # eq 10, Euler: W += -dt Gamma beta (P12 z + P22 omega_e)
-            p12p, p12q, p12r, p22p, p22q, p22r, mdt, limit = self._c_mrac
-            sp_ = ((p12p * zp + p22p * ep) * gp) * mdt
-            sq_ = ((p12q * zq + p22q * eq) * gq) * mdt
-            sr_ = ((p12r * zr + p22r * er) * gr) * mdt
-            w = (w0p + s * sp_, w0q + s * sq_, w0r + s * sr_,
-                 w1p + b1 * sp_, w1q + b1 * sq_, w1r + b1 * sr_,
-                 w2p + b2 * sp_, w2q + b2 * sq_, w2r + b2 * sr_,
-                 w3p + b3 * sp_, w3q + b3 * sq_, w3r + b3 * sr_,
-                 w4p + b4 * sp_, w4q + b4 * sq_, w4r + b4 * sr_,
-                 w5p + b5 * sp_, w5q + b5 * sq_, w5r + b5 * sr_,
-                 w6p + b6 * sp_, w6q + b6 * sq_, w6r + b6 * sr_)
-            mrac.weights = w
-            w0p, w0q, w0r, w1p, w1q, w1r, w2p, w2q, w2r, w3p, w3q, w3r, w4p, w4q, w4r, \
-                w5p, w5q, w5r, w6p, w6q, w6r = w
-            norms = (sqrt(w0p * w0p + w1p * w1p + w2p * w2p + w3p * w3p + w4p * w4p + w5p * w5p
-                          + w6p * w6p),
-                     sqrt(w0q * w0q + w1q * w1q + w2q * w2q + w3q * w3q + w4q * w4q + w5q * w5q
-                          + w6q * w6q),
-                     sqrt(w0r * w0r + w1r * w1r + w2r * w2r + w3r * w3r + w4r * w4r + w5r * w5r
-                          + w6r * w6r))
-            mrac.norms = norms
-            if norms[0] > limit or norms[1] > limit or norms[2] > limit:
-                mrac.project()
+            law.weights, law.norms = self._update(w, basis.values, (ep, eq, er), (zp, zq, zr),
+                                                  gamma)
         # PI integral (Euler), held on saturated axes
         pi.state = (zp if sat_p else zp + ep * dt, zq if sat_q else zq + eq * dt,
                     zr if sat_r else zr + er * dt)
@@ -338,6 +334,3 @@ class FlightControlComputer:
                 gamma[j] = g
         return out
 
-
-OUTPUT_SIZE = 25
-"""Length of :attr:`FlightControlComputer.out` (18 FCC columns + 7 adaptive columns)."""

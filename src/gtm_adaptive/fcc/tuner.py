@@ -11,19 +11,19 @@ State
     The sum and count of ``beta_sq`` in the current window, the gain in effect, the window
     index.
 Parameters
-    PI gains ``k_p, k_i`` and Lyapunov entries ``P12, P22`` of the axis, the window length in
-    steps, the target phase margin and the gain bounds.
+    The axis' BLSA analysis (its adaptive law's linear equivalent on the axis' loop constants:
+    :meth:`gtm_adaptive.fcc.laws.base.AdaptiveLaw.analysis`), the window length in steps, the
+    target phase margin and the gain bounds.
 
 Each window of ``n = window_steps`` steps gives ``alpha0 = (1/n) sum beta' beta`` (eq 26). At
 its end the tuner
 
 1. estimates the margins of the window that just ended from the gain that was in effect
-   during it, with ``Gamma alpha0`` in the ideal open loop ``G*`` of eq 30 (an a-posteriori
-   estimate, :func:`gtm_adaptive.blsa.ideal_margins`);
-2. sets the gain of the next window to ``Gamma = (Gamma alpha0)* / alpha0`` clamped to
-   ``[gamma_min, gamma_max]``, where ``(Gamma alpha0)*`` is the product that gives the target
-   margin (solved once, when the tuner is built, with
-   :func:`gtm_adaptive.blsa.solve_gamma_alpha0`).
+   during it, with the law's linear equivalent in the ideal open loop (for MRAC ``Gamma alpha0``
+   in ``G*`` of eq 30: an a-posteriori estimate, :func:`gtm_adaptive.blsa.ideal_margins`);
+2. sets the gain of the next window to the one that gives the target margin, clamped to
+   ``[gamma_min, gamma_max]`` (for MRAC ``Gamma = (Gamma alpha0)* / alpha0``, where
+   ``(Gamma alpha0)*`` is solved once with :func:`gtm_adaptive.blsa.solve_gamma_alpha0`).
 
 A vanishing excitation, ``alpha0 < alpha0_floor``, would ask for an unbounded gain: the next
 gain is then ``gamma_max``. A non-finite ``alpha0`` (a diverged flight) sets ``gamma_min`` and
@@ -141,18 +141,13 @@ def _check_positive(field: str, value: float) -> float:
 class _WindowedGain:
     """Window bookkeeping and the per-window margin estimate shared by both gain laws."""
 
-    def __init__(self, *, kp: float, ki: float, p12: float, p22: float, window_steps: int,
-                 gamma_init: float) -> None:
-        # validates the loop (kp, ki, P12, P22 > 0)
-        blsa.max_phase_margin(kp, ki, p12, p22)
-        self.kp = float(kp)
-        self.ki = float(ki)
-        self.p12 = float(p12)
-        self.p22 = float(p22)
+    def __init__(self, *, analysis, window_steps: int, gamma_init: float) -> None:
+        self.analysis = analysis
         self.window_steps = _check_window(window_steps)
         self.gamma_init = _check_positive("the initial adaptive gain (gamma)", gamma_init)
         self.gamma = self.gamma_init
         self.last: WindowRecord | None = None
+        self._margins = analysis.margins
         self._sum = 0.0
         self._count = 0
         self._index = 0
@@ -192,7 +187,7 @@ class _WindowedGain:
         gamma = self.gamma
         g = gamma * alpha0
         if math.isfinite(g) and g >= 0.0:
-            m = blsa._ideal_margins(self.kp, self.ki, g, self.p12, self.p22)
+            m = self._margins(gamma, alpha0)
             pm, tdm, wg = m.pm_deg, m.tdm_s, m.wg_rad_s
         else:
             pm = tdm = wg = math.nan
@@ -208,13 +203,11 @@ class MetricsTuner(_WindowedGain):
 
     Parameters
     ----------
-    kp, ki : float
-        PI gains of the axis, > 0.
-    p12, p22 : float
-        Entries of the axis' Lyapunov matrix ``P``, > 0.
+    analysis : AxisAnalysis
+        The axis' BLSA analysis (:meth:`gtm_adaptive.fcc.laws.base.AdaptiveLaw.analysis`).
     target_pm_deg : float
-        Target phase margin of ``G*`` (deg), ``0 < target <=`` the largest reachable margin
-        (:func:`gtm_adaptive.blsa.max_phase_margin`, 65.53 deg for the paper's pitch gains).
+        Target phase margin (deg), ``0 < target <=`` the largest margin the law reaches on the
+        axis (65.53 deg for MRAC with the paper's pitch gains).
     window_steps : int
         Steps per analysis window, >= 2 (see :func:`window_steps_for`).
     gamma_init : float
@@ -232,8 +225,6 @@ class MetricsTuner(_WindowedGain):
         Output: the gain in effect now.
     last : WindowRecord or None
         Output: the record of the last window that ended.
-    target : gtm_adaptive.blsa.Margins
-        The target solution; ``target.gamma_alpha0`` is ``(Gamma alpha0)*``.
 
     Raises
     ------
@@ -245,11 +236,10 @@ class MetricsTuner(_WindowedGain):
         ``tuner.target_pm_deg``).
     """
 
-    def __init__(self, *, kp: float, ki: float, p12: float, p22: float, target_pm_deg: float,
-                 window_steps: int, gamma_init: float, gamma_min: float, gamma_max: float,
+    def __init__(self, *, analysis, target_pm_deg: float, window_steps: int,
+                 gamma_init: float, gamma_min: float, gamma_max: float,
                  alpha0_floor: float = 1e-6) -> None:
-        super().__init__(kp=kp, ki=ki, p12=p12, p22=p22, window_steps=window_steps,
-                         gamma_init=gamma_init)
+        super().__init__(analysis=analysis, window_steps=window_steps, gamma_init=gamma_init)
         self.gamma_min = _check_positive("tuner.gamma_min", gamma_min)
         self.gamma_max = _check_positive("tuner.gamma_max", gamma_max)
         if self.gamma_min > self.gamma_max:
@@ -261,26 +251,20 @@ class MetricsTuner(_WindowedGain):
             raise ScenarioError(f"tuner.alpha0_floor must be >= 0, got {alpha0_floor!r}")
         self.alpha0_floor = floor
         try:
-            self.target = blsa.solve_gamma_alpha0(target_pm_deg, self.kp, self.ki, self.p12,
-                                                  self.p22)
+            analysis.check_target(target_pm_deg)
         except blsa.UnreachableMarginError as exc:
             raise blsa.UnreachableMarginError(f"tuner.target_pm_deg: {exc}") from None
-        except UserError as exc:  # pragma: no cover - loop already validated above
+        except UserError as exc:  # pragma: no cover - loop already validated
             raise ScenarioError(f"tuner.target_pm_deg: {exc}") from None
         self.target_pm_deg = float(target_pm_deg)
-        self.gamma_alpha0_star = self.target.gamma_alpha0
+        self._for_target = analysis.gamma_for_target
 
     def _next_gamma(self, alpha0: float) -> float:
         if not math.isfinite(alpha0):
             return self.gamma_min
         if alpha0 < self.alpha0_floor or alpha0 <= 0.0:
             return self.gamma_max
-        gamma = self.gamma_alpha0_star / alpha0
-        if gamma < self.gamma_min:
-            return self.gamma_min
-        if gamma > self.gamma_max:
-            return self.gamma_max
-        return gamma
+        return self._for_target(self.target_pm_deg, alpha0, self.gamma_min, self.gamma_max)
 
 
 class FixedGain(_WindowedGain):
@@ -288,8 +272,8 @@ class FixedGain(_WindowedGain):
 
     Parameters
     ----------
-    kp, ki, p12, p22 : float
-        PI gains and Lyapunov entries of the axis, > 0.
+    analysis : AxisAnalysis
+        The axis' BLSA analysis, for the per-window margins.
     window_steps : int
         Steps per analysis window, >= 2.
     gamma_init : float

@@ -57,6 +57,35 @@ CASES: dict[str, DamageCase] = {
 DEFAULT_CASE = "left_wingtip"
 
 
+@dataclass(frozen=True)
+class Damage:
+    """A damage case at a severity: what trim, linearize and the flight are given.
+
+    Attributes
+    ----------
+    case : DamageCase
+    severity : float
+        0..1, scaling every increment of the case.
+    """
+
+    case: DamageCase
+    severity: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= float(self.severity) <= 1.0:
+            raise ValueError(f"damage severity must be in [0, 1], got {self.severity!r}")
+
+    @classmethod
+    def named(cls, name: str, severity: float = 1.0) -> Damage:
+        """``Damage(get_case(name), severity)``."""
+        return cls(get_case(name), float(severity))
+
+    def describe(self) -> str:
+        """A short text such as ``left_wingtip at severity 0.5``."""
+        return (self.case.name if self.severity == 1.0
+                else f"{self.case.name} at severity {self.severity:g}")
+
+
 def case_names() -> tuple[str, ...]:
     """The registered case names, in the release's order."""
     return tuple(sorted(CASES, key=lambda n: CASES[n].number))
@@ -77,13 +106,13 @@ def get_case(name: str) -> DamageCase:
             from None
 
 
-def arm(fdm, case: DamageCase | None, *, severity: float = 1.0,
-        trigger_time_s: float | None = None) -> None:
-    """Write the arming properties: ``case`` at ``severity`` from ``trigger_time_s`` on.
+def arm(fdm, damage: Damage | None, trigger_time_s: float | None = None) -> None:
+    """Write the arming properties: ``damage`` from ``trigger_time_s`` on.
 
-    ``case=None`` or ``trigger_time_s=None`` leaves the aircraft undamaged for the flight.
+    ``damage=None`` or ``trigger_time_s=None`` leaves the aircraft undamaged for the flight (the
+    case and severity are still written, so the aircraft reports the case it would fly).
     """
-    fdm[CASE_CMD] = float(case.number) if case is not None else 0.0
-    fdm[SEVERITY_CMD] = float(severity)
-    fdm[TRIGGER_TIME] = (NEVER_S if case is None or trigger_time_s is None
+    fdm[CASE_CMD] = float(damage.case.number) if damage is not None else 0.0
+    fdm[SEVERITY_CMD] = float(damage.severity) if damage is not None else 1.0
+    fdm[TRIGGER_TIME] = (NEVER_S if damage is None or trigger_time_s is None
                          else float(trigger_time_s))

@@ -20,12 +20,30 @@ equivalent (eq 27), the sample-and-hold, the actuators and the added delay.
 
 Each step is exact for a command held over the step (zero-order hold): the augmented system is
 discretised once with a matrix exponential.
+
+As a plant (:class:`gtm_adaptive.plant.base.Plant`) it gives the aircraft log row of each step:
+the rates from its state; alpha, beta, bank, pitch, speed, altitude and throttle held at the
+nominal trim; the surfaces from its three actuators, mapped as the aircraft mixes them for the
+ailerons (left = delta_a, right = -delta_a; it has no roll spoilers, logged as 0) and the
+stabilizer at its trim; ``damage_norm`` the severity from the damage on.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.linalg import expm
+
+from gtm_adaptive.flightdata import AIRCRAFT
+from gtm_adaptive.plant.base import Measured
+from gtm_adaptive.plant.sensors import Measurement
+
+_AILERON_LEFT = AIRCRAFT.index("aileron_left_rad")
+_AILERON_RIGHT = AIRCRAFT.index("aileron_right_rad")
+_ELEVATOR = AIRCRAFT.index("elevator_rad")
+_RUDDER = AIRCRAFT.index("rudder_rad")
+_DAMAGE = AIRCRAFT.index("damage_norm")
 
 
 def _discretise(model, sigma0, bandwidth: float, dt: float, moment=None,
@@ -65,6 +83,10 @@ class LinearRatePlant:
     damaged_dynamics : bool
         From the damage on, fly the damaged model's matrices (default) or keep the nominal ones
         and add only its moment step.
+    severity : float
+        The damage's severity, reported in the log row from the damage on.
+    measurement : Measurement, optional
+        The FCC's measurements (noise); default: exact.
 
     Attributes
     ----------
@@ -78,11 +100,19 @@ class LinearRatePlant:
         State: rates and actuator positions.
     """
 
+    name = "linear"
+
     def __init__(self, nominal, dt: float, actuator_bandwidth_rad_s: float, damaged=None,
-                 damage_time_s: float = 0.0, damaged_dynamics: bool = True) -> None:
+                 damage_time_s: float = 0.0, damaged_dynamics: bool = True,
+                 severity: float = 1.0, measurement: Measurement | None = None) -> None:
         if not actuator_bandwidth_rad_s > 0:
             raise ValueError("actuator_bandwidth_rad_s must be > 0")
+        self.name = "linear-damaged" if damaged_dynamics else "linear-nominal"
         self.dt = float(dt)
+        self.trim = getattr(nominal, "trim", None)
+        self.severity = float(severity)
+        self.measurement = measurement or Measurement()
+        self._template = _row_template(nominal, self.trim)
         sigma0 = nominal.sigma_trim
         self.sigma = tuple(float(v) for v in sigma0)
         self.delta_max = np.asarray(nominal.command_scale_rad, dtype=float)
@@ -100,18 +130,49 @@ class LinearRatePlant:
         self.damage_step = (round(damage_time_s / dt) if damaged is not None else None)
         self.reset()
 
-    def reset(self) -> None:
-        """Trimmed: zero rates, actuators at the nominal trim."""
+    def reset(self) -> Measured:
+        """Trimmed: zero rates, actuators at the nominal trim; the measurement at t = 0."""
         self.k = 0
         self.x = np.concatenate((np.zeros(3), self.delta_trim))
         self.omega = (0.0, 0.0, 0.0)
+        self._measure = self.measurement.measure
+        return self._measure(self._row())
 
-    def step(self, delta) -> tuple[float, float, float]:
-        """Hold the command ``delta`` (rad, clipped to the limits) over one step; returns omega."""
+    def step(self, delta) -> Measured:
+        """Hold the command ``delta`` (rad, clipped to the limits) over one step; the
+        measurement at its end (the rates are also in :attr:`omega`)."""
         d = np.clip(np.asarray(delta, dtype=float), -self.delta_max, self.delta_max)
         damaged = self.damage_step is not None and self.k >= self.damage_step
         phi, gam, c = self._damaged if damaged else self._nominal
         self.x = phi @ self.x + gam @ d + c
         self.k += 1
         self.omega = (float(self.x[0]), float(self.x[1]), float(self.x[2]))
-        return self.omega
+        return self._measure(self._row())
+
+    def _row(self) -> list[float]:
+        """The aircraft log row of the current state."""
+        row = list(self._template)
+        x = self.x.tolist()
+        row[0:3] = x[0:3]
+        row[_AILERON_LEFT] = x[3]
+        row[_AILERON_RIGHT] = -x[3]
+        row[_ELEVATOR] = x[4]
+        row[_RUDDER] = x[5]
+        if self.damage_step is not None and self.k >= self.damage_step:
+            row[_DAMAGE] = self.severity
+        return row
+
+
+def _row_template(nominal, trim) -> list[float]:
+    """The aircraft row's fields that the rate model holds at the trim (see the module doc)."""
+    sigma = [float(v) for v in np.asarray(nominal.sigma_trim, dtype=float)]
+    deg = math.radians
+    theta = deg(trim.theta_deg) if trim is not None else sigma[0]
+    vt = trim.vt_fps if trim is not None else 0.0
+    alt = trim.altitude_ft if trim is not None else 0.0
+    mach = trim.mach if trim is not None else 0.0
+    stab = deg(trim.stabilizer_deg) if trim is not None else 0.0
+    held = {"alpha_rad": sigma[0], "beta_rad": sigma[1], "phi_rad": sigma[2], "theta_rad": theta,
+            "vt_fps": vt, "altitude_ft": alt, "mach": mach, "stabilizer_rad": stab,
+            "throttle_norm": sigma[3]}
+    return [float(held.get(f, 0.0)) for f in AIRCRAFT.fields]

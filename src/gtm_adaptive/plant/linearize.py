@@ -23,6 +23,7 @@ import numpy as np
 
 from gtm_adaptive.errors import TrimError
 from gtm_adaptive.plant import model
+from gtm_adaptive.plant.damage import Damage
 from gtm_adaptive.plant.trim import TrimResult, trim
 
 RATE_STATES = ("P", "Q", "R")
@@ -122,16 +123,16 @@ def rate_model_from_fdm(fdm: jsbsim.FGFDMExec, trimmed: TrimResult) -> RateModel
                      sigma_trim=sigma_trim, delta_trim_rad=delta_trim, command_scale_rad=scales)
 
 
-def linearize(condition: model.FlightCondition, *, damaged: bool = False) -> RateModel:
+def linearize(condition: model.FlightCondition, *, damage: Damage | None = None) -> RateModel:
     """Trim the aircraft at a flight condition and return its angular-rate model.
 
     Parameters
     ----------
     condition : FlightCondition
         Altitude and speed.
-    damaged : bool
-        Trim and linearize the aircraft with the 25 % left wing-tip loss (the paper's true
-        plant); ``False`` gives the nominal model A1*, A2*, B* of eq 19.
+    damage : Damage, optional
+        Trim and linearize the aircraft with this damage (the paper's true plant, for the
+        wing-tip case); without it, the nominal model A1*, A2*, B* of eq 19.
 
     Returns
     -------
@@ -144,7 +145,7 @@ def linearize(condition: model.FlightCondition, *, damaged: bool = False) -> Rat
     """
     fdm = model.load_fdm()
     try:
-        trimmed = trim(fdm, condition, damaged=damaged)
+        trimmed = trim(fdm, condition, damage=damage)
     except TrimError as exc:
         raise TrimError(f"linearize: {exc}") from None
     return rate_model_from_fdm(fdm, trimmed)

@@ -16,6 +16,7 @@ import jsbsim
 
 from gtm_adaptive.errors import TrimError
 from gtm_adaptive.plant import model
+from gtm_adaptive.plant.damage import NEVER_S, TRIGGER_TIME, Damage, arm
 
 FT_TO_M = 0.3048
 TRIM_FULL = 1  # JSBSim trim mode: all six accelerations
@@ -49,6 +50,8 @@ class TrimResult:
     qbar_psf: float
     CL: float
     damaged: bool
+    damage_case: str | None
+    damage_severity: float
     udot: float
     vdot: float
     wdot: float
@@ -67,9 +70,9 @@ class TrimResult:
         return max(linear, angular)
 
 
-def _explain(condition: model.FlightCondition, damaged: bool, messages: list[str],
+def _explain(condition: model.FlightCondition, damage: Damage | None, messages: list[str],
              reason: str) -> str:
-    what = "damaged" if damaged else "undamaged"
+    what = f"damaged ({damage.describe()})" if damage is not None else "undamaged"
     detail = "; ".join(m for m in messages if "trim" in m.lower() or "sorry" in m.lower())
     hints = []
     if "wdot" in detail:
@@ -91,15 +94,15 @@ def _explain(condition: model.FlightCondition, damaged: bool, messages: list[str
     return text
 
 
-def read_trim(fdm: jsbsim.FGFDMExec, *, damaged: bool) -> TrimResult:
+def read_trim(fdm: jsbsim.FGFDMExec, *, damage: Damage | None) -> TrimResult:
     """Collect the trim quantities of the model's current state.
 
     Parameters
     ----------
     fdm : jsbsim.FGFDMExec
         The aircraft, just trimmed.
-    damaged : bool
-        Whether the damage is applied (recorded in the result).
+    damage : Damage or None
+        The damage applied (recorded in the result).
 
     Returns
     -------
@@ -128,7 +131,9 @@ def read_trim(fdm: jsbsim.FGFDMExec, *, damaged: bool) -> TrimResult:
         vc_kts=fdm["velocities/vc-kts"],
         qbar_psf=qbar,
         CL=float(coeffs.CL),
-        damaged=damaged,
+        damaged=damage is not None,
+        damage_case=damage.case.name if damage is not None else None,
+        damage_severity=float(damage.severity) if damage is not None else 0.0,
         udot=fdm["accelerations/udot-ft_sec2"],
         vdot=fdm["accelerations/vdot-ft_sec2"],
         wdot=fdm["accelerations/wdot-ft_sec2"],
@@ -139,15 +144,15 @@ def read_trim(fdm: jsbsim.FGFDMExec, *, damaged: bool) -> TrimResult:
 
 
 def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
-         damaged: bool = False) -> TrimResult:
+         damage: Damage | None = None) -> TrimResult:
     """Trim the aircraft in steady level flight at a flight condition.
 
     The model is initialized at the condition (engines running, wings level, level flight
-    path) and trimmed with JSBSim's full trim. With ``damaged=True`` the wing-tip loss is applied
-    from the start (``damage/trigger-time-s`` set in the past, the severity as set in
-    ``damage/severity-cmd``) and the trim finds the aileron, rudder, bank and sideslip that
-    balance the asymmetric aircraft. With ``damaged=False`` the undamaged aircraft is trimmed and
-    a loss scheduled beforehand (``damage/trigger-time-s``) stays scheduled for the flight.
+    path) and trimmed with JSBSim's full trim. With ``damage`` the case is applied from the
+    start (armed with a trigger time in the past) and the trim finds the aileron, rudder, bank
+    and sideslip that balance the damaged aircraft. Without it the undamaged aircraft is trimmed
+    and a damage armed beforehand (:func:`gtm_adaptive.plant.damage.arm`) stays armed for the
+    flight.
 
     Parameters
     ----------
@@ -155,8 +160,8 @@ def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
         A model from :func:`gtm_adaptive.plant.load_fdm`; its state is overwritten.
     condition : FlightCondition
         Altitude and speed.
-    damaged : bool
-        Trim the aircraft with the 25 % left wing-tip loss.
+    damage : Damage, optional
+        Trim the aircraft with this damage case at its severity.
 
     Returns
     -------
@@ -169,8 +174,11 @@ def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
         When JSBSim's trim does not converge or leaves residual accelerations above 1e-3
         (m/s^2, rad/s^2); the message names the condition and the failing balance.
     """
-    scheduled = fdm[model.DAMAGE_TRIGGER]
-    fdm[model.DAMAGE_TRIGGER] = -1.0 if damaged else model.NEVER
+    scheduled = fdm[TRIGGER_TIME]
+    if damage is not None:
+        arm(fdm, damage, trigger_time_s=-1.0)
+    else:
+        fdm[TRIGGER_TIME] = NEVER_S
     fdm[model.ELEVATOR_CMD] = 0.0
     fdm[model.AILERON_CMD] = 0.0
     fdm[model.RUDDER_CMD] = 0.0
@@ -187,20 +195,20 @@ def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
         except jsbsim.TrimFailureError as exc:
             failed = str(exc) or "JSBSim's trim did not converge"
     if failed:
-        if not damaged:
-            fdm[model.DAMAGE_TRIGGER] = scheduled
-        raise TrimError(_explain(condition, damaged, messages, failed))
-    result = read_trim(fdm, damaged=damaged)
-    if not damaged:
-        fdm[model.DAMAGE_TRIGGER] = scheduled  # the loss stays scheduled for the flight
+        if damage is None:
+            fdm[TRIGGER_TIME] = scheduled
+        raise TrimError(_explain(condition, damage, messages, failed))
+    result = read_trim(fdm, damage=damage)
+    if damage is None:
+        fdm[TRIGGER_TIME] = scheduled  # an armed damage stays armed for the flight
     if abs(fdm[model.PITCH_TRIM_CMD]) >= 0.999:
         reason = f"the stabilizer is at its limit ({result.stabilizer_deg:.1f} deg)"
-        raise TrimError(_explain(condition, damaged, [], reason))
+        raise TrimError(_explain(condition, damage, [], reason))
     if result.throttle >= 0.999 or result.throttle <= 1e-3:
-        raise TrimError(_explain(condition, damaged, [],
+        raise TrimError(_explain(condition, damage, [],
                                  f"the throttle is at its limit ({result.throttle:.3f})"))
     if result.max_residual_si() > ACCEL_TOLERANCE_SI:
         raise TrimError(_explain(
-            condition, damaged, [],
+            condition, damage, [],
             f"residual acceleration {result.max_residual_si():.2g} (SI) after trim"))
     return result

@@ -33,7 +33,7 @@ PROPERTIES = {
     "stabilizer_rad": "fcs/stabilizer-pos-rad",
     "rudder_rad": "fcs/rudder-pos-rad",
     "throttle_norm": "fcs/throttle-pos-norm[0]",
-    "damage_norm": "damage/left-wingtip-loss",
+    "damage_norm": "damage/left-wingtip-loss",  # the flown case's state property (Sensors)
 }
 assert tuple(PROPERTIES) == AIRCRAFT.fields
 
@@ -56,13 +56,14 @@ def sensor_noise(seed: int, steps: int, rate_noise_rad_s: float,
     return rng.standard_normal((steps, 7)) * std
 
 
-class Sensors:
-    """Reads the aircraft state each step.
+class Measurement:
+    """The FCC's measurements of an aircraft row: ``omega`` and ``sigma``, with optional noise.
+
+    Shared by every plant (the JSBSim aircraft, the linear rate model, a recorded flight), so
+    that each gives the FCC the same measurements of the same truth.
 
     Parameters
     ----------
-    fdm : jsbsim.FGFDMExec
-        The running model.
     noise : bool
         Add Gaussian noise to the FCC's measurements (not to the logged truth).
     seed : int
@@ -73,33 +74,32 @@ class Sensors:
         Number of steps the noise is drawn for up front.
     """
 
-    def __init__(self, fdm, *, noise: bool = False, seed: int = 0,
-                 rate_noise_rad_s: float = 0.0, angle_noise_rad: float = 0.0,
-                 capacity: int = 0) -> None:
-        manager = fdm.get_property_manager()
-        self._nodes = [manager.get_node(prop, False) for prop in PROPERTIES.values()]
-        missing = [p for p, n in zip(PROPERTIES.values(), self._nodes) if n is None]
-        if missing:
-            raise RuntimeError(f"aircraft lacks sensed properties: {', '.join(missing)}")
-        self._getters = [n.get_double_value for n in self._nodes]
+    def __init__(self, *, noise: bool = False, seed: int = 0, rate_noise_rad_s: float = 0.0,
+                 angle_noise_rad: float = 0.0, capacity: int = 0) -> None:
         self._sigma_index = list(SIGMA_INDEX)
         self._noise = None
         if noise:
             self._noise = sensor_noise(seed, capacity, rate_noise_rad_s, angle_noise_rad).tolist()
         self._k = 0
 
-    def sample(self) -> tuple[list[float], tuple[float, float, float],
-                              tuple[float, float, float, float]]:
-        """Read the aircraft state of the current step.
+    @classmethod
+    def of_scenario(cls, sensors, capacity: int) -> Measurement:
+        """From a scenario's ``[sensors]`` table."""
+        return cls(noise=sensors.noise, seed=sensors.seed,
+                   rate_noise_rad_s=sensors.rate_noise_rad_s,
+                   angle_noise_rad=sensors.angle_noise_rad, capacity=capacity)
+
+    def measure(self, v: list[float]) -> tuple[list[float], tuple[float, float, float],
+                                               tuple[float, float, float, float]]:
+        """The measurement of this step's aircraft row ``v`` (in the order of :data:`PROPERTIES`).
 
         Returns
         -------
         values : list of float
-            The aircraft log row (the truth), in the order of :data:`PROPERTIES`.
+            ``v`` itself, the aircraft log row (the truth).
         omega, sigma : tuple of float
             The FCC's measurements (with the step's noise when noise is on).
         """
-        v = [get() for get in self._getters]
         a, b, c, d = self._sigma_index
         if self._noise is None:
             self._k += 1
@@ -107,3 +107,37 @@ class Sensors:
         n0, n1, n2, n3, n4, n5, n6 = self._noise[self._k]
         self._k += 1
         return v, (v[0] + n0, v[1] + n1, v[2] + n2), (v[a] + n3, v[b] + n4, v[c] + n5, v[d] + n6)
+
+
+class Sensors:
+    """Reads the aircraft state from JSBSim each step.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The running model.
+    measurement : Measurement
+        How the FCC's measurements are made of the row (noise).
+    damage_property : str, optional
+        The property read as ``damage_norm``: the state property of the damage case flown
+        (default: that of the wing-tip case).
+    """
+
+    def __init__(self, fdm, measurement: Measurement | None = None, *,
+                 damage_property: str | None = None) -> None:
+        manager = fdm.get_property_manager()
+        props = dict(PROPERTIES)
+        if damage_property is not None:
+            props["damage_norm"] = damage_property
+        self._nodes = [manager.get_node(prop, False) for prop in props.values()]
+        missing = [p for p, n in zip(props.values(), self._nodes) if n is None]
+        if missing:
+            raise RuntimeError(f"aircraft lacks sensed properties: {', '.join(missing)}")
+        self._getters = [n.get_double_value for n in self._nodes]
+        self._measure = (measurement or Measurement()).measure
+
+    def sample(self) -> tuple[list[float], tuple[float, float, float],
+                              tuple[float, float, float, float]]:
+        """Read the aircraft state of the current step: ``(values, omega, sigma)`` as
+        :meth:`Measurement.measure` returns them."""
+        return self._measure([get() for get in self._getters])

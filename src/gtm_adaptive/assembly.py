@@ -1,0 +1,131 @@
+"""From a scenario to the blocks of a flight: FCC parameters, models, plant, controller, delay.
+
+The one place that reads a :class:`~gtm_adaptive.scenario.Scenario` and builds what flies it, so
+that the closed loop (:mod:`gtm_adaptive.flight`), the analyses (:mod:`gtm_adaptive.mimo`,
+``margins``) and the reports all get the same FCC and the same models for a scenario.
+
+The linear rate models come from trimming and linearizing the aircraft, which takes a fraction of
+a second; they are cached per process by exactly what trim and linearize read: the flight
+condition and the damage (case and severity).
+"""
+
+from __future__ import annotations
+
+from gtm_adaptive.delay import TransportDelay
+from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
+from gtm_adaptive.fcc.laws import law_module
+from gtm_adaptive.plant import FlightCondition, linearize
+from gtm_adaptive.plant.aircraft import JSBSimAircraft
+from gtm_adaptive.plant.damage import Damage
+from gtm_adaptive.plant.linear import LinearRatePlant
+from gtm_adaptive.plant.sensors import Measurement
+
+#: What a flight can fly: the JSBSim aircraft, or the linear rate model (eq 18) with the
+#: undamaged dynamics (the ideal plant of eq 30, the damage as its moment step only) or with the
+#: damaged dynamics from the damage on (the paper's own setting).
+PLANTS = ("jsbsim", "linear-nominal", "linear-damaged")
+
+__all__ = ["PLANTS", "damage_of", "damaged_model", "fcc_parameters", "flight_condition",
+           "make_controller", "make_delay", "make_plant", "nominal_model", "rate_model"]
+
+
+def fcc_parameters(scenario) -> FCCParameters:
+    """The FCC's parameters from a scenario (radians and rad/s)."""
+    c, a, t = scenario.controller, scenario.adaptation, scenario.tuner
+    dt = 1.0 / scenario.rate_hz
+    law = a.law
+    return FCCParameters(
+        dt=dt,
+        reference_bandwidth=tuple(c.reference_model_rad_s),
+        kp=tuple(c.kp_resolved), ki=tuple(c.ki_resolved),
+        lyapunov_q=tuple(c.lyapunov_q),
+        adaptation=a.mode, gamma=tuple(a.gamma), basis=a.basis, basis_scale=a.basis_scale,
+        basis_state_scale=a.basis_state_scale,
+        weight_limit=a.weight_limit, tuned_axes=tuple(t.axes), gamma_apply_to=t.apply_to,
+        target_pm_deg=t.target_pm_deg, window_steps=scenario.window_steps,
+        gamma_min=t.gamma_min, gamma_max=t.gamma_max,
+        law=law, law_settings=tuple(sorted(a.law_settings(law).items())),
+    )
+
+
+def flight_condition(scenario) -> FlightCondition:
+    """The scenario's trim condition."""
+    tr = scenario.trim
+    return FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas)
+
+
+def damage_of(scenario) -> Damage | None:
+    """The damage the scenario flies (None when ``damage.enabled`` is false)."""
+    d = scenario.damage
+    return Damage.named(d.case, d.severity) if d.enabled else None
+
+
+_MODELS: dict = {}
+
+
+def rate_model(condition: FlightCondition, damage: Damage | None = None):
+    """The linear rate model of the aircraft trimmed at ``condition`` with ``damage`` (cached)."""
+    key = (condition, damage)
+    if key not in _MODELS:
+        _MODELS[key] = linearize(condition, damage=damage)
+    return _MODELS[key]
+
+
+def nominal_model(scenario):
+    """The undamaged aircraft's linear rate model at the scenario's trim: the inversion's model
+    (A1*, A2*, B* of eq 19)."""
+    return rate_model(flight_condition(scenario))
+
+
+def damaged_model(scenario):
+    """The damaged aircraft's linear rate model at the scenario's trim condition, with the
+    scenario's case and severity (its damage as if enabled)."""
+    d = scenario.damage
+    return rate_model(flight_condition(scenario), Damage.named(d.case, d.severity))
+
+
+def make_plant(scenario, name: str = "jsbsim"):
+    """The plant ``name`` (one of :data:`PLANTS`) set up to fly ``scenario``.
+
+    Raises
+    ------
+    ValueError
+        For a name not in :data:`PLANTS`.
+    """
+    if name not in PLANTS:
+        raise ValueError(f"plant = {name!r}; allowed: {', '.join(PLANTS)}")
+    measurement = Measurement.of_scenario(scenario.sensors, scenario.n_steps + 1)
+    dt = scenario.dt_s
+    damage = damage_of(scenario)
+    if name == "jsbsim":
+        return JSBSimAircraft(dt=dt, condition=flight_condition(scenario),
+                              properties=scenario.aircraft.jsbsim_properties(), damage=damage,
+                              damage_time_s=scenario.damage.time_s, measurement=measurement)
+    return LinearRatePlant(nominal_model(scenario), dt,
+                           scenario.aircraft.actuator_bandwidth_rad_s,
+                           damaged=damaged_model(scenario) if damage is not None else None,
+                           damage_time_s=scenario.damage.time_s,
+                           damaged_dynamics=name == "linear-damaged",
+                           severity=damage.severity if damage is not None else 0.0,
+                           measurement=measurement)
+
+
+def make_controller(scenario, model, delta_max, params: FCCParameters | None = None):
+    """The scenario's flight-control computer on the nominal ``model``, with command limits
+    ``delta_max`` (rad).
+
+    A law module may bring an FCC of its own structure (``make_controller(params, model,
+    delta_max)``, an L1 controller for instance); the others fly in
+    :class:`~gtm_adaptive.fcc.computer.FlightControlComputer`.
+    """
+    params = params or fcc_parameters(scenario)
+    module = law_module(params.law)
+    build = getattr(module, "make_controller", None)
+    if build is not None:
+        return build(params, model, delta_max)
+    return FlightControlComputer(params, model, delta_max)
+
+
+def make_delay(scenario, model) -> TransportDelay:
+    """The transport delay of the scenario, filled with the nominal trim command."""
+    return TransportDelay(scenario.delay_steps, model.delta_trim_rad)

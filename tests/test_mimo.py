@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 from gtm_adaptive import blsa, mimo
+from gtm_adaptive.assembly import damaged_model, fcc_parameters, nominal_model
 from gtm_adaptive.cli import main
 from gtm_adaptive.delay_margin import search
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.assembly import damaged_model, fcc_parameters, nominal_model
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.scenario import load_scenario
 

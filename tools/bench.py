@@ -41,13 +41,13 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive.plant.actuators import COMMANDS
 from gtm_adaptive.fcc.computer import FlightControlComputer
 from gtm_adaptive.flight import DELAYED, Flight
 from gtm_adaptive.flightdata import AIRCRAFT, FCC
 from gtm_adaptive.paths import scenarios_dir
-from gtm_adaptive.scenario import load_scenario
+from gtm_adaptive.plant.actuators import COMMANDS
 from gtm_adaptive.plant.sensors import PROPERTIES, SIGMA_INDEX
+from gtm_adaptive.scenario import load_scenario
 
 SCENARIO = "damaged_metrics_driven.toml"
 MEASURES = ("bare", "closed_loop", "mcap", "mcap_sync", "rerun")

@@ -66,3 +66,13 @@ def test_every_plant_by_name_flies_the_same_controller(name):
 def test_unknown_plant_names_the_allowed_ones():
     with pytest.raises(ValueError, match="jsbsim, linear-nominal, linear-damaged"):
         assembly.make_plant(_scenario(), "linear")
+
+
+def test_the_scripting_api_is_the_package_top_level():
+    import gtm_adaptive
+
+    for name in gtm_adaptive.__all__:
+        assert getattr(gtm_adaptive, name) is not None
+    assert gtm_adaptive.Flight is __import__("gtm_adaptive.flight").flight.Flight
+    with pytest.raises(AttributeError):
+        gtm_adaptive.no_such_name  # noqa: B018

@@ -13,7 +13,7 @@ import argparse
 import importlib
 import sys
 
-from gtm_adaptive import __version__
+from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
 
 # Subcommand modules, in the order ``--help`` lists them.

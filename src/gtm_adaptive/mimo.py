@@ -6,7 +6,10 @@ each axis and the aircraft's linear rate model (eq 18) as the plant::
 
     plant       omega = (s I - A1)^-1 B A(s) delta          A(s) = w_a / (s + w_a) or 1
     controller  delta = B*^-1 (nu - A1* omega),   nu = -diag(c_j(s)) omega
-                c_j(s) = k_p,j + k_i,j / s + g_j (P22,j s + P12,j) / s^2
+                c_j(s) = k_p,j + k_i,j / s + g_j (P22,j s + P12,j) / (s (s + lambda_j))
+
+(``g_j, lambda_j``: the adaptive law's linear equivalent on axis ``j``,
+:class:`gtm_adaptive.fcc.laws.base.LinearEquivalent`; MRAC's eq 27 has ``lambda = 0``).
 
 (``omega_e = -omega`` for the loop; the reference and trim terms are inputs outside it). The
 return ratio at the plant input is ``L(s) = -K(s) P(s)`` with ``delta = K omega``. The transport
@@ -72,26 +75,32 @@ class MimoMargins:
                 for k, v in self.__dict__.items()}
 
 
-def loop_gains(params) -> dict[str, list[float]]:
-    """``kp``, ``ki``, ``p12``, ``p22`` per axis of an :class:`FCCParameters`, as keywords."""
-    from gtm_adaptive.fcc.loop import LoopConstants
-
-    return LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q).keywords()
-
-
 def scenario_margins(scenario, gamma_alpha0: float, *, damaged: bool = False,
-                     lags: bool = False) -> MimoMargins:
+                     lags: bool = False, alpha0: float | None = None) -> MimoMargins:
     """:func:`mimo_margins` of a scenario's loop: its three axes' gains, the inversion on the
     undamaged model, the plant undamaged (the ideal plant) or ``damaged`` (the scenario's damage
-    case at its severity), and with ``lags`` the scenario's actuators and sample-and-hold."""
+    case at its severity), and with ``lags`` the scenario's actuators and sample-and-hold.
+
+    The adaptive law is the scenario's, taken as its linear equivalent at ``Gamma alpha0 =
+    gamma_alpha0`` on every axis (the one scalar Gamma), over a window with ``alpha0`` (default
+    ``adaptation.basis_scale**2``, the bias neuron's share, for laws whose leakage depends on
+    it)."""
     from gtm_adaptive.assembly import damaged_model, fcc_parameters, nominal_model
+    from gtm_adaptive.fcc.laws import law_module
+    from gtm_adaptive.fcc.loop import LoopConstants
 
     nominal = nominal_model(scenario)
     plant = damaged_model(scenario) if damaged else nominal
     extra = ({"actuator_bandwidth_rad_s": float(scenario.aircraft.actuator_bandwidth_rad_s),
               "hold_s": scenario.dt_s} if lags else {})
-    return mimo_margins(plant, nominal, gamma_alpha0=gamma_alpha0,
-                        **loop_gains(fcc_parameters(scenario)), **extra)
+    params = fcc_parameters(scenario)
+    loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
+    a0 = float(alpha0) if alpha0 is not None else params.basis_scale ** 2
+    law = law_module(params.law).LAW(7, loops, [0.0] * 3, params.dt, params.weight_limit,
+                                     dict(params.law_settings))
+    leakage = [law.linear_equivalent(j, gamma_alpha0 / a0, a0).leakage for j in range(3)]
+    return mimo_margins(plant, nominal, gamma_alpha0=gamma_alpha0, leakage=leakage,
+                        **loops.keywords(), **extra)
 
 
 def controller_gains(kp, ki, p12, p22, gamma_alpha0):
@@ -109,7 +118,7 @@ def controller_gains(kp, ki, p12, p22, gamma_alpha0):
 
 
 def return_ratio(w, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
-                 actuator_bandwidth_rad_s: float | None = None) -> np.ndarray:
+                 actuator_bandwidth_rad_s: float | None = None, leakage=0.0) -> np.ndarray:
     """``L(jw)`` at the plant input, shape ``(len(w), 3, 3)``.
 
     Parameters
@@ -122,16 +131,19 @@ def return_ratio(w, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
         PI gains, Lyapunov entries and ``Gamma alpha0`` per axis [p, q, r].
     actuator_bandwidth_rad_s : float, optional
         First-order actuators in front of the plant (none if omitted).
+    leakage : float or array_like of 3
+        The adaptive law's leakage ``lambda`` per axis (0: MRAC).
     """
     w = np.asarray(w, dtype=float)
     return return_ratio_at(1j * w, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
-                           actuator_bandwidth_rad_s)
+                           actuator_bandwidth_rad_s, leakage)
 
 
 def return_ratio_at(s, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
-                    actuator_bandwidth_rad_s: float | None = None) -> np.ndarray:
+                    actuator_bandwidth_rad_s: float | None = None, leakage=0.0) -> np.ndarray:
     """``L(s)`` at complex points ``s``, shape ``(len(s), 3, 3)``; see :func:`return_ratio`."""
     kp, ki, p12, p22, g = controller_gains(kp, ki, p12, p22, gamma_alpha0)
+    lam = _leakage(leakage)
     s_pts = np.asarray(s, dtype=complex)
     a1, b = np.asarray(plant.A1, float), np.asarray(plant.B, float)
     a1n, bn_inv = np.asarray(nominal.A1, float), np.linalg.inv(np.asarray(nominal.B, float))
@@ -140,26 +152,28 @@ def return_ratio_at(s, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
     if actuator_bandwidth_rad_s is not None:
         p = p * (actuator_bandwidth_rad_s / (s + actuator_bandwidth_rad_s))
     s1 = s[:, :, 0]
-    c = kp + ki / s1 + g * (p22 * s1 + p12) / (s1 * s1)         # (n, 3)
+    c = kp + ki / s1 + g * (p22 * s1 + p12) / (s1 * (s1 + lam))   # (n, 3)
     k_ctl = bn_inv @ (-(c[:, :, None] * np.eye(3)) - a1n)        # delta = K omega
     return -k_ctl @ p
 
 
 def closed_loop_poles(plant, nominal, kp, ki, p12, p22, gamma_alpha0,
-                      actuator_bandwidth_rad_s: float | None = None) -> np.ndarray:
+                      actuator_bandwidth_rad_s: float | None = None, leakage=0.0) -> np.ndarray:
     """Poles of the loop without delay, from its state-space form.
 
     States ``omega``, the actuators (if any), the PI integral ``z`` (``z' = omega_e = -omega``)
-    and ``u_ad`` (``u_ad' = -g (P12 z + P22 omega_e)``, eq 27); ``delta = B*^-1 (K_i z
-    - K_p omega - u_ad - A1* omega)``.
+    and ``u_ad`` (``u_ad' = -g (P12 z + P22 omega_e) - lambda u_ad``, eq 27 with the law's
+    leakage); ``delta = B*^-1 (K_i z - K_p omega - u_ad - A1* omega)``.
     """
     kp, ki, p12, p22, g = controller_gains(kp, ki, p12, p22, gamma_alpha0)
+    lam = _leakage(leakage)
     a1, b = np.asarray(plant.A1, float), np.asarray(plant.B, float)
     a1n, bn_inv = np.asarray(nominal.A1, float), np.linalg.inv(np.asarray(nominal.B, float))
     eye, zero = np.eye(3), np.zeros((3, 3))
     sel = eye[g > 0]                 # u_ad states of the adapting axes only (g = 0: no state)
     m = sel.shape[0]
-    zm, zmt, zmm = np.zeros((m, 3)), np.zeros((3, m)), np.zeros((m, m))
+    zm, zmt = np.zeros((m, 3)), np.zeros((3, m))
+    zmm = -np.diag(lam[g > 0])       # the leakage of the adapting axes
     # delta = D_w omega + D_z z + D_u v, u_ad = sel' v
     d_w, d_z, d_u = bn_inv @ (-np.diag(kp) - a1n), bn_inv @ np.diag(ki), -bn_inv @ sel.T
     v_w, v_z = sel @ np.diag(g * p22), -sel @ np.diag(g * p12)
@@ -172,6 +186,13 @@ def closed_loop_poles(plant, nominal, kp, ki, p12, p22, gamma_alpha0,
                 [-eye, zero, zero, zmt],
                 [v_w, zm, v_z, zmm]]
     return np.linalg.eigvals(np.block(rows))
+
+
+def _leakage(leakage) -> np.ndarray:
+    lam = np.broadcast_to(np.asarray(leakage, dtype=float), (3,)).copy()
+    if not np.all(np.isfinite(lam)) or np.any(lam < 0):
+        raise UserError(f"leakage must be >= 0 and finite on every axis, got {lam.tolist()}")
+    return lam
 
 
 def _sorted_eigs(m: np.ndarray) -> np.ndarray:
@@ -224,7 +245,7 @@ def singular_value_margins(l_jw: np.ndarray) -> tuple[float, float, float, float
 
 def mimo_margins(plant, nominal, kp, ki, p12, p22, gamma_alpha0, *,
                  actuator_bandwidth_rad_s: float | None = None, hold_s: float = 0.0,
-                 w=None) -> MimoMargins:
+                 w=None, leakage=0.0) -> MimoMargins:
     """Uniform delay margin and singular-value margins of the three-axis BLSA loop.
 
     Parameters
@@ -239,6 +260,8 @@ def mimo_margins(plant, nominal, kp, ki, p12, p22, gamma_alpha0, *,
         Sample-and-hold step ``T``; ``T/2`` is deducted from the delay margin.
     w : array_like, optional
         Scan grid (default :data:`DEFAULT_GRID`).
+    leakage : float or array_like of 3
+        The adaptive law's leakage per axis (0: MRAC).
 
     Returns
     -------
@@ -248,11 +271,11 @@ def mimo_margins(plant, nominal, kp, ki, p12, p22, gamma_alpha0, *,
 
     def loop(x):
         return return_ratio(x, plant, nominal, kp, ki, p12, p22, gamma_alpha0,
-                            actuator_bandwidth_rad_s)
+                            actuator_bandwidth_rad_s, leakage)
 
     a, lo, hi, pm = singular_value_margins(loop(grid))
     poles = closed_loop_poles(plant, nominal, kp, ki, p12, p22, gamma_alpha0,
-                              actuator_bandwidth_rad_s)
+                              actuator_bandwidth_rad_s, leakage)
     if np.max(poles.real) >= 0.0:
         return MimoMargins(0.0, math.nan, a, lo, hi, pm)
     tau, wc = uniform_delay_margin(loop, grid)

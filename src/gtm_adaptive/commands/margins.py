@@ -23,7 +23,7 @@ from pathlib import Path
 
 from gtm_adaptive import blsa
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.fcc.loop import AxisLoop
+from gtm_adaptive.fcc.loop import AxisLoop, LoopConstants
 from gtm_adaptive.plotting import pyplot
 
 AXES = ("p", "q", "r")
@@ -219,7 +219,6 @@ def run(args) -> int:
 def _mimo(args, rows: list[dict]) -> dict:
     """Add the three-axis margins (:func:`gtm_adaptive.mimo.mimo_margins`) to every row."""
     from gtm_adaptive import mimo
-    from gtm_adaptive.assembly import fcc_parameters
     from gtm_adaptive.scenario import default_scenario_path, load_scenario
 
     path = args.scenario or default_scenario_path()
@@ -229,7 +228,7 @@ def _mimo(args, rows: list[dict]) -> dict:
         r["mimo_ideal"] = mimo.scenario_margins(sc, g).as_dict()
         r["mimo_ideal_lags"] = mimo.scenario_margins(sc, g, lags=True).as_dict()
         r["mimo_damaged"] = mimo.scenario_margins(sc, g, damaged=True, lags=True).as_dict()
-    return {"scenario": str(path), **mimo.loop_gains(fcc_parameters(sc)),
+    return {"scenario": str(path), **LoopConstants.from_controller(sc.controller).keywords(),
             "actuator_bandwidth_rad_s": float(sc.aircraft.actuator_bandwidth_rad_s),
             "hold_s": sc.dt_s}
 

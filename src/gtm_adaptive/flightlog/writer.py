@@ -76,7 +76,8 @@ from mcap.records import (
     SummaryOffset,
 )
 
-from gtm_adaptive import __version__, paths
+from gtm_adaptive import paths
+from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, ChannelSpec, FlightData, tuner_spec
 

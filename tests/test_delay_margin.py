@@ -141,3 +141,40 @@ def test_cli_bad_input_is_a_clear_error(capsys, flags, word):
     assert main(["delay-margin", str(ADJUSTED), "--no-keep", *flags]) == 2
     err = capsys.readouterr().err
     assert word in err and "Traceback" not in err
+
+
+def test_the_tolerated_delay_does_not_depend_on_the_worker_count(searches):
+    """One pool of two and one process alone probe the same delays and find the same bracket."""
+    sc, two = searches["adjusted"]
+    one = search(sc, resolution_s=RESOLUTION, max_delay_s=0.5, workers=1)
+    assert one.bracket_s == two.bracket_s
+    assert sorted(p.delay_s for p in one.probes) == sorted(p.delay_s for p in two.probes)
+
+
+def test_workers_beyond_the_cores_need_oversubscribe(capsys):
+    from gtm_adaptive.delay_margin import default_workers
+
+    too_many = str(default_workers() + 1)
+    assert main(["delay-margin", str(ADJUSTED), "--no-keep", "--workers", too_many]) == 2
+    err = capsys.readouterr().err
+    assert "--oversubscribe" in err and "Traceback" not in err
+
+
+def test_a_group_interrupt_ends_the_search_with_one_message(tmp_path):
+    """Ctrl-C reaches the whole process group: the pool's workers leave it to the parent."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "gtm_adaptive", "delay-margin", str(ADJUSTED), "--no-keep",
+         "--quiet", "--workers", "2"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+        cwd=tmp_path)
+    time.sleep(3.0)  # loading, then the first round of probes
+    os.killpg(proc.pid, signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, (out, err)
+    assert "Traceback" not in err and err.count("interrupted") == 1, err

@@ -115,7 +115,9 @@ def test_defaults_fill_everything():
     for table, keys in schema().items():
         if table.startswith("commands"):
             continue
-        section = resolved[table] if table else resolved
+        section = resolved
+        for part in table.split(".") if table else ():
+            section = section.get(part, {})  # a law table without keys is left out
         missing = [k.name for k in keys if k.name not in section and k.name not in ("kcas",)]
         assert not missing, (table, missing)
 
@@ -308,7 +310,7 @@ OUT_OF_RANGE = [
     ("[trim]\nmach = 0.95\n", "trim.mach", "0.2 <= x <= 0.9"),
     ("[trim]\nkcas = 50\n", "trim.kcas", "100 <= x <= 400"),
     ("[damage]\nseverity = 1.5\n", "damage.severity", "0 <= x <= 1"),
-    ("[damage]\ntime_s = -1\n", "damage.time_s", "x >= 0"),
+    ("[damage]\ntime_s = -1\n", "damage.time_s", "0 <= x <= 3600"),
     ("[[commands.q]]\nkind = 'doublet'\namplitude_deg_s = 40\nhalf_period_s = 1\n",
      "commands.q[0].amplitude_deg_s", "-30 <= x <= 30"),
     ("[[commands.q]]\nkind = 'doublet'\namplitude_deg_s = 1\nhalf_period_s = 0\n",
@@ -318,14 +320,14 @@ OUT_OF_RANGE = [
     ("[[commands.p]]\nkind = 'step'\n", "commands.p[0].amplitude_deg_s", "is required"),
     ("[controller]\nreference_model_rad_s = [3.5, -1.0, 2.0]\n",
      "controller.reference_model_rad_s[1]", "0.1 <= x <= 20"),
-    ("[controller]\nki = [1.0, 0.0, 1.0]\n", "controller.ki[1]", "x > 0"),
+    ("[controller]\nki = [1.0, 0.0, 1.0]\n", "controller.ki[1]", "0.001 <= x <= 1000"),
     ("[controller]\npi_zeta = 3\n", "controller.pi_zeta", "0.1 <= x <= 2"),
     ("[adaptation]\ngamma = [1000.0, 2e6, 1000.0]\n", "adaptation.gamma[1]", "0 < x <= 1000000"),
     ('[adaptation]\nbasis = "rates"\n', "adaptation.basis", '"rates_angles"'),
-    ("[adaptation]\nbasis_scale = 0\n", "adaptation.basis_scale", "x > 0"),
+    ("[adaptation]\nbasis_scale = 0\n", "adaptation.basis_scale", "0.001 <= x <= 10"),
     ("[adaptation]\nweight_limit = -1\n", "adaptation.weight_limit", "0 < x <= inf"),
     ('[adaptation]\nintegration = "rk4"\n', "adaptation.integration", '"euler"'),
-    ("[tuner]\ntarget_pm_deg = 0\n", "tuner.target_pm_deg", "0 < x < 90"),
+    ("[tuner]\ntarget_pm_deg = 0.5\n", "tuner.target_pm_deg", "1 <= x < 90"),
     ("[tuner]\naxes = ['q', 'x']\n", "tuner.axes[1]", '"p", "q", "r"'),
     ("[tuner]\naxes = ['q', 'q']\n", "tuner.axes[1]", "repeated"),
     ("[tuner]\naxes = []\n", "tuner.axes", "one or more"),
@@ -345,7 +347,8 @@ def test_out_of_range_is_refused_with_the_range(text, key, allowed):
 
 def test_every_section_has_an_out_of_range_case():
     covered = {key.split(".")[0].split("[")[0] for _, key, _ in OUT_OF_RANGE if "." in key}
-    assert covered >= set(schema()) - {"", "commands.<axis>"} - {"commands"}
+    tables = {t for t in schema() if t and "." not in t}  # the law tables have their own test
+    assert covered >= tables - {"commands"}
     assert "commands" in covered
 
 
@@ -358,8 +361,8 @@ CROSS_FIELD = [
      "interpolate"),
     ("[trim]\nmach = 0.6\nkcas = 250\n", "trim.mach and trim.kcas are both given", "exactly one"),
     ("[tuner]\ngamma_min = 10\ngamma_max = 5\n", "tuner.gamma_max", "gamma_min = 10"),
-    ("[tuner]\ngamma_min = 0\n", "tuner.gamma_min", "x > 0"),
-    ("[tuner]\ngamma_max = -5\n", "tuner.gamma_max", "x > 0"),
+    ("[tuner]\ngamma_min = 0\n", "tuner.gamma_min", "0 < x <= 1000000"),
+    ("[tuner]\ngamma_max = -5\n", "tuner.gamma_max", "0 < x <= 1000000"),
     ("[limits]\nmin_altitude_ft = 20000\n", "limits.min_altitude_ft", "trim.altitude_ft = 15000"),
 ]
 
@@ -445,6 +448,17 @@ def test_readme_documents_every_key():
         if table and not table.startswith("commands"):
             assert f"`[{table}]`" in readme, f"[{table}] is not documented"
     assert "`[commands]`" in readme and "[[commands.q]]" in readme
+
+
+def test_readme_key_tables_are_written_from_the_schema():
+    from gtm_adaptive.scenario import docs
+
+    readme = (scenarios_dir() / "README.md").read_text()
+    assert docs.render(readme) == readme, (
+        "scenarios/README.md is out of date: run python -m gtm_adaptive.scenario.docs --write")
+    for table in schema():
+        if table and table != "commands.<axis>":
+            assert f"`[{table}]`" in readme
 
 
 def test_to_toml_writes_plain_types():

@@ -23,7 +23,12 @@ its end the tuner
    in ``G*`` of eq 30: an a-posteriori estimate, :func:`gtm_adaptive.blsa.ideal_margins`);
 2. sets the gain of the next window to the one that gives the target margin, clamped to
    ``[gamma_min, gamma_max]`` (for MRAC ``Gamma = (Gamma alpha0)* / alpha0``, where
-   ``(Gamma alpha0)*`` is solved once with :func:`gtm_adaptive.blsa.solve_gamma_alpha0`).
+   ``(Gamma alpha0)*`` is solved once with :func:`gtm_adaptive.blsa.solve_gamma_alpha0`;
+   for a law with a leakage the search of
+   :meth:`gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_for_target`);
+3. tells the analysis the window is over (``analysis.end_window()``, where a law that
+   accumulates statistics of its own over the window, e-modification's mean ``|e' P b|``,
+   starts the next window's).
 
 A vanishing excitation, ``alpha0 < alpha0_floor``, would ask for an unbounded gain: the next
 gain is then ``gamma_max``. A non-finite ``alpha0`` (a diverged flight) sets ``gamma_min`` and
@@ -148,6 +153,7 @@ class _WindowedGain:
         self.gamma = self.gamma_init
         self.last: WindowRecord | None = None
         self._margins = analysis.margins
+        self._end_window = getattr(analysis, "end_window", None)
         self._sum = 0.0
         self._count = 0
         self._index = 0
@@ -192,6 +198,8 @@ class _WindowedGain:
         else:
             pm = tdm = wg = math.nan
         gamma_next = self._next_gamma(alpha0)
+        if self._end_window is not None:
+            self._end_window()
         self.last = WindowRecord(alpha0, gamma, g, pm, tdm, wg, gamma_next, self._index)
         self._index += 1
         self.gamma = gamma_next

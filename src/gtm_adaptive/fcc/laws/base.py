@@ -1,9 +1,12 @@
-"""What every adaptive law module shares: the declaration of its scenario keys."""
+"""What every adaptive law module shares: the declaration of its scenario keys, the weights and
+update of the MRAC family, and the BLSA analysis of one axis against the adaptive gain."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+
+from gtm_adaptive.errors import ScenarioError
 
 
 @dataclass(frozen=True)
@@ -32,6 +35,51 @@ class Parameter:
     hi: float | None = None
     lo_open: bool = False
     hi_open: bool = False
+
+    def allowed(self) -> str:
+        """The range as text (``0 <= x``, ``0 < x <= 1``, ``any number``)."""
+        lo = "" if self.lo is None else f"{self.lo:g} {'<' if self.lo_open else '<='} "
+        hi = "" if self.hi is None else f" {'<' if self.hi_open else '<='} {self.hi:g}"
+        return f"{lo}{self.name}{hi}" if lo or hi else f"{self.name}: any finite number"
+
+    def check(self, value, law: str) -> float:
+        """``value`` as a float, or :class:`~gtm_adaptive.errors.ScenarioError` naming the key
+        ``adaptation.<law>.<name>`` and its range."""
+        key = f"adaptation.{law}.{self.name}"
+        try:
+            v = float(value)
+        except (TypeError, ValueError):
+            raise ScenarioError(f"{key} must be a number, got {value!r}; allowed: "
+                                f"{self.allowed()}") from None
+        bad = math.isnan(v) or (self.lo is not None and (v < self.lo or (self.lo_open
+                                                                          and v == self.lo)))
+        bad = bad or (self.hi is not None and (v > self.hi or (self.hi_open and v == self.hi)))
+        if not bad and math.isinf(v) and (self.hi is None or self.hi != math.inf):
+            bad = True
+        if bad:
+            raise ScenarioError(f"{key} = {value!r} is out of range; allowed: {self.allowed()}"
+                                + (f" ({self.unit})" if self.unit else ""))
+        return v
+
+
+def resolve_settings(law: str, parameters, settings) -> dict[str, float]:
+    """A law's settings with every key filled in: the given values, checked, and the defaults of
+    :data:`PARAMETERS` for the keys not given (an empty mapping gives all the defaults).
+
+    Raises
+    ------
+    ScenarioError
+        For a key the law does not declare, or a value outside its range (naming
+        ``adaptation.<law>.<key>``).
+    """
+    settings = dict(settings or {})
+    names = [p.name for p in parameters]
+    unknown = sorted(set(settings) - set(names))
+    if unknown:
+        raise ScenarioError(
+            f"adaptation.{law}: unknown key(s) {', '.join(unknown)}; the {law} law takes "
+            + (", ".join(names) if names else "no keys"))
+    return {p.name: p.check(settings.get(p.name, p.default), law) for p in parameters}
 
 
 @dataclass(frozen=True)
@@ -81,7 +129,8 @@ class AdaptiveLaw:
     weight_limit : float
         Largest allowed norm of each axis' weight column (a clip; inf for none).
     settings : mapping
-        The law's own scenario keys (:data:`PARAMETERS` of its module), by name.
+        The law's own scenario keys (:data:`PARAMETERS` of its module), by name; a key not given
+        takes its default (:func:`resolve_settings`).
 
     Attributes
     ----------
@@ -96,6 +145,8 @@ class AdaptiveLaw:
     """
 
     name = ""
+    #: The law's scenario keys (its module's :data:`PARAMETERS`).
+    parameters: tuple = ()
 
     def __init__(self, n_basis: int, loops, gamma, dt: float, weight_limit: float,
                  settings=None) -> None:
@@ -104,7 +155,7 @@ class AdaptiveLaw:
         self.gamma = [float(g) for g in gamma]
         self.dt = float(dt)
         self.weight_limit = float(weight_limit)
-        self.settings = dict(settings or {})
+        self.settings = resolve_settings(self.name, self.parameters, settings)
         self.reset()
 
     @property
@@ -179,8 +230,10 @@ class AxisAnalysis:
 
     The metrics tuner asks it, once per window, for the margins of the window that ended and for
     the gain that holds the target margin in the next one (the paper's §IV, for any law of the
-    family). This generic form searches the gain numerically; a law with a closed form (MRAC)
-    overrides :meth:`gamma_for_target`.
+    family), then tells it the window is over (:meth:`end_window`). This generic form takes the
+    law's :meth:`AdaptiveLaw.linear_equivalent` into :func:`gtm_adaptive.blsa.loop_margins` and
+    searches the gain numerically (:meth:`gamma_for_target`); a law with a closed form (MRAC)
+    overrides it.
 
     Parameters
     ----------
@@ -188,6 +241,9 @@ class AxisAnalysis:
     axis : int
         0, 1, 2 for p, q, r.
     """
+
+    #: Grid points per decade of the gain in the scan of :meth:`gamma_for_target`.
+    SCAN_PER_DECADE = 16
 
     def __init__(self, law: AdaptiveLaw, axis: int) -> None:
         self.law = law
@@ -201,6 +257,18 @@ class AxisAnalysis:
         le = self.law.linear_equivalent(self.axis, gamma, alpha0)
         kp, ki, p12, p22 = self.loop.gains
         return blsa.loop_margins(kp, ki, le.gamma_alpha0, p12, p22, le.leakage)
+
+    def metric(self, gamma: float, alpha0: float) -> float:
+        """The margin the target is a bound on (deg): the phase margin of :meth:`margins`."""
+        return self.margins(gamma, alpha0).pm_deg
+
+    def target_value(self, target_pm_deg: float) -> float:
+        """The bound on :meth:`metric` that a target phase margin means (the margin itself)."""
+        return float(target_pm_deg)
+
+    def end_window(self) -> None:
+        """Called by the tuner after each window's analysis (a law that accumulates window
+        statistics of its own resets them here)."""
 
     def max_phase_margin(self):
         """The largest phase margin any gain gives (the ``Gamma -> 0`` limit, the paper's Fig 4)."""
@@ -223,28 +291,107 @@ class AxisAnalysis:
 
     def gamma_for_target(self, target_pm_deg: float, alpha0: float, gamma_min: float,
                          gamma_max: float) -> float:
-        """The gain in ``[gamma_min, gamma_max]`` whose window margin is the target.
+        """The gain in ``[gamma_min, gamma_max]`` that holds the target margin.
 
-        The margin falls as the gain grows for every law of the family near the target; the
-        search bisects ``log gamma`` on that bracket and returns a bound when the target lies
-        beyond it.
+        With a leakage the margin need not fall monotonically with the gain: it falls from the
+        ``Gamma -> 0`` limit, may reach a minimum and rise again towards the high-gain limit of
+        the leaky loop. The rule: the set ``S`` of gains whose :meth:`metric` is at least the
+        target is scanned from ``gamma_min`` up (:data:`SCAN_PER_DECADE` points a decade of
+        ``log gamma``); the answer is the largest gain of the first interval of ``S``, located
+        by bisection on ``log gamma`` where the metric crosses the target. So
+
+        - a margin that falls with the gain (MRAC) gives the gain at which it equals the target;
+        - a margin that dips below the target and rises again gives the first crossing, the
+          largest gain below which every gain holds the target;
+        - a margin at or above the target for every gain of the bracket gives ``gamma_max``
+          (the target does not limit the gain);
+        - a target met by no gain of the scan gives the scanned gain with the largest margin.
         """
-        def pm(g: float) -> float:
-            return self.margins(g, alpha0).pm_deg - target_pm_deg
-
         lo, hi = float(gamma_min), float(gamma_max)
-        f_lo, f_hi = pm(lo), pm(hi)
-        if f_lo <= 0.0:
+        target = self.target_value(target_pm_deg)
+
+        def f(g: float) -> float:
+            return self.metric(g, alpha0) - target
+
+        if hi <= lo:
             return lo
-        if f_hi >= 0.0:
-            return hi
-        a, b = math.log(lo), math.log(hi)
-        for _ in range(60):
+        n = max(2, math.ceil(self.SCAN_PER_DECADE * math.log10(hi / lo)) + 1)
+        step = math.log(hi / lo) / (n - 1)
+        grid = [lo * math.exp(step * i) for i in range(n - 1)] + [hi]
+        values = []
+        start = None
+        for i, g in enumerate(grid):
+            v = f(g)
+            values.append(v)
+            if v >= 0.0:
+                start = i
+                break
+        if start is None:  # no gain of the scan holds the target: the one with the most margin
+            return grid[max(range(n), key=values.__getitem__)]
+        for i in range(start + 1, n):
+            if f(grid[i]) < 0.0:
+                return self._bisect(f, grid[i - 1], grid[i])
+        return hi
+
+    @staticmethod
+    def _bisect(f, good: float, bad: float) -> float:
+        """The gain where ``f`` changes sign between ``good`` (f >= 0) and ``bad`` (f < 0), on
+        ``log gamma``; returns the side where ``f >= 0``."""
+        a, b = math.log(good), math.log(bad)
+        for _ in range(80):
+            if abs(b - a) < 1e-12:
+                break
             m = 0.5 * (a + b)
-            if pm(math.exp(m)) > 0.0:
+            if f(math.exp(m)) >= 0.0:
                 a = m
             else:
                 b = m
-            if b - a < 1e-10:
-                break
-        return math.exp(0.5 * (a + b))
+        return math.exp(a)
+
+
+# -- helpers of the laws' fused updates (plain floats; W row-major, W[i, j] at 3 i + j) ----------
+def columns(w: tuple) -> tuple[tuple, tuple, tuple]:
+    """The three weight columns ``W[:, j]`` of the row-major weights."""
+    return w[0::3], w[1::3], w[2::3]
+
+
+def interleave(cp, cq, cr) -> tuple:
+    """Row-major weights from the three columns (inverse of :func:`columns`)."""
+    out = []
+    for x in zip(cp, cq, cr):
+        out.extend(x)
+    return tuple(out)
+
+
+def column_norm(col) -> float:
+    """Euclidean norm of one column, summed left to right."""
+    acc = 0.0
+    for x in col:
+        acc += x * x
+    return math.sqrt(acc)
+
+
+def clipped(cols, limit: float) -> tuple[tuple, tuple]:
+    """Row-major weights and column norms, each column scaled back onto ``limit`` if its norm
+    exceeds it (the hard clip of ``adaptation.weight_limit``)."""
+    out_cols, norms = [], []
+    for col in cols:
+        n = column_norm(col)
+        if n > limit:
+            f = limit / n
+            col = tuple(x * f for x in col)
+            n = limit
+        out_cols.append(col)
+        norms.append(n)
+    return interleave(*out_cols), tuple(norms)
+
+
+def clip_array(W, limit: float):
+    """:func:`clipped` on a numpy ``W (n_basis, 3)`` (the oracles' form)."""
+    import numpy as np
+
+    W = np.array(W, dtype=float)
+    norms = np.linalg.norm(W, axis=0)
+    over = norms > limit
+    W[:, over] *= limit / norms[over]
+    return W

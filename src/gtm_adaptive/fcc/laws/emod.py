@@ -1,0 +1,140 @@
+"""e-modification: MRAC with a leakage proportional to the tracking error (Narendra and
+Annaswamy).
+
+The law, per axis ``j`` in the signs of eq 10 (``a_j = P12_j z_j + P22_j omega_e_j``, column
+``j`` of ``e' P b``)::
+
+    W_dot_j = -Gamma_j (beta a_j + mu |a_j| W_j)
+
+Like sigma-modification it bounds the weights under a persistent error that they cannot remove
+(``|W_j| <= |beta| / mu`` is where the leakage outweighs the update), but the leakage vanishes
+with the error, so that a constant uncertainty is still cancelled without a residual error.
+
+Integration: forward Euler, ``W(k+1) = W(k) (1 - dt Gamma mu |a(k)|) - dt Gamma beta a(k)``,
+then the optional hard clip of ``adaptation.weight_limit``.
+
+Linear equivalent (BLSA). Over a window, ``d(u_ad)/dt = beta' W_dot = -Gamma alpha0 b' P e -
+Gamma mu |b' P e| u_ad``. The leakage multiplies ``u_ad`` by the error's magnitude, so the law
+is not linear; over the window it is bounded by the linear law with the leakage taken at the
+window mean of ``|a_j|``::
+
+    lambda = mu Gamma mean_window |a_j|
+
+which this law accumulates itself: each update adds ``|a_j|`` of the step, and the metrics
+tuner's window end (:meth:`EModAnalysis.end_window`) starts a new mean, so that the window's
+estimate uses the mean of its own steps (and the next window's gain the same mean, as alpha0).
+The open loop is then that of :func:`gtm_adaptive.blsa.loop_open_loop`::
+
+    L(s) = [(k_p s + k_i)(s + lambda) + Gamma alpha0 (P22 s + P12)] / [s^2 (s + lambda)]
+
+With ``lambda = (mu m / alpha0) g`` (``m`` the mean ``|a_j|``, ``g = Gamma alpha0``) it has the
+shape of sigma-modification's, the leakage ratio set by the error of the window: small errors
+leave the MRAC loop of eq 30. An analysis that has no window (the three-axis margins of
+:mod:`gtm_adaptive.mimo`) sees ``m = 0``, MRAC's linear equivalent.
+
+Sources: K. S. Narendra and A. M. Annaswamy, "A new adaptive law for robust adaptation without
+persistent excitation", *IEEE Transactions on Automatic Control* 32(2), 1987; K. S. Narendra and
+A. M. Annaswamy, *Stable Adaptive Systems* (Prentice Hall, 1989).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gtm_adaptive.fcc.laws.base import (
+    AdaptiveLaw,
+    AxisAnalysis,
+    LinearEquivalent,
+    Parameter,
+    clip_array,
+    clipped,
+    columns,
+)
+
+NAME = "emod"
+TITLE = "e-modification (Narendra and Annaswamy)"
+PARAMETERS = (
+    Parameter("mu", 1.0, "Leakage mu of dW/dt = -Gamma (beta e'Pb + mu |e'Pb| W) "
+              "(Narendra and Annaswamy); its BLSA leakage pole is mu Gamma times the window "
+              "mean of |e'Pb|.", "", 0.0, None),
+)
+
+
+class EModification(AdaptiveLaw):
+    """e-modification with forward Euler and the optional norm clip (module docstring).
+
+    ``settings``: ``mu`` (:data:`PARAMETERS`).
+
+    Attributes
+    ----------
+    abs_epb_sum : list of 3 float
+        State: the sum of ``|a_j|`` over the updates of the current window, per axis.
+    abs_epb_count : list of 3 int
+        State: the number of those updates.
+    """
+
+    name = NAME
+    parameters = PARAMETERS
+
+    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
+        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+        self.mu = self.settings["mu"]
+        self.p12_t = loops.column("p12")
+        self.p22_t = loops.column("p22")
+
+    def reset(self) -> None:
+        super().reset()
+        self.abs_epb_sum = [0.0, 0.0, 0.0]
+        self.abs_epb_count = [0, 0, 0]
+
+    def fused_update(self, w, beta, e, z, gamma):
+        """One Euler step of the law on plain floats, then the clip; accounts ``|a_j|``."""
+        mdt, mu = -self.dt, self.mu
+        sums, counts = self.abs_epb_sum, self.abs_epb_count
+        out = []
+        for j, (col, p12, zj, p22, ej, g) in enumerate(zip(columns(w), self.p12_t, z,
+                                                            self.p22_t, e, gamma)):
+            a = p12 * zj + p22 * ej
+            sums[j] += abs(a)
+            counts[j] += 1
+            k = g * mdt
+            f = 1.0 + (k * mu) * abs(a)
+            ka = a * k
+            out.append(tuple(x * f + b * ka for x, b in zip(col, beta)))
+        return clipped(out, self.weight_limit)
+
+    def reference_update(self, W, beta, z, e, gamma):
+        """``W - dt (beta a' + mu W diag|a|) Gamma`` with numpy, then the clip."""
+        W = np.asarray(W, dtype=float)
+        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
+        g = np.asarray(gamma, dtype=float)
+        W = W - self.dt * (np.outer(beta, a) + self.mu * W * np.abs(a)) * g
+        return clip_array(W, self.weight_limit)
+
+    def window_mean_abs_epb(self, axis: int) -> float:
+        """The mean ``|a_j|`` over the current window's updates (0 before the first)."""
+        n = self.abs_epb_count[axis]
+        return self.abs_epb_sum[axis] / n if n else 0.0
+
+    def start_window(self, axis: int) -> None:
+        """Start a new mean of ``|a_j|`` on ``axis``."""
+        self.abs_epb_sum[axis] = 0.0
+        self.abs_epb_count[axis] = 0
+
+    def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
+        """``g = Gamma alpha0``, ``lambda = mu Gamma mean|a_j|`` of the current window."""
+        return LinearEquivalent(gamma * alpha0, self.mu * gamma * self.window_mean_abs_epb(axis))
+
+    def analysis(self, axis: int) -> EModAnalysis:
+        return EModAnalysis(self, axis)
+
+
+class EModAnalysis(AxisAnalysis):
+    """The generic search on e-modification's linear equivalent, with the window mean of
+    ``|e' P b|`` restarted at each window's end."""
+
+    def end_window(self) -> None:
+        self.law.start_window(self.axis)
+
+
+LAW = EModification

@@ -1,0 +1,135 @@
+"""MRAC with the smooth projection operator (Pomet and Praly; Lavretsky and Wise).
+
+The law, per axis ``j`` in the signs of eq 10 (``a_j = P12_j z_j + P22_j omega_e_j``)::
+
+    W_dot_j = Gamma_j Proj(W_j, -beta a_j)
+
+with the convex function of the bound ``W_max`` and the tolerance ``epsilon`` (Lavretsky and
+Wise, §11.4)::
+
+    f(W) = ((1 + epsilon) |W|^2 - W_max^2) / (epsilon W_max^2)
+
+    Proj(W, y) = y - f(W) (grad f grad f' / |grad f|^2) y     if f(W) > 0 and y' grad f > 0
+               = y                                           otherwise
+
+``grad f = 2 (1 + epsilon) W / (epsilon W_max^2)`` is parallel to ``W``, so the correction removes
+the fraction ``f`` of the outward radial part of ``y``: ``y - f (W' y / |W|^2) W``. ``f = 0`` on
+``|W| = W_max / sqrt(1 + epsilon)`` and ``f = 1`` on ``|W| = W_max``: inside the inner ball the
+law is MRAC, in the band the outward update is scaled down smoothly, and on the bound it is
+tangent, so in continuous time ``|W_j| <= W_max`` for ever (from any start inside). The update
+stays continuous in ``W`` (unlike the hard clip of ``adaptation.weight_limit``, which is
+applied after it as for MRAC).
+
+Integration: forward Euler, ``W(k+1) = W(k) + dt Gamma Proj(W(k), -beta a(k))``. A tangent Euler
+step leaves the sphere outward by ``O(dt^2)``; beyond ``|W| = W_max`` (``f > 1``) the projection
+turns the radial part of an outward update inward, so the discrete weights stay within
+``W_max`` up to that second-order excursion.
+
+Linear equivalent (BLSA). Inside the bound the law is MRAC, and its linear equivalent is eq 27
+(``g = Gamma alpha0``, no leakage): the margins and the gain for a target are MRAC's closed forms.
+On the bound the weights stop growing outward, which the linear equivalent of the window does
+not describe (a saturation of the adaptive state, outside the analysis like the clip).
+
+Sources: J.-B. Pomet and L. Praly, "Adaptive nonlinear regulation: estimation from the Lyapunov
+equation", *IEEE Transactions on Automatic Control* 37(6), 1992; E. Lavretsky and K. A. Wise,
+*Robust and Adaptive Control with Aerospace Applications* (Springer, 2013), §11.4.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from gtm_adaptive.fcc.laws.base import (
+    AdaptiveLaw,
+    Parameter,
+    clip_array,
+    clipped,
+    columns,
+)
+from gtm_adaptive.fcc.laws.mrac import MRACAnalysis
+
+NAME = "projection"
+TITLE = "MRAC with the smooth projection operator (Lavretsky and Wise)"
+PARAMETERS = (
+    Parameter("bound", 2.0, "Bound W_max on the norm of each axis' weight vector W_j "
+              "(rad/s^2 per unit of beta): the projection keeps |W_j| <= W_max.", "", 0.0, None,
+              lo_open=True),
+    Parameter("epsilon", 0.1, "Tolerance epsilon of the projection: the update is MRAC's "
+              "inside |W_j| = W_max / sqrt(1 + epsilon) and is scaled down over the band from "
+              "there to W_max.", "", 0.0, None, lo_open=True),
+)
+
+
+class Projection(AdaptiveLaw):
+    """MRAC with the smooth projection, forward Euler and the optional norm clip.
+
+    ``settings``: ``bound``, ``epsilon`` (:data:`PARAMETERS`).
+    """
+
+    name = NAME
+    parameters = PARAMETERS
+
+    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
+        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+        self.bound = self.settings["bound"]
+        self.epsilon = self.settings["epsilon"]
+        self.p12_t = loops.column("p12")
+        self.p22_t = loops.column("p22")
+        b2 = self.bound * self.bound
+        # f(W) = (1 + eps) / (eps W_max^2) |W|^2 - 1 / eps
+        self._f_a = (1.0 + self.epsilon) / (self.epsilon * b2)
+        self._f_b = 1.0 / self.epsilon
+
+    def fused_update(self, w, beta, e, z, gamma):
+        """One Euler step of the projected update on plain floats, then the clip."""
+        mdt, fa, fb = -self.dt, self._f_a, self._f_b
+        out = []
+        for col, p12, zj, p22, ej, g in zip(columns(w), self.p12_t, z, self.p22_t, e, gamma):
+            a = p12 * zj + p22 * ej
+            # y = -beta a; the step is dt Gamma Proj(W, y)
+            n2 = 0.0
+            wy = 0.0
+            for x, b in zip(col, beta):
+                n2 += x * x
+                wy += x * b
+            wy = -a * wy                                  # W' y
+            f = fa * n2 - fb
+            if f > 0.0 and wy > 0.0:
+                r = f * wy / n2                           # y - r W
+                k = g * -mdt
+                ka = a * (g * mdt)
+                out.append(tuple(x + (b * ka - (r * k) * x) for x, b in zip(col, beta)))
+            else:
+                ka = a * (g * mdt)
+                out.append(tuple(x + b * ka for x, b in zip(col, beta)))
+        return clipped(out, self.weight_limit)
+
+    def reference_update(self, W, beta, z, e, gamma):
+        """The projection of the module docstring with numpy, one column at a time."""
+        W = np.array(W, dtype=float)
+        beta = np.asarray(beta, dtype=float)
+        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
+        b2 = self.bound ** 2
+        new = W.copy()
+        for j in range(3):
+            wj = W[:, j]
+            y = -beta * a[j]
+            f = ((1.0 + self.epsilon) * (wj @ wj) - b2) / (self.epsilon * b2)
+            grad = 2.0 * (1.0 + self.epsilon) * wj / (self.epsilon * b2)
+            if f > 0.0 and y @ grad > 0.0:
+                y = y - f * grad * (grad @ y) / (grad @ grad)
+            new[:, j] = wj + self.dt * gamma[j] * y
+        return clip_array(new, self.weight_limit)
+
+    def analysis(self, axis: int) -> MRACAnalysis:
+        """MRAC's closed-form analysis: inside the bound the law is MRAC."""
+        return MRACAnalysis(self, axis)
+
+    def band(self) -> tuple[float, float]:
+        """``(W_max / sqrt(1 + epsilon), W_max)``: where the projection starts and its bound."""
+        return self.bound / math.sqrt(1.0 + self.epsilon), self.bound
+
+
+LAW = Projection

@@ -1,0 +1,102 @@
+"""sigma-modification: MRAC with a constant leakage of the weights (Ioannou and Kokotovic).
+
+The law, per axis ``j`` in the signs of eq 10 (``e = [z, omega_e]``, column ``j`` of
+``e' P b`` is ``a_j = P12_j z_j + P22_j omega_e_j``)::
+
+    W_dot_j = -Gamma_j (beta a_j + sigma W_j)
+
+The leakage term ``-Gamma sigma W`` pulls the weights towards zero: with a persistent error
+that the weights cannot remove (a disturbance outside the span of the basis, noise) MRAC's
+weights drift without bound, while here ``W`` stays within ``|beta| |a| / sigma`` of the origin
+(the price is a tracking error that no longer goes to zero for a constant uncertainty).
+
+Integration: forward Euler over the step as for MRAC,
+``W(k+1) = W(k) (1 - dt Gamma sigma) - dt Gamma beta a(k)``, then the optional hard clip of
+``adaptation.weight_limit``.
+
+Linear equivalent (BLSA). Over a window with ``beta`` slowly varying and ``beta' beta ~ alpha0``,
+``d(u_ad)/dt = beta' W_dot = -Gamma alpha0 b' P e - Gamma sigma u_ad``, i.e. eq 27 with the
+leakage pole ``lambda = sigma Gamma``. On the ideal plant ``u_ad = -g (P22 s + P12) /
+(s (s + lambda)) omega_e`` (``g = Gamma alpha0``) and the open loop from ``omega_e`` to ``omega``
+is (:func:`gtm_adaptive.blsa.loop_open_loop`)::
+
+    L(s) = [(k_p s + k_i)(s + sigma Gamma) + Gamma alpha0 (P22 s + P12)] / [s^2 (s + sigma Gamma)]
+
+whose ``s^3`` (eq 30) became ``s^2 (s + sigma Gamma)``. Both ``g`` and ``lambda`` grow with
+``Gamma`` (``lambda = (sigma / alpha0) g``): as ``Gamma -> 0`` the margin tends to MRAC's limit
+(the PI loop, 65.53 deg with the paper's pitch gains), and as ``Gamma -> inf`` to that of the
+PI-like loop ``[(k_p + P22 alpha0 / sigma) s + (k_i + P12 alpha0 / sigma)] / s^2``, which is
+finite. In between the margin dips, and for ``sigma / alpha0`` large enough the dip stays above
+a target: that target then holds for every gain (with alpha0 = 0.37 and the paper's pitch
+gains, sigma = 0.01 keeps the margin above 51 deg). The tuner's search
+(:meth:`~gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_for_target`) takes the first crossing of
+the target as the gain grows. The default ``sigma = 0.001`` gives a dip to about 24 deg, so a
+45 deg target is met at ``Gamma alpha0 = 62.7`` (MRAC: 57.4).
+
+Sources: P. A. Ioannou and P. V. Kokotovic, *Adaptive Systems with Reduced Models* (Springer,
+1983) and "Instability analysis and improvement of robustness of adaptive control",
+*Automatica* 20(5), 1984; P. A. Ioannou and J. Sun, *Robust Adaptive Control* (Prentice Hall,
+1996), §8.5.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gtm_adaptive.fcc.laws.base import (
+    AdaptiveLaw,
+    LinearEquivalent,
+    Parameter,
+    clip_array,
+    clipped,
+    columns,
+)
+
+NAME = "sigma"
+TITLE = "sigma-modification (Ioannou and Kokotovic)"
+PARAMETERS = (
+    Parameter("sigma", 1.0e-3, "Leakage sigma of dW/dt = -Gamma (beta e'Pb + sigma W) "
+              "(Ioannou); its BLSA leakage pole is sigma Gamma.", "", 0.0, None),
+)
+
+
+class SigmaModification(AdaptiveLaw):
+    """sigma-modification with forward Euler and the optional norm clip (module docstring).
+
+    ``settings``: ``sigma`` (:data:`PARAMETERS`).
+    """
+
+    name = NAME
+    parameters = PARAMETERS
+
+    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
+        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+        self.sigma = self.settings["sigma"]
+        self.p12_t = loops.column("p12")
+        self.p22_t = loops.column("p22")
+
+    def fused_update(self, w, beta, e, z, gamma):
+        """One Euler step of the law on plain floats, then the clip."""
+        mdt, sigma = -self.dt, self.sigma
+        out = []
+        for col, p12, zj, p22, ej, g in zip(columns(w), self.p12_t, z, self.p22_t, e, gamma):
+            k = g * mdt
+            f = 1.0 + k * sigma
+            a = (p12 * zj + p22 * ej) * k
+            out.append(tuple(x * f + b * a for x, b in zip(col, beta)))
+        return clipped(out, self.weight_limit)
+
+    def reference_update(self, W, beta, z, e, gamma):
+        """``W - dt (beta a' + sigma W) Gamma`` with numpy, then the clip."""
+        W = np.asarray(W, dtype=float)
+        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
+        g = np.asarray(gamma, dtype=float)
+        W = W - self.dt * (np.outer(beta, a) + self.sigma * W) * g
+        return clip_array(W, self.weight_limit)
+
+    def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
+        """``g = Gamma alpha0``, ``lambda = sigma Gamma``."""
+        return LinearEquivalent(gamma * alpha0, self.sigma * gamma)
+
+
+LAW = SigmaModification

@@ -24,6 +24,11 @@ from gtm_adaptive.fcc.laws.base import Parameter
 #: Registered laws: name -> module. The first is the default (today's MRAC).
 LAWS: dict[str, str] = {
     "mrac": "gtm_adaptive.fcc.laws.mrac",
+    "sigma": "gtm_adaptive.fcc.laws.sigma",
+    "emod": "gtm_adaptive.fcc.laws.emod",
+    "projection": "gtm_adaptive.fcc.laws.projection",
+    "ocm": "gtm_adaptive.fcc.laws.ocm",
+    "l1": "gtm_adaptive.fcc.laws.l1",
 }
 DEFAULT_LAW = "mrac"
 

@@ -86,7 +86,7 @@ def scenario_margins(scenario, gamma_alpha0: float, *, damaged: bool = False,
     ``adaptation.basis_scale**2``, the bias neuron's share, for laws whose leakage depends on
     it)."""
     from gtm_adaptive.assembly import damaged_model, fcc_parameters, nominal_model
-    from gtm_adaptive.fcc.laws import law_module
+    from gtm_adaptive.fcc.laws import law_module, law_names
     from gtm_adaptive.fcc.loop import LoopConstants
 
     nominal = nominal_model(scenario)
@@ -96,8 +96,15 @@ def scenario_margins(scenario, gamma_alpha0: float, *, damaged: bool = False,
     params = fcc_parameters(scenario)
     loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
     a0 = float(alpha0) if alpha0 is not None else params.basis_scale ** 2
-    law = law_module(params.law).LAW(7, loops, [0.0] * 3, params.dt, params.weight_limit,
-                                     dict(params.law_settings))
+    module = law_module(params.law)
+    if not hasattr(module, "LAW"):
+        raise UserError(
+            f"adaptation.law = {params.law!r}: the three-axis margins take a law of the MRAC "
+            "family as its linear equivalent (eq 27 with a leakage); this law is an FCC of "
+            "another structure (allowed: " + ", ".join(
+                n for n in law_names() if hasattr(law_module(n), "LAW")) + ")")
+    law = module.LAW(7, loops, [0.0] * 3, params.dt, params.weight_limit,
+                     dict(params.law_settings))
     leakage = [law.linear_equivalent(j, gamma_alpha0 / a0, a0).leakage for j in range(3)]
     return mimo_margins(plant, nominal, gamma_alpha0=gamma_alpha0, leakage=leakage,
                         **loops.keywords(), **extra)

@@ -11,7 +11,8 @@ Like sigma-modification it bounds the weights under a persistent error that they
 with the error, so that a constant uncertainty is still cancelled without a residual error.
 
 Integration: forward Euler, ``W(k+1) = W(k) (1 - dt Gamma mu |a(k)|) - dt Gamma beta a(k)``,
-then the optional hard clip of ``adaptation.weight_limit``.
+then the optional hard clip of ``adaptation.weight_limit``. The discrete leakage is stable while
+``dt Gamma mu |a| < 2``; a larger error at a high gain makes the weights oscillate and grow.
 
 Linear equivalent (BLSA). Over a window, ``d(u_ad)/dt = beta' W_dot = -Gamma alpha0 b' P e -
 Gamma mu |b' P e| u_ad``. The leakage multiplies ``u_ad`` by the error's magnitude, so the law

@@ -110,6 +110,15 @@ def make_controller(params, model, delta_max) -> L1Controller:
     return L1Controller(params, model, delta_max)
 
 
+def analysis(loops, axis: int, settings=None) -> L1Analysis:
+    """The analysis of ``L0`` on ``axis`` without an FCC (for a scenario's target check)."""
+    from types import SimpleNamespace
+
+    owner = SimpleNamespace(name=NAME, loops=loops,
+                            settings=resolve_settings(NAME, PARAMETERS, settings))
+    return L1Analysis(owner, axis)
+
+
 class L1Controller:
     """Reference model, PI, the L1 adaptive element and dynamic inversion (module docstring).
 

@@ -20,10 +20,13 @@ tangent, so in continuous time ``|W_j| <= W_max`` for ever (from any start insid
 stays continuous in ``W`` (unlike the hard clip of ``adaptation.weight_limit``, which is
 applied after it as for MRAC).
 
-Integration: forward Euler, ``W(k+1) = W(k) + dt Gamma Proj(W(k), -beta a(k))``. A tangent Euler
-step leaves the sphere outward by ``O(dt^2)``; beyond ``|W| = W_max`` (``f > 1``) the projection
-turns the radial part of an outward update inward, so the discrete weights stay within
-``W_max`` up to that second-order excursion.
+Integration: forward Euler, ``W(k+1) = W(k) + dt Gamma Proj(W(k), -beta a(k))``, and a step
+that leaves the set ``f <= 1`` is scaled back onto ``|W_j| = W_max``. In continuous time the
+set is invariant; an Euler step is not: a tangent step leaves the sphere by ``O(dt^2)``, and once
+``dt Gamma |beta a|`` is comparable to ``W_max`` (high gains) the steps overshoot the band
+altogether (with ``f > 1`` the projected update even points inward by more than it should, and
+the discrete weights would oscillate outward). The scaling back is the discrete counterpart of
+the invariance: ``|W_j| <= W_max`` holds at every step, exactly.
 
 Linear equivalent (BLSA). Inside the bound the law is MRAC, and its linear equivalent is eq 27
 (``g = Gamma alpha0``, no leakage): the margins and the gain for a target are MRAC's closed forms.
@@ -38,6 +41,7 @@ equation", *IEEE Transactions on Automatic Control* 37(6), 1992; E. Lavretsky an
 from __future__ import annotations
 
 import math
+from math import sqrt
 
 import numpy as np
 
@@ -81,29 +85,35 @@ class Projection(AdaptiveLaw):
         # f(W) = (1 + eps) / (eps W_max^2) |W|^2 - 1 / eps
         self._f_a = (1.0 + self.epsilon) / (self.epsilon * b2)
         self._f_b = 1.0 / self.epsilon
+        self._b2 = b2
 
     def fused_update(self, w, beta, e, z, gamma):
-        """One Euler step of the projected update on plain floats, then the clip."""
-        mdt, fa, fb = -self.dt, self._f_a, self._f_b
+        """One Euler step of the projected update on plain floats, kept inside the bound, then
+        the clip."""
+        mdt, fa, fb, b2, bound = -self.dt, self._f_a, self._f_b, self._b2, self.bound
         out = []
         for col, p12, zj, p22, ej, g in zip(columns(w), self.p12_t, z, self.p22_t, e, gamma):
             a = p12 * zj + p22 * ej
+            ka = a * (g * mdt)                            # dt Gamma y = beta ka
             # y = -beta a; the step is dt Gamma Proj(W, y)
             n2 = 0.0
-            wy = 0.0
+            wb = 0.0
             for x, b in zip(col, beta):
                 n2 += x * x
-                wy += x * b
-            wy = -a * wy                                  # W' y
+                wb += x * b
             f = fa * n2 - fb
-            if f > 0.0 and wy > 0.0:
-                r = f * wy / n2                           # y - r W
-                k = g * -mdt
-                ka = a * (g * mdt)
-                out.append(tuple(x + (b * ka - (r * k) * x) for x, b in zip(col, beta)))
+            if f > 0.0 and -a * wb > 0.0:                 # outward, in the band: W' y > 0
+                rk = (f * (-a * wb) / n2) * (g * -mdt)    # dt Gamma f (W' y / |W|^2)
+                new = tuple(x + (b * ka - rk * x) for x, b in zip(col, beta))
             else:
-                ka = a * (g * mdt)
-                out.append(tuple(x + b * ka for x, b in zip(col, beta)))
+                new = tuple(x + b * ka for x, b in zip(col, beta))
+            m2 = 0.0
+            for x in new:
+                m2 += x * x
+            if m2 > b2:                                   # a step that left {f <= 1}
+                r = bound / sqrt(m2)
+                new = tuple(x * r for x in new)
+            out.append(new)
         return clipped(out, self.weight_limit)
 
     def reference_update(self, W, beta, z, e, gamma):
@@ -120,7 +130,9 @@ class Projection(AdaptiveLaw):
             grad = 2.0 * (1.0 + self.epsilon) * wj / (self.epsilon * b2)
             if f > 0.0 and y @ grad > 0.0:
                 y = y - f * grad * (grad @ y) / (grad @ grad)
-            new[:, j] = wj + self.dt * gamma[j] * y
+            wj = wj + self.dt * gamma[j] * y
+            n = np.linalg.norm(wj)
+            new[:, j] = wj * (self.bound / n) if n > self.bound else wj
         return clip_array(new, self.weight_limit)
 
     def analysis(self, axis: int) -> MRACAnalysis:

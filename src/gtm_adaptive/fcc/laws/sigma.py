@@ -12,7 +12,8 @@ weights drift without bound, while here ``W`` stays within ``|beta| |a| / sigma`
 
 Integration: forward Euler over the step as for MRAC,
 ``W(k+1) = W(k) (1 - dt Gamma sigma) - dt Gamma beta a(k)``, then the optional hard clip of
-``adaptation.weight_limit``.
+``adaptation.weight_limit``. The discrete leakage is stable for ``dt Gamma sigma < 2`` (0.83 at
+the default sigma, ``Gamma = 10^5`` and 120 Hz); beyond it the weights oscillate and grow.
 
 Linear equivalent (BLSA). Over a window with ``beta`` slowly varying and ``beta' beta ~ alpha0``,
 ``d(u_ad)/dt = beta' W_dot = -Gamma alpha0 b' P e - Gamma sigma u_ad``, i.e. eq 27 with the

@@ -86,7 +86,7 @@ def test_a_registered_case_is_accepted_and_a_new_default_followed(monkeypatch):
 
 
 def test_the_law_is_one_of_the_registered_laws():
-    refused('[adaptation]\nmode = "fixed"\nlaw = "l1"\n', "adaptation.law", '"l1" is not allowed',
+    refused('[adaptation]\nmode = "fixed"\nlaw = "l2"\n', "adaptation.law", '"l2" is not allowed',
             'one of "mrac"')
     refused(FIXED, "adaptation.law", "override --set adaptation.law=mrca", 'did you mean "mrac"',
             overrides=["adaptation.law=mrca"])
@@ -113,7 +113,7 @@ def test_a_registered_law_is_selectable_and_its_keys_default(ocm):
     assert settings.nu == 0.5
     assert settings.omega_c_rad_s == pytest.approx(math.radians(30.0))  # the radian twin
     with pytest.raises(KeyError, match="ocm"):
-        sc.adaptation.law_settings("l1")
+        sc.adaptation.law_settings("l2")
 
 
 def test_a_laws_keys_are_set_from_the_command_line(ocm):
@@ -133,7 +133,8 @@ def test_a_laws_keys_are_set_from_the_command_line(ocm):
                                      "allowed keys in [adaptation.ocm]: nu, omega_c_deg_s",
                                      'did you mean "nu"')),
     ("adaptation.ocm = 1\n", ("adaptation.ocm", "must be a table")),
-    ("[adaptation.l1]\nx = 1\n", ("adaptation.l1", "unknown key", "the tables of mrac, ocm")),
+    ("[adaptation.l2]\nx = 1\n", ("adaptation.l2", "unknown key",
+                                   "the tables of mrac, sigma, emod, projection, ocm, l1")),
 ])
 def test_a_laws_keys_are_checked(ocm, text, fragments):
     refused(FIXED + text, "bad.toml", *fragments)

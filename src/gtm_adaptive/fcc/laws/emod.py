@@ -57,7 +57,7 @@ TITLE = "e-modification (Narendra and Annaswamy)"
 PARAMETERS = (
     Parameter("mu", 1.0, "Leakage mu of dW/dt = -Gamma (beta e'Pb + mu |e'Pb| W) "
               "(Narendra and Annaswamy); its BLSA leakage pole is mu Gamma times the window "
-              "mean of |e'Pb|.", "", 0.0, None),
+              "mean of |e'Pb|.", "", 0.0, 100.0),
 )
 
 

@@ -90,15 +90,15 @@ PARAMETERS = (
     Parameter("omega_c_rad_s", 20.0, "Bandwidth omega_c of the filter C(s) = omega_c / (s + "
               "omega_c) of u_ad: the fixed value (adaptation.mode = fixed) or the first tuner "
               "window's (tuned; the tuner then sets it, between tuner.gamma_min and "
-              "tuner.gamma_max).", "rad/s", 0.0, None, lo_open=True),
+              "tuner.gamma_max).", "rad/s", 0.0, 1.0e4, lo_open=True),
     Parameter("sample_time_s", 0.0, "Period T_s of the piecewise-constant adaptation law "
               "sigma_hat = -Phi(T_s)^-1 e^(A_s T_s) x_tilde, rounded to whole FCC steps; 0: every "
               "FCC step.", "s", 0.0, 1.0),
     Parameter("predictor_pole_rad_s", 10.0, "a_s of the state predictor's error dynamics "
-              "A_s = -a_s.", "rad/s", 0.0, None, lo_open=True),
+              "A_s = -a_s.", "rad/s", 0.0, 1.0e4, lo_open=True),
     Parameter("target_tdm_s", 0.0, "Time-delay margin of the loop L0(s) that the metrics tuner "
               "holds with omega_c; 0: the time-delay margin of eq 30's G* at "
-              "tuner.target_pm_deg (0.167 s at 45 deg).", "s", 0.0, None),
+              "tuner.target_pm_deg (0.167 s at 45 deg).", "s", 0.0, 10.0),
 )
 
 AXIS_INDEX = {"p": 0, "q": 1, "r": 2}

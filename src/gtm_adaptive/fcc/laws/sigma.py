@@ -57,7 +57,7 @@ NAME = "sigma"
 TITLE = "sigma-modification (Ioannou and Kokotovic)"
 PARAMETERS = (
     Parameter("sigma", 1.0e-3, "Leakage sigma of dW/dt = -Gamma (beta e'Pb + sigma W) "
-              "(Ioannou); its BLSA leakage pole is sigma Gamma.", "", 0.0, None),
+              "(Ioannou); its BLSA leakage pole is sigma Gamma.", "", 0.0, 10.0),
 )
 
 

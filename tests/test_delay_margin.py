@@ -170,10 +170,10 @@ def test_a_group_interrupt_ends_the_search_with_one_message(tmp_path):
 
     proc = subprocess.Popen(
         [sys.executable, "-m", "gtm_adaptive", "delay-margin", str(ADJUSTED), "--no-keep",
-         "--quiet", "--workers", "2"],
+         "--quiet", "--workers", "2", "--set", "duration_s=300", "--resolution-s", "0.001"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
         cwd=tmp_path)
-    time.sleep(3.0)  # loading, then the first round of probes
+    time.sleep(3.0)  # loading, then the first round of 5-minute flights (some 10 s each)
     os.killpg(proc.pid, signal.SIGINT)
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, (out, err)

@@ -220,7 +220,7 @@ def test_mrac_drifts_under_a_persistent_error_and_every_modification_bounds_it()
             ("projection", {"bound": 0.05, "epsilon": 0.1}, lambda bn: np.full(3, 0.05))):
         norms, law, bn = drift(name, settings, n)
         if bound is None:  # OCM: u_ad settles where a = nu c u_ad, so |W| = |u_ad| / |beta|
-            bound = lambda bn: np.abs(a / (1.0 * np.array(law.c))) / bn  # noqa: E731
+            bound = lambda bn, law=law: np.abs(a / (1.0 * np.array(law.c))) / bn
         assert np.all(norms[-1] < mrac[-1]), name
         assert np.all(norms.max(axis=0) <= bound(bn) * (1 + 1e-6)), name
         if name != "emod":   # e-modification's leakage acts at the rate of the error: slower

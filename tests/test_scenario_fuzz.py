@@ -255,7 +255,8 @@ def test_bad_files_through_the_command_line(tmp_path):
     for name, text in cases.items():
         (tmp_path / name).write_text(text)
         run = subprocess.run([str(cli), "fly", str(tmp_path / name), "--no-log", "--quiet"],
-                             capture_output=True, text=True, cwd=tmp_path, timeout=120)
+                             capture_output=True, text=True, cwd=tmp_path, timeout=120,
+                             check=False)
         assert run.returncode == 2, run.stderr
         assert run.stderr.count("\n") == 1 and run.stderr.startswith("gtm-adaptive fly: error: ")
         assert name in run.stderr and "Traceback" not in run.stderr

@@ -82,7 +82,7 @@ def main(argv=None) -> int:
     for r in rows:
         gain = "fixed" if r["mode"] == "fixed" else "metrics-driven 45 deg"
         rms = " / ".join(f"{r['rms_error_dps'][a]:.3f}" for a in "pqr")
-        lo, hi = r["bracket_s"]
+        hi = r["bracket_s"][1]
         pm = "" if r["pm_est_deg"] is None else f"{r['pm_est_deg'][0]:.2f}-{r['pm_est_deg'][1]:.2f}"
         print(f"| {r['law']} | {gain} | {r['gain_median']:.4g} | {r['tolerated_delay_s']:.3f} "
               f"(first unstable {hi if hi is None else f'{hi:.3f}'}) | "

@@ -82,11 +82,11 @@ def _law_sections(table) -> list[str]:
     out = [
         "### `[adaptation.<law>]`",
         "",
-        "Each adaptive law registered in `gtm_adaptive.fcc.laws` declares its own keys, which form "
-        "its table `[adaptation.<law>]` (`--set adaptation.<law>.<key>=value`). The keys of "
-        "every registered law are accepted and take their defaults whichever law "
-        "`adaptation.law` selects, so that a campaign can sweep them; the flight reads the "
-        "selected law's.",
+        ("Each adaptive law registered in `gtm_adaptive.fcc.laws` declares its own keys, which "
+         "form its table `[adaptation.<law>]` (`--set adaptation.<law>.<key>=value`). The keys "
+         "of every registered law are accepted and take their defaults whichever law "
+         "`adaptation.law` selects, so that a campaign can sweep them; the flight reads the "
+         "selected law's."),
     ]
     for sub in subs:
         law = sub.name.rsplit(".", 1)[-1]

@@ -213,9 +213,7 @@ class Key:
         """Whether a number lies in the key's range."""
         if self.lo is not None and (v <= self.lo if self.lo_open else v < self.lo):
             return False
-        if self.hi is not None and (v >= self.hi if self.hi_open else v > self.hi):
-            return False
-        return True
+        return not (self.hi is not None and (v >= self.hi if self.hi_open else v > self.hi))
 
 
 #: Longest ``name``: it becomes part of file names (``<name>-<date>-<time>.mcap``), and file

@@ -473,22 +473,27 @@ def _check_gamma_bounds(sc, ctx) -> None:
 
 
 def _check_reachable(sc, ctx) -> None:
-    """Each tuned axis' target margin must be reachable with its PI gains (BLSA, eqs 30-32)."""
+    """Each tuned axis' target must be reachable by the scenario's adaptive law with the axis'
+    PI gains (the law's own BLSA analysis; for MRAC eqs 30-32)."""
     if sc.adaptation.mode != "tuned":
         return
-    from gtm_adaptive import blsa
+    from gtm_adaptive.fcc.laws import axis_analysis
+    from gtm_adaptive.fcc.loop import LoopConstants
 
     c = sc.controller
+    law = sc.adaptation.law
     target = sc.tuner.target_pm_deg
     for axis in sc.tuner.axes:
         j = AXES.index(axis)
         try:
-            p = np.asarray(blsa.lyapunov_p(c.kp[j], c.ki[j], c.lyapunov_q[j]), dtype=float)
-            blsa.solve_gamma_alpha0(target, c.kp[j], c.ki[j], float(p[0, 1]), float(p[1, 1]))
+            loops = LoopConstants.from_controller(c)
+            axis_analysis(law, loops, j, sc.adaptation.law_settings(law),
+                          1.0 / sc.rate_hz).check_target(target)
         except (UserError, ValueError, ArithmeticError, RuntimeError) as exc:
             raise ctx.error("tuner.target_pm_deg", f"{number_text(target)} deg cannot be "
-                            f"reached on axis {axis} (kp = {c.kp[j]:.6g}, ki = {c.ki[j]:.6g}): "
-                            f"{exc}; allowed: 1 <= tuner.target_pm_deg <= that limit") from None
+                            f"reached by the {law} law on axis {axis} (kp = {c.kp[j]:.6g}, "
+                            f"ki = {c.ki[j]:.6g}): {exc}; allowed: 1 <= tuner.target_pm_deg <= "
+                            "that limit") from None
 
 
 class _TunerDerived:
@@ -498,9 +503,10 @@ class _TunerDerived:
 
 
 TUNER = Table("tuner", "the metrics-driven gain tuner (used when adaptation.mode = \"tuned\").", (
-    _f("target_pm_deg", 45.0, "Phase margin of the ideal open loop (eq 30) that the tuner holds; "
-       "must be reachable with the axis' PI gains (about 65.5 deg with the default pitch "
-       "gains).", "deg", 1.0, 90.0, hi_open=True),
+    _f("target_pm_deg", 45.0, "Phase margin of the ideal open loop (eq 30, or the adaptive law's "
+       "own linear equivalent) that the tuner holds; must be reachable by the law with the "
+       "axis' PI gains (about 65.5 deg for MRAC with the default pitch gains).", "deg", 1.0,
+       90.0, hi_open=True),
     _f("window_s", 0.65, "Tuner window T (eq 26): alpha_0 is the mean of beta' beta over "
        "round(window_s rate_hz) steps; at least two steps.", "s", 0.0, 60.0, lo_open=True),
     Key("axes", "choices", ("q",), "Axes the BLSA analysis runs on (their gamma is tuned and, "

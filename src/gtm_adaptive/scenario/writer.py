@@ -125,7 +125,7 @@ def type_name(value: Any) -> str:
     return "date/time"
 
 
-def number_text(x: float | int) -> str:
+def number_text(x: float) -> str:
     """A number for messages and documentation: ``3600``, ``0.1``, ``1e+100``, ``inf``."""
     if isinstance(x, bool):
         return str(x).lower()

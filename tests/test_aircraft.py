@@ -1,9 +1,11 @@
-"""The JSBSim aircraft against the reference figures: mass, coefficients, the damage event.
+"""The JSBSim aircraft against the reference figures: mass, coefficients, the default damage.
 
 Coefficients are measured from the running model's aerodynamic forces and moments
 (:func:`gtm_adaptive.plant.aero_coefficients`): the aircraft is placed at each tabulated angle of
 attack by initial conditions (beta = 0, no rates, surfaces at zero) and ``run_ic`` evaluates the
-model once, without integrating.
+model once, without integrating. The alpha-beta tables and the six damage cases are checked in
+``test_aircraft_tables.py`` and ``test_aircraft_cases.py``; here the aircraft meets the figures'
+beta = 0 curves and flies the default case (the wing tip).
 """
 
 from __future__ import annotations
@@ -98,19 +100,22 @@ def test_damaged_coefficients_match_figures(fdm, i):
 
 @pytest.mark.parametrize("damaged", [False, True])
 def test_sideslip_derivatives(fdm, damaged):
+    """At small sideslip the rolling and yawing moments follow the tables' slope from beta = 0.
+
+    Nominal, it is the figures' Cl_beta and Cn_beta (the tables are odd in beta); damaged, the
+    slope of case 4's increments from beta = 0 to 2 deg, which is not their central difference
+    (the figures' dmg_dCl_beta, dmg_dCn_beta) since the increments are not odd in beta.
+    """
     i = ALPHAS.index(4)
     base = coefficients_at(fdm, 4.0, damaged=damaged)
     side = coefficients_at(fdm, 4.0, damaged=damaged, beta_deg=1.0)
     beta = math.radians(1.0)
-    extra = {"Cl": 0.01167, "Cn": 0.004141} if damaged else {"Cl": 0.0, "Cn": 0.0}
+    # Case 4 increments at alpha 4 deg, beta 0 and 2 deg (database grid).
+    extra = ({"Cl": (-0.01057941 + 0.01105315) / math.radians(2.0),
+              "Cn": (-0.00032073 + 0.00040748) / math.radians(2.0)} if damaged
+             else {"Cl": 0.0, "Cn": 0.0})
     assert close((side.Cl - base.Cl) / beta, FIG["Cl_beta"][i] + extra["Cl"])
     assert close((side.Cn - base.Cn) / beta, FIG["Cn_beta"][i] + extra["Cn"])
-
-
-def test_lift_curve_bends_over_beyond_the_data(fdm):
-    cl = [coefficients_at(fdm, a, damaged=False).CL for a in (12.0, 14.0, 16.0, 20.0)]
-    assert cl[1] - cl[0] < 0.5 * (0.9246 - 0.8469)  # flatter than the last tabulated slope
-    assert max(cl) < 1.0 and cl[3] < cl[1]
 
 
 def run_to(fdm, t_end: float) -> None:
@@ -154,24 +159,3 @@ def test_aircraft_rolls_left_within_one_second(damage_flight):
     assert abs(damage_flight["before"]["velocities/p-rad_sec"]) < 1e-3
     assert damage_flight["p"][-1] < -0.05
     assert np.all(damage_flight["p"][10:] < 0.0)
-
-
-@pytest.mark.parametrize("damaged", [False, True])
-def test_left_aileron_has_no_effect_after_damage(damaged):
-    fdm = load_fdm()
-    set_damage(fdm, trigger_time_s=-1.0 if damaged else None)
-    set_condition(fdm, CONDITION)
-    fdm.suspend_integration()
-    names = [f"forces/fb{a}-aero-lbs" for a in "xyz"] + [f"moments/{a}-aero-lbsft" for a in "lmn"]
-
-    def loads(offset_rad: float) -> np.ndarray:
-        fdm["fcs/left-aileron-test-offset-rad"] = offset_rad
-        fdm.run()
-        assert fdm["fcs/left-aileron-pos-rad"] == pytest.approx(offset_rad)
-        return np.array([fdm[n] for n in names])
-
-    down, up = loads(0.2), loads(-0.2)
-    if damaged:
-        np.testing.assert_allclose(down, up, rtol=1e-12, atol=1e-6)
-    else:  # the same deflections move the undamaged aircraft's rolling moment by a lot
-        assert abs(down[3] - up[3]) > 1.0e5

@@ -13,6 +13,10 @@ Arming properties (inputs of the aircraft):
     0..1, scaling every increment of the case (1: the full case).
 ``damage/trigger-time-s``
     Simulation time at which the damage happens (1e9: never).
+
+The aircraft also reports ``damage/state``: the state property of whichever case is armed
+(:data:`STATE`). Without a ``damage/case-cmd`` written, the aircraft arms case 4 (the wing tip),
+so that a trigger time alone flies the default case.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ CASE_CMD = "damage/case-cmd"
 SEVERITY_CMD = "damage/severity-cmd"
 TRIGGER_TIME = "damage/trigger-time-s"
 NEVER_S = 1.0e9
+STATE = "damage/state"
 
 
 @dataclass(frozen=True)
@@ -50,8 +55,16 @@ class DamageCase:
 #: The cases the aircraft carries, by name. The default is :data:`DEFAULT_CASE`.
 CASES: dict[str, DamageCase] = {
     c.name: c for c in (
+        DamageCase("rudder", 1, "rudder lost", "damage/rudder-loss"),
+        DamageCase("vertical_tail", 2, "vertical tail lost, with the rudder",
+                   "damage/vertical-tail-loss"),
+        DamageCase("left_outboard_flap", 3, "left outboard flap lost",
+                   "damage/left-outboard-flap-loss"),
         DamageCase("left_wingtip", 4, "25 % of the left wing (tip) lost, with its aileron",
                    "damage/left-wingtip-loss"),
+        DamageCase("left_elevator", 5, "left elevator lost", "damage/left-elevator-loss"),
+        DamageCase("left_stabilizer", 6, "left horizontal stabilizer lost, with its elevator",
+                   "damage/left-stabilizer-loss"),
     )
 }
 DEFAULT_CASE = "left_wingtip"

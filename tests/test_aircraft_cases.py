@@ -1,0 +1,171 @@
+"""The six damage cases inside the aircraft: arming, lost surfaces, split tail."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from gtm_adaptive.paths import aircraft_dir
+from gtm_adaptive.plant import FlightCondition, aero_coefficients, damage, load_fdm, set_condition
+
+DB = json.loads((aircraft_dir() / "gtm" / "data" / "gtm-aero-tables.json").read_text())
+CONDITION = FlightCondition(15000.0, 0.6)
+
+
+def mass_state(fdm) -> np.ndarray:
+    """Weight, CG (body axes: forward, right, down), Ixx, Iyy, Izz, Ixz, Iyz, Ixy (integrals)."""
+    i = {n: fdm[f"inertia/{n}-slugs_ft2"] for n in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")}
+    # JSBSim reports Ixy and Iyz as the integrals of x y dm and y z dm, Ixz negated.
+    return np.array([fdm["inertia/weight-lbs"], -fdm["inertia/cg-x-in"], fdm["inertia/cg-y-in"],
+                     -fdm["inertia/cg-z-in"], i["ixx"], i["iyy"], i["izz"], -i["ixz"], i["iyz"],
+                     i["ixy"]])
+
+
+def armed(case: damage.DamageCase | None, *, severity: float = 1.0, trigger_s=-1.0):
+    fdm = load_fdm()
+    damage.arm(fdm, damage.Damage(case, severity) if case is not None else None, trigger_s)
+    set_condition(fdm, CONDITION)
+    return fdm
+
+
+def test_the_registry_names_the_six_cases_in_the_release_order():
+    assert damage.case_names() == ("rudder", "vertical_tail", "left_outboard_flap",
+                                   "left_wingtip", "left_elevator", "left_stabilizer")
+    assert [damage.get_case(n).number for n in damage.case_names()] == [1, 2, 3, 4, 5, 6]
+    assert damage.get_case("left_wingtip").state_property == "damage/left-wingtip-loss"
+
+
+@pytest.mark.parametrize("name", damage.case_names())
+def test_each_case_reports_itself_and_only_itself(name):
+    case = damage.get_case(name)
+    fdm = armed(case, severity=0.7, trigger_s=0.05)
+    states = [c.state_property for c in damage.CASES.values()]
+    assert all(fdm[s] == 0.0 for s in states) and fdm[damage.STATE] == 0.0  # before
+    while fdm.get_sim_time() < 0.1:
+        fdm.run()
+    assert fdm[case.state_property] == pytest.approx(0.7)
+    assert fdm[damage.STATE] == pytest.approx(0.7)
+    assert all(fdm[s] == 0.0 for s in states if s != case.state_property)
+
+
+def test_without_a_case_command_the_trigger_arms_the_wing_tip():
+    fdm = load_fdm()
+    fdm[damage.TRIGGER_TIME] = -1.0
+    set_condition(fdm, CONDITION)
+    assert fdm["damage/left-wingtip-loss"] == 1.0
+    none = armed(None)
+    assert none[damage.STATE] == 0.0
+
+
+def test_nominal_aircraft_is_symmetric():
+    fdm = armed(None)
+    s = mass_state(fdm)
+    assert s[0] == pytest.approx(218500.0, abs=1e-3)
+    assert abs(s[2]) < 1e-6  # CG on the centre line
+    assert abs(s[8]) < 1e-3 and abs(s[9]) < 1e-3  # no Iyz, Ixy
+
+
+# --- lost surfaces ----------------------------------------------------------------------------
+
+SURFACES = {  # test offsets added after the actuators of the surfaces a case can lose
+    "rudder": "fcs/rudder-test-offset-rad",
+    "left aileron": "fcs/left-aileron-test-offset-rad",
+    "left elevator": "fcs/left-elevator-test-offset-rad",
+    "left stabilizer": "fcs/left-stabilizer-test-offset-rad",
+}
+LOST = [("rudder", "rudder"), ("vertical_tail", "rudder"), ("left_wingtip", "left aileron"),
+        ("left_elevator", "left elevator"), ("left_stabilizer", "left elevator"),
+        ("left_stabilizer", "left stabilizer")]
+LOADS = [f"forces/fb{a}-aero-lbs" for a in "xyz"] + [f"moments/{a}-aero-lbsft" for a in "lmn"]
+
+
+def test_every_lost_surface_of_the_release_is_covered():
+    lost = {c["case"]: set(c["surfaces_lost"]) for c in DB["damage_cases"]}
+    covered = {}
+    for name, surface in LOST:
+        covered.setdefault(damage.get_case(name).number, set()).add(surface)
+    # The clean aircraft has no flaps deployed: case 3's lost flap has nothing to deflect.
+    assert lost.pop(3) == {"left outboard flap"}
+    assert covered == lost
+
+
+@pytest.mark.parametrize("damaged", [False, True], ids=["before", "after"])
+@pytest.mark.parametrize(("name", "surface"), LOST, ids=[f"{n}-{s}" for n, s in LOST])
+def test_lost_surface_acts_until_the_damage_and_not_after(name, surface, damaged):
+    fdm = armed(damage.get_case(name), trigger_s=-1.0 if damaged else None)
+    fdm.suspend_integration()
+
+    def loads(offset_rad: float) -> np.ndarray:
+        fdm[SURFACES[surface]] = offset_rad
+        fdm.run()
+        return np.array([fdm[n] for n in LOADS])
+
+    down, up = loads(0.1), loads(-0.1)
+    if damaged:
+        np.testing.assert_allclose(down, up, rtol=1e-12, atol=1e-6)
+    else:  # 11 deg of the surface moves the loads by thousands of lbf or lbf ft
+        assert np.max(np.abs(down - up)) > 1.0e3
+
+
+def _deflect(fdm, elevator_rad: float = 0.0, left_offset_rad: float = 0.0):
+    """Elevator command through the actuators (trim mode passes it through) and a left offset."""
+    fdm["fcs/elevator-cmd-norm"] = elevator_rad / fdm["fcs/elevator-cmd-max-rad"]
+    fdm["fcs/left-elevator-test-offset-rad"] = left_offset_rad
+    fdm.set_trim_status(True)
+    fdm.run()
+    fdm.set_trim_status(False)
+    return aero_coefficients(fdm)
+
+
+def test_split_elevator_each_half_half_the_pitch_and_its_own_roll():
+    fdm = armed(None)
+    fdm.suspend_integration()
+    d = math.radians(5.0)
+    zero = _deflect(fdm)
+    both = _deflect(fdm, elevator_rad=d)
+    left = _deflect(fdm, left_offset_rad=d)
+    cm_elev = -0.0322  # per deg at alpha 4 deg, the whole elevator (figures)
+    assert fdm["aero/alpha-deg"] == pytest.approx(4.0, abs=1e-9)
+    assert both.Cm - zero.Cm == pytest.approx(cm_elev * 5.0, rel=1e-6)
+    assert left.Cm - zero.Cm == pytest.approx(0.5 * (both.Cm - zero.Cm), rel=1e-9)
+    assert abs(both.Cl - zero.Cl) < 1e-12  # the two halves' rolls cancel
+    arm_ft = fdm["aero/elevator-half-arm-ft"]
+    assert left.Cl - zero.Cl == pytest.approx(0.5 * (both.CL - zero.CL) * arm_ft / 124.5,
+                                              rel=1e-6)
+    assert left.Cl - zero.Cl > 0  # the left half's lift rolls right
+    assert fdm["fcs/elevator-pos-rad"] == pytest.approx(0.5 * d)
+
+
+def test_without_its_left_half_the_elevator_pitches_half_and_rolls():
+    intact = armed(None)
+    lost = armed(damage.get_case("left_elevator"))
+    for fdm in (intact, lost):
+        fdm.suspend_integration()
+    d = math.radians(5.0)
+    di = (_deflect(intact, elevator_rad=d), _deflect(intact))
+    dl = (_deflect(lost, elevator_rad=d), _deflect(lost))
+    pitch_i, pitch_l = di[0].Cm - di[1].Cm, dl[0].Cm - dl[1].Cm
+    assert pitch_l == pytest.approx(0.5 * pitch_i, rel=0.01)
+    assert dl[0].Cl - dl[1].Cl < -1e-3  # trailing edge down on the right: rolls left
+
+
+def test_without_its_left_half_the_stabilizer_pitches_half_and_rolls():
+    def stab_effect(fdm):
+        fdm.suspend_integration()
+        out = []
+        for cmd in (0.2, 0.0):
+            fdm["fcs/pitch-trim-cmd-norm"] = cmd
+            fdm.set_trim_status(True)
+            fdm.run()
+            fdm.set_trim_status(False)
+            out.append(aero_coefficients(fdm))
+        return out[0].Cm - out[1].Cm, out[0].Cl - out[1].Cl
+
+    pitch_i, roll_i = stab_effect(armed(None))
+    pitch_l, roll_l = stab_effect(armed(damage.get_case("left_stabilizer")))
+    assert pitch_i < -0.05 and abs(roll_i) < 1e-12
+    assert pitch_l == pytest.approx(0.5 * pitch_i, rel=0.01)
+    assert roll_l < -1e-3

@@ -1,9 +1,15 @@
-"""The six damage cases inside the aircraft: arming, lost surfaces, split tail."""
+"""The six damage cases inside the aircraft: arming, mass properties, lost surfaces, split tail.
+
+Mass figures are the release's full-scale increments (``full_scale`` in
+``aircraft/gtm/data/gtm-aero-tables.json``): weight, CG shift in body axes (forward, right,
+down) and the change of the inertia about the CG, products as integrals over body axes.
+"""
 
 from __future__ import annotations
 
 import json
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -13,6 +19,10 @@ from gtm_adaptive.plant import FlightCondition, aero_coefficients, damage, load_
 
 DB = json.loads((aircraft_dir() / "gtm" / "data" / "gtm-aero-tables.json").read_text())
 CONDITION = FlightCondition(15000.0, 0.6)
+#: The release's last digits at full scale (the T2's 0.001 in and 1e-5 slug ft2 scaled by
+#: 1/0.055 and 0.6295/0.055^5): the floor of the 1 % tolerance for entries near zero.
+CG_FLOOR_IN = 0.001 / 0.055
+INERTIA_FLOOR = 1e-5 * 0.6295 / 0.055 ** 5
 
 
 def mass_state(fdm) -> np.ndarray:
@@ -22,6 +32,16 @@ def mass_state(fdm) -> np.ndarray:
     return np.array([fdm["inertia/weight-lbs"], -fdm["inertia/cg-x-in"], fdm["inertia/cg-y-in"],
                      -fdm["inertia/cg-z-in"], i["ixx"], i["iyy"], i["izz"], -i["ixz"], i["iyz"],
                      i["ixy"]])
+
+
+def figures(case: int) -> np.ndarray:
+    f = next(c for c in DB["damage_cases"] if c["case"] == case)["full_scale"]
+    return np.array([f["dweight_lb"], *f["dcg_in"], *f["dinertia_slugft2_Ixx_Iyy_Izz_Ixz_Iyz_Ixy"]])
+
+
+def tolerance(expected: np.ndarray) -> np.ndarray:
+    floor = np.array([0.0] + [CG_FLOOR_IN] * 3 + [INERTIA_FLOOR] * 6)
+    return np.maximum(0.01 * np.abs(expected), floor)
 
 
 def armed(case: damage.DamageCase | None, *, severity: float = 1.0, trigger_s=-1.0):
@@ -66,6 +86,28 @@ def test_nominal_aircraft_is_symmetric():
     assert s[0] == pytest.approx(218500.0, abs=1e-3)
     assert abs(s[2]) < 1e-6  # CG on the centre line
     assert abs(s[8]) < 1e-3 and abs(s[9]) < 1e-3  # no Iyz, Ixy
+
+
+@pytest.mark.parametrize("name", damage.case_names())
+def test_mass_cg_and_inertia_change_as_published(name):
+    case = damage.get_case(name)
+    fdm = armed(case, trigger_s=None)
+    before = mass_state(fdm)
+    damage.arm(fdm, damage.Damage(case), trigger_time_s=-1.0)
+    fdm.run_ic()
+    got = mass_state(fdm) - before
+    expected = figures(case.number)
+    assert np.all(np.abs(got - expected) <= tolerance(expected)), np.c_[got, expected]
+
+
+def test_half_severity_gives_about_half_the_mass_change():
+    case = damage.get_case("vertical_tail")
+    base = mass_state(armed(None))
+    half = mass_state(armed(case, severity=0.5)) - base
+    expected = 0.5 * figures(case.number)
+    assert half[0] == pytest.approx(expected[0], rel=1e-9)
+    big = np.abs(expected) > 100 * tolerance(expected)
+    np.testing.assert_allclose(half[big], expected[big], rtol=0.03)
 
 
 # --- lost surfaces ----------------------------------------------------------------------------
@@ -169,3 +211,16 @@ def test_without_its_left_half_the_stabilizer_pitches_half_and_rolls():
     assert pitch_i < -0.05 and abs(roll_i) < 1e-12
     assert pitch_l == pytest.approx(0.5 * pitch_i, rel=0.01)
     assert roll_l < -1e-3
+
+
+def test_the_generated_mass_model_is_the_tools_solution():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "gtm_mass_cases", aircraft_dir().parent / "tools" / "gtm_mass_cases.py")
+    tool = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = tool  # its dataclass looks its module up
+    spec.loader.exec_module(tool)
+    gtm, dmg = tool.render(tool.solve(DB))
+    assert gtm == tool.GTM_XML.read_text(), "run python tools/gtm_mass_cases.py"
+    assert dmg == tool.DAMAGE_XML.read_text(), "run python tools/gtm_mass_cases.py"

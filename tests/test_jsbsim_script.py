@@ -1,8 +1,13 @@
-"""The shipped damage-case script runs in plain JSBSim (the jsbsim package's runner)."""
+"""The shipped damage-case scripts run in plain JSBSim (the jsbsim package's runner).
+
+One script per case (``aircraft/gtm/scripts/damage_case_<name>.xml``): the aircraft trims at the
+design point, the case happens at 2 s with every control held, the flight ends at 20 s.
+"""
 
 from __future__ import annotations
 
 import csv
+import json
 import shutil
 import subprocess
 import sys
@@ -12,8 +17,10 @@ import numpy as np
 import pytest
 
 from gtm_adaptive.paths import aircraft_dir, jsbsim_root
+from gtm_adaptive.plant import damage
 
-SCRIPT = aircraft_dir() / "gtm" / "scripts" / "damage_case.xml"
+SCRIPTS = aircraft_dir() / "gtm" / "scripts"
+DB = json.loads((aircraft_dir() / "gtm" / "data" / "gtm-aero-tables.json").read_text())
 
 
 def runner() -> list[str]:
@@ -22,40 +29,86 @@ def runner() -> list[str]:
     return [exe] if exe else [sys.executable, "-m", "jsbsim.script"]
 
 
-@pytest.fixture(scope="module")
-def flight(tmp_path_factory):
-    out = tmp_path_factory.mktemp("jsbsim_script")
+def fly(name: str, out: Path) -> tuple[str, dict[str, np.ndarray]]:
+    script = SCRIPTS / f"damage_case_{name}.xml"
     proc = subprocess.run(
-        [*runner(), f"--root={jsbsim_root()}", f"--script={SCRIPT}", f"--outputpath={out}",
+        [*runner(), f"--root={jsbsim_root()}", f"--script={script}", f"--outputpath={out}",
          "--nohighlight"],
         check=False, cwd=out, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
-    with open(out / "damage_case.csv", newline="") as f:
+    with open(out / f"damage_case_{name}.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     columns = {k.strip().removeprefix("/fdm/jsbsim/"): np.array([float(r[k]) for r in rows])
                for k in rows[0]}
     return proc.stdout, columns
 
 
-def test_script_trims_and_loses_the_tip_at_2_s(flight):
-    stdout, c = flight
+@pytest.fixture(scope="module")
+def flights(tmp_path_factory):
+    out = tmp_path_factory.mktemp("jsbsim_scripts")
+    return {name: fly(name, out) for name in damage.case_names()}
+
+
+def test_there_is_one_script_per_case():
+    assert sorted(p.stem for p in SCRIPTS.glob("damage_case_*.xml")) == sorted(
+        f"damage_case_{n}" for n in damage.case_names())
+
+
+@pytest.mark.parametrize("name", damage.case_names())
+def test_script_trims_and_damages_at_2_s(flights, name):
+    stdout, c = flights[name]
+    case = damage.get_case(name)
     assert "Trim successful" in stdout
-    t, loss = c["Time"], c["damage/left-wingtip-loss"]
-    assert t[-1] == pytest.approx(8.0, abs=0.05)
-    assert np.all(loss[t < 1.99] == 0.0) and np.all(loss[t > 2.01] == 1.0)
+    t, state = c["Time"], c[case.state_property]
+    assert t[-1] == pytest.approx(20.0, abs=0.05)
+    assert np.all(state[t < 1.99] == 0.0) and np.all(state[t > 2.01] == 1.0)
+    assert np.all(c["damage/state"] == state)
     weight = c["inertia/weight-lbs"]
-    assert weight[t < 1.99][-1] - weight[t > 2.01][0] == pytest.approx(3065.0, rel=0.01)
-    assert c["inertia/cg-y-in"][t > 2.01][0] == pytest.approx(11.4, rel=0.05)
-
-
-def test_script_rolls_off_to_the_left(flight):
-    _, c = flight
-    t, p, phi = c["Time"], c["velocities/p-rad_sec"], c["attitude/phi-rad"]
-    assert np.all(np.abs(p[t < 1.99]) < 1e-3)  # trimmed and steady before the loss
-    after = (t > 2.1) & (t <= 3.0)
-    assert np.all(p[after] < 0.0)
-    assert p[np.argmin(np.abs(t - 3.0))] < -0.05
-    assert phi[np.argmin(np.abs(t - 3.0))] < np.radians(-2.0)
+    dw = next(x for x in DB["damage_cases"] if x["case"] == case.number)["full_scale"]
+    assert weight[t > 2.01][0] - weight[t < 1.99][-1] == pytest.approx(dw["dweight_lb"],
+                                                                      rel=0.01)
+    p, q = c["velocities/p-rad_sec"], c["velocities/q-rad_sec"]
+    assert np.all(np.abs(p[t < 1.99]) < 1e-3) and np.all(np.abs(q[t < 1.99]) < 1e-3)
     # Controls held: the surfaces stay at their trim positions.
-    assert np.ptp(c["fcs/elevator-pos-rad"][t > 0.1]) < 1e-9
-    assert np.ptp(c["fcs/right-aileron-pos-rad"][t > 0.1]) < 1e-9
+    for surface in ("elevator", "right-aileron", "rudder", "stabilizer"):
+        assert np.ptp(c[f"fcs/{surface}-pos-rad"][t > 0.1]) < 1e-9
+
+
+def at(c: dict[str, np.ndarray], key: str, t_s: float) -> float:
+    return float(np.degrees(c[key][np.argmin(np.abs(c["Time"] - t_s))]))
+
+
+def test_rudder_loss_only_pitches_the_nose_down(flights):
+    _, c = flights["rudder"]
+    after = c["Time"] > 2.1
+    assert np.max(np.abs(np.degrees(c["velocities/p-rad_sec"][after]))) < 0.01
+    assert np.max(np.degrees(c["velocities/q-rad_sec"][after])) < 0.0
+    assert at(c, "attitude/theta-rad", 20.0) < at(c, "attitude/theta-rad", 1.9) - 3.0
+
+
+def test_vertical_tail_loss_diverges_in_yaw(flights):
+    _, c = flights["vertical_tail"]
+    beta = np.abs([at(c, "aero/beta-rad", t) for t in (8.0, 12.0, 16.0)])
+    assert beta[0] < 0.1 and beta[1] > 5 * beta[0] and beta[2] > 10.0
+
+
+@pytest.mark.parametrize("name", ["left_outboard_flap", "left_wingtip"])
+def test_wing_damage_rolls_off_to_the_left(flights, name):
+    _, c = flights[name]
+    t, p = c["Time"], np.degrees(c["velocities/p-rad_sec"])
+    assert np.all(p[(t > 2.1) & (t <= 4.0)] < 0.0)
+    assert at(c, "velocities/p-rad_sec", 3.0) < -10.0
+    assert at(c, "attitude/phi-rad", 4.0) < -20.0
+
+
+def test_left_elevator_loss_pitches_down_and_rolls_left(flights):
+    _, c = flights["left_elevator"]
+    assert at(c, "velocities/q-rad_sec", 3.0) < -1.0
+    assert -60.0 < at(c, "attitude/phi-rad", 20.0) < -20.0
+
+
+def test_left_stabilizer_loss_pitches_down_hard(flights):
+    _, c = flights["left_stabilizer"]
+    assert at(c, "velocities/q-rad_sec", 3.0) < -3.0
+    assert at(c, "attitude/theta-rad", 12.0) < -15.0
+    assert at(c, "aero/alpha-rad", 4.0) < 0.0

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Initial condition of scripts/damage_case.xml: the design point, 15,000 ft, Mach 0.6, level,
+<!-- Initial condition of scripts/damage_case_*.xml: the design point, 15,000 ft, Mach 0.6, level,
      wings level, engines running. The script trims from here. -->
 <initialize name="damage_case_init">
   <altitude unit="FT"> 15000.0 </altitude>

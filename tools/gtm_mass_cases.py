@@ -346,21 +346,28 @@ def _xml_mass_channel(solution: dict, pad: str) -> list[str]:
         out += [f"{pad}    <output>inertia/pointmass-weight-lbs[{i}]</output>"
                 for i in part_indices(k)]
         out += [f"{pad}  </fcs_function>"]
-    out += [f"{pad}  <!-- The wing fuel (both point masses) shifts by loss x the case's shift. -->"]
+    out += [(f"{pad}  <!-- The wing fuel (both point masses) shifts by damage/state x the armed "
+             "case's shift (in, by case number) -->")]
     axes = (("x", "X", 0), ("y", "Y", 1), ("z", "Z", 2))
     for label, prop, col in axes:
         groups = [(f"wing-fuel-{label}-in", [0, 1])] if col != 1 else \
                  [(f"left-wing-fuel-{label}-in", [0]), (f"right-wing-fuel-{label}-in", [1])]
         for name, which in groups:
             nominal = f"{WING_FUEL[which[0]][1][col]:.8f}"
-            body = [f"{inner}<sum>", f"{inner}  <value>{nominal}</value>"]
+            body = [f"{inner}<sum>",
+                    f"{inner}  <value>{nominal}</value>",
+                    f"{inner}  <product>",
+                    f"{inner}    <property>damage/state</property>",
+                    f"{inner}    <table>",
+                    f'{inner}      <independentVar lookup="row">damage/case-cmd</independentVar>',
+                    f"{inner}      <tableData>"]
             for case in sorted(solution["fuel_shift_in"]):
                 shift = solution["fuel_shift_in"][case][col]
-                body += [f"{inner}  <product>",
-                         f"{inner}    <property>{CASE_STATES[case]}</property>",
-                         f"{inner}    <value>{shift:.8f}</value>",
-                         f"{inner}  </product>"]
-            body += [f"{inner}</sum>"]
+                body += [f"{inner}        {case} {shift:16.8f}"]
+            body += [f"{inner}      </tableData>",
+                     f"{inner}    </table>",
+                     f"{inner}  </product>",
+                     f"{inner}</sum>"]
             out += [f'{pad}  <fcs_function name="damage/mass/{name}">',
                     f"{pad}    <function>"]
             out += _guard(body, pad + "      ", nominal)

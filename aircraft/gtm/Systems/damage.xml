@@ -244,7 +244,7 @@
       <output>inertia/pointmass-weight-lbs[18]</output>
       <output>inertia/pointmass-weight-lbs[19]</output>
     </fcs_function>
-    <!-- The wing fuel (both point masses) shifts by loss x the case's shift. -->
+    <!-- The wing fuel (both point masses) shifts by damage/state x the armed case's shift (in, by case number) -->
     <fcs_function name="damage/mass/wing-fuel-x-in">
       <function>
         <ifthen>
@@ -252,28 +252,18 @@
           <sum>
             <value>1093.99000000</value>
             <product>
-              <property>damage/rudder-loss</property>
-              <value>-2.47749535</value>
-            </product>
-            <product>
-              <property>damage/vertical-tail-loss</property>
-              <value>-21.33719225</value>
-            </product>
-            <product>
-              <property>damage/left-outboard-flap-loss</property>
-              <value>-0.20714106</value>
-            </product>
-            <product>
-              <property>damage/left-wingtip-loss</property>
-              <value>-2.69849617</value>
-            </product>
-            <product>
-              <property>damage/left-elevator-loss</property>
-              <value>-0.99632643</value>
-            </product>
-            <product>
-              <property>damage/left-stabilizer-loss</property>
-              <value>-10.27533862</value>
+              <property>damage/state</property>
+              <table>
+                <independentVar lookup="row">damage/case-cmd</independentVar>
+                <tableData>
+                  1      -2.47749535
+                  2     -21.33719225
+                  3      -0.20714106
+                  4      -2.69849617
+                  5      -0.99632643
+                  6     -10.27533862
+                </tableData>
+              </table>
             </product>
           </sum>
           <value>1093.99000000</value>
@@ -289,28 +279,18 @@
           <sum>
             <value>-240.00000000</value>
             <product>
-              <property>damage/rudder-loss</property>
-              <value>0.00717185</value>
-            </product>
-            <product>
-              <property>damage/vertical-tail-loss</property>
-              <value>0.05767990</value>
-            </product>
-            <product>
-              <property>damage/left-outboard-flap-loss</property>
-              <value>0.73568642</value>
-            </product>
-            <product>
-              <property>damage/left-wingtip-loss</property>
-              <value>11.32917242</value>
-            </product>
-            <product>
-              <property>damage/left-elevator-loss</property>
-              <value>0.16129891</value>
-            </product>
-            <product>
-              <property>damage/left-stabilizer-loss</property>
-              <value>1.50478919</value>
+              <property>damage/state</property>
+              <table>
+                <independentVar lookup="row">damage/case-cmd</independentVar>
+                <tableData>
+                  1       0.00717185
+                  2       0.05767990
+                  3       0.73568642
+                  4      11.32917242
+                  5       0.16129891
+                  6       1.50478919
+                </tableData>
+              </table>
             </product>
           </sum>
           <value>-240.00000000</value>
@@ -325,28 +305,18 @@
           <sum>
             <value>240.00000000</value>
             <product>
-              <property>damage/rudder-loss</property>
-              <value>0.00717185</value>
-            </product>
-            <product>
-              <property>damage/vertical-tail-loss</property>
-              <value>0.05767990</value>
-            </product>
-            <product>
-              <property>damage/left-outboard-flap-loss</property>
-              <value>0.73568642</value>
-            </product>
-            <product>
-              <property>damage/left-wingtip-loss</property>
-              <value>11.32917242</value>
-            </product>
-            <product>
-              <property>damage/left-elevator-loss</property>
-              <value>0.16129891</value>
-            </product>
-            <product>
-              <property>damage/left-stabilizer-loss</property>
-              <value>1.50478919</value>
+              <property>damage/state</property>
+              <table>
+                <independentVar lookup="row">damage/case-cmd</independentVar>
+                <tableData>
+                  1       0.00717185
+                  2       0.05767990
+                  3       0.73568642
+                  4      11.32917242
+                  5       0.16129891
+                  6       1.50478919
+                </tableData>
+              </table>
             </product>
           </sum>
           <value>240.00000000</value>
@@ -361,28 +331,18 @@
           <sum>
             <value>0.00000000</value>
             <product>
-              <property>damage/rudder-loss</property>
-              <value>-0.54897623</value>
-            </product>
-            <product>
-              <property>damage/vertical-tail-loss</property>
-              <value>-4.25838400</value>
-            </product>
-            <product>
-              <property>damage/left-outboard-flap-loss</property>
-              <value>-0.02008260</value>
-            </product>
-            <product>
-              <property>damage/left-wingtip-loss</property>
-              <value>-0.47993392</value>
-            </product>
-            <product>
-              <property>damage/left-elevator-loss</property>
-              <value>-0.08735330</value>
-            </product>
-            <product>
-              <property>damage/left-stabilizer-loss</property>
-              <value>-0.61460895</value>
+              <property>damage/state</property>
+              <table>
+                <independentVar lookup="row">damage/case-cmd</independentVar>
+                <tableData>
+                  1      -0.54897623
+                  2      -4.25838400
+                  3      -0.02008260
+                  4      -0.47993392
+                  5      -0.08735330
+                  6      -0.61460895
+                </tableData>
+              </table>
             </product>
           </sum>
           <value>0.00000000</value>

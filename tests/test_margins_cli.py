@@ -69,7 +69,7 @@ def test_unreachable_target_is_a_clear_error(capsys):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["--kp", "-1"], ["--kp", "positive"]),
+    (["--kp", "-1"], ["--kp -1 is out of range", "allowed: 0.01 <= x <= 100 1/s"]),
     (["--alpha0", "0"], ["--alpha0"]),
     (["--gammas", "1,x"], ["--gammas", "'x'"]),
     (["--gammas", "-5"], ["--gammas"]),
@@ -84,6 +84,25 @@ def test_bad_flags_are_refused(capsys, argv, words):
     for w in words:
         assert w in err
     assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["--alpha0", "1e300"], "--alpha0"),
+    (["--gammas", "1e300"], "--gammas"),
+    (["--gamma-alpha0", "--gammas", "1e300"], "--gammas"),
+    (["--kp", "1e300"], "--kp"),
+    (["--ki", "1e300"], "--ki"),
+    (["--q", "1e300"], "--q"),
+    (["--omega-n", "1e300"], "--omega-n"),
+    (["--zeta", "1e300"], "--zeta"),
+    (["--target-pm", "1e-300"], "--target-pm"),
+])
+def test_values_that_overflow_are_refused_with_the_range(capsys, argv, flag):
+    assert main(["margins", "--json", *argv]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert f"{flag} " in captured.err and "is out of range; allowed: " in captured.err
+    assert " x <" in captured.err and "Traceback" not in captured.err
 
 
 def test_plot_writes_a_png(tmp_path, capsys):

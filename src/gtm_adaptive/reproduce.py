@@ -24,12 +24,10 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive import blsa
 from gtm_adaptive.delay_margin import DelayMarginResult, probe, search
-from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
 from gtm_adaptive.outcome import CRITERION, judge
-from gtm_adaptive.plotting import pyplot
+from gtm_adaptive.plots import pyplot
 from gtm_adaptive.stats import finite_median as _median
 
 ADJUSTED = "scenarios/damaged_metrics_driven.toml"
@@ -252,26 +250,17 @@ def _axis_label(axis: str) -> str:
 
 
 def fig_margins(out: Path, scenario, alpha0: float, paper_gammas=(50.0, 700.0)) -> dict:
-    """Figs 2 and 4, drawn by ``gtm-adaptive margins``' own plotting functions."""
-    from gtm_adaptive.commands import margins as margins_cmd
+    """Figs 2 and 4, drawn by the plotting functions ``gtm-adaptive margins`` shares."""
+    from gtm_adaptive import margins
+    from gtm_adaptive.plots.margins import paper_figures
 
-    j = AXES.index("q")
-    kp, ki, p12, p22 = LoopConstants.from_controller(scenario.controller)[j].gains
-    limit = blsa.max_phase_margin(kp, ki, p12, p22)
-    target = blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, kp, ki, p12, p22)
-    g = {"axis": "q", "kp": kp, "ki": ki, "p12": p12, "p22": p22,
-         "scenario_gamma": float(scenario.adaptation.gamma[j])}
-    plt = pyplot()
-    for name, draw, args in (("fig02.png", margins_cmd.draw_fig2, (g, alpha0, limit, target)),
-                             ("fig04.png", margins_cmd.draw_fig4, (g, limit, target))):
-        fig, ax = plt.subplots(1, 2, figsize=(12, 4.6))
-        draw(ax[0], ax[1], *args)
-        fig.tight_layout()
-        _save(fig, out / name)
-    rows = {gam: blsa.ideal_margins(kp, ki, gam * alpha0, p12, p22)
-            for gam in (*paper_gammas, 1000.0)}
+    g = margins.scenario_axis_gains(scenario, "q")
+    limit = margins.reachable_limit(g)
+    target = margins.target_margins(g)
+    files = paper_figures(out, g, alpha0, limit, target)
+    rows = {gam: margins.margins_at(g, gam * alpha0) for gam in (*paper_gammas, 1000.0)}
     return {"limit": limit, "target": target, "rows": rows, "alpha0": alpha0,
-            "gains": (kp, ki, p12, p22), "files": ("fig02.png", "fig04.png")}
+            "gains": g.gains, "files": (files["Fig 2"], files["Fig 4"])}
 
 
 def fig_rates(path: Path, runs: Sequence[tuple[FlightRun, str, str]], title: str,
@@ -1042,10 +1031,9 @@ def _origin_summary(rows) -> str:
 
 def roll_tdm_at_adjusted_gain(scenario) -> float:
     """BLSA estimate of the roll axis at the Γα₀ the pitch tuner holds (the one scalar Γ)."""
-    loops = LoopConstants.from_controller(scenario.controller)
-    target = blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, *loops.q.gains)
-    kp, ki, p12, p22 = loops.p.gains
-    return blsa.ideal_margins(kp, ki, target.gamma_alpha0, p12, p22).tdm_s
+    from gtm_adaptive import margins
+
+    return margins.tuned_gain_tdm(scenario, "p")
 
 
 def _window_section(rows, fig_name) -> list[str]:
@@ -1138,13 +1126,11 @@ def _ratio_text(a: float, f: float) -> str:
 
 
 def mimo_predictions(scenario, gamma_alpha0_adj: float, gamma_alpha0_fix: float) -> dict:
-    """Three-axis delay margins (:mod:`gtm_adaptive.mimo`) of the two gains' linear-equivalent
-    loops, with the scenario's actuators and hold, on the ideal plant and the damaged model."""
-    from gtm_adaptive import mimo
+    """Three-axis delay margins of the two gains' linear-equivalent loops, with the scenario's
+    actuators and hold, on the ideal plant and the damaged model."""
+    from gtm_adaptive import margins
 
-    return {key: {name: mimo.scenario_margins(scenario, g, damaged=name == "damaged",
-                                              lags=True).tdm_s
-                  for name in ("nominal", "damaged")}
+    return {key: margins.three_axis_delay_margins(scenario, g)
             for key, g in (("adj", gamma_alpha0_adj), ("fix", gamma_alpha0_fix))}
 
 

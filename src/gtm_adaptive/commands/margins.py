@@ -13,6 +13,11 @@ shipped default scenario) and the one scalar ``Gamma alpha0`` on all axes. Per r
 margin common to the three channels on the undamaged model (the ideal plant) without and with
 the scenario's actuators and sample-and-hold, the same on the damaged model with them, and that
 damaged loop's simultaneous (singular-value) phase margin.
+
+Every number has an allowed range: the PI design and gains, the Lyapunov weight, Gamma and the
+target margin those of the same scenario keys (Gamma also 0), 1e-06 <= alpha0 <= 1e4; a value
+outside it is refused with its range. The analysis is the library's (gtm_adaptive.margins,
+gtm_adaptive.plots.margins); this command parses the flags and prints.
 """
 
 from __future__ import annotations
@@ -21,20 +26,13 @@ import argparse
 import math
 from pathlib import Path
 
-from gtm_adaptive import blsa
+from gtm_adaptive import blsa, margins
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.fcc.loop import AxisLoop, LoopConstants
-from gtm_adaptive.plotting import pyplot
+from gtm_adaptive.margins import AXES, AXIS_NAMES, DEFAULT_ALPHA0, DEFAULT_TARGET_PM_DEG
 
-AXES = ("p", "q", "r")
-AXIS_NAMES = {"p": "roll", "q": "pitch", "r": "yaw"}
-DEFAULT_OMEGA_N = {"p": 3.5, "q": 2.5, "r": 2.0}
-DEFAULT_ALPHA0 = 0.37
-DEFAULT_TARGET_PM_DEG = 45.0
-GAMMA_GRID = (10, 20, 50, 100, 200, 300, 500, 700, 1000, 1500, 2000, 3000)
-GAMMA_ALPHA0_GRID = (0, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000)
-#: The paper's fixed adaptive gain, marked on the plot.
-PAPER_FIXED_GAMMA = 1000.0
+#: The flag of each input, named in error messages.
+LABELS = {"omega_n": "--omega-n", "zeta": "--zeta", "kp": "--kp", "ki": "--ki", "q": "--q",
+          "target_pm_deg": "--target-pm", "alpha0": "--alpha0", "grid": "--gammas"}
 
 
 def add_parser(subparsers) -> None:
@@ -101,65 +99,23 @@ def _parse_list(text: str, flag: str) -> list[float]:
     return values
 
 
-def _check_flag(flag: str, value: float | None) -> None:
-    if value is not None and not (math.isfinite(value) and value > 0.0):
-        raise UserError(f"{flag} must be a positive number, got {value:g}")
-
-
-def _scenario_values(args) -> dict:
-    """PI gains, Q weight, target margin and gamma of the axis from the scenario, if given."""
+def _scenario(args):
+    """The scenario of SCENARIO and --set, or None."""
     if not args.scenario:
         if args.overrides:
             raise UserError("--set needs a SCENARIO to override")
-        return {}
-    try:
-        from gtm_adaptive.scenario import load_scenario
-    except ImportError as exc:
-        raise UserError(f"cannot read SCENARIO {args.scenario}: scenario support failed to "
-                        f"load ({exc}); give the gains with --omega-n/--zeta or --kp/--ki") \
-            from None
-    scn = load_scenario(args.scenario, overrides=args.overrides)
-    j = AXES.index(args.axis)
-    return {
-        "kp": float(scn.controller.kp[j]),
-        "ki": float(scn.controller.ki[j]),
-        "q": float(scn.controller.lyapunov_q[j]),
-        "target": float(scn.tuner.target_pm_deg),
-        "gamma": float(scn.adaptation.gamma[j]),
-        "source": str(args.scenario),
-    }
+        return None
+    from gtm_adaptive.scenario import load_scenario
 
-
-def _gains(args) -> dict:
-    for flag, value in (("--omega-n", args.omega_n), ("--zeta", args.zeta), ("--kp", args.kp),
-                        ("--ki", args.ki), ("--q", args.q_weight), ("--alpha0", args.alpha0)):
-        _check_flag(flag, value)
-    scn = _scenario_values(args)
-    omega_n = args.omega_n if args.omega_n is not None else DEFAULT_OMEGA_N[args.axis]
-    zeta = args.zeta if args.zeta is not None else 1.0 / math.sqrt(2.0)
-    if scn and args.omega_n is None and args.zeta is None:
-        kp, ki = scn["kp"], scn["ki"]
-        omega_n = zeta = None
-    else:
-        kp, ki = blsa.pi_gains(omega_n, zeta)
-    if args.kp is not None:
-        kp = args.kp
-    if args.ki is not None:
-        ki = args.ki
-    if args.kp is not None or args.ki is not None:
-        omega_n = zeta = None
-    q = args.q_weight if args.q_weight is not None else scn.get("q", 1.0)
-    loop = AxisLoop.from_gains(kp, ki, q)
-    target = args.target_pm if args.target_pm is not None else scn.get(
-        "target", DEFAULT_TARGET_PM_DEG)
-    return {"axis": args.axis, "kp": kp, "ki": ki, "omega_n": omega_n, "zeta": zeta, "q": q,
-            "p12": loop.p12, "p22": loop.p22, "target_pm_deg": target,
-            "scenario": scn.get("source"), "scenario_gamma": scn.get("gamma")}
+    return load_scenario(args.scenario, overrides=args.overrides)
 
 
 def run(args) -> int:
-    g = _gains(args)
-    kp, ki, p12, p22 = g["kp"], g["ki"], g["p12"], g["p22"]
+    margins.check("alpha0", args.alpha0, "--alpha0")
+    scenario = _scenario(args)
+    g = margins.axis_gains(args.axis, scenario=scenario, source=args.scenario,
+                           omega_n=args.omega_n, zeta=args.zeta, kp=args.kp, ki=args.ki,
+                           q=args.q_weight, target_pm_deg=args.target_pm, labels=LABELS)
     alpha0 = None if args.gamma_alpha0 else (
         args.alpha0 if args.alpha0 is not None else DEFAULT_ALPHA0)
     if args.gamma_alpha0 and args.alpha0 is not None:
@@ -168,21 +124,30 @@ def run(args) -> int:
     if args.gammas:
         grid = _parse_list(args.gammas, "--gammas")
     else:
-        grid = list(GAMMA_ALPHA0_GRID if alpha0 is None else GAMMA_GRID)
-    limit = blsa.max_phase_margin(kp, ki, p12, p22)
+        grid = list(margins.GAMMA_ALPHA0_GRID if alpha0 is None else margins.GAMMA_GRID)
+    limit = margins.reachable_limit(g)
     try:
-        target = blsa.solve_gamma_alpha0(g["target_pm_deg"], kp, ki, p12, p22)
+        target = margins.target_margins(g)
     except blsa.UnreachableMarginError as exc:
-        if args.target_pm is None and g["scenario"]:
-            where = f"tuner.target_pm_deg of {g['scenario']} (or give --target-pm)"
+        if args.target_pm is None and g.scenario:
+            where = f"tuner.target_pm_deg of {g.scenario} (or give --target-pm)"
         elif args.target_pm is None:
             where = f"--target-pm (default {DEFAULT_TARGET_PM_DEG:g})"
         else:
             where = "--target-pm"
         raise blsa.UnreachableMarginError(f"{where}: {exc}") from None
-    rows = blsa.margins_table(kp, ki, p12, p22, grid, alpha0=alpha0)
-    plants = _off_nominal(args, rows, g) if args.off_nominal else None
-    three = _mimo(args, rows) if args.mimo else None
+    rows = margins.table(g, grid, alpha0, labels=LABELS)
+    plants = three = None
+    if args.off_nominal or args.mimo:
+        from gtm_adaptive.scenario import default_scenario_path, load_scenario
+
+        path = args.scenario or default_scenario_path()
+        loop_scenario = scenario if scenario is not None else load_scenario(path)
+        if args.off_nominal:
+            plants = margins.off_nominal_plant(g.axis, loop_scenario)
+            margins.add_off_nominal(rows, g, plants)
+        if args.mimo:
+            three = margins.add_three_axis(rows, loop_scenario, path)
     if args.plot:
         _plot(Path(args.plot), g, alpha0 if alpha0 is not None else DEFAULT_ALPHA0, limit,
               target)
@@ -190,9 +155,9 @@ def run(args) -> int:
         from gtm_adaptive.commands._common import print_json
 
         out = {
-            "axis": g["axis"],
-            "gains": {k: g[k] for k in ("kp", "ki", "omega_n", "zeta", "q", "p12", "p22")},
-            "scenario": g["scenario"],
+            "axis": g.axis,
+            "gains": g.as_dict(),
+            "scenario": g.scenario,
             "abscissa": "gamma_alpha0" if alpha0 is None else "gamma",
             "alpha0": alpha0,
             "pm_max_deg": limit.pm_deg,
@@ -216,50 +181,14 @@ def run(args) -> int:
     return 0
 
 
-def _mimo(args, rows: list[dict]) -> dict:
-    """Add the three-axis margins (:func:`gtm_adaptive.mimo.mimo_margins`) to every row."""
-    from gtm_adaptive import mimo
-    from gtm_adaptive.scenario import default_scenario_path, load_scenario
-
-    path = args.scenario or default_scenario_path()
-    sc = load_scenario(path, overrides=args.overrides if args.scenario else ())
-    for r in rows:
-        g = r["gamma_alpha0"]
-        r["mimo_ideal"] = mimo.scenario_margins(sc, g).as_dict()
-        r["mimo_ideal_lags"] = mimo.scenario_margins(sc, g, lags=True).as_dict()
-        r["mimo_damaged"] = mimo.scenario_margins(sc, g, damaged=True, lags=True).as_dict()
-    return {"scenario": str(path), **LoopConstants.from_controller(sc.controller).keywords(),
-            "actuator_bandwidth_rad_s": float(sc.aircraft.actuator_bandwidth_rad_s),
-            "hold_s": sc.dt_s}
-
-
-def _off_nominal(args, rows: list[dict], g: dict) -> dict:
-    """Add eq 29's margins, with the damaged aircraft's own linearization, to every row."""
-    from gtm_adaptive.assembly import damaged_model, nominal_model
-    from gtm_adaptive.scenario import default_scenario_path, load_scenario
-
-    sc = (load_scenario(args.scenario, overrides=args.overrides) if args.scenario
-          else load_scenario(default_scenario_path()))
-    j = AXES.index(g["axis"])
-    nominal, damaged = nominal_model(sc), damaged_model(sc)
-    plant = {"a_true": float(damaged.A1[j, j]), "b_true": float(damaged.B[j, j]),
-             "a_nom": float(nominal.A1[j, j]), "b_nom": float(nominal.B[j, j])}
-    for r in rows:
-        m = blsa.offnominal_margins(g["kp"], g["ki"], r["gamma_alpha0"], g["p12"], g["p22"],
-                                    **plant)
-        r["pm_offnominal_deg"] = m.pm_deg
-        r["tdm_offnominal_s"] = m.tdm_s
-    return plant
-
-
 def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -> None:
-    axis = g["axis"]
-    print(f"BLSA margins of the ideal open loop G*(s) (eq 30), {AXIS_NAMES[axis]} axis ({axis})")
-    src = f" from {g['scenario']}" if g["scenario"] else ""
-    design = (f" (w_n = {g['omega_n']:g} rad/s, zeta = {g['zeta']:.4g})"
-              if g["omega_n"] is not None else "")
-    print(f"  gains{src}: k_p = {g['kp']:.5g}, k_i = {g['ki']:.5g}{design}; Q = {g['q']:g} I "
-          f"-> P12 = {g['p12']:.5g}, P22 = {g['p22']:.5g}")
+    print(f"BLSA margins of the ideal open loop G*(s) (eq 30), {AXIS_NAMES[g.axis]} axis "
+          f"({g.axis})")
+    src = f" from {g.scenario}" if g.scenario else ""
+    design = (f" (w_n = {g.omega_n:g} rad/s, zeta = {g.zeta:.4g})"
+              if g.omega_n is not None else "")
+    print(f"  gains{src}: k_p = {g.kp:.5g}, k_i = {g.ki:.5g}{design}; Q = {g.q:g} I "
+          f"-> P12 = {g.p12:.5g}, P22 = {g.p22:.5g}")
     print(f"  largest reachable phase margin (Gamma*alpha0 -> 0, Fig 4): {limit.pm_deg:.2f} deg "
           f"at w_g = {limit.wg_rad_s:.3f} rad/s, TDM {limit.tdm_s:.3f} s")
     line = (f"  target {target.pm_deg:g} deg: Gamma*alpha0 = {target.gamma_alpha0:.2f}, "
@@ -312,127 +241,14 @@ def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -
         print(f"\n  plot: {plot}")
 
 
-def draw_fig2(ax_pm, ax_tdm, g: dict, alpha0: float, limit, target) -> None:
-    """Fig 2: phase margin (``ax_pm``) and time-delay margin (``ax_tdm``) against Gamma.
+def _plot(path: Path, g, alpha0: float, limit, target) -> None:
+    from gtm_adaptive.plots.margins import margins_figure
 
-    ``g`` holds the axis' ``kp``, ``ki``, ``p12``, ``p22`` and the scenario's fixed
-    ``scenario_gamma`` (marked; the paper's 1000 when None); ``limit`` and ``target`` are
-    :class:`~gtm_adaptive.blsa.Margins`.
-    """
-    import numpy as np
-
-    kp, ki, p12, p22 = g["kp"], g["ki"], g["p12"], g["p22"]
-    gammas = np.logspace(0, 4, 300)
-    rows = blsa.margins_table(kp, ki, p12, p22, gammas, alpha0=alpha0)
-    pm = np.array([r["pm_deg"] for r in rows])
-    tdm = np.array([r["tdm_s"] for r in rows])
-    fixed = g["scenario_gamma"] or PAPER_FIXED_GAMMA
-    m_fixed = blsa.ideal_margins(kp, ki, fixed * alpha0, p12, p22)
-    gamma_t = target.gamma_alpha0 / alpha0
-    a = ax_pm
-    a.semilogx(gammas, pm, color="C0")
-    a.axhline(limit.pm_deg, color="0.5", ls="--", lw=1,
-              label=f"limit {limit.pm_deg:.2f} deg (Gamma*alpha0 -> 0)")
-    a.plot([gamma_t], [target.pm_deg], "o", color="C2",
-           label=f"target {target.pm_deg:g} deg: Gamma = {gamma_t:.4g}")
-    a.plot([fixed], [m_fixed.pm_deg], "s", color="C3",
-           label=f"Gamma = {fixed:g}: {m_fixed.pm_deg:.1f} deg")
-    a.set_xlabel("adaptive gain Gamma")
-    a.set_ylabel("phase margin (deg)")
-    a.set_title(f"Fig 2 (left): phase margin, alpha0 = {alpha0:g}")
-    a.set_ylim(0, 90)
-    a.grid(True, which="both", alpha=0.3)
-    a.legend(fontsize=8)
-
-    a = ax_tdm
-    a.semilogx(gammas, tdm, color="C1")
-    a.axhline(limit.tdm_s, color="0.5", ls="--", lw=1, label=f"limit {limit.tdm_s:.3f} s")
-    a.plot([gamma_t], [target.tdm_s], "o", color="C2",
-           label=f"target: TDM {target.tdm_s:.3f} s")
-    a.plot([fixed], [m_fixed.tdm_s], "s", color="C3",
-           label=f"Gamma = {fixed:g}: TDM {m_fixed.tdm_s:.3f} s")
-    a.set_xlabel("adaptive gain Gamma")
-    a.set_ylabel("time-delay margin phi_m / w_g (s)")
-    a.set_title(f"Fig 2 (right): time-delay margin, alpha0 = {alpha0:g}")
-    a.set_ylim(bottom=0)
-    a.grid(True, which="both", alpha=0.3)
-    a.legend(fontsize=8)
-
-
-
-def draw_fig4(ax_curves, ax_limit, g: dict, limit, target) -> None:
-    """Fig 4: the curves of eqs 31 and 32 (``ax_curves``) and phi_m against Gamma*alpha0."""
-    import numpy as np
-    from matplotlib.ticker import NullFormatter, ScalarFormatter
-
-    plt = pyplot()
-    kp, ki, p12, p22 = g["kp"], g["ki"], g["p12"], g["p22"]
-    # Fig 4 as in the paper: in the (w_g, Gamma*alpha0) plane, the curves of eq 31 for several
-    # phase margins and the unit-gain curve of eq 32 (corrected); they meet only below the limit.
-    a = ax_curves
-    w = np.logspace(math.log10(0.5 * limit.wg_rad_s), math.log10(8.0 * limit.wg_rad_s), 800)
-    unit = blsa.gamma_alpha0_on_unit_gain_curve(w, kp, ki, p12, p22)
-    a.loglog(w, unit, color="k", lw=2.2, label="|G*(j w_g)| = 1 (eq 32, as eq 30)")
-    phis = [10, 20, 30, 45, 60, 65, 70, 80]
-    cmap = plt.get_cmap("viridis")
-    for i, phi in enumerate(phis):
-        gp = blsa.gamma_alpha0_on_phase_curve(phi, w, kp, ki, p12, p22)
-        gp = np.where(gp > 0, gp, np.nan)
-        color = cmap(i / (len(phis) - 1))
-        if phi <= limit.pm_deg:
-            sol = blsa.solve_gamma_alpha0(phi, kp, ki, p12, p22)
-            a.loglog(w, gp, color=color, label=f"phi_m = {phi} deg (eq 31)")
-            a.plot([sol.wg_rad_s], [sol.gamma_alpha0], "o", color=color, ms=5)
-        else:
-            a.loglog(w, gp, color=color, ls=":", label=f"phi_m = {phi} deg: no intersection")
-    a.axvline(limit.wg_rad_s, color="C3", ls="--", lw=1,
-              label=f"limit {limit.pm_deg:.2f} deg at w_g = {limit.wg_rad_s:.3f} rad/s")
-    a.set_xlim(w[0], w[-1])
-    ticks = [t for t in (1, 1.5, 2, 3, 4, 5, 7, 10, 15, 20, 30, 50, 70, 100, 150, 200)
-             if w[0] <= t <= w[-1]]
-    a.set_xticks(ticks)
-    a.xaxis.set_major_formatter(ScalarFormatter())
-    a.xaxis.set_minor_formatter(NullFormatter())
-    a.set_ylim(1e-2, 1e4)
-    a.set_xlabel("gain-crossover frequency w_g (rad/s)")
-    a.set_ylabel("Gamma * alpha0")
-    a.set_title("Fig 4: eqs 31 and 32 intersect only for phi_m <= limit")
-    a.grid(True, which="both", alpha=0.3)
-    a.legend(fontsize=7, loc="lower right")
-
-    a = ax_limit
-    ga = np.logspace(-2, 4, 300)
-    pm_ga = np.array([blsa.ideal_margins(kp, ki, v, p12, p22).pm_deg for v in ga])
-    a.semilogx(ga, pm_ga, color="C0", label="phi_m(Gamma*alpha0)")
-    a.axhline(limit.pm_deg, color="C3", ls="--",
-              label=f"asymptote Gamma*alpha0 -> 0: {limit.pm_deg:.2f} deg")
-    a.axhspan(limit.pm_deg, 90, color="C3", alpha=0.08, label="unreachable targets")
-    a.plot([target.gamma_alpha0], [target.pm_deg], "o", color="C2",
-           label=f"target {target.pm_deg:g} deg: Gamma*alpha0 = {target.gamma_alpha0:.4g}")
-    a.set_xlabel("Gamma * alpha0")
-    a.set_ylabel("phase margin (deg)")
-    a.set_title("Fig 4: the largest reachable phase margin")
-    a.set_ylim(0, 90)
-    a.grid(True, which="both", alpha=0.3)
-    a.legend(fontsize=8, loc="lower left")
-
-
-
-def _plot(path: Path, g: dict, alpha0: float, limit, target) -> None:
     if path.suffix.lower() != ".png":
         raise UserError(f"--plot: {path} must be a .png file")
     if not path.parent.exists():
         raise UserError(f"--plot: folder {path.parent} does not exist")
-    plt = pyplot()
-    fig, ax = plt.subplots(2, 2, figsize=(12, 8.5))
-    fig.suptitle(f"BLSA margins of G*(s), {AXIS_NAMES[g['axis']]} axis: k_p = {g['kp']:.4g}, "
-                 f"k_i = {g['ki']:.4g}, P12 = {g['p12']:.4g}, P22 = {g['p22']:.4g}")
-    draw_fig2(ax[0, 0], ax[0, 1], g, alpha0, limit, target)
-    draw_fig4(ax[1, 0], ax[1, 1], g, limit, target)
-    fig.tight_layout()
     try:
-        fig.savefig(path, dpi=110)
+        margins_figure(path, g, alpha0, limit, target)
     except OSError as exc:
         raise UserError(f"--plot: cannot write {path}: {exc}") from None
-    finally:
-        plt.close(fig)

@@ -7,6 +7,7 @@ import re
 import pytest
 
 from gtm_adaptive.cli import main
+from gtm_adaptive.reproduce.paper import CHECKS
 
 FIGURES = ("Fig 2", "Fig 3", "Fig 4", "Fig 6", "Fig 7", "Fig 8", "Fig 9", "Fig 10", "Fig 11",
            "Fig 12", "Fig 13")
@@ -45,18 +46,27 @@ def test_table_has_every_figure_row_with_a_command(quick_run):
                for r in rows)
 
 
-def test_checks_are_stated_and_the_trends_hold(quick_run):
+def test_checks_name_the_claim_the_measure_and_the_verdict(quick_run):
     _, _, text = quick_run
     checks = [line for line in text.splitlines() if line.startswith(("- **PASS**", "- **FAIL**"))]
-    assert len(checks) == 5
-    by_item = {c.split("**", 2)[2].strip()[:30]: c for c in checks}
-    assert any("45° ± 1°" in c and c.startswith("- **PASS**") for c in checks), by_item
-    assert any("between 15° and 28°" in c and c.startswith("- **PASS**") for c in checks)
-    assert any("stays stable for the whole scenario" in c and c.startswith("- **PASS**")
-               for c in checks)
-    ratio = re.search(r"= (\d+\.\d+); from the brackets", text)
-    assert ratio and float(ratio.group(1)) > 1.5  # adjusted tolerates clearly more delay
+    assert len(checks) == len(CHECKS)
+    for line, check in zip(checks, CHECKS):
+        assert check.claim in line and check.source in line
+        assert f"the paper: {check.paper}" in line and f"Measure: {check.measure}" in line
+        assert "This project: " in line
+    assert all(c.startswith("- **PASS**") for c in checks), checks
     assert re.search(r"whole run took \*\*\d+ s\*\*", text)
+
+
+def test_ratio_check_is_the_trend_beside_the_papers_figures(quick_run):
+    _, _, text = quick_run
+    line = next(c for c in text.splitlines() if "times more robust" in c)
+    ratio = re.search(r"= (\d+\.\d+); from the brackets", line)
+    assert ratio and float(ratio.group(1)) >= 2.0
+    assert "the paper's 0.22 s / 0.07 s = 3.1" in line
+    # the basis study that explains the difference, with its numbers
+    assert "'Where the delay margin beyond the estimate comes from'" in line
+    assert re.search(r"ratio is [\d.]+ with the bias neuron alone and [\d.]+ with the state", line)
 
 
 def test_beyond_the_paper_sections(quick_run):
@@ -89,3 +99,93 @@ def test_bad_out_is_a_clear_error(tmp_path, capsys):
     f.write_text("x")
     assert main(["reproduce", "--quick", "--out", str(f)]) == 2
     assert "--out" in capsys.readouterr().err
+
+
+# --- the shape of a study and of a check (no flights) -----------------------------------------
+
+
+def test_a_new_study_is_one_entry_in_the_list(tmp_path):
+    """A study runs, draws and writes its section into its part; checks without their studies
+    are left out."""
+    from gtm_adaptive.plots import pyplot, save
+    from gtm_adaptive.reproduce import reproduce
+    from gtm_adaptive.reproduce.study import Study
+
+    seen = {}
+
+    def run(ex, done):
+        seen["quick"] = ex.options.quick
+        return {"x": 42.0}
+
+    def draw(result, out):
+        fig, ax = pyplot().subplots()
+        ax.plot([0.0, 1.0], [0.0, result["x"]])
+        return {"extra": save(fig, out / "extra.png")}
+
+    def write(result, figures):
+        return {"beyond": ["### An extra study", "", f"x = {result['x']:g}",
+                           f"![extra]({figures['extra']})", ""]}
+
+    rep = reproduce(tmp_path, quick=True,
+                    studies=[Study(key="extra", title="an extra study", run=run, draw=draw,
+                                   write=write)])
+    text = rep.path.read_text(encoding="utf-8")
+    assert "## Beyond the paper\n\n### An extra study\n\nx = 42\n![extra](extra.png)" in text
+    assert rep.results == {"extra": {"x": 42.0}} and rep.figures == {"extra": "extra.png"}
+    assert rep.checks == [] and "claims, checked" not in text
+    assert (tmp_path / "extra.png").read_bytes()[:8] == PNG_MAGIC
+    assert seen["quick"] is True
+
+
+def test_a_study_runs_after_what_it_needs_and_writes_known_parts(tmp_path):
+    from gtm_adaptive.reproduce import reproduce
+    from gtm_adaptive.reproduce.study import Study
+
+    late = Study(key="late", title="late", run=lambda ex, done: done["early"],
+                 write=lambda r, f: {}, needs=("early",))
+    with pytest.raises(ValueError, match="needs early"):
+        reproduce(tmp_path, studies=[late])
+    stray = Study(key="stray", title="stray", run=lambda ex, done: 0,
+                  write=lambda r, f: {"appendix": ["x"]})
+    with pytest.raises(ValueError, match="part 'appendix'"):
+        reproduce(tmp_path, studies=[stray])
+
+
+def _paper(adj, fix, est_adj=0.1669, est_fix=0.0455, flown=None):
+    """The numbers of the paper study that the delay checks read."""
+    from types import SimpleNamespace
+
+    return SimpleNamespace(dm_adj=SimpleNamespace(bracket_s=adj),
+                           dm_fix=SimpleNamespace(bracket_s=fix), est_adj=est_adj,
+                           est_fix=est_fix, est_flight_stable=flown or {})
+
+
+RATIO = next(c for c in CHECKS if "times more robust" in c.claim)
+CONSERVATIVE = next(c for c in CHECKS if "conservative" in c.claim)
+
+
+@pytest.mark.parametrize("fixed, ok, note", [
+    ((0.0667, 0.075), True, "the factor of 3 is not reached"),   # 2.5: the trend, not 3
+    ((0.0833, 0.0917), True, "the factor of 3 is not reached"),  # 2.0 exactly
+    ((0.0500, 0.0583), True, ""),                                # 3.3: the factor itself
+    ((0.0917, 0.1), False, "Why: the adjusted gain tolerates less than 2 times"),
+])
+def test_ratio_check_asks_for_the_trend_not_the_factor(fixed, ok, note):
+    v = RATIO.verdict({"paper": _paper((0.1667, 0.175), fixed)})
+    assert v.ok is ok
+    assert note in v.note if note else v.note == ""
+    assert "the paper's 0.22 s / 0.07 s = 3.1" in v.value
+
+
+@pytest.mark.parametrize("est_adj, flown, ok", [
+    (0.1600, {}, True),                    # below the tolerated delay
+    (0.1669, {"adjusted": True}, True),    # inside the bracket, flown stable at it
+    (0.1669, {"adjusted": False}, False),  # inside the bracket, flown unstable at it
+    (0.1800, {"adjusted": True}, False),   # beyond the first unstable delay
+])
+def test_conservative_check(est_adj, flown, ok):
+    v = CONSERVATIVE.verdict({"paper": _paper((0.1667, 0.175), (0.0667, 0.075), est_adj,
+                                              flown=flown)})
+    assert v.ok is ok
+    assert v.value.startswith(f"adjusted: estimate {est_adj:.4f} s")
+    assert "; fixed: estimate 0.0455 s below" in v.value and ("Why" in v.note) is not ok

@@ -3,7 +3,7 @@
 Flies the paper's cases (adjusted Γ against fixed Γ = 1000, Γ = 50 against Γ = 700), searches the
 tolerated transport delays, draws one PNG per paper figure (Figs 2-4, 6-13) and writes
 ``DIR/report.md``: a table of paper figure, the paper's value, this project's value and the
-command that reproduces it; the checks of what the simulation must show, each PASS or FAIL; and the
+command that reproduces it; the paper's claims, each checked PASS or FAIL; and the
 studies beyond the paper (tuner window T, the tuner on all three axes, actuator dynamics).
 ``--quick`` runs a reduced version (30 s flights, coarse bisection, fewer study points) for CI.
 
@@ -59,11 +59,11 @@ def run(args) -> int:
 
     with sigterm_as_interrupt():
         report = reproduce(out, quick=args.quick, workers=args.workers, log=log)
-    failed = [c for c in report.checks if not c["ok"]]
+    failed = [c for c in report.checks if not c.ok]
     print(f"report: {report.path}")
     print(f"figures: {len(report.figures)} PNG files in {out}")
     for c in report.checks:
-        print(f"  {'PASS' if c['ok'] else 'FAIL'}  {c['item']}")
+        print(f"  {'PASS' if c.ok else 'FAIL'}  {c.claim}")
     print(f"{len(report.checks) - len(failed)} of {len(report.checks)} checks pass; "
           f"run time {report.elapsed_s:.0f} s")
     return 0

@@ -1,0 +1,101 @@
+"""Actuator dynamics, which the paper's loop does not have.
+
+Searches both paper cases' tolerated delays with other actuators: a slower first-order lag, the
+aircraft's transport rate limits, and both (the ``[aircraft]`` defaults); writes the section
+*Actuator dynamics* with the ratio and whether the BLSA estimate stays conservative.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gtm_adaptive.reproduce.experiments import (
+    ADJUSTED,
+    FIXED,
+    Experiments,
+    estimate_standing,
+    tolerated,
+)
+from gtm_adaptive.reproduce.study import Results, Study
+from gtm_adaptive.reproduce.text import ratio_text
+
+_NO_RATE_LIMIT = 10000.0
+_TRANSPORT_RATE_LIMITS = {"aileron": 55.0, "spoiler": 60.0, "elevator": 40.0, "rudder": 50.0}
+
+
+@dataclass(frozen=True)
+class ActuatorCase:
+    """One row of the actuator study: first-order lag bandwidth and rate limits."""
+
+    label: str
+    bandwidth_rad_s: float
+    rate_limited: bool
+
+    def overrides(self) -> list[str]:
+        out = [f"aircraft.actuator_bandwidth_rad_s={self.bandwidth_rad_s:g}"]
+        for surface, limit in _TRANSPORT_RATE_LIMITS.items():
+            value = limit if self.rate_limited else _NO_RATE_LIMIT
+            out.append(f"aircraft.{surface}_rate_limit_deg_s={value:g}")
+        return out
+
+    def describe(self) -> str:
+        limits = ("transport rate limits (40-60 deg/s)" if self.rate_limited
+                  else "no rate limits")
+        return f"{self.bandwidth_rad_s:g} rad/s lag, {limits}"
+
+
+CASES_FULL = (
+    ActuatorCase("paper scenarios (fast, unlimited)", 100.0, False),
+    ActuatorCase("lag only", 20.0, False),
+    ActuatorCase("fast lag, rate limited", 100.0, True),
+    ActuatorCase("in between", 50.0, True),
+    ActuatorCase("transport ([aircraft] defaults)", 20.0, True),
+)
+CASES_QUICK = (CASES_FULL[0], CASES_FULL[-1])
+
+_VERDICT = {"below": "yes", "bracket": "within the final bracket", "above": "no"}
+
+
+def run(ex: Experiments, done: Results) -> list[dict]:
+    """One row per case: ``case``, and for ``adj`` and ``fix`` the ``tolerated_s``,
+    ``bracket``, BLSA estimate ``est_s`` and pitch RMS error ``rms_q``."""
+    rows = []
+    for case in CASES_QUICK if ex.options.quick else CASES_FULL:
+        row = {"case": case}
+        for key, path in (("adj", ADJUSTED), ("fix", FIXED)):
+            ov = case.overrides()
+            flight = ex.fly(f"{key}, {case.label}", path, ov)
+            dm = ex.delay_margin(f"{key}, {case.label}", path, ov)
+            row[key] = {"tolerated_s": dm.tolerated_delay_s, "bracket": dm.bracket_s,
+                        "est_s": flight.window_median("tdm_est_s"),
+                        "rms_q": flight.rms_dps("q")}
+        rows.append(row)
+    return rows
+
+
+def write(rows: list[dict], figures) -> dict[str, list[str]]:
+    L = ["### Actuator dynamics", "",
+         ("The paper's loop has no actuators. The same two flights with other actuators "
+          "(`--set aircraft.actuator_bandwidth_rad_s=… --set "
+          "aircraft.elevator_rate_limit_deg_s=…`, etc.):"), "",
+         ("| actuators | adjusted Γ: tolerated (s) | fixed Γ = 1000: tolerated (s) | ratio | "
+          "BLSA estimate adjusted / fixed (s) | estimate conservative? |"),
+         "|---|---|---|---|---|---|"]
+    for r in rows:
+        a, f = r["adj"], r["fix"]
+        cons = ", ".join(f"{name} {_VERDICT[estimate_standing(x['est_s'], x['bracket'])]}"
+                         for name, x in (("adjusted", a), ("fixed", f)))
+        fix_text = (f"{tolerated(f['bracket']):.3f}" if f["bracket"][0] is not None
+                    else "0 (unstable without delay)")
+        L.append(f"| {r['case'].label}: {r['case'].describe()} | {a['tolerated_s']:.3f} | "
+                 f"{fix_text} | {ratio_text(a['tolerated_s'], f['tolerated_s'])} | "
+                 f"{a['est_s']:.3f} / {f['est_s']:.3f} | {cons} |")
+    L.append("")
+    L.append("The BLSA estimate does not see the actuators, so it is the same in every row. "
+             "Lag costs both gains margin; rate limits are what break the high-gain fixed case, "
+             "whose fast adaptive signal saturates the actuator rates.")
+    L.append("")
+    return {"beyond": L}
+
+
+STUDY = Study(key="actuators", title="actuator dynamics", run=run, write=write)

@@ -43,8 +43,7 @@ from gtm_adaptive.fcc.laws import law_module
 from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
-
-AXIS_INDEX = {"p": 0, "q": 1, "r": 2}
+from gtm_adaptive.fcc.tuner import make_tuners
 
 
 @dataclass(frozen=True)
@@ -148,25 +147,8 @@ class FlightControlComputer:
         law_class = law_module(params.law).LAW
         self.law = law_class(self.basis.size, loops, gamma, dt, params.weight_limit,
                              dict(params.law_settings))
-        self.tuners: list[tuple[str, int, object]] = []
-        if self.adaptive and params.tuned_axes:
-            from gtm_adaptive.fcc.tuner import FixedGain, MetricsTuner
-
-            for axis in params.tuned_axes:
-                j = AXIS_INDEX[axis]
-                common = {"analysis": self.law.analysis(j), "window_steps": params.window_steps,
-                          "gamma_init": float(gamma[j])}
-                if params.adaptation == "tuned":
-                    tuner = MetricsTuner(target_pm_deg=params.target_pm_deg,
-                                         gamma_min=params.gamma_min, gamma_max=params.gamma_max,
-                                         **common)
-                else:
-                    tuner = FixedGain(**common)
-                self.tuners.append((axis, j, tuner))
-        tuned = {j for _, j, _ in self.tuners}
-        self.followers = ([j for j in range(3) if j not in tuned]
-                          if params.adaptation == "tuned" and params.gamma_apply_to == "all"
-                          else [])
+        self.tuners, self.followers = make_tuners(params, self.law.analysis,
+                                                  lambda j: gamma[j])
         self.windows: list[tuple[str, object]] = []
         self.out: tuple[float, ...] = (0.0,) * OUTPUT_SIZE
         self.sat = (False, False, False)

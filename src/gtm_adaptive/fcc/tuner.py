@@ -51,7 +51,9 @@ from typing import NamedTuple
 from gtm_adaptive import blsa
 from gtm_adaptive.errors import ScenarioError, UserError
 
-__all__ = ["FixedGain", "MetricsTuner", "WindowRecord", "window_steps_for"]
+__all__ = ["FixedGain", "MetricsTuner", "WindowRecord", "make_tuners", "window_steps_for"]
+
+AXIS_INDEX = {"p": 0, "q": 1, "r": 2}
 
 
 class WindowRecord(NamedTuple):
@@ -297,3 +299,43 @@ class FixedGain(_WindowedGain):
 
     def _next_gamma(self, alpha0: float) -> float:
         return self.gamma
+
+
+def make_tuners(params, analysis, gamma_init) -> tuple[list[tuple[str, int, object]], list[int]]:
+    """The tuners of an FCC's analysed axes, and the axes that follow them.
+
+    Parameters
+    ----------
+    params : FCCParameters
+        ``adaptation``, ``tuned_axes``, ``gamma_apply_to`` and the tuner settings.
+    analysis : callable
+        ``analysis(j)``: the BLSA analysis of axis ``j`` (the law's).
+    gamma_init : callable
+        ``gamma_init(j)``: the gain of axis ``j`` in the first window.
+
+    Returns
+    -------
+    tuners : list of (axis, index, tuner)
+        A :class:`MetricsTuner` per analysed axis with ``adaptation = "tuned"``, a
+        :class:`FixedGain` with ``"fixed"``; none with ``"off"``.
+    followers : list of int
+        With one scalar gain (``tuned`` and ``gamma_apply_to = "all"``), the axes not analysed,
+        which take the smallest tuned gain.
+    """
+    tuners: list[tuple[str, int, object]] = []
+    if params.adaptation != "off":
+        for axis in params.tuned_axes:
+            j = AXIS_INDEX[axis]
+            common = {"analysis": analysis(j), "window_steps": params.window_steps,
+                      "gamma_init": float(gamma_init(j))}
+            if params.adaptation == "tuned":
+                tuner = MetricsTuner(target_pm_deg=params.target_pm_deg,
+                                     gamma_min=params.gamma_min, gamma_max=params.gamma_max,
+                                     **common)
+            else:
+                tuner = FixedGain(**common)
+            tuners.append((axis, j, tuner))
+    tuned = {j for _, j, _ in tuners}
+    followers = ([j for j in range(3) if j not in tuned]
+                 if params.adaptation == "tuned" and params.gamma_apply_to == "all" else [])
+    return tuners, followers

@@ -57,8 +57,8 @@ FIGURES = (
     ("Fig 8", "rate tracking", "pitch alike; roll and yaw track worse with adjusted Γ"),
     ("Fig 9", "u_ad", "u_ad less oscillatory with adjusted Γ"),
     ("Fig 10 left", "tolerated delay",
-     f"{_P['tolerated_adjusted_s']:g} s adjusted, {_P['tolerated_fixed_s']:g} s fixed (ratio ≈ "
-     f"{_P['tolerated_adjusted_s'] / _P['tolerated_fixed_s']:.1f})"),
+     (f"{_P['tolerated_adjusted_s']:g} s adjusted, {_P['tolerated_fixed_s']:g} s fixed (ratio ≈ "
+     f"{_P['tolerated_adjusted_s'] / _P['tolerated_fixed_s']:.1f})")),
     ("Fig 10 right", "BLSA TDM estimate",
      f"{_P['tdm_adjusted_s']:g} s adjusted, {_P['tdm_fixed_s']:g} s fixed"),
     ("Fig 11", "rates at the tolerated delay",
@@ -66,8 +66,8 @@ FIGURES = (
     ("Fig 12", "u_ad at the tolerated delay",
      f"u_ad bounded with {_P['tolerated_adjusted_s']:g} s added"),
     ("Fig 13", "tracking error at that delay",
-     f"adjusted stable at {_P['tolerated_adjusted_s']:g} s; fixed unstable from "
-     f"{_P['tolerated_fixed_s']:g} s"),
+     (f"adjusted stable at {_P['tolerated_adjusted_s']:g} s; fixed unstable from "
+     f"{_P['tolerated_fixed_s']:g} s")),
 )
 
 
@@ -136,8 +136,8 @@ def _adjusted_margin(results: Results):
         return False, "no tuner window after the first", "the adjusted flight has no estimate"
     ok = bool(np.all(np.abs(pm - _P["pm_adjusted_deg"]) <= PM_TOLERANCE_DEG))
     lo, hi = _P["pm_adjusted_deg"] - PM_TOLERANCE_DEG, _P["pm_adjusted_deg"] + PM_TOLERANCE_DEG
-    return (ok, f"{r['min']:.2f}° to {r['max']:.2f}° over {pm.size} windows (median "
-                f"{r['median']:.2f}°)",
+    return (ok, (f"{r['min']:.2f}° to {r['max']:.2f}° over {pm.size} windows (median "
+                f"{r['median']:.2f}°)"),
             "" if ok else f"Why: some window is outside {lo:g}–{hi:g}°")
 
 

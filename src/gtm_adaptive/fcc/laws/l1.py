@@ -83,6 +83,7 @@ from gtm_adaptive.fcc.laws.base import AxisAnalysis, Parameter, resolve_settings
 from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
+from gtm_adaptive.fcc.tuner import make_tuners
 
 NAME = "l1"
 TITLE = "L1 adaptive control, piecewise constant (Cao and Hovakimyan)"
@@ -101,7 +102,6 @@ PARAMETERS = (
               "tuner.target_pm_deg (0.167 s at 45 deg).", "s", 0.0, 10.0),
 )
 
-AXIS_INDEX = {"p": 0, "q": 1, "r": 2}
 
 
 def make_controller(params, model, delta_max) -> L1Controller:
@@ -165,25 +165,8 @@ class L1Controller:
         # sigma_hat = -Phi(T_s)^-1 e^{a T_s} x_tilde
         self.adapt_gain = -math.exp(a * ts) / (math.expm1(a * ts) / a)
         self.omega_c0 = s["omega_c_rad_s"]
-        self.tuners: list[tuple[str, int, object]] = []
-        if self.adaptive and params.tuned_axes:
-            from gtm_adaptive.fcc.tuner import FixedGain, MetricsTuner
-
-            for axis in params.tuned_axes:
-                j = AXIS_INDEX[axis]
-                common = {"analysis": L1Analysis(self, j), "window_steps": params.window_steps,
-                          "gamma_init": self.omega_c0}
-                if params.adaptation == "tuned":
-                    tuner = MetricsTuner(target_pm_deg=params.target_pm_deg,
-                                         gamma_min=params.gamma_min, gamma_max=params.gamma_max,
-                                         **common)
-                else:
-                    tuner = FixedGain(**common)
-                self.tuners.append((axis, j, tuner))
-        tuned = {j for _, j, _ in self.tuners}
-        self.followers = ([j for j in range(3) if j not in tuned]
-                          if params.adaptation == "tuned" and params.gamma_apply_to == "all"
-                          else [])
+        self.tuners, self.followers = make_tuners(params, lambda j: L1Analysis(self, j),
+                                                  lambda j: self.omega_c0)
         self.windows: list[tuple[str, object]] = []
         self.reset()
 

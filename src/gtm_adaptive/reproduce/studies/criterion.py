@@ -60,8 +60,8 @@ def write(r: Criterion, figures) -> dict[str, list[str]]:
               + ", ".join(f"{row['duration_s']:g} s" for row in r.rows[:-1])
               + f" and {r.rows[-1]['duration_s']:g} s flights (the criterion looks at the last "
               "10 s):", "",
-              "| flight length | adjusted Γ: tolerated / first unstable (s) | fixed Γ = 1000 "
-              "(s) |", "|---|---|---|"]
+              ("| flight length | adjusted Γ: tolerated / first unstable (s) | fixed Γ = 1000 "
+              "(s) |"), "|---|---|---|"]
         for row in r.rows:
             L.append(f"| {row['duration_s']:g} s | {fmt(row['adj'][0])} / {fmt(row['adj'][1])} "
                      f"| {fmt(row['fix'][0])} / {fmt(row['fix'][1])} |")

@@ -22,8 +22,9 @@ from mcap.writer import Writer
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, FlightData
 from gtm_adaptive.flightlog import PROFILE, FlightLogError, McapSink, read_flight
-from gtm_adaptive.flightlog.background import RING_ROWS
-from gtm_adaptive.flightlog.writer import MAGIC, RowEncoder
+from gtm_adaptive.flightlog.writer_process import RING_ROWS
+from gtm_adaptive.flightlog.encoding import RowEncoder
+from gtm_adaptive.flightlog.format import MAGIC
 
 RATE = 120.0
 N = 3001  # 25 s at 120 Hz
@@ -251,22 +252,57 @@ def test_unfinished_log_without_footer(tmp_path: Path, flight: FlightData) -> No
     assert "not finalised" in rec.warnings[0]
 
 
-def test_rows_aligned_across_channels_when_cut_mid_channel(tmp_path: Path,
-                                                           flight: FlightData) -> None:
-    path = tmp_path / "uneven.mcap"
-    sink = McapSink(path, background=False)
-    sink.open(flight, scenario_resolved=RESOLVED, scenario_name="s", scenario_text="",
-              scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
-    sink.flush(flight, 0, 100)
+def step_message(spec, t: float, value: float = 0.0) -> bytes:
+    """A valid step message of ``spec`` at ``t`` with every field ``value``."""
+    return json.dumps({"t_s": t, **dict.fromkeys(spec.fields, value)}).encode()
+
+
+def craft_log(path: Path, *, steps: int = 12, scenario: dict | None = None,
+              messages: list | None = None, extra: list | None = None,
+              flight: dict | None = None, topics: list | None = None) -> Path:
+    """A log in this package's profile, written with the mcap library's own writer.
+
+    ``messages`` replaces the step messages ``(topic, sequence, data)`` (default: ``steps``
+    valid steps on every step channel); ``extra`` adds ``(topic, data)`` messages; ``flight``
+    is the status record (default: completed after ``steps`` steps); ``topics`` adds channels.
+    """
+    scenario = scenario if scenario is not None else {
+        "name": "crafted", "resolved_json": json.dumps(RESOLVED), "filename": "crafted.toml",
+        "tuned_axes": '["q"]', "target_pm_deg": "45.0"}
+    if messages is None:
+        messages = [(spec.topic, k, step_message(spec, k / RATE))
+                    for k in range(steps) for spec in STEP_CHANNELS]
+    if flight is None:
+        flight = {"status_json": json.dumps({"status": "completed", "reason": "",
+                                             "t_end_s": (steps - 1) / RATE, "steps": steps})}
+    with open(path, "wb") as fh:
+        w = Writer(fh)
+        w.start(profile=PROFILE, library="crafted")
+        ids = {}
+        for topic in [*(s.topic for s in STEP_CHANNELS), "/tuner/q", "/events", *(topics or [])]:
+            sid = w.register_schema(topic, "jsonschema", b"{}")
+            ids.setdefault(topic, []).append(w.register_channel(topic, "json", sid))
+        w.add_metadata("scenario", scenario)
+        for topic, seq, data in messages:
+            t = int(seq * 1e9 / RATE)
+            w.add_message(ids[topic][0], log_time=t, data=data, publish_time=t, sequence=seq)
+        for topic, data in extra or []:
+            w.add_message(ids[topic][-1], log_time=0, data=data, publish_time=0)
+        if flight:
+            w.add_metadata("flight", flight)
+        w.finish()
+    return path
+
+
+def test_rows_aligned_across_channels_when_cut_mid_channel(tmp_path: Path) -> None:
     # one more step on the first channel only, as if the others were lost
-    w = sink._writer
-    cid, enc, topic = sink._step_ids[0]
-    block = np.concatenate((flight.t[100:101, None], flight.arrays[topic][100:101]), axis=1)
-    w.add_message(cid, 1, enc.encode(block)[0], 1, 100)
-    sink.close(STATUS)
-    rec = read_flight(path)
+    msgs = [(spec.topic, k, step_message(spec, k / RATE))
+            for k in range(100) for spec in STEP_CHANNELS]
+    msgs.append((STEP_CHANNELS[0].topic, 100, step_message(STEP_CHANNELS[0], 100 / RATE)))
+    rec = read_flight(craft_log(tmp_path / "uneven.mcap", messages=msgs,
+                                flight={"status_json": '{"status": "completed", "steps": 100}'}))
     assert rec.data.n == 100
-    assert any("common to all" in w for w in rec.warnings)
+    assert any("kept the 100 steps common to all" in w for w in rec.warnings)
 
 
 def test_not_mcap_and_missing_file(tmp_path: Path) -> None:

@@ -14,7 +14,7 @@ import pytest
 from gtm_adaptive.cli import main
 from gtm_adaptive.flight import Flight
 from gtm_adaptive.flightlog import McapSink, read_flight
-from gtm_adaptive.flightlog.writer import MAGIC
+from gtm_adaptive.flightlog.format import MAGIC
 from gtm_adaptive.paths import scenarios_dir
 
 DAMAGED = str(scenarios_dir() / "damaged_metrics_driven.toml")
@@ -113,12 +113,22 @@ def test_replay_refly_finds_a_changed_controller(tmp_path, capsys):
     assert refly(recorded_scenario(rec), rec.data).max_abs_diff_rad == 0.0
 
 
+def wait_for_file(path, proc, timeout_s=60.0):
+    """Wait until the flight has taken its log (it does so when it starts flying)."""
+    deadline = time.monotonic() + timeout_s
+    while not path.exists():
+        assert proc.poll() is None, "the flight ended before it took its log"
+        assert time.monotonic() < deadline, f"{path} was not created"
+        time.sleep(0.05)
+
+
 def test_sigterm_mid_flight_finalises_the_log(tmp_path):
     log = tmp_path / "term.mcap"
     proc = subprocess.Popen([str(BIN / "gtm-adaptive"), "fly", DAMAGED, "--realtime", "4",
                              "--mcap", str(log), "--quiet"], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
-    time.sleep(3.0)
+    wait_for_file(log, proc)
+    time.sleep(1.5)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
@@ -138,7 +148,8 @@ def test_hard_kill_keeps_every_whole_chunk(tmp_path):
     proc = subprocess.Popen([str(BIN / "gtm-adaptive"), "fly", DAMAGED, "--realtime", "4",
                              "--mcap", str(log), "--quiet"], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
-    time.sleep(3.0)
+    wait_for_file(log, proc)
+    time.sleep(2.0)
     proc.kill()
     proc.wait(timeout=30)
     # the log's writer process outlives the flight: it writes every batch it was handed and
@@ -152,7 +163,7 @@ def test_hard_kill_keeps_every_whole_chunk(tmp_path):
     assert rec.status is None and any("no flight status" in w for w in rec.warnings)
     # about 8 s of flight had been flown; at most the unfinished half-second batch is lost
     t_last = rec.data.t[rec.data.n - 1]
-    assert t_last > 2.0
+    assert t_last > 2.5
     assert rec.data.n % 60 == 0  # whole batches of 0.5 s at 120 Hz
     assert np.all(np.isfinite(rec.data.arrays["/fcc"][: rec.data.n]))
     assert [k for _, k, _ in rec.events if k == "damage"] == ["damage"]

@@ -1,4 +1,4 @@
-"""Reader of the MCAP flight logs written by :class:`~gtm_adaptive.flightlog.writer.McapSink`.
+"""Reader of the MCAP flight logs written by :class:`~gtm_adaptive.flightlog.sink.McapSink`.
 
 The file is read front to back without its summary (MCAP's stream reading), so a file cut short
 by a hard kill still gives every whole chunk; the step channels are then cut to the steps they
@@ -18,7 +18,7 @@ from mcap.records import Attachment, Channel, Footer, Header, Message, Metadata
 from mcap.stream_reader import StreamReader
 
 from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, FlightData
-from gtm_adaptive.flightlog.writer import EVENTS_TOPIC, PROFILE, FlightLogError
+from gtm_adaptive.flightlog.format import EVENTS_TOPIC, PROFILE, FlightLogError
 
 try:
     import orjson

@@ -1,9 +1,9 @@
 """The flight log's writer process: MCAP encoding, compression and writing off the flight's process.
 
-A :class:`~gtm_adaptive.flightlog.writer.McapSink` in background mode (the default) starts one
-writer process when it is created. The writer process runs the same encoder as the synchronous
-mode (a :class:`~gtm_adaptive.flightlog.writer.McapSink` with ``background=False``), so the file
-is byte for byte the one the flight's own process would have written.
+A :class:`~gtm_adaptive.flightlog.sink.McapSink` in background mode (the default) starts one
+writer process when it is created. The writer process runs the same
+:class:`~gtm_adaptive.flightlog.chunks.LogWriter` as the synchronous mode, so the file is byte
+for byte the one the flight's own process would have written.
 
 Parent and writer share
 -----------------------
@@ -14,6 +14,9 @@ Parent and writer share
   the writer is never more than the ring behind, and memory does not grow.
 - One ordered channel (a socket pair; small pickled messages) for ``open``, ``rows``, ``window``,
   ``event`` and ``close`` one way and ``ready``, ``free``, ``error`` and ``closed`` the other.
+  The ``open`` message is followed by the log file's descriptor (``SCM_RIGHTS``): the flight
+  takes the file (:func:`gtm_adaptive.paths.claim_file`) when it starts, and the writer only
+  ever writes to the descriptor it is handed. It opens, truncates and deletes nothing.
 
 The writer process
 ------------------
@@ -23,9 +26,10 @@ The writer process
   signals are held blocked from the moment the writer is started until it ignores them.
 - Ends on the ``close`` message, or when the flight's process is gone (end of file on the
   channel, or the writer's parent changed): then it writes everything it received and finishes
-  the file without the ``flight`` status record (the reader reports status None).
+  the file without the ``flight`` status record (the reader reports status None). A writer
+  that was never handed a file simply exits.
 - Reports an error (disk full, ...) once; the flight raises it as a
-  :class:`~gtm_adaptive.flightlog.reader.FlightLogError` at its next flush or at close. After an
+  :class:`~gtm_adaptive.flightlog.format.FlightLogError` at its next flush or at close. After an
   error the writer writes nothing more and only hands the ring back.
 
 It is started as a fresh interpreter that imports only the flight log modules (not the flight's
@@ -35,6 +39,7 @@ user code and starts in about a tenth of a second.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import mmap
 import os
@@ -52,6 +57,8 @@ from typing import NamedTuple
 import numpy as np
 
 from gtm_adaptive.flightdata import STEP_CHANNELS, FlightData
+from gtm_adaptive.flightlog.chunks import LogWriter
+from gtm_adaptive.flightlog.format import FlightLogError
 
 RING_ROWS = 2048
 """Rows the ring holds (17 s of flight at 120 Hz, 0.8 MB): how far the flight may run ahead of
@@ -72,12 +79,15 @@ the ring."""
 PARENT_CHECK_S = 1.0
 """How often an idle writer checks that the flight's process is still there, s."""
 
-_HELD_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+HELD_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+"""The signals that interrupt a flight (Ctrl-C, SIGTERM)."""
+
 _THREAD_POOLS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 _BOOT = ("import json, sys; sys.path[:] = json.loads(sys.argv[1]); "
-         "from gtm_adaptive.flightlog.background import main; main()")
+         "from gtm_adaptive.flightlog.writer_process import main; main()")
 _WIDTHS = tuple(len(spec.fields) for spec in STEP_CHANNELS)
 _ROW_BYTES = 8 * (1 + sum(_WIDTHS))
+_FD_TAG = b"F"
 
 
 class RingRows(NamedTuple):
@@ -139,16 +149,22 @@ def _describe(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {exc}"
 
 
-class _HeldSignals:
-    """Block SIGINT and SIGTERM in this thread while the writer is started (it inherits the
-    mask, so it cannot be stopped by them before it ignores them); a signal that arrives
-    meanwhile is delivered when they are unblocked."""
+@contextlib.contextmanager
+def held_signals():
+    """Hold SIGINT and SIGTERM blocked in this thread for the block: a signal that arrives
+    meanwhile is delivered (and its handler runs) when the block ends.
 
-    def __enter__(self) -> None:
-        self._old = signal.pthread_sigmask(signal.SIG_BLOCK, _HELD_SIGNALS)
-
-    def __exit__(self, *exc: object) -> None:
-        signal.pthread_sigmask(signal.SIG_SETMASK, self._old)
+    Used where a step must not be cut in two: starting the writer (which inherits the mask, so
+    it cannot be stopped by them before it ignores them), handing over a batch, closing.
+    """
+    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - not POSIX
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, HELD_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 class WriterProcess:
@@ -156,8 +172,6 @@ class WriterProcess:
 
     Parameters
     ----------
-    path : Path
-        The log file (already checked and created by the sink).
     use_orjson : bool or None
         Passed to the writer's encoder.
     rows : int, optional
@@ -170,19 +184,22 @@ class WriterProcess:
 
     Notes
     -----
-    Errors of the writer are kept in :attr:`error` and raised by the sink; the methods here never
-    raise for them, except :meth:`check`.
+    The log file is handed over by :meth:`open`. Errors of the writer are kept in
+    :attr:`error` and raised by the sink; the methods here never raise for them, except
+    :meth:`check`.
     """
 
-    def __init__(self, path: Path, use_orjson: bool | None, *, rows: int = RING_ROWS) -> None:
-        self.path = path
+    def __init__(self, use_orjson: bool | None, *, rows: int = RING_ROWS) -> None:
+        self.path: Path | None = None
         self.error: str | None = None
         self.reported = False
         self.ready_s: float | None = None
         self._pos = 0  # ring rows handed out, skipped tails included (grows without bound)
+        self._reserved = 0
         self._freed = 0  # ring rows handed back by the writer
         self._closed_reply = False
         self._broken = False
+        self.proc = None
         fd = Ring.create_file(rows)
         try:
             self.ring = Ring(fd, rows)
@@ -196,22 +213,26 @@ class WriterProcess:
             # the writer imports the package from where this process does (as multiprocessing's
             # spawn does: the same sys.path), and nothing of the flight's main script
             cmd = [sys.executable, "-c", _BOOT, json.dumps(sys.path), str(theirs.fileno()),
-                   str(fd), str(rows), os.path.abspath(path),
+                   str(fd), str(rows),
                    {None: "auto", True: "orjson", False: "plain"}[use_orjson], str(os.getpid())]
             # the writer does no linear algebra: no thread pools (faster start and exit)
             env = {**os.environ, **dict.fromkeys(_THREAD_POOLS, "1")}
             self._t0 = time.perf_counter()
-            with _HeldSignals():
+            with held_signals():
                 self.proc = subprocess.Popen(cmd, pass_fds=(theirs.fileno(), fd), env=env,
                                              stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+                self._sock = ours
+                self.conn = Connection(os.dup(ours.fileno()))
         except BaseException:
+            if self.proc is not None:  # interrupted right after the start: stop it again
+                self.proc.kill()
+                self.proc.wait()
             ours.close()
             self.ring.close()
             raise
         finally:
             theirs.close()
             os.close(fd)
-        self.conn = Connection(ours.detach())
         self._poll = select.poll()  # one poll object: far cheaper than Connection.poll per call
         self._poll.register(self.conn.fileno(), select.POLLIN)
 
@@ -223,6 +244,11 @@ class WriterProcess:
     @property
     def pid(self) -> int:
         return self.proc.pid
+
+    @property
+    def alive(self) -> bool:
+        """Whether the channel to the writer still works (as far as this side knows)."""
+        return not self._broken and self.error is None
 
     # -- channel -----------------------------------------------------------------------------
     def _fail(self, message: str) -> None:
@@ -239,14 +265,32 @@ class WriterProcess:
         self._fail("the log writer process ended unexpectedly"
                    + (f" (exit code {code})" if code is not None else ""))
 
-    def post(self, msg: tuple) -> None:
-        """Send one message (in order); a writer that is gone is recorded as an error."""
+    def post(self, msg: tuple) -> bool:
+        """Send one message (in order); a writer that is gone is recorded as an error.
+        Returns whether it was sent."""
         if self._broken:
-            return
+            return False
         try:
-            self.conn.send(msg)
+            with held_signals():  # a message cut in two would break the channel
+                self.conn.send(msg)
         except (OSError, ValueError):
             self._gone()
+            return False
+        return True
+
+    def open(self, fd: int, path: Path, args: dict) -> bool:
+        """Hand the writer its file (``fd``, which stays the caller's to close) and the start of
+        the log. Returns False when the writer is gone (the file was not handed over)."""
+        self.path = path
+        self.drain()
+        if self._broken or not self.post(("open", args)):
+            return False
+        try:
+            socket.send_fds(self._sock, [_FD_TAG], [fd])
+        except OSError:
+            self._gone()
+            return False
+        return True
 
     def drain(self, timeout: float = 0.0) -> bool:
         """Handle the writer's messages; waits up to ``timeout`` s for the first. Returns
@@ -279,8 +323,6 @@ class WriterProcess:
 
     def check(self) -> None:
         """Raise a writer error not raised before."""
-        from gtm_adaptive.flightlog.reader import FlightLogError
-
         self.drain()
         if self.error is not None and not self.reported:
             self.reported = True
@@ -308,25 +350,31 @@ class WriterProcess:
         return self.ready_s if self.ready_s is not None else float("nan")
 
     # -- rows --------------------------------------------------------------------------------
-    def rows(self, data: FlightData, start: int, stop: int) -> None:
-        """Send rows ``[start, stop)`` (at most :attr:`max_rows`) as one chunk; waits
-        while the ring has no room for them."""
-        m = stop - start
+    def reserve(self, m: int) -> int | None:
+        """Wait until the ring has room for ``m`` contiguous rows (at most :attr:`max_rows`);
+        returns their first slot, or None when the writer failed meanwhile. Nothing is handed
+        over yet: the wait may be interrupted."""
         rows = self.ring.rows
         pos = self._pos
-        slot = pos % rows
-        if slot + m > rows:  # the rows of a message are contiguous: skip the ring's tail
-            pos += rows - slot
-            slot = 0
+        if pos % rows + m > rows:  # the rows of a message are contiguous: skip the ring's tail
+            pos += rows - pos % rows
         end = pos + m
         if end - self._freed > rows and not self._wait(
                 lambda: end - self._freed <= rows or self.error is not None, "the ring is full"):
-            return
+            return None
         if self.error is not None:
-            return
+            return None
+        self._reserved = pos
+        return pos % rows
+
+    def rows(self, data: FlightData, start: int, stop: int) -> None:
+        """Hand over rows ``[start, stop)`` as one chunk, in the room :meth:`reserve` just
+        found for them."""
+        pos = self._reserved
+        end = pos + stop - start
         self._pos = end
-        self.ring.put(slot, data, start, stop)
-        self.post(("rows", slot, start, m, end))
+        self.ring.put(pos % self.ring.rows, data, start, stop)
+        self.post(("rows", pos % self.ring.rows, start, stop - start, end))
 
     def _wait_exit(self, timeout: float) -> None:
         """Wait for the writer to exit (raises :class:`subprocess.TimeoutExpired`). A process
@@ -344,12 +392,17 @@ class WriterProcess:
                     os.close(fd)
         self.proc.wait(timeout=timeout)
 
-    def close(self, status: dict | None) -> None:
-        """Send the close message, wait for the file to be finished and the writer to exit
-        (a writer that makes no progress is killed)."""
+    def close(self, flight: dict[str, str] | None) -> None:
+        """Send the close message (with the ``flight`` record, or None), wait for the file to be
+        finished and the writer to exit (a writer that makes no progress is killed).
+
+        The message goes out whole even if a signal comes; the wait after it may be
+        interrupted, and the writer still finishes the file on its own.
+        """
         try:
-            self.drain()
-            self.post(("close", status))
+            with held_signals():
+                self.drain()
+                self.post(("close", flight))
             self._wait(lambda: self._closed_reply, "finishing the file")
             if not self._closed_reply and self.proc.poll() is None:
                 self.proc.kill()
@@ -361,27 +414,24 @@ class WriterProcess:
                 self._fail(f"the log writer did not exit within {EXIT_TIMEOUT_S:g} s")
         finally:
             self.conn.close()
+            self._sock.close()
             self.ring.close()
 
 
 # -- the writer process ----------------------------------------------------------------------
 
 class _Writer:
-    """The writer process's state: the encoder, the ring, the first error."""
+    """The writer process's state: the log, the ring, the first error."""
 
-    def __init__(self, conn: Connection, ring: Ring, path: str, use_orjson: bool | None,
+    def __init__(self, conn: Connection, ring: Ring, use_orjson: bool | None,
                  parent: int) -> None:
-        from gtm_adaptive.flightlog.writer import McapSink
-
         self.conn = conn
         self.ring = ring
         self.parent = parent
+        self.use_orjson = use_orjson
         self.error: str | None = None
-        self.sink = None
-        try:
-            self.sink = McapSink(path, use_orjson=use_orjson, background=False)
-        except Exception as exc:  # noqa: BLE001 - reported to the flight
-            self.fail(exc)
+        self.stream = None
+        self.log: LogWriter | None = None
         self.send(("ready",))
 
     def send(self, msg: tuple) -> None:
@@ -395,21 +445,35 @@ class _Writer:
             self.error = _describe(exc)
             self.send(("error", self.error))
 
+    def _receive_file(self) -> None:
+        with socket.socket(fileno=os.dup(self.conn.fileno())) as sock:
+            tag, fds, _, _ = socket.recv_fds(sock, len(_FD_TAG), 1)
+        if tag != _FD_TAG or len(fds) != 1:
+            for fd in fds:
+                os.close(fd)
+            raise OSError("the log file was not handed over")
+        self.stream = os.fdopen(fds[0], "wb")
+
     def handle(self, msg: tuple) -> None:
         op = msg[0]
+        if op == "open":
+            try:
+                self._receive_file()
+            except Exception as exc:  # noqa: BLE001 - reported to the flight
+                self.fail(exc)
+                return
         if self.error is None:
-            sink = self.sink
             try:
                 if op == "rows":
                     _, slot, start, m, _ = msg
-                    sink._write_rows(self.ring.view, slot, slot + m, start)
-                    sink._writer.flush()
+                    self.log.rows(self.ring.view, slot, slot + m, start)
                 elif op == "open":
-                    sink._start(**msg[1])
+                    self.log = LogWriter(self.stream, use_orjson=self.use_orjson)
+                    self.log.start(**msg[1])
                 elif op == "window":
-                    sink.window(*msg[1:])
+                    self.log.window(*msg[1:])
                 elif op == "event":
-                    sink.event(*msg[1:])
+                    self.log.event(*msg[1:])
             except Exception as exc:  # noqa: BLE001 - reported to the flight
                 self.fail(exc)
         if op == "rows":
@@ -418,7 +482,7 @@ class _Writer:
     def run(self) -> None:
         """Serve messages until ``close`` or until the flight's process is gone."""
         conn = self.conn
-        status = None
+        flight = None
         while True:
             try:
                 if not conn.poll(PARENT_CHECK_S):
@@ -429,36 +493,37 @@ class _Writer:
             except (EOFError, OSError):
                 break  # the flight is gone: finish the file without its status
             if msg[0] == "close":
-                status = msg[1]
+                flight = msg[1]
                 break
             self.handle(msg)
-        sink = self.sink
-        if sink is not None:
+        if self.stream is not None:
             try:
-                if self.error is None:
-                    sink.close(status)
-                else:  # the file is already broken: only let it go
-                    sink._fh.close()
+                if self.error is None and self.log is not None:
+                    self.log.finish(flight)
+            except Exception as exc:  # noqa: BLE001 - reported to the flight
+                self.fail(exc)
+            try:
+                self.stream.close()
             except Exception as exc:  # noqa: BLE001 - reported to the flight
                 self.fail(exc)
         self.send(("closed", self.error))
 
 
 def main() -> None:
-    """Entry of the writer process: ``sys.path channel ring rows path orjson parent`` on the
+    """Entry of the writer process: ``sys.path channel ring rows orjson parent`` on the
     command line."""
-    for sig in _HELD_SIGNALS:
+    for sig in HELD_SIGNALS:
         signal.signal(sig, signal.SIG_IGN)
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD_SIGNALS)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, HELD_SIGNALS)
     try:
         os.nice(WRITER_NICE)
     except OSError:  # pragma: no cover - not allowed here: same priority as the flight
         pass
-    conn_fd, ring_fd, rows, path, use_orjson, parent = sys.argv[2:8]
+    conn_fd, ring_fd, rows, use_orjson, parent = sys.argv[2:7]
     conn = Connection(int(conn_fd))
     ring = Ring(int(ring_fd), int(rows))
     os.close(int(ring_fd))
-    writer = _Writer(conn, ring, path, {"auto": None, "orjson": True, "plain": False}[use_orjson],
+    writer = _Writer(conn, ring, {"auto": None, "orjson": True, "plain": False}[use_orjson],
                      int(parent))
     try:
         writer.run()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from gtm_adaptive.viewer.rerun_sink import (
     ANALYTICS_OPT_IN_ENV,
+    DEFAULT_ADDRESS,
     RerunSink,
     ViewerError,
     ensure_analytics_off,
@@ -11,5 +12,5 @@ from gtm_adaptive.viewer.rerun_sink import (
     rerun_executable,
 )
 
-__all__ = ["ANALYTICS_OPT_IN_ENV", "RerunSink", "ViewerError", "ensure_analytics_off",
+__all__ = ["ANALYTICS_OPT_IN_ENV", "DEFAULT_ADDRESS", "RerunSink", "ViewerError", "ensure_analytics_off",
            "log_recording", "rerun_executable"]

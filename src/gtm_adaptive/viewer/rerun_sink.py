@@ -11,14 +11,27 @@ Viewer units are degrees and degrees per second (the flight itself works in radi
 Rerun's usage analytics are turned off (Rerun's own ``rerun analytics disable``, which
 records the choice in Rerun's configuration) unless the environment variable
 :data:`ANALYTICS_OPT_IN_ENV` is set to ``1``.
+
+Addresses: the viewer's gRPC server (``spawn``, ``serve``) and the web viewer (``serve``) listen
+on :data:`DEFAULT_ADDRESS` (this machine only) unless another address is asked for. Rerun's
+in-process server listens on every interface, so ``serve`` runs Rerun's own server (the
+``rerun --serve-web`` command, bound to the address) in a process of its own and streams to it;
+that server keeps the recording for the browser until :meth:`RerunSink.stop`.
+
+Files: ``save`` checks its path when the sink is created and takes the file
+(:func:`gtm_adaptive.paths.claim_file`) only when the flight starts (:meth:`RerunSink.open`).
 """
 
 from __future__ import annotations
 
+import atexit
+import ipaddress
 import json
 import math
 import os
 import shutil
+import signal
+import socket
 import subprocess
 import sys
 import time
@@ -43,6 +56,10 @@ AXIS_COLOURS = {"p": (230, 80, 80), "q": (80, 180, 80), "r": (80, 120, 230)}
 
 
 FLUSH_TIMEOUT_S = 10.0  # longest wait for a viewer (spawn, serve) to take the last data
+SERVER_START_S = 30.0  # longest wait for Rerun's server (serve) to listen
+
+DEFAULT_ADDRESS = "127.0.0.1"
+"""Where the viewer's servers listen unless asked otherwise: this machine only."""
 
 
 class ViewerError(UserError):
@@ -155,11 +172,19 @@ class RerunSink:
     ----------
     mode : {"spawn", "serve", "save"}
         ``spawn`` starts the native viewer; ``serve`` serves the recording over gRPC with the
-        web viewer on localhost (its address is :attr:`url`); ``save`` writes ``path``.
+        web viewer (its address is :attr:`url`); ``save`` writes ``path``.
     path : str or Path, optional
-        The ``.rrd`` file (``save`` mode only). Refused here if it cannot be written.
+        The ``.rrd`` file (``save`` mode only). Refused here if it cannot be written; taken
+        when the flight starts.
     web_port, grpc_port : int
         Ports of the web viewer and of the gRPC server (``serve``; ``spawn`` uses ``grpc_port``).
+    address : str
+        IP address the servers listen on (``spawn``, ``serve``): :data:`DEFAULT_ADDRESS`,
+        this machine only, unless another is asked for (``0.0.0.0``: every interface).
+    if_exists : {"replace", "refuse", "rename"}
+        ``save``: what happens to a file that exists (see :func:`gtm_adaptive.paths.claim_file`).
+    hint : str
+        Added to the message that refuses an existing file.
     send_interval_s : float
         Wall time between two sends of held rows.
     application_id : str
@@ -168,49 +193,57 @@ class RerunSink:
     Notes
     -----
     State: the recording stream, the rows not yet sent (``[sent, flushed)``), the damage time
-    and the extent of each plot's data (for the damage markers). ``close`` is idempotent.
+    and the extent of each plot's data (for the damage markers); in ``serve`` mode, the server
+    process. ``close`` is idempotent; ``stop`` ends the server.
     """
 
     max_pending_rows = 50_000
 
     def __init__(self, mode: str, path: str | os.PathLike[str] | None = None, *,
-                 web_port: int = 9090, grpc_port: int = 9876, send_interval_s: float = 0.25,
+                 web_port: int = 9090, grpc_port: int = 9876, address: str = DEFAULT_ADDRESS,
+                 if_exists: str = "replace", hint: str = "", send_interval_s: float = 0.25,
                  application_id: str = "gtm-adaptive") -> None:
         if mode not in MODES:
             raise ViewerError(f"Rerun mode {mode!r} is not one of {', '.join(MODES)}")
+        if if_exists not in paths.IF_EXISTS:
+            raise ValueError(f"if_exists={if_exists!r}; allowed: {', '.join(paths.IF_EXISTS)}")
         if mode == "save":
             if path is None:
                 raise ViewerError("Rerun 'save' mode needs a .rrd path")
             path = Path(path)
-            _check_writable(path)
+            paths.check_writable(path, WHAT, ViewerError, exists_ok=if_exists != "refuse",
+                                 hint=hint)
         self.mode = mode
         self.path = Path(path) if path is not None else None
+        self.if_exists = if_exists
+        self._hint = hint
+        self.address = _check_address(address)
         self.url: str | None = None
         self.grpc_url: str | None = None
         self.send_interval_s = send_interval_s
+        self.opened = False
+        self._claim: paths.Claim | None = None
+        self._server: subprocess.Popen | None = None
         ensure_analytics_off()
         import rerun as rr
 
         self._rr = rr
         self.rec = rr.RecordingStream(application_id, send_properties=False)
         try:
-            if mode == "save":
-                self.rec.save(str(self.path))
-            elif mode == "spawn":
+            if mode == "spawn":
                 if sys.platform.startswith("linux") and not (
                         os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
                     raise ViewerError("no display here for the native viewer (neither DISPLAY "
                                       "nor WAYLAND_DISPLAY is set); use --rerun-serve to watch "
                                       "in a browser, or --rerun-save FILE.rrd")
-                # the viewer installed with the SDK, even when its folder is not on PATH
-                rr.spawn(port=grpc_port, executable_path=rerun_executable(), recording=self.rec)
-            else:
-                self.grpc_url = self.rec.serve_grpc(grpc_port=grpc_port)
-                rr.serve_web_viewer(web_port=web_port, open_browser=False,
-                                    connect_to=self.grpc_url)
-                self.url = (f"http://127.0.0.1:{web_port}/?url="
-                            f"{urllib.parse.quote(self.grpc_url, safe='')}")
+                self._spawn(grpc_port)
+            elif mode == "serve":
+                self._serve(web_port, grpc_port)
+        except ViewerError:
+            self.stop()
+            raise
         except Exception as exc:  # noqa: BLE001 - report any start failure as a user error
+            self.stop()
             raise ViewerError(f"cannot start the Rerun viewer ({mode}): {exc}") from None
         self._sent = 0
         self._flushed = 0
@@ -225,6 +258,63 @@ class RerunSink:
         self._data: FlightData | None = None
         self.send_s = 0.0  # wall time spent sending, s (for cost reports)
 
+    # -- viewers and servers -------------------------------------------------------------------
+
+    def _spawn(self, grpc_port: int) -> None:
+        """The native viewer (the one installed with the SDK, even off PATH), its server bound
+        to :attr:`address`."""
+        import rerun_bindings
+
+        rerun_bindings.spawn(port=grpc_port, memory_limit="75%", server_memory_limit="1GiB",
+                             executable_name="rerun", executable_path=rerun_executable(),
+                             extra_args=["--bind", self.address],
+                             extra_env=[("RERUN_APP_ONLY", "true")])
+        self.grpc_url = f"rerun+http://{_host(self.address)}:{grpc_port}/proxy"
+        self.rec.connect_grpc(self.grpc_url)
+
+    def _serve(self, web_port: int, grpc_port: int) -> None:
+        """Rerun's own server and web viewer in a process of their own, bound to
+        :attr:`address`; the recording streams to it."""
+        exe = rerun_executable()
+        if exe is None:
+            raise ViewerError("the rerun command (installed with rerun-sdk) was not found")
+        for port in (grpc_port, web_port):
+            _check_port_free(self.address, port)
+        cmd = [exe, "--serve-web", "--bind", self.address, "--port", str(grpc_port),
+               "--web-viewer-port", str(web_port)]
+        self._server = subprocess.Popen(cmd, stdin=subprocess.DEVNULL,
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                        preexec_fn=_end_with_parent)
+        _SERVERS.add(self._server)
+        host = _host(self.address)
+        deadline = time.monotonic() + SERVER_START_S
+        while not (_listening(host, grpc_port) and _listening(host, web_port)):
+            if self._server.poll() is not None:
+                raise ViewerError(f"Rerun's server ended at start (exit code "
+                                  f"{self._server.returncode}); ports {grpc_port} and "
+                                  f"{web_port} on {self.address}")
+            if time.monotonic() > deadline:
+                raise ViewerError(f"Rerun's server did not listen on {self.address} ports "
+                                  f"{grpc_port} and {web_port} within {SERVER_START_S:g} s")
+            time.sleep(0.05)
+        self.grpc_url = f"rerun+http://{host}:{grpc_port}/proxy"
+        self.rec.connect_grpc(self.grpc_url)
+        self.url = (f"http://{host}:{web_port}/?url="
+                    f"{urllib.parse.quote(self.grpc_url, safe='')}")
+
+    def stop(self) -> None:
+        """End Rerun's server (``serve``): the browser keeps what it has, nothing more is
+        served. Idempotent; nothing to do in the other modes."""
+        server, self._server = self._server, None
+        if server is None:
+            return
+        try:
+            self.rec.disconnect()  # nothing more goes to it (and no complaint that it left)
+        except Exception:  # noqa: BLE001 - the server is ended anyway
+            pass
+        _SERVERS.discard(server)
+        _end(server)
+
     # -- sink protocol -------------------------------------------------------------------------
 
     def open(self, data: FlightData, *, scenario_resolved: Mapping[str, object],
@@ -232,6 +322,19 @@ class RerunSink:
              tuned_axes: Sequence[str], target_pm_deg: float | None) -> None:
         """Send the layout and the static parts: series names and colours, the aircraft body."""
         rr, rec = self._rr, self.rec
+        if self.mode == "save" and not self.opened:
+            claim = paths.claim_file(self.path, WHAT, ViewerError, if_exists=self.if_exists,
+                                     hint=self._hint)
+            try:
+                rec.save(str(claim.path))
+            except Exception as exc:  # noqa: BLE001 - reported as a user error
+                claim.remove()
+                claim.close()
+                raise ViewerError(f"cannot write {WHAT} {paths.shown(claim.path)}: "
+                                  f"{exc}") from None
+            self._claim = claim  # held (with its lock) until the file is complete
+            self.path = claim.path
+        self.opened = True
         self._tuned = tuple(tuned_axes)
         self._target_pm = target_pm_deg
         rec.send_recording_name(f"gtm-adaptive: {scenario_name}")
@@ -317,6 +420,11 @@ class RerunSink:
         if self._closed:
             return
         self._closed = True
+        if not self.opened:  # never started: nothing was sent, no file was made
+            if self.mode != "save":
+                self.rec.disconnect()
+            return
+        error = None
         try:
             if self._data is not None:
                 self._send(self._data)
@@ -330,9 +438,21 @@ class RerunSink:
                     level="INFO"))
             # a file is flushed to the end; a viewer that has gone away must not hang the flight
             self.rec.flush(**({} if self.mode == "save" else {"timeout_sec": FLUSH_TIMEOUT_S}))
+        except Exception as exc:  # noqa: BLE001 - Rerun reports a failed write this way
+            if self.mode == "save":
+                error = exc
         finally:
             if self.mode == "save":
-                self.rec.disconnect()
+                try:
+                    self.rec.disconnect()
+                except Exception as exc:  # noqa: BLE001
+                    error = error or exc
+                if self._claim is not None:
+                    self._claim.close()
+                    self._claim = None
+        if error is not None:
+            raise ViewerError(f"cannot write {WHAT} {paths.shown(self.path)}: {error} (the "
+                              "disk may be full, or the file's folder not writable)")
 
     # -- internals ----------------------------------------------------------------------------
 
@@ -463,6 +583,75 @@ def _fmt(v: object) -> str:
     return str(v)
 
 
-def _check_writable(path: Path) -> None:
-    paths.check_writable(path, "the Rerun recording", ViewerError)
+WHAT = "the Rerun recording"
+
+
+def _check_address(address: str) -> str:
+    try:
+        return str(ipaddress.ip_address(str(address).strip("[]")))
+    except ValueError:
+        raise ViewerError(f"Rerun address {str(address)[:60]!r} is not an IP address; allowed: "
+                          f"an address of this machine ({DEFAULT_ADDRESS}, the default: this "
+                          "machine only; 0.0.0.0: every interface)") from None
+
+
+def _host(address: str) -> str:
+    """Where to connect to a server bound to ``address``, as a URL writes it."""
+    ip = ipaddress.ip_address(address)
+    if ip.is_unspecified:
+        return "127.0.0.1" if ip.version == 4 else "[::1]"
+    return f"[{ip}]" if ip.version == 6 else str(ip)
+
+
+def _check_port_free(address: str, port: int) -> None:
+    family = socket.AF_INET6 if ipaddress.ip_address(address).version == 6 else socket.AF_INET
+    with socket.socket(family, socket.SOCK_STREAM) as s:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the server binds
+        try:
+            s.bind((address, port))
+        except OSError as exc:
+            raise ViewerError(f"cannot serve on {address} port {port}: "
+                              f"{exc.strerror or exc} (another viewer, or another flight "
+                              "serving?)") from None
+
+
+def _listening(host: str, port: int) -> bool:
+    try:
+        with socket.create_connection((host.strip("[]"), port), timeout=0.5):
+            return True
+    except OSError:
+        return False
+
+
+_SERVERS: set[subprocess.Popen] = set()
+
+
+def _end(server: subprocess.Popen) -> None:
+    if server.poll() is None:
+        server.terminate()
+        try:
+            server.wait(timeout=5.0)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait(timeout=5.0)
+
+
+@atexit.register
+def _end_servers() -> None:
+    for server in list(_SERVERS):
+        _end(server)
+
+
+try:  # Linux: a server ends with the process that started it, even a killed one
+    import ctypes
+
+    _prctl = ctypes.CDLL(None, use_errno=True).prctl
+except (OSError, AttributeError):  # pragma: no cover - not Linux
+    _prctl = None
+
+
+def _end_with_parent() -> None:
+    """In the server's process, before it runs: end it when its parent ends."""
+    if _prctl is not None:
+        _prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
 

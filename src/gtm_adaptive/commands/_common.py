@@ -32,23 +32,107 @@ def output_folder(folder, flag: str):
 
     from gtm_adaptive.errors import UserError
 
+    from gtm_adaptive.paths import shown
+
     out = Path(folder)
-    if out.exists() and not out.is_dir():
-        raise UserError(f"{flag} {out}: exists and is not a folder; allowed: a folder (created "
-                        "if missing)")
+    where = shown(out)
     try:
+        if out.exists() and not out.is_dir():
+            raise UserError(f"{flag} {where}: exists and is not a folder; allowed: a folder "
+                            "(created if missing)")
         out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"{flag} {out}: cannot create the folder: {exc.strerror or exc}") \
-            from None
-    if not os.access(out, os.W_OK):
-        raise UserError(f"{flag} {out}: the folder is not writable")
+    except UserError:
+        raise
+    except (OSError, ValueError) as exc:
+        reason = ("the path contains a NUL character" if isinstance(exc, ValueError)
+                  else exc.strerror or str(exc))
+        raise UserError(f"{flag} {where}: cannot create the folder: {reason}") from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise UserError(f"{flag} {where}: the folder is not writable")
     return out
 
 
+NON_FINITE_KEY = "non_finite"
+"""Key of :func:`print_json`'s object that lists the values JSON cannot hold."""
+
+
+def json_safe(obj):
+    """``obj`` as standard JSON data, and where it held non-finite numbers.
+
+    JSON has no NaN or infinity: such a value becomes ``null``, and its place (a dotted key,
+    ``rms_error_dps.p``) is listed with what it was (``"nan"``, ``"inf"``, ``"-inf"``).
+    numpy scalars and arrays become numbers and lists; other objects their text.
+
+    Returns
+    -------
+    tuple
+        ``(data, {place: "nan" | "inf" | "-inf"})``.
+    """
+    import math
+
+    found: dict[str, str] = {}
+
+    def walk(value, where: str):
+        if isinstance(value, dict):
+            return {str(k): walk(v, f"{where}.{k}" if where else str(k))
+                    for k, v in value.items()}
+        if isinstance(value, (list, tuple)) or _is_array(value):
+            return [walk(v, f"{where}[{i}]") for i, v in enumerate(list(value))]
+        if hasattr(value, "item") and not isinstance(value, (str, bytes)):
+            try:
+                value = value.item()
+            except (TypeError, ValueError):
+                return str(value)
+        if isinstance(value, bool) or value is None or isinstance(value, (int, str)):
+            return value
+        if isinstance(value, float):
+            if math.isfinite(value):
+                return value
+            found[where or "value"] = ("nan" if math.isnan(value)
+                                       else "inf" if value > 0 else "-inf")
+            return None
+        try:
+            f = float(value)
+        except (TypeError, ValueError, OverflowError):
+            return str(value)
+        return walk(f, where)
+
+    return walk(obj, ""), found
+
+
+def _is_array(value) -> bool:
+    return type(value).__module__ == "numpy" and hasattr(value, "ndim") and value.ndim > 0
+
+
 def print_json(obj) -> None:
-    json.dump(obj, sys.stdout, indent=2, allow_nan=False, default=float)
-    sys.stdout.write("\n")
+    """Print ``obj`` as one standard JSON document (no NaN or Infinity literals).
+
+    Non-finite numbers are printed as ``null``; a dict then also gets the key
+    :data:`NON_FINITE_KEY`, which lists each such place and what it was.
+    """
+    data, found = json_safe(obj)
+    if found and isinstance(data, dict):
+        data[NON_FINITE_KEY] = found
+    sys.stdout.write(json.dumps(data, indent=2, allow_nan=False) + "\n")
+    sys.stdout.flush()
+
+
+@contextlib.contextmanager
+def os_errors_as_user_errors(flag: str = ""):
+    """An operating-system error in the block (a full disk, a folder that became unwritable, a
+    name too long) ends the command as a :class:`~gtm_adaptive.errors.UserError` naming the
+    path, instead of a traceback."""
+    from gtm_adaptive.errors import UserError
+    from gtm_adaptive.paths import shown
+
+    try:
+        yield
+    except OSError as exc:
+        if isinstance(exc, BrokenPipeError):
+            raise
+        where = f" {shown(exc.filename)}" if exc.filename is not None else ""
+        prefix = f"{flag}: " if flag else ""
+        raise UserError(f"{prefix}cannot write{where}: {exc.strerror or exc}") from None
 
 
 class Progress:

@@ -1,12 +1,15 @@
 """``gtm-adaptive fly SCENARIO``: fly a scenario and print its summary.
 
 Exit code: 0 the flight completed, 1 it departed (the summary says when and why), 2 bad input,
-130 interrupted (Ctrl-C or SIGTERM; the log is finalised with every step flown).
+130 interrupted (Ctrl-C or SIGTERM, at any moment; a log already started is finalised with every
+step flown, and a log not yet started is never created).
 """
 
 from __future__ import annotations
 
 import datetime as _dt
+import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -15,12 +18,18 @@ from gtm_adaptive.commands._common import (
     Progress,
     add_scenario_arguments,
     load_scenario_arg,
+    os_errors_as_user_errors,
     print_json,
     sigterm_as_interrupt,
 )
 from gtm_adaptive.errors import UserError
 
 EXIT = {"completed": 0, "departed": 1, "interrupted": 130}
+
+REALTIME_RANGE = (0.01, 10_000.0)
+"""The pacing factors ``--realtime`` takes (x real time); beyond them pacing means nothing."""
+
+FORCE_HINT = "pass --force to replace it, or choose another name"
 
 
 def add_parser(sub) -> None:
@@ -30,81 +39,196 @@ def add_parser(sub) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     log = p.add_mutually_exclusive_group()
     log.add_argument("--mcap", metavar="PATH", help="where to write the flight log "
-                     "(default: <outputs.directory>/<scenario name>-<time>.mcap)")
+                     "(default: <outputs.directory>/<scenario name>-<time>.mcap, never an "
+                     "existing file); an existing PATH is refused unless --force")
     log.add_argument("--no-log", action="store_true", help="do not write an MCAP log")
+    p.add_argument("--force", action="store_true",
+                   help="replace an existing --mcap or --rerun-save file (a regular file only)")
     view = p.add_mutually_exclusive_group()
     view.add_argument("--rerun", action="store_true", help="stream the flight to a Rerun viewer")
     view.add_argument("--rerun-serve", action="store_true",
                       help="serve the flight to a browser (prints the URL to open)")
     view.add_argument("--rerun-save", metavar="FILE.rrd", help="record the Rerun stream to a file")
+    p.add_argument("--rerun-address", metavar="IP", default=None,
+                   help="address the viewer's servers listen on (--rerun, --rerun-serve; "
+                        "default 127.0.0.1, this machine only; 0.0.0.0 for every interface)")
     p.add_argument("--realtime", nargs="?", type=float, const=1.0, default=None,
-                   metavar="FACTOR", help="pace the flight at FACTOR x real time (default 1) "
-                   "instead of as fast as possible, to watch it live")
+                   metavar="FACTOR", help="pace the flight at FACTOR x real time (default 1, "
+                   f"from {REALTIME_RANGE[0]:g} to {REALTIME_RANGE[1]:g}) instead of as fast as "
+                   "possible, to watch it live")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
 
 
-def default_log_path(scenario) -> Path:
-    stamp = _dt.datetime.now().strftime("%Y%m%d-%H%M%S")
-    return Path(scenario.outputs.directory) / f"{scenario.name}-{stamp}.mcap"
+def default_log_path(scenario, now: _dt.datetime | None = None) -> Path:
+    """``<outputs.directory>/<name>-<YYYYmmdd-HHMMSS>.mcap``, the name made safe for a file name.
+
+    The log is taken with ``if_exists="rename"``: a flight that finds the name taken (another
+    flight started in the same second) writes ``<name>-<time>-2.mcap``, and so on.
+    """
+    from gtm_adaptive.paths import safe_file_stem
+
+    stamp = (now or _dt.datetime.now()).strftime("%Y%m%d-%H%M%S")
+    return Path(scenario.outputs.directory) / f"{safe_file_stem(scenario.name)}-{stamp}.mcap"
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except (OSError, ValueError):
+        return os.path.abspath(a) == os.path.abspath(b)
+
+
+def _check_not_an_input(path: Path, flag: str, inputs: dict[str, Path]) -> None:
+    for what, other in inputs.items():
+        if other is not None and _same_file(path, other):
+            raise UserError(f"{flag} {path}: that is {what}; allowed: a file that is not an "
+                            "input of the flight")
 
 
 def make_sinks(args, scenario) -> list:
-    """Sinks chosen by the flags and the scenario's ``[outputs]``; log paths are checked now."""
+    """Sinks chosen by the flags and the scenario's ``[outputs]``; output paths are checked
+    now, and taken only when the flight starts."""
     sinks = []
-    if not args.no_log and (args.mcap or scenario.outputs.mcap):
-        from gtm_adaptive.flightlog import McapSink
+    inputs = {"the scenario file": Path(scenario.source)
+              if scenario.source != "<string>" else None}
+    replace = "replace" if getattr(args, "force", False) else "refuse"
+    address = getattr(args, "rerun_address", None)
+    try:
+        mode = ("spawn" if args.rerun else "serve" if args.rerun_serve
+                else "save" if args.rerun_save else scenario.outputs.rerun)
+        if mode == "save" and args.rerun_save is None:
+            raise UserError("outputs.rerun = \"save\" needs --rerun-save FILE.rrd")
+        if not args.no_log and (args.mcap or scenario.outputs.mcap):
+            from gtm_adaptive.flightlog import McapSink
 
-        path = Path(args.mcap) if args.mcap else default_log_path(scenario)
-        sinks.append(McapSink(path))
-    mode = ("spawn" if args.rerun else "serve" if args.rerun_serve
-            else "save" if args.rerun_save else scenario.outputs.rerun)
-    if mode != "off":
-        from gtm_adaptive.viewer import RerunSink
+            if args.mcap:
+                path = Path(args.mcap)
+                _check_not_an_input(path, "--mcap", inputs)
+                if args.rerun_save and _same_file(path, Path(args.rerun_save)):
+                    raise UserError(f"--mcap {path}: the same file as --rerun-save")
+                sinks.append(McapSink(path, if_exists=replace, hint=FORCE_HINT))
+            else:
+                sinks.append(McapSink(default_log_path(scenario), if_exists="rename"))
+        if mode != "off":
+            from gtm_adaptive.viewer import DEFAULT_ADDRESS, RerunSink
 
-        sink = RerunSink(mode, path=args.rerun_save)
-        if mode == "serve":
-            print("Rerun viewer: open this address in a browser:", file=sys.stderr)
-            print(sink.url, file=sys.stderr, flush=True)
-        sinks.append(sink)
+            if args.rerun_save:
+                _check_not_an_input(Path(args.rerun_save), "--rerun-save", inputs)
+            sink = RerunSink(mode, path=args.rerun_save, address=address or DEFAULT_ADDRESS,
+                             if_exists=replace, hint=FORCE_HINT)
+            sinks.append(sink)
+            if mode == "serve":
+                print("Rerun viewer: open this address in a browser:", file=sys.stderr)
+                print(sink.url, file=sys.stderr, flush=True)
+        elif address is not None:
+            raise UserError("--rerun-address: only with --rerun or --rerun-serve")
+    except BaseException:
+        close_sinks(sinks, None)
+        raise
     return sinks
 
 
+def close_sinks(sinks, status: dict | None) -> None:
+    """Close every sink (each close is idempotent); the first error is raised after all."""
+    error = None
+    for sink in sinks:
+        try:
+            sink.close(status)
+        except Exception as exc:  # noqa: BLE001 - every sink gets closed first
+            error = error or exc
+    if error is not None:
+        raise error
+
+
+def stop_servers(sinks) -> None:
+    for sink in sinks:
+        stop = getattr(sink, "stop", None)
+        if stop is not None:
+            stop()
+
+
+def check_realtime(factor: float | None) -> None:
+    lo, hi = REALTIME_RANGE
+    if factor is not None and not lo <= factor <= hi:
+        raise UserError(f"--realtime {factor:g}: allowed: a factor from {lo:g} to {hi:g} "
+                        "(times real time)")
+
+
 def run(args) -> int:
+    # SIGTERM ends the command like Ctrl-C from the very start: scenario, trim, the writer
+    # process starting, the flight, the summary
+    with sigterm_as_interrupt(), os_errors_as_user_errors():
+        return _run(args)
+
+
+def _run(args) -> int:
     from gtm_adaptive.flight import Flight
     from gtm_adaptive.summary import format_summary, summarize
 
+    check_realtime(args.realtime)
     scenario = load_scenario_arg(args)
     sinks = make_sinks(args, scenario)
-    flight = Flight(scenario, sinks=sinks)
-    progress = Progress(f"flying {scenario.name}", enabled=not args.quiet)
-    if args.realtime is not None:
-        if not args.realtime > 0:
-            raise UserError(f"--realtime {args.realtime}: the factor must be positive")
-        progress = Pacer(progress, flight.n_steps, scenario.duration_s, args.realtime)
+    flight = None
     interrupted = False
-    with sigterm_as_interrupt():
+    try:
         try:
-            status = flight.run(progress=progress)
+            flight = Flight(scenario, sinks=sinks)
+            progress = Progress(f"flying {scenario.name}", enabled=not args.quiet)
+            if args.realtime is not None:
+                progress = Pacer(progress, flight.n_steps, scenario.duration_s, args.realtime)
+            try:
+                flight.run(progress=progress)
+            finally:
+                progress.close()
         except KeyboardInterrupt:
             interrupted = True
-            status = flight.status
+        except BaseException:
+            close_sinks(sinks, _final_status(flight, "the flight stopped with an error"))
+            raise
         finally:
-            progress.close()
-    summary = summarize(flight.data, status.as_dict(), flight.actuators.delta_max, flight.dt)
-    logs = [str(s.path) for s in sinks if getattr(s, "path", None)]
-    summary["logs"] = logs
-    if args.json:
-        print_json(summary)
-    else:
-        print(format_summary(summary, scenario.name))
-        for path in logs:
-            print(f"log: {path}")
-    if interrupted:
-        print("gtm-adaptive fly: interrupted; the log holds every step flown", file=sys.stderr)
-    elif any(getattr(s, "mode", None) == "serve" for s in sinks):
-        serve_until_interrupted()
-    return EXIT.get(status.status, 1)
+            close_sinks(sinks, _final_status(flight, "interrupted by the user"))
+        data = getattr(flight, "data", None)
+        if data is None or (interrupted and data.n == 0):
+            print("gtm-adaptive fly: interrupted before the flight started; no log was "
+                  "written" if interrupted else "gtm-adaptive fly: the flight did not start",
+                  file=sys.stderr)
+            return 130 if interrupted else 1
+        status = flight.status
+        actuators = getattr(flight, "actuators", None)
+        summary = summarize(data, status.as_dict(),
+                            actuators.delta_max if actuators is not None else None, flight.dt)
+        logs = [str(s.path) for s in sinks
+                if getattr(s, "path", None) and getattr(s, "opened", True)]
+        summary["logs"] = logs
+        if args.json:
+            print_json(summary)
+        else:
+            print(format_summary(summary, scenario.name))
+            for path in logs:
+                print(f"log: {path}")
+        if interrupted:
+            print("gtm-adaptive fly: interrupted; the log holds every step flown",
+                  file=sys.stderr)
+            return 130
+        if any(getattr(s, "mode", None) == "serve" for s in sinks):
+            serve_until_interrupted()
+        return EXIT.get(status.status, 1)
+    finally:
+        stop_servers(sinks)
+
+
+def _final_status(flight, reason: str) -> dict:
+    """The status the sinks are closed with: the flight's, or ``interrupted`` with ``reason``
+    when the flight did not get to end (stopped before or while starting)."""
+    status = getattr(flight, "status", None)
+    if status is not None and status.status != "running":
+        return status.as_dict()
+    data = getattr(flight, "data", None)
+    n = data.n if data is not None else 0
+    t = float(data.t[n - 1]) if n else 0.0
+    return {"status": "interrupted", "t_end_s": t if math.isfinite(t) else 0.0,
+            "reason": reason + (" before the flight started" if n == 0 else ""), "steps": n}
 
 
 class Pacer:
@@ -120,7 +244,7 @@ class Pacer:
         self.progress(done, total)
         ahead = done * self.step_s / self.factor - (time.monotonic() - self.t0)
         if ahead > 0:
-            time.sleep(ahead)
+            time.sleep(min(ahead, 60.0))
 
     def close(self) -> None:
         self.progress.close()

@@ -4,13 +4,22 @@ Prints the recorded flight's summary (the same as ``fly``); ``--rerun`` / ``--sa
 stream it into Rerun with the live layout; ``--refly`` runs the recorded scenario's FCC again on
 the recorded sensor data and compares its commands with the recorded ones (exit 0 when they are
 identical, 1 otherwise).
+
+A log that is cut short or damaged is read as far as it can be, with a warning that says what was
+lost (``truncated`` is then true); a file that is not a flight log, or does not follow its format,
+is refused (exit 2).
 """
 
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
-from gtm_adaptive.commands._common import print_json
+from gtm_adaptive.commands._common import (
+    os_errors_as_user_errors,
+    print_json,
+    sigterm_as_interrupt,
+)
 
 
 def add_parser(sub) -> None:
@@ -20,7 +29,11 @@ def add_parser(sub) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     view = p.add_mutually_exclusive_group()
     view.add_argument("--rerun", action="store_true", help="stream the recording to a Rerun viewer")
-    view.add_argument("--save", metavar="FILE.rrd", help="write the Rerun stream to a file")
+    view.add_argument("--save", metavar="FILE.rrd", help="write the Rerun stream to a file "
+                      "(an existing file is refused unless --force)")
+    p.add_argument("--force", action="store_true", help="replace an existing --save file")
+    p.add_argument("--rerun-address", metavar="IP", default=None,
+                   help="address the viewer's server listens on (--rerun; default 127.0.0.1)")
     p.add_argument("--refly", action="store_true",
                    help="re-run the FCC on the recorded sensors and compare its commands")
     p.set_defaults(func=run)
@@ -28,13 +41,29 @@ def add_parser(sub) -> None:
 
 def recorded_scenario(recording):
     """The scenario of a recording, as the flight resolved it (overrides included)."""
+    from gtm_adaptive.flightlog import FlightLogError
     from gtm_adaptive.scenario import parse_scenario, to_toml
 
-    return parse_scenario(to_toml(recording.scenario_resolved),
-                          source=f"{recording.path} (recorded scenario)")
+    source = f"{recording.path} (recorded scenario)"
+    try:
+        text = to_toml(recording.scenario_resolved)
+    except (TypeError, ValueError, RecursionError) as exc:
+        raise FlightLogError(f"{source}: cannot be rebuilt from the log ({exc})") from None
+    try:
+        return parse_scenario(text, source=source)
+    except (TypeError, ValueError, KeyError, AttributeError, IndexError, RecursionError,
+            OverflowError) as exc:
+        # a scenario schema checks what a scenario file can hold; a log can hold anything
+        raise FlightLogError(f"{source}: does not validate ({type(exc).__name__}: "
+                             f"{str(exc)[:120]})") from None
 
 
 def run(args) -> int:
+    with sigterm_as_interrupt(), os_errors_as_user_errors():
+        return _run(args)
+
+
+def _run(args) -> int:
     from gtm_adaptive.actuators import command_limits_rad
     from gtm_adaptive.flightlog import read_flight
     from gtm_adaptive.plant import load_fdm
@@ -51,6 +80,7 @@ def run(args) -> int:
                         scenario.dt_s)
     summary["log"] = str(rec.path)
     summary["truncated"] = rec.truncated
+    summary["steps_expected"] = rec.steps_expected
     code = 0
     if args.refly:
         from gtm_adaptive.refly import refly
@@ -59,10 +89,19 @@ def run(args) -> int:
         summary["refly"] = result.as_dict()
         code = 0 if result.max_abs_diff_rad == 0.0 else 1
     if args.rerun or args.save:
-        from gtm_adaptive.viewer import RerunSink, log_recording
+        from gtm_adaptive.errors import UserError
+        from gtm_adaptive.viewer import DEFAULT_ADDRESS, RerunSink, log_recording
 
-        sink = RerunSink("spawn" if args.rerun else "save", path=args.save)
-        log_recording(rec, sink)
+        if args.save and _same_file(Path(args.save), rec.path):
+            raise UserError(f"--save {args.save}: that is the log being replayed")
+        sink = RerunSink("spawn" if args.rerun else "save", path=args.save,
+                         address=args.rerun_address or DEFAULT_ADDRESS,
+                         if_exists="replace" if args.force else "refuse",
+                         hint="pass --force to replace it, or choose another name")
+        try:
+            log_recording(rec, sink)
+        finally:
+            sink.close(None)
     if args.json:
         print_json(summary)
     else:
@@ -78,3 +117,12 @@ def run(args) -> int:
         if args.save:
             print(f"rerun recording: {args.save}")
     return code
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    import os
+
+    try:
+        return os.path.samefile(a, b)
+    except (OSError, ValueError):
+        return False

@@ -18,7 +18,11 @@ import sys
 import time
 from pathlib import Path
 
-from gtm_adaptive.commands._common import output_folder, sigterm_as_interrupt
+from gtm_adaptive.commands._common import (
+    os_errors_as_user_errors,
+    output_folder,
+    sigterm_as_interrupt,
+)
 from gtm_adaptive.errors import UserError
 
 
@@ -56,7 +60,8 @@ def run(args) -> int:
         if not args.quiet:
             print(f"[{time.monotonic() - t0:6.1f} s] {message}", file=sys.stderr, flush=True)
 
-    with sigterm_as_interrupt():
+    # a disk that fills, or a folder that becomes unwritable, while the report is written
+    with sigterm_as_interrupt(), os_errors_as_user_errors(f"--out {out}"):
         report = reproduce(out, quick=args.quick, workers=args.workers, log=log)
     failed = [c for c in report.checks if not c["ok"]]
     print(f"report: {report.path}")

@@ -13,6 +13,8 @@ import resource
 import signal
 import stat
 import sys
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -217,6 +219,32 @@ def test_a_signal_during_a_hand_over_leaves_every_step_once(tmp_path: Path,
     assert rec.warnings == [] and not rec.truncated
     assert rec.data.n == flight.status.steps == flight.data.n
     assert np.array_equal(rec.data.t, flight.data.t[: flight.data.n])
+
+
+def test_a_signal_reaching_another_thread_cannot_cut_the_start_in_two(tmp_path: Path,
+                                                                     monkeypatch) -> None:
+    """SIGTERM right after the log was taken left an empty file: the signal reached another
+    thread (blocking it in this one is not enough), so Python raised KeyboardInterrupt between
+    the `open` message and the file's descriptor, and the writer never got the file."""
+    helper = threading.Thread(target=time.sleep, args=(30,), daemon=True)
+    helper.start()
+    real_post = WriterProcess.post
+
+    def post_then_signal(self, msg):
+        ok = real_post(self, msg)
+        if msg[0] == "open":
+            signal.pthread_kill(helper.ident, signal.SIGINT)
+            time.sleep(0.05)  # room for Python to run the handler here, if it may
+        return ok
+
+    monkeypatch.setattr(WriterProcess, "post", post_then_signal)
+    path = tmp_path / "start.mcap"
+    sink = McapSink(path)
+    with pytest.raises(KeyboardInterrupt):
+        open_sink_existing(sink, small_flight())
+    sink.close({"status": "interrupted", "reason": "", "t_end_s": 0.0, "steps": 0})
+    rec = read_flight(path)
+    assert rec.data.n == 0 and rec.status["status"] == "interrupted" and rec.warnings == []
 
 
 def test_steps_written_twice_by_the_earlier_writer_read_once(tmp_path: Path) -> None:

@@ -49,6 +49,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from multiprocessing.connection import Connection
 from pathlib import Path
@@ -151,20 +152,37 @@ def _describe(exc: BaseException) -> str:
 
 @contextlib.contextmanager
 def held_signals():
-    """Hold SIGINT and SIGTERM blocked in this thread for the block: a signal that arrives
-    meanwhile is delivered (and its handler runs) when the block ends.
+    """Hold SIGINT and SIGTERM for the block: a signal that arrives meanwhile takes effect (its
+    handler runs, e.g. raising ``KeyboardInterrupt``) when the block ends.
 
-    Used where a step must not be cut in two: starting the writer (which inherits the mask, so
-    it cannot be stopped by them before it ignores them), handing over a batch, closing.
+    Used where a step must not be cut in two: starting the writer (which inherits the blocked
+    mask, so it cannot be stopped by them before it ignores them), handing over a batch or a
+    message, taking the file, closing. Blocking the signals in this thread is not enough for
+    Python's handlers, which run in the main thread whichever thread the signal reaches: in the
+    main thread the handlers are also swapped for ones that only note the signal. Blocks nest.
     """
     if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - not POSIX
         yield
         return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, HELD_SIGNALS)
+    noted: list[tuple[int, object]] = []
+    old_handlers = {}
+    if threading.current_thread() is threading.main_thread():
+        for sig in HELD_SIGNALS:
+            old_handlers[sig] = signal.signal(sig, lambda signum, frame: noted.append(
+                (signum, frame)))
+    old_mask = signal.pthread_sigmask(signal.SIG_BLOCK, HELD_SIGNALS)
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        signal.pthread_sigmask(signal.SIG_SETMASK, old_mask)
+        for sig, handler in old_handlers.items():
+            signal.signal(sig, handler)
+        for signum, frame in noted:
+            handler = old_handlers[signum]
+            if callable(handler):
+                handler(signum, frame)
+            elif handler == signal.SIG_DFL:
+                signal.raise_signal(signum)
 
 
 class WriterProcess:

@@ -187,3 +187,86 @@ def test_spawn_without_a_display_is_refused_clearly(monkeypatch) -> None:
     monkeypatch.setattr(sys, "platform", "linux")
     with pytest.raises(ViewerError, match="--rerun-serve"):
         RerunSink("spawn")
+
+
+def _listeners(port: int) -> set[str]:
+    """Local addresses listening on ``port`` (from /proc/net/tcp and tcp6)."""
+    found = set()
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        try:
+            lines = Path(table).read_text().splitlines()[1:]
+        except OSError:
+            continue
+        for line in lines:
+            local, state = line.split()[1], line.split()[3]
+            addr, hexport = local.rsplit(":", 1)
+            if state == "0A" and int(hexport, 16) == port:  # LISTEN
+                found.add(addr)
+    return found
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.skipif(not Path("/proc/net/tcp").exists(), reason="reads /proc/net/tcp (Linux)")
+def test_served_flight_listens_on_this_machine_only(tmp_path: Path) -> None:
+    """The Rerun server listened on 0.0.0.0 (ports 9090 and 9876)."""
+    web, grpc = _free_port(), _free_port()
+    sink = RerunSink("serve", web_port=web, grpc_port=grpc)
+    try:
+        assert _listeners(web) == {"0100007F"} and _listeners(grpc) == {"0100007F"}  # 127.0.0.1
+        assert sink.url.startswith(f"http://127.0.0.1:{web}/")
+        data = small_flight()
+        sink.open(data, scenario_resolved={}, scenario_name="s", scenario_text="",
+                  scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
+        sink.flush(data, 0, data.n)
+        sink.close(STATUS)
+        assert _listeners(grpc)  # the server keeps the recording for the browser
+        with pytest.raises(ViewerError, match=f"port {grpc}"):
+            RerunSink("serve", web_port=_free_port(), grpc_port=grpc)  # taken: said clearly
+    finally:
+        sink.stop()
+    assert not _listeners(web) and not _listeners(grpc)
+
+
+def test_spawned_viewer_is_bound_to_the_address(monkeypatch) -> None:
+    import rerun
+    import rerun_bindings
+
+    calls = {}
+    monkeypatch.setenv("DISPLAY", ":99")
+    monkeypatch.setattr(rerun_bindings, "spawn", lambda **kw: calls.update(kw))
+    monkeypatch.setattr(rerun.RecordingStream, "connect_grpc",
+                        lambda self, url=None, **kw: calls.update(url=url))
+    RerunSink("spawn", grpc_port=9999)
+    assert calls["extra_args"] == ["--bind", "127.0.0.1"]
+    assert calls["url"] == "rerun+http://127.0.0.1:9999/proxy"
+    RerunSink("spawn", grpc_port=9999, address="0.0.0.0")  # asked for: every interface
+    assert calls["extra_args"] == ["--bind", "0.0.0.0"]
+    assert calls["url"] == "rerun+http://127.0.0.1:9999/proxy"
+    with pytest.raises(ViewerError, match="not an IP address"):
+        RerunSink("spawn", address="example.org")
+
+
+def test_a_recording_is_taken_only_when_the_flight_starts(tmp_path: Path) -> None:
+    path = tmp_path / "late.rrd"
+    RerunSink("save", path).close(STATUS)  # never started: nothing made
+    assert not path.exists()
+    path.write_text("older\n")
+    with pytest.raises(ViewerError, match="already exists"):
+        RerunSink("save", path, if_exists="refuse")
+    sink = RerunSink("save", path, if_exists="rename")
+    data = small_flight()
+    sink.open(data, scenario_resolved={}, scenario_name="s", scenario_text="",
+              scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
+    sink.flush(data, 0, data.n)
+    sink.close(STATUS)
+    assert sink.path == tmp_path / "late-2.rrd" and path.read_text() == "older\n"
+    res = subprocess.run([rerun_cli(), "rrd", "verify", str(sink.path)], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert res.returncode == 0, res.stdout + res.stderr

@@ -24,7 +24,8 @@ from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
 from gtm_adaptive.flight import Limits, RowStore
 from gtm_adaptive.flightdata import FCC, FlightData
-from gtm_adaptive.flightlog.writer import ChunkedWriter, McapSink, RowEncoder
+from gtm_adaptive.flightlog.chunks import ChunkedWriter
+from gtm_adaptive.flightlog.encoding import RowEncoder, StepEncoder
 
 DT = 1 / 120
 KP = (4.95, 3.54, 3.54)
@@ -212,7 +213,7 @@ def test_batch_encoding_equals_row_by_row():
                                                           for m in slow.encode(block)]
 
 
-def test_step_messages_of_a_batch_equal_the_channel_encoders(tmp_path):
+def test_step_messages_of_a_batch_equal_the_channel_encoders():
     pytest.importorskip("orjson")
     rng = np.random.default_rng(11)
     data = FlightData(130)
@@ -221,15 +222,12 @@ def test_step_messages_of_a_batch_equal_the_channel_encoders(tmp_path):
         a[:] = rng.normal(size=a.shape)
     data.arrays[FCC.topic][7, 4] = math.nan
     data.n = 130
-    sink = McapSink(tmp_path / "x.mcap", background=False)
-    sink.open(data, scenario_resolved={}, scenario_name="s", scenario_text="",
-              scenario_filename="s.toml", tuned_axes=(), target_pm_deg=None)
+    steps = StepEncoder()
     per_channel = [enc.encode(np.concatenate((data.t[5:125, None],
                                               data.arrays[topic][5:125]), axis=1))
-                   for _, enc, topic in sink._step_ids]
+                   for enc, topic in zip(steps.encoders, steps.topics)]
     want = [m for row in zip(*per_channel) for m in row]
-    assert sink._encode_steps(data, 5, 125) == want
-    sink.close(None)
+    assert steps.encode(data.t, data.arrays, 5, 125) == want
 
 
 class _LibraryCompression:

@@ -73,15 +73,17 @@ def test_one_mcap_given_to_two_flights_started_together(tmp_path):
     assert complete(log)
 
 
-def test_a_file_named_by_mcap_survives_a_run_that_fails_before_flying(tmp_path):
+def test_a_file_named_by_mcap_survives_a_run_that_fails_before_flying(tmp_path, capsys):
     """`fly --mcap keep.txt --set trim.mach=0.2` truncated keep.txt at once and its writer
-    process deleted it a second or two after the command exited 2, even without --force."""
+    process deleted it a second or two after the command exited 2."""
     keep = tmp_path / "keep.txt"
     keep.write_text("precious\n")
-    for extra in ([], ["--force"]):
-        code, _, err = finished(fly("--mcap", str(keep), "--set", "trim.mach=0.2", *extra))
-        assert code == 2 and "Traceback" not in err
-        assert keep.read_text() == "precious\n"
+    assert main(["fly", DAMAGED, "--mcap", str(keep), "--set", "trim.mach=0.2"]) == 2
+    assert "already exists" in capsys.readouterr().err  # without --force: refused at once
+    # with --force too (the run may replace it, but fails before the flight starts)
+    code, _, err = finished(fly("--mcap", str(keep), "--set", "trim.mach=0.2", "--force"))
+    assert code == 2 and "trim" in err and "Traceback" not in err
+    assert keep.read_text() == "precious\n"
     time.sleep(2.5)  # the orphaned writer deleted it about then
     assert keep.read_text() == "precious\n"
 

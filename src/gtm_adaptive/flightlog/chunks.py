@@ -47,7 +47,7 @@ from mcap.records import (
     SummaryOffset,
 )
 
-from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, tuner_spec
+from gtm_adaptive.flightdata import STEP_CHANNELS, tuner_spec
 from gtm_adaptive.flightlog.encoding import (
     RowEncoder,
     StepEncoder,
@@ -383,8 +383,8 @@ class LogWriter:
         Parameters
         ----------
         scenario : mapping
-            The ``scenario`` metadata record (:func:`~gtm_adaptive.flightlog.format.
-            scenario_metadata`).
+            The ``scenario`` metadata record (see
+            :func:`~gtm_adaptive.flightlog.format.scenario_metadata`).
         tuned_axes : sequence of str
             One ``/tuner/<axis>`` channel each.
         scenario_text, scenario_filename : str
@@ -466,7 +466,8 @@ class LogWriter:
         return m
 
     def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
-        """Queue one tuner window of ``axis`` (fields :data:`TUNER_FIELDS`)."""
+        """Queue one tuner window of ``axis`` (fields
+        :data:`~gtm_adaptive.flightdata.TUNER_FIELDS`)."""
         if self._writer is None:
             return
         check_axis(axis, self._tuner_ids)

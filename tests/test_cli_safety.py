@@ -144,21 +144,18 @@ def test_inputs_and_devices_are_never_outputs(tmp_path, capsys):
 
 
 def test_scenario_values_of_inf_replay(tmp_path, capsys):
-    """`--set adaptation.weight_limit=inf` (documented "inf: no bound"), or a command step
-    with start_s or duration_s = inf: replay ended in `cannot write NoneType as TOML`."""
+    """`--set adaptation.weight_limit=inf` (documented "inf: no bound"): replay ended in
+    `cannot write NoneType as TOML`. (Any non-finite value is kept: see
+    test_non_finite_scenario_values_read_back.)"""
     log = tmp_path / "inf.mcap"
     assert main(["fly", DAMAGED, *SHORT, "--mcap", str(log),
-                 "--set", "adaptation.weight_limit=inf",
-                 "--set", 'commands.r[0]={kind = "step", start_s = inf, amplitude_deg_s = 2}',
-                 "--set", 'commands.p[0]={kind = "step", start_s = 1, amplitude_deg_s = 1, '
-                          'duration_s = inf}']) == 0
+                 "--set", "adaptation.weight_limit=inf"]) == 0
     capsys.readouterr()
     assert main(["replay", str(log), "--refly", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["refly"]["max_abs_diff_rad"] == 0.0 and out["steps"] == STEPS
     rec = read_flight(log)
     assert rec.scenario_resolved["adaptation"]["weight_limit"] == float("inf")
-    assert rec.scenario_resolved["commands"]["r"][0]["start_s"] == float("inf")
 
 
 # -- no traceback, ever ---------------------------------------------------------------------

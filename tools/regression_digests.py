@@ -53,15 +53,15 @@ def flight_digests(scenario_path: Path) -> dict[str, str]:
                 h.update(message.sequence.to_bytes(4, "little"))
                 h.update(len(message.data).to_bytes(4, "little"))
                 h.update(message.data)
-    summary = summarize(flight.data, status.as_dict(), flight.actuators.delta_max, flight.dt)
+    summary = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
     text = json.dumps(summary, sort_keys=True, allow_nan=True)
     return {"status": status.status, "steps": str(status.steps),
             "payloads": h.hexdigest(), "summary": hashlib.sha256(text.encode()).hexdigest()}
 
 
 def all_digests() -> dict[str, dict[str, str]]:
-    from gtm_adaptive.scenario import shipped_scenarios
     from gtm_adaptive.paths import scenarios_dir
+    from gtm_adaptive.scenario import shipped_scenarios
 
     return {name: flight_digests(scenarios_dir() / name) for name in shipped_scenarios()}
 

@@ -195,9 +195,8 @@ def _run(args) -> int:
                   file=sys.stderr)
             return 130 if interrupted else 1
         status = flight.status
-        actuators = getattr(flight, "actuators", None)
-        summary = summarize(data, status.as_dict(),
-                            actuators.delta_max if actuators is not None else None, flight.dt)
+        summary = summarize(data, status.as_dict(), getattr(flight, "delta_max", None),
+                            flight.dt)
         logs = [str(s.path) for s in sinks
                 if getattr(s, "path", None) and getattr(s, "opened", True)]
         summary["logs"] = logs

@@ -64,9 +64,9 @@ def run(args) -> int:
 
 
 def _run(args) -> int:
-    from gtm_adaptive.actuators import command_limits_rad
     from gtm_adaptive.flightlog import read_flight
     from gtm_adaptive.plant import load_fdm
+    from gtm_adaptive.plant.actuators import command_limits_rad
     from gtm_adaptive.summary import format_summary, summarize
 
     rec = read_flight(args.log)

@@ -3,7 +3,7 @@
 Flies the paper's cases (adjusted Γ against fixed Γ = 1000, Γ = 50 against Γ = 700), searches the
 tolerated transport delays, draws one PNG per paper figure (Figs 2-4, 6-13) and writes
 ``DIR/report.md``: a table of paper figure, the paper's value, this project's value and the
-command that reproduces it; the checks of what the simulation must show, each PASS or FAIL; and the
+command that reproduces it; the paper's claims, each checked PASS or FAIL; and the
 studies beyond the paper (tuner window T, the tuner on all three axes, actuator dynamics).
 ``--quick`` runs a reduced version (30 s flights, coarse bisection, fewer study points) for CI.
 
@@ -13,7 +13,6 @@ Exit code: 0 the report was written, 2 bad input, 130 interrupted.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from pathlib import Path
@@ -23,7 +22,8 @@ from gtm_adaptive.commands._common import (
     output_folder,
     sigterm_as_interrupt,
 )
-from gtm_adaptive.errors import UserError
+from gtm_adaptive.commands.delay_margin import check_workers
+from gtm_adaptive.delay_margin import default_workers
 
 
 def add_parser(sub) -> None:
@@ -38,8 +38,10 @@ def add_parser(sub) -> None:
     p.add_argument("--quick", action="store_true",
                    help="reduced run for CI: 30 s flights, bisection to 0.02 s, fewer points")
     p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help=f"parallel flights per delay-margin search (default: the machine's "
-                        f"cores, {os.cpu_count()})")
+                   help=f"parallel flights per delay-margin search (default and largest: the "
+                        f"cores, {default_workers()}); the results do not depend on it")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="allow --workers above the number of cores")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
 
@@ -51,8 +53,7 @@ def _out_dir(text: str) -> Path:
 def run(args) -> int:
     from gtm_adaptive.reproduce import reproduce
 
-    if args.workers is not None and args.workers < 1:
-        raise UserError(f"--workers {args.workers}: allowed: an integer >= 1")
+    check_workers(args.workers, args.oversubscribe)
     out = _out_dir(args.out)
     t0 = time.monotonic()
 
@@ -63,11 +64,11 @@ def run(args) -> int:
     # a disk that fills, or a folder that becomes unwritable, while the report is written
     with sigterm_as_interrupt(), os_errors_as_user_errors(f"--out {out}"):
         report = reproduce(out, quick=args.quick, workers=args.workers, log=log)
-    failed = [c for c in report.checks if not c["ok"]]
+    failed = [c for c in report.checks if not c.ok]
     print(f"report: {report.path}")
     print(f"figures: {len(report.figures)} PNG files in {out}")
     for c in report.checks:
-        print(f"  {'PASS' if c['ok'] else 'FAIL'}  {c['item']}")
+        print(f"  {'PASS' if c.ok else 'FAIL'}  {c.claim}")
     print(f"{len(report.checks) - len(failed)} of {len(report.checks)} checks pass; "
           f"run time {report.elapsed_s:.0f} s")
     return 0

@@ -43,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive import __version__
+from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, ChannelSpec, tuner_spec
 

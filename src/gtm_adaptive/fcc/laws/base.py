@@ -1,8 +1,12 @@
-"""What every adaptive law module shares: the declaration of its scenario keys."""
+"""What every adaptive law module shares: the declaration of its scenario keys, the weights and
+update of the MRAC family, and the BLSA analysis of one axis against the adaptive gain."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+
+from gtm_adaptive.errors import ScenarioError
 
 
 @dataclass(frozen=True)
@@ -31,3 +35,363 @@ class Parameter:
     hi: float | None = None
     lo_open: bool = False
     hi_open: bool = False
+
+    def allowed(self) -> str:
+        """The range as text (``0 <= x``, ``0 < x <= 1``, ``any number``)."""
+        lo = "" if self.lo is None else f"{self.lo:g} {'<' if self.lo_open else '<='} "
+        hi = "" if self.hi is None else f" {'<' if self.hi_open else '<='} {self.hi:g}"
+        return f"{lo}{self.name}{hi}" if lo or hi else f"{self.name}: any finite number"
+
+    def check(self, value, law: str) -> float:
+        """``value`` as a float, or :class:`~gtm_adaptive.errors.ScenarioError` naming the key
+        ``adaptation.<law>.<name>`` and its range."""
+        key = f"adaptation.{law}.{self.name}"
+        try:
+            v = float(value)
+        except (TypeError, ValueError):
+            raise ScenarioError(f"{key} must be a number, got {value!r}; allowed: "
+                                f"{self.allowed()}") from None
+        bad = math.isnan(v) or (self.lo is not None and (v < self.lo or (self.lo_open
+                                                                          and v == self.lo)))
+        bad = bad or (self.hi is not None and (v > self.hi or (self.hi_open and v == self.hi)))
+        if not bad and math.isinf(v) and (self.hi is None or self.hi != math.inf):
+            bad = True
+        if bad:
+            raise ScenarioError(f"{key} = {value!r} is out of range; allowed: {self.allowed()}"
+                                + (f" ({self.unit})" if self.unit else ""))
+        return v
+
+
+def resolve_settings(law: str, parameters, settings) -> dict[str, float]:
+    """A law's settings with every key filled in: the given values, checked, and the defaults of
+    :data:`PARAMETERS` for the keys not given (an empty mapping gives all the defaults).
+
+    Raises
+    ------
+    ScenarioError
+        For a key the law does not declare, or a value outside its range (naming
+        ``adaptation.<law>.<key>``).
+    """
+    settings = dict(settings or {})
+    names = [p.name for p in parameters]
+    unknown = sorted(set(settings) - set(names))
+    if unknown:
+        raise ScenarioError(
+            f"adaptation.{law}: unknown key(s) {', '.join(unknown)}; the {law} law takes "
+            + (", ".join(names) if names else "no keys"))
+    return {p.name: p.check(settings.get(p.name, p.default), law) for p in parameters}
+
+
+@dataclass(frozen=True)
+class LinearEquivalent:
+    """A law's BLSA linear equivalent over one window, on one axis (as eq 27 is for MRAC).
+
+    ``d(u_ad)/dt = -g b' P e - leakage u_ad``: the ideal open loop is then
+
+        L(s) = [(k_p s + k_i)(s + leakage) + g (P22 s + P12)] / [s^2 (s + leakage)]
+
+    which is eq 30's ``G*`` for ``leakage = 0``.
+
+    Attributes
+    ----------
+    gamma_alpha0 : float
+        ``g = Gamma alpha0`` (1/s per unit P).
+    leakage : float
+        ``lambda >= 0`` (1/s).
+    """
+
+    gamma_alpha0: float
+    leakage: float = 0.0
+
+
+class AdaptiveLaw:
+    """The adaptive element of the MRAC family: weights ``W`` and ``u_ad = W' beta`` (eq 7).
+
+    A law of the family differs from another only in how ``W`` changes over a step and in its
+    linear equivalent; a subclass defines
+
+    - :meth:`fused_update`: the step's new weights and their column norms, on plain floats (the
+      hot path, one call per FCC step; sums left to right so a flight is bit-identical anywhere);
+    - :meth:`reference_update`: the same update written as the law's equation with numpy arrays
+      (the test oracle of :meth:`fused_update`);
+    - :meth:`linear_equivalent`: its BLSA linear equivalent over a window.
+
+    Parameters
+    ----------
+    n_basis : int
+        Length of the basis vector beta.
+    loops : LoopConstants
+        The three axes' PI gains and Lyapunov entries.
+    gamma : sequence of 3 float
+        Initial adaptive gain per axis (0 turns adaptation off on that axis).
+    dt : float
+        Step (s).
+    weight_limit : float
+        Largest allowed norm of each axis' weight column (a clip; inf for none).
+    settings : mapping
+        The law's own scenario keys (:data:`PARAMETERS` of its module), by name; a key not given
+        takes its default (:func:`resolve_settings`).
+
+    Attributes
+    ----------
+    weights : tuple of float, length 3 n_basis
+        State: ``W`` row-major (``W[i, j]`` at ``3 i + j``); ``w`` is it as an array.
+    gamma : list of 3 float
+        Parameter that the metrics tuner changes between windows.
+    norms : tuple of 3 float
+        Output of the last update: the norm of each weight column.
+    uad : tuple of 3 float
+        Output: the adaptive signal (rad/s^2).
+    """
+
+    name = ""
+    #: The law's scenario keys (its module's :data:`PARAMETERS`).
+    parameters: tuple = ()
+
+    def __init__(self, n_basis: int, loops, gamma, dt: float, weight_limit: float,
+                 settings=None) -> None:
+        self.n_basis = int(n_basis)
+        self.loops = loops
+        self.gamma = [float(g) for g in gamma]
+        self.dt = float(dt)
+        self.weight_limit = float(weight_limit)
+        self.settings = resolve_settings(self.name, self.parameters, settings)
+        self.reset()
+
+    @property
+    def w(self):
+        import numpy as np
+
+        return np.array(self.weights).reshape(self.n_basis, 3)
+
+    def reset(self) -> None:
+        """Weights to zero."""
+        self.weights = (0.0,) * (3 * self.n_basis)
+        self.uad = (0.0, 0.0, 0.0)
+        self.norms = (0.0, 0.0, 0.0)
+
+    def output(self, beta) -> tuple[float, float, float]:
+        """``u_ad = W' beta`` for the current step (summed left to right)."""
+        w = self.weights
+        beta = [float(b) for b in beta]
+        out = []
+        for j in range(3):
+            acc = beta[0] * w[j]
+            for i in range(1, len(beta)):
+                acc += beta[i] * w[3 * i + j]
+            out.append(acc)
+        self.uad = tuple(out)
+        return self.uad
+
+    def advance(self, beta, z, omega_e) -> None:
+        """Move the weights over the step (the slow, readable path: :meth:`fused_update`)."""
+        self.weights, self.norms = self.fused_update(
+            self.weights, tuple(float(b) for b in beta), tuple(omega_e), tuple(z), self.gamma)
+
+    # -- what a law defines ------------------------------------------------------------------
+    def fused_update(self, w, beta, e, z, gamma):  # pragma: no cover - abstract
+        """New weights and column norms after one step.
+
+        Parameters
+        ----------
+        w : tuple of float
+            The weights now (row-major).
+        beta : tuple of float
+            The basis at this step.
+        e, z : tuple of 3 float
+            The tracking error ``omega_e`` and the PI integral ``z`` per axis.
+        gamma : sequence of 3 float
+            The adaptive gains in effect.
+
+        Returns
+        -------
+        weights, norms : tuple of float
+        """
+        raise NotImplementedError
+
+    def reference_update(self, W, beta, z, e, gamma):  # pragma: no cover - abstract
+        """The update of :meth:`fused_update` as the law's equation on numpy arrays:
+        ``W (n_basis, 3)`` to the weights one step later."""
+        raise NotImplementedError
+
+    def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
+        """The BLSA linear equivalent on ``axis`` over a window with gain ``gamma`` and
+        ``alpha0`` = the window mean of beta' beta (MRAC's: ``g = gamma alpha0``, no leakage)."""
+        return LinearEquivalent(gamma * alpha0, 0.0)
+
+    # -- the BLSA analysis of one axis (the metrics tuner's model) -----------------------------
+    def analysis(self, axis: int) -> AxisAnalysis:
+        """The BLSA margins of ``axis`` against the gain, for the tuner and the reports."""
+        return AxisAnalysis(self, axis)
+
+
+class AxisAnalysis:
+    """Margins of one axis' linear-equivalent loop against the adaptive gain.
+
+    The metrics tuner asks it, once per window, for the margins of the window that ended and for
+    the gain that holds the target margin in the next one (the paper's §IV, for any law of the
+    family), then tells it the window is over (:meth:`end_window`). This generic form takes the
+    law's :meth:`AdaptiveLaw.linear_equivalent` into :func:`gtm_adaptive.blsa.loop_margins` and
+    searches the gain numerically (:meth:`gamma_for_target`); a law with a closed form (MRAC)
+    overrides it.
+
+    Parameters
+    ----------
+    law : AdaptiveLaw
+    axis : int
+        0, 1, 2 for p, q, r.
+    """
+
+    #: Grid points per decade of the gain in the scan of :meth:`gamma_for_target`.
+    SCAN_PER_DECADE = 16
+
+    def __init__(self, law: AdaptiveLaw, axis: int) -> None:
+        self.law = law
+        self.axis = int(axis)
+        self.loop = law.loops[self.axis]
+
+    def margins(self, gamma: float, alpha0: float):
+        """:class:`gtm_adaptive.blsa.Margins` of the window with gain ``gamma`` and ``alpha0``."""
+        from gtm_adaptive import blsa
+
+        le = self.law.linear_equivalent(self.axis, gamma, alpha0)
+        kp, ki, p12, p22 = self.loop.gains
+        return blsa.loop_margins(kp, ki, le.gamma_alpha0, p12, p22, le.leakage)
+
+    def metric(self, gamma: float, alpha0: float) -> float:
+        """The margin the target is a bound on (deg): the phase margin of :meth:`margins`."""
+        return self.margins(gamma, alpha0).pm_deg
+
+    def target_value(self, target_pm_deg: float) -> float:
+        """The bound on :meth:`metric` that a target phase margin means (the margin itself)."""
+        return float(target_pm_deg)
+
+    def end_window(self) -> None:
+        """Called by the tuner after each window's analysis (a law that accumulates window
+        statistics of its own resets them here)."""
+
+    def max_phase_margin(self):
+        """The largest phase margin any gain gives (the ``Gamma -> 0`` limit, the paper's Fig 4)."""
+        from gtm_adaptive import blsa
+
+        return blsa.max_phase_margin(*self.loop.gains)
+
+    def check_target(self, target_pm_deg: float) -> None:
+        """Refuse a target the loop cannot reach (:class:`~gtm_adaptive.blsa.UnreachableMarginError`
+        naming the law's limit)."""
+        from gtm_adaptive import blsa
+
+        limit = self.max_phase_margin().pm_deg
+        t = float(target_pm_deg)
+        if not (0.0 < t <= limit):
+            raise blsa.UnreachableMarginError(
+                f"target phase margin {t:g} deg cannot be reached by the {self.law.name} law on "
+                f"this axis: allowed 0 < target <= {limit:.2f} deg (its Gamma -> 0 limit for "
+                f"k_p = {self.loop.kp:.6g}, k_i = {self.loop.ki:.6g})")
+
+    def gamma_for_target(self, target_pm_deg: float, alpha0: float, gamma_min: float,
+                         gamma_max: float) -> float:
+        """The gain in ``[gamma_min, gamma_max]`` that holds the target margin.
+
+        With a leakage the margin need not fall monotonically with the gain: it falls from the
+        ``Gamma -> 0`` limit, may reach a minimum and rise again towards the high-gain limit of
+        the leaky loop. The rule: the set ``S`` of gains whose :meth:`metric` is at least the
+        target is scanned from ``gamma_min`` up (:data:`SCAN_PER_DECADE` points a decade of
+        ``log gamma``); the answer is the largest gain of the first interval of ``S``, located
+        by bisection on ``log gamma`` where the metric crosses the target. So
+
+        - a margin that falls with the gain (MRAC) gives the gain at which it equals the target;
+        - a margin that dips below the target and rises again gives the first crossing, the
+          largest gain below which every gain holds the target;
+        - a margin at or above the target for every gain of the bracket gives ``gamma_max``
+          (the target does not limit the gain);
+        - a target met by no gain of the scan gives the scanned gain with the largest margin.
+        """
+        lo, hi = float(gamma_min), float(gamma_max)
+        target = self.target_value(target_pm_deg)
+
+        def f(g: float) -> float:
+            return self.metric(g, alpha0) - target
+
+        if hi <= lo:
+            return lo
+        n = max(2, math.ceil(self.SCAN_PER_DECADE * math.log10(hi / lo)) + 1)
+        step = math.log(hi / lo) / (n - 1)
+        grid = [lo * math.exp(step * i) for i in range(n - 1)] + [hi]
+        values = []
+        start = None
+        for i, g in enumerate(grid):
+            v = f(g)
+            values.append(v)
+            if v >= 0.0:
+                start = i
+                break
+        if start is None:  # no gain of the scan holds the target: the one with the most margin
+            return grid[max(range(n), key=values.__getitem__)]
+        for i in range(start + 1, n):
+            if f(grid[i]) < 0.0:
+                return self._bisect(f, grid[i - 1], grid[i])
+        return hi
+
+    @staticmethod
+    def _bisect(f, good: float, bad: float) -> float:
+        """The gain where ``f`` changes sign between ``good`` (f >= 0) and ``bad`` (f < 0), on
+        ``log gamma``; returns the side where ``f >= 0``."""
+        a, b = math.log(good), math.log(bad)
+        for _ in range(80):
+            if abs(b - a) < 1e-12:
+                break
+            m = 0.5 * (a + b)
+            if f(math.exp(m)) >= 0.0:
+                a = m
+            else:
+                b = m
+        return math.exp(a)
+
+
+# -- helpers of the laws' fused updates (plain floats; W row-major, W[i, j] at 3 i + j) ----------
+def columns(w: tuple) -> tuple[tuple, tuple, tuple]:
+    """The three weight columns ``W[:, j]`` of the row-major weights."""
+    return w[0::3], w[1::3], w[2::3]
+
+
+def interleave(cp, cq, cr) -> tuple:
+    """Row-major weights from the three columns (inverse of :func:`columns`)."""
+    out = []
+    for x in zip(cp, cq, cr):
+        out.extend(x)
+    return tuple(out)
+
+
+def column_norm(col) -> float:
+    """Euclidean norm of one column, summed left to right."""
+    acc = 0.0
+    for x in col:
+        acc += x * x
+    return math.sqrt(acc)
+
+
+def clipped(cols, limit: float) -> tuple[tuple, tuple]:
+    """Row-major weights and column norms, each column scaled back onto ``limit`` if its norm
+    exceeds it (the hard clip of ``adaptation.weight_limit``)."""
+    out_cols, norms = [], []
+    for col in cols:
+        n = column_norm(col)
+        if n > limit:
+            f = limit / n
+            col = tuple(x * f for x in col)
+            n = limit
+        out_cols.append(col)
+        norms.append(n)
+    return interleave(*out_cols), tuple(norms)
+
+
+def clip_array(W, limit: float):
+    """:func:`clipped` on a numpy ``W (n_basis, 3)`` (the oracles' form)."""
+    import numpy as np
+
+    W = np.array(W, dtype=float)
+    norms = np.linalg.norm(W, axis=0)
+    over = norms > limit
+    W[:, over] *= limit / norms[over]
+    return W

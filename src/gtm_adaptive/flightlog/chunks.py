@@ -1,0 +1,498 @@
+"""The MCAP file of a flight: a chunked, zstd-compressed, fully indexed MCAP writer
+(:class:`ChunkedWriter`) and the flight log built on it (:class:`LogWriter`).
+
+:class:`LogWriter` writes one flight to a binary stream: the start of the file (header, schemas,
+channels, metadata, the scenario attachment), the step rows a batch at a time (each batch ends
+its chunk and is handed to the operating system), the tuner windows and events in time order
+between the step messages, and the end (the ``flight`` status record, the summary, the footer).
+The sink (:mod:`gtm_adaptive.flightlog.sink`) runs it in the flight's process, or the writer
+process (:mod:`gtm_adaptive.flightlog.writer_process`) runs it on the rows of its ring: the
+same code, so the same bytes.
+
+Every step is written once: a batch that repeats rows already written (a flight that hands the
+same rows again after an interruption) is cut to the rows not yet written.
+
+The chunk of a batch is assembled in one pass (message records packed with ``struct``, the
+message indexes packed per channel in one call) instead of one library call per message; the
+file is the same standard MCAP that :class:`mcap.writer.Writer` writes (same records, indexes,
+statistics and summary).
+"""
+
+from __future__ import annotations
+
+import itertools
+import struct
+import zlib
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+import zstandard
+from mcap.data_stream import RecordBuilder
+from mcap.opcode import Opcode
+from mcap.records import (
+    Attachment,
+    AttachmentIndex,
+    Channel,
+    Chunk,
+    ChunkIndex,
+    DataEnd,
+    Footer,
+    Header,
+    Metadata,
+    MetadataIndex,
+    Schema,
+    Statistics,
+    SummaryOffset,
+)
+
+from gtm_adaptive.flightdata import STEP_CHANNELS, tuner_spec
+from gtm_adaptive.flightlog.encoding import (
+    RowEncoder,
+    StepEncoder,
+    event_message,
+    window_message,
+)
+from gtm_adaptive.flightlog.format import (
+    CHANNELS_RECORD,
+    EVENT_SCHEMA,
+    EVENTS_TOPIC,
+    FLIGHT_RECORD,
+    LIBRARY,
+    MAGIC,
+    PROFILE,
+    SCENARIO_MEDIA_TYPE,
+    SCENARIO_RECORD,
+    VERSIONS_RECORD,
+    check_axis,
+    check_kind,
+    channels_metadata,
+    json_schema,
+    log_time_ns,
+    versions,
+)
+
+MAX_CHUNK_S = 1.0
+"""Longest stretch of flight held in one chunk, s (a larger batch is cut into several chunks)."""
+
+CHUNK_SIZE_CAP = 32 * 1024 * 1024
+"""Writer chunk size, bytes: only a safety cap, chunks end at every flush."""
+
+_MESSAGE_HEAD_DTYPE = np.dtype([("opcode", "u1"), ("length", "<u8"), ("channel", "<u2"),
+                                ("sequence", "<u4"), ("log_time", "<u8"),
+                                ("publish_time", "<u8")])  # a message record's head, packed
+_MESSAGE_HEAD_SIZE = _MESSAGE_HEAD_DTYPE.itemsize
+_INDEX_HEAD = struct.Struct("<BQHI")  # opcode, record length, channel, entries length
+_FOOTER_HEAD = struct.Struct("<BQQQ")
+
+
+class ChunkedWriter:
+    """A chunked, zstd-compressed, fully indexed MCAP writer that takes messages in bulk.
+
+    It writes the layout of :class:`mcap.writer.Writer` with its defaults (chunk, message,
+    attachment and metadata indexes, statistics, repeated schemas and channels, summary
+    offsets, CRCs of the chunks and of the summary), built from :mod:`mcap.records`; only the
+    messages and their indexes are packed here, a chunk at a time.
+
+    Parameters
+    ----------
+    stream : binary file
+        Where the file goes (left open by :meth:`finish`).
+    chunk_size : int
+        A chunk also ends when it grows beyond this many bytes.
+    compression_level : int
+        zstd level of the chunks.
+
+    Notes
+    -----
+    Schemas and channels go into the first chunk (as the library writer does); metadata and
+    attachments go straight to the file. :meth:`flush` ends the chunk in progress.
+    """
+
+    def __init__(self, stream, *, chunk_size: int = CHUNK_SIZE_CAP,
+                 compression_level: int = 1) -> None:
+        self._stream = stream
+        self._rb = RecordBuilder()
+        self._chunk_size = chunk_size
+        self._zstd = zstandard.ZstdCompressor(level=compression_level)
+        self._schemas: dict[int, Schema] = {}
+        self._channels: dict[int, Channel] = {}
+        self._chunk_indexes: list[ChunkIndex] = []
+        self._attachment_indexes: list[AttachmentIndex] = []
+        self._metadata_indexes: list[MetadataIndex] = []
+        self._counts: dict[int, int] = {}
+        self._message_count = 0
+        self._start_time = 0
+        self._end_time = 0
+        self._attachment_count = 0
+        self._metadata_count = 0
+        self._new_chunk()
+
+    # -- chunk in progress -------------------------------------------------------------------
+    def _new_chunk(self) -> None:
+        self._parts: list[bytes] = []
+        self._size = 0
+        self._batches: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # channel, time, offset
+        self._chunk_messages = 0
+        self._chunk_start = 0
+        self._chunk_end = 0
+
+    def _record(self, record) -> bytes:
+        record.write(self._rb)
+        return self._rb.end()
+
+    def _write_direct(self, record) -> int:
+        """Write one record to the file; returns its offset."""
+        offset = self._stream.tell()
+        self._stream.write(self._record(record))
+        return offset
+
+    # -- library-writer interface --------------------------------------------------------------
+    def start(self, profile: str = "", library: str = "") -> None:
+        self._stream.write(MAGIC)
+        self._stream.write(self._record(Header(profile, library)))
+
+    def register_schema(self, name: str, encoding: str, data: bytes) -> int:
+        sid = len(self._schemas) + 1
+        schema = Schema(id=sid, data=data, encoding=encoding, name=name)
+        self._schemas[sid] = schema
+        self._append(self._record(schema))
+        return sid
+
+    def register_channel(self, topic: str, message_encoding: str, schema_id: int,
+                         metadata: Mapping[str, str] | None = None) -> int:
+        cid = len(self._channels) + 1
+        channel = Channel(id=cid, topic=topic, message_encoding=message_encoding,
+                          schema_id=schema_id, metadata=dict(metadata or {}))
+        self._channels[cid] = channel
+        self._append(self._record(channel))
+        return cid
+
+    def add_metadata(self, name: str, data: Mapping[str, str]) -> None:
+        self._metadata_count += 1
+        rec = self._record(Metadata(name=name, metadata=dict(data)))
+        offset = self._stream.tell()
+        self._stream.write(rec)
+        self._metadata_indexes.append(MetadataIndex(offset=offset, length=len(rec), name=name))
+
+    def add_attachment(self, create_time: int, log_time: int, name: str, media_type: str,
+                       data: bytes) -> None:
+        self._attachment_count += 1
+        rec = self._record(Attachment(create_time=create_time, log_time=log_time, name=name,
+                                      media_type=media_type, data=data))
+        offset = self._stream.tell()
+        self._stream.write(rec)
+        self._attachment_indexes.append(AttachmentIndex(
+            offset=offset, length=len(rec), create_time=create_time, log_time=log_time,
+            data_size=len(data), name=name, media_type=media_type))
+
+    def add_message(self, channel_id: int, log_time: int, data: bytes, publish_time: int,
+                    sequence: int = 0) -> None:
+        """One message (the bulk path is :meth:`add_messages`)."""
+        self.add_messages([channel_id], [log_time], [data], [publish_time], [sequence])
+
+    def add_messages(self, channel_ids: Sequence[int], log_times: Sequence[int],
+                     datas: Sequence[bytes], publish_times: Sequence[int],
+                     sequences: Sequence[int]) -> None:
+        """Append messages, given as columns (one entry per message, in file order), to the
+        chunk in progress."""
+        m = len(datas)
+        if m == 0:
+            return
+        heads = np.empty(m, dtype=_MESSAGE_HEAD_DTYPE)
+        sizes = np.fromiter(map(len, datas), dtype=np.int64, count=m)
+        heads["opcode"] = 5
+        heads["length"] = sizes + 22
+        heads["channel"] = channel_ids
+        heads["sequence"] = sequences
+        heads["log_time"] = log_times
+        heads["publish_time"] = publish_times
+        hb = heads.tobytes()
+        h = _MESSAGE_HEAD_SIZE
+        self._parts.extend(itertools.chain.from_iterable(
+            zip([hb[i:i + h] for i in range(0, m * h, h)], datas)))
+        # offsets of the messages in the chunk, for the message indexes
+        offsets = np.empty(m, dtype=np.int64)
+        offsets[0] = self._size
+        np.cumsum(sizes[:-1] + h, out=offsets[1:])
+        offsets[1:] += self._size
+        self._size = int(offsets[-1] + h + sizes[-1])
+        self._batches.append((heads["channel"], heads["log_time"], offsets))
+        t = heads["log_time"]
+        lo, hi = int(t.min()), int(t.max())
+        if self._chunk_messages == 0 or lo < self._chunk_start:
+            self._chunk_start = lo
+        self._chunk_end = max(self._chunk_end, hi)
+        if self._message_count == 0 or lo < self._start_time:
+            self._start_time = lo
+        self._end_time = max(self._end_time, hi)
+        self._chunk_messages += m
+        self._message_count += m
+        if self._size > self._chunk_size:
+            self._end_chunk()
+
+    def _append(self, record: bytes) -> None:
+        self._parts.append(record)
+        self._size += len(record)
+
+    def _end_chunk(self) -> None:
+        if self._chunk_messages == 0:
+            return
+        raw = b"".join(self._parts)
+        data = self._zstd.compress(raw)
+        chunk = Chunk(compression="zstd", data=data, message_start_time=self._chunk_start,
+                      message_end_time=self._chunk_end, uncompressed_crc=zlib.crc32(raw),
+                      uncompressed_size=len(raw))
+        stream = self._stream
+        start = stream.tell()
+        rec = self._record(chunk)
+        stream.write(rec)
+        index_start = start + len(rec)
+        cids = np.concatenate([b[0] for b in self._batches])
+        times = np.concatenate([b[1] for b in self._batches])
+        offs = np.concatenate([b[2] for b in self._batches])
+        offsets = {}
+        pieces = []
+        pos = index_start
+        # channels in the order of their first message in the chunk, entries in file order
+        _, first = np.unique(cids, return_index=True)
+        for cid in cids[np.sort(first)].tolist():
+            sel = cids == cid
+            entries = np.empty((int(sel.sum()), 2), dtype="<u8")
+            entries[:, 0] = times[sel]
+            entries[:, 1] = offs[sel]
+            counts = self._counts
+            counts[cid] = counts.get(cid, 0) + len(entries)
+            offsets[cid] = pos
+            n = 16 * len(entries)
+            pieces.append(_INDEX_HEAD.pack(Opcode.MESSAGE_INDEX, 6 + n, cid, n))
+            pieces.append(entries.tobytes())
+            pos += _INDEX_HEAD.size + n
+        stream.write(b"".join(pieces))
+        self._chunk_indexes.append(ChunkIndex(
+            message_start_time=self._chunk_start, message_end_time=self._chunk_end,
+            chunk_start_offset=start, chunk_length=len(rec), message_index_offsets=offsets,
+            message_index_length=pos - index_start, compression="zstd",
+            compressed_size=len(data), uncompressed_size=len(raw)))
+        self._new_chunk()
+
+    def flush(self) -> None:
+        """End the chunk in progress and hand everything written to the operating system."""
+        self._end_chunk()
+        self._stream.flush()
+
+    def finish(self) -> None:
+        """End the last chunk and write the data end, the summary and the footer."""
+        self._end_chunk()
+        stream = self._stream
+        stream.write(self._record(DataEnd(0)))
+        summary_start = stream.tell()
+        groups: list[tuple[int, list]] = [
+            (Opcode.SCHEMA, list(self._schemas.values())),
+            (Opcode.CHANNEL, list(self._channels.values())),
+            (Opcode.STATISTICS, [Statistics(
+                attachment_count=self._attachment_count, channel_count=len(self._channels),
+                channel_message_counts=dict(self._counts), chunk_count=len(self._chunk_indexes),
+                message_count=self._message_count, metadata_count=self._metadata_count,
+                message_start_time=self._start_time if self._message_count else 0,
+                message_end_time=self._end_time, schema_count=len(self._schemas))]),
+            (Opcode.CHUNK_INDEX, self._chunk_indexes),
+            (Opcode.ATTACHMENT_INDEX, self._attachment_indexes),
+            (Opcode.METADATA_INDEX, self._metadata_indexes),
+        ]
+        summary = bytearray()
+        offsets = []
+        for opcode, records in groups:
+            start = len(summary)
+            for r in records:
+                summary += self._record(r)
+            offsets.append(SummaryOffset(group_opcode=opcode, group_start=summary_start + start,
+                                         group_length=len(summary) - start))
+        offset_start = summary_start + len(summary)
+        for o in offsets:
+            summary += self._record(o)
+        crc = zlib.crc32(summary)
+        crc = zlib.crc32(_FOOTER_HEAD.pack(Opcode.FOOTER, 20, summary_start, offset_start), crc)
+        stream.write(bytes(summary))
+        stream.write(self._record(Footer(summary_start=summary_start,
+                                         summary_offset_start=offset_start, summary_crc=crc)))
+        stream.write(MAGIC)
+
+
+
+
+class RowSource(Protocol):
+    """Rows of the step channels: ``t`` and one 2-D array per topic, indexed alike (a
+    :class:`~gtm_adaptive.flightdata.FlightData`, or the writer process's ring)."""
+
+    t: np.ndarray
+    arrays: Mapping[str, np.ndarray]
+
+
+def pieces(t: np.ndarray, start: int, stop: int) -> list[tuple[int, int]]:
+    """Split rows ``[start, stop)`` into stretches of at most :data:`MAX_CHUNK_S` of flight."""
+    span = t[stop - 1] - t[start]
+    if not span > MAX_CHUNK_S:  # also when NaN
+        return [(start, stop)]
+    edges = start + np.searchsorted(
+        t[start:stop], t[start] + MAX_CHUNK_S * np.arange(1, int(span // MAX_CHUNK_S) + 1),
+        side="right")
+    bounds = [start, *sorted({int(e) for e in edges if start < e < stop}), stop]
+    return list(itertools.pairwise(bounds))
+
+
+class LogWriter:
+    """One flight's MCAP log, written to a binary stream.
+
+    Parameters
+    ----------
+    stream : binary file
+        Where the file goes, at its start (left open: the caller closes it).
+    use_orjson : bool, optional
+        Force (True) or avoid (False) the ``orjson`` number formatter; default: use it when
+        installed.
+
+    Notes
+    -----
+    State: the MCAP writer, the channel ids, the windows and events waiting for the rows they
+    come after, and :attr:`next_step`, the index of the first step not yet written.
+    """
+
+    def __init__(self, stream, *, use_orjson: bool | None = None) -> None:
+        self._stream = stream
+        self._use_orjson = use_orjson
+        self._writer: ChunkedWriter | None = None
+        self._step_ids: list[int] = []
+        self._steps: StepEncoder | None = None
+        self._tuner_ids: dict[str, tuple[int, RowEncoder]] = {}
+        self._event_id = 0
+        self._pending: list[tuple[int, int, bytes]] = []  # (log_time_ns, channel_id, data)
+        self.next_step = 0
+
+    @property
+    def started(self) -> bool:
+        """Whether :meth:`start` has written the start of the file."""
+        return self._writer is not None
+
+    def start(self, *, scenario: Mapping[str, str], tuned_axes: Sequence[str],
+              scenario_text: str, scenario_filename: str, create_time_ns: int) -> None:
+        """Write the start of the file: header, schemas, channels, metadata and the scenario
+        attachment.
+
+        Parameters
+        ----------
+        scenario : mapping
+            The ``scenario`` metadata record (see
+            :func:`~gtm_adaptive.flightlog.format.scenario_metadata`).
+        tuned_axes : sequence of str
+            One ``/tuner/<axis>`` channel each.
+        scenario_text, scenario_filename : str
+            The attachment.
+        create_time_ns : int
+            The attachment's creation time.
+        """
+        w = ChunkedWriter(self._stream, chunk_size=CHUNK_SIZE_CAP)
+        w.start(profile=PROFILE, library=LIBRARY)
+        self._writer = w
+        for spec in STEP_CHANNELS:
+            sid = w.register_schema(spec.topic, "jsonschema", json_schema(spec))
+            self._step_ids.append(w.register_channel(spec.topic, "json", sid))
+        self._steps = StepEncoder(use_orjson=self._use_orjson)
+        for axis in tuned_axes:
+            spec = tuner_spec(axis)
+            sid = w.register_schema(spec.topic, "jsonschema", json_schema(spec))
+            cid = w.register_channel(spec.topic, "json", sid)
+            self._tuner_ids[axis] = (cid, RowEncoder(spec.fields, use_orjson=self._use_orjson))
+        sid = w.register_schema(EVENTS_TOPIC, "jsonschema", EVENT_SCHEMA)
+        self._event_id = w.register_channel(EVENTS_TOPIC, "json", sid)
+        w.add_metadata(SCENARIO_RECORD, dict(scenario))
+        w.add_metadata(VERSIONS_RECORD, versions())
+        w.add_metadata(CHANNELS_RECORD, channels_metadata(tuned_axes))
+        w.add_attachment(create_time=create_time_ns, log_time=0,
+                         name=Path(scenario_filename).name or "scenario.toml",
+                         media_type=SCENARIO_MEDIA_TYPE, data=scenario_text.encode())
+        self._stream.flush()
+
+    def rows(self, data: RowSource, start: int, stop: int, first: int | None = None) -> int:
+        """Write rows ``[start, stop)`` of ``data``, the steps from ``first`` (default
+        ``start``), with the windows and events due, as one chunk handed to the operating
+        system. Steps before :attr:`next_step` are already in the file and are left out.
+
+        Returns
+        -------
+        int
+            The number of steps written.
+        """
+        step0 = start if first is None else first
+        skip = self.next_step - step0
+        if skip > 0:
+            start += skip
+            step0 += skip
+        m = stop - start
+        if m <= 0 or self._writer is None:
+            return 0
+        msgs = self._steps.encode(data.t, data.arrays, start, stop)
+        ns_array = np.rint(data.t[start:stop] * 1e9).astype(np.int64)
+        ns = ns_array.tolist()
+        t_last = ns[-1]
+        # windows and events up to the last row go in time order between the step messages
+        due = [p for p in self._pending if p[0] <= t_last]
+        if due:
+            self._pending = [p for p in self._pending if p[0] > t_last]
+            due.sort(key=lambda p: p[0])
+        ids = self._step_ids
+        k = len(ids)
+        if not due:  # every step's messages, channel after channel
+            times = np.repeat(ns_array, k)
+            self._writer.add_messages(ids * m, times, msgs, times,
+                                      np.repeat(np.arange(step0, step0 + m), k))
+        else:
+            rows = []
+            add = rows.append
+            j = 0
+            for i, n in enumerate(ns):
+                while j < len(due) and due[j][0] < n:
+                    pn, pc, pd = due[j]
+                    add((pc, pn, pd, pn, 0))
+                    j += 1
+                for c, cid in enumerate(ids):
+                    add((cid, n, msgs[i * k + c], n, step0 + i))
+            for pn, pc, pd in due[j:]:
+                add((pc, pn, pd, pn, 0))
+            self._writer.add_messages(*map(list, zip(*rows)))
+        self.next_step = step0 + m
+        self._writer.flush()
+        return m
+
+    def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
+        """Queue one tuner window of ``axis`` (fields
+        :data:`~gtm_adaptive.flightdata.TUNER_FIELDS`)."""
+        if self._writer is None:
+            return
+        check_axis(axis, self._tuner_ids)
+        cid, enc = self._tuner_ids[axis]
+        self._pending.append((log_time_ns(t_s), cid, window_message(enc, t_s, record)))
+
+    def event(self, t_s: float, kind: str, detail: Mapping[str, object]) -> None:
+        """Queue one flight event."""
+        if self._writer is None:
+            return
+        check_kind(kind)
+        self._pending.append((log_time_ns(t_s), self._event_id, event_message(t_s, kind, detail)))
+
+    def finish(self, flight: Mapping[str, str] | None) -> None:
+        """Write what is queued, the ``flight`` metadata record (when given: see
+        :func:`~gtm_adaptive.flightlog.format.flight_metadata`), the summary and the footer."""
+        if self._writer is None:
+            return
+        if self._pending:
+            rows = sorted(self._pending, key=lambda p: p[0])
+            self._writer.add_messages([p[1] for p in rows], [p[0] for p in rows],
+                                      [p[2] for p in rows], [p[0] for p in rows],
+                                      [0] * len(rows))
+            self._pending = []
+        if flight is not None:
+            self._writer.add_metadata(FLIGHT_RECORD, dict(flight))
+        self._writer.finish()
+        self._stream.flush()

@@ -22,9 +22,9 @@ from mcap.writer import Writer
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, FlightData
 from gtm_adaptive.flightlog import PROFILE, FlightLogError, McapSink, read_flight
-from gtm_adaptive.flightlog.writer_process import RING_ROWS
 from gtm_adaptive.flightlog.encoding import RowEncoder
 from gtm_adaptive.flightlog.format import MAGIC
+from gtm_adaptive.flightlog.writer_process import RING_ROWS
 
 RATE = 120.0
 N = 3001  # 25 s at 120 Hz

@@ -30,7 +30,7 @@ from gtm_adaptive.flightlog.writer_process import WriterProcess
 from gtm_adaptive.paths import scenarios_dir
 
 sys.path.insert(0, str(Path(__file__).parent))
-from test_flightlog import RATE, craft_log, step_message, synthetic_flight  # noqa: E402
+from test_flightlog import RATE, craft_log, step_message, synthetic_flight
 
 DAMAGED = scenarios_dir() / "damaged_metrics_driven.toml"
 STATUS = {"status": "completed", "t_end_s": 1.0, "reason": "", "steps": 240}
@@ -385,8 +385,8 @@ CRAFTED = {
         b'"t_s": 0.0', b'"t_s": 1' + b"0" * 400))]}, "is not JSON|range of a double"),
     "event without kind": ({"extra": [("/events", b'{"t_s": 1.0, "detail": {}}')]},
                            "has no kind"),
-    "event detail a list": ({"extra": [("/events", b'{"t_s": 1.0, "kind": "damage", '
-                                                   b'"detail": [1]}')]}, "is not an object"),
+    "event detail a list": ({"extra": [("/events", (b'{"t_s": 1.0, "kind": "damage", '
+                                                   b'"detail": [1]}'))]}, "is not an object"),
     "event time a string": ({"extra": [("/events", b'{"t_s": "soon", "kind": "damage"}')]},
                             "not a number"),
     "event not JSON": ({"extra": [("/events", b"damage!")]}, "is not JSON"),
@@ -488,7 +488,7 @@ def test_fuzzed_logs_read_with_a_warning_or_are_refused(tmp_path: Path, real_log
         assert rec.warnings, f"{361 - rec.data.n} steps lost without a warning ({ops})"
         assert rec.truncated
     summarize(rec.data, rec.status or {"status": "unfinished"}, None, 1 / RATE)
-    for axis, rows in rec.windows.items():
+    for rows in rec.windows.values():
         assert all(set(r) == {"t_s", *TUNER_FIELDS} for r in rows)
     try:
         recorded_scenario(rec)

@@ -173,9 +173,16 @@ class Flight:
         """Reset and fly to the end; ``progress(k, n)`` is called every batch if given.
 
         Ctrl-C (or a SIGTERM turned into ``KeyboardInterrupt``) ends the flight ``interrupted``
-        with every finished step delivered to the sinks, then re-raises.
+        with every finished step delivered to the sinks, then re-raises. If the reset fails (a
+        trim that does not converge), the sinks are closed before the error goes on: a sink that
+        had not opened leaves nothing behind.
         """
-        self.reset()
+        try:
+            self.reset()
+        except BaseException:
+            self._close_sinks({"status": "interrupted", "t_end_s": 0.0, "steps": 0,
+                               "reason": "the flight could not start"})
+            raise
         try:
             while self.status.status == "running":
                 self.step()
@@ -188,6 +195,7 @@ class Flight:
         finally:
             if self.status.status == "running":  # an exception escaped: keep what was flown
                 self._finish("interrupted", self.k * self.dt, "error during the flight")
+            self._close_sinks(self.status.as_dict())  # an interrupt inside _finish
         return self.status
 
     # -- internals -----------------------------------------------------------------------------
@@ -225,6 +233,9 @@ class Flight:
             self._flushed = stop
 
     def _finish(self, status: str, t: float, reason: str) -> FlightStatus:
+        """End the flight once: the last events, the last rows, the sinks closed."""
+        if self.status.status != "running":
+            return self.status
         self.status = FlightStatus(status, float(t), reason, self.data.n)
         if status == "departed":
             self._event(t, "departure", {"reason": reason})
@@ -232,6 +243,10 @@ class Flight:
             self._event(t, "interrupted", {"reason": reason})
         self._event(t, "end_of_flight", self.status.as_dict())
         self._flush()
-        for sink in self.sinks:
-            sink.close(self.status.as_dict())
+        self._close_sinks(self.status.as_dict())
         return self.status
+
+    def _close_sinks(self, status: dict) -> None:
+        """Close every sink (closing is idempotent: a second close does nothing)."""
+        for sink in self.sinks:
+            sink.close(status)

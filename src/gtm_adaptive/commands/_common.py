@@ -31,7 +31,6 @@ def output_folder(folder, flag: str):
     from pathlib import Path
 
     from gtm_adaptive.errors import UserError
-
     from gtm_adaptive.paths import shown
 
     out = Path(folder)

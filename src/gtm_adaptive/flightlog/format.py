@@ -215,7 +215,7 @@ def get_json(record: Mapping[str, str], key: str, default: str) -> object:
     except (json.JSONDecodeError, RecursionError) as exc:
         raise ValueError(f"{key}{NONFINITE_SUFFIX} is not valid JSON ({exc})") from None
     if not isinstance(items, list):
-        raise ValueError(f"{key}{NONFINITE_SUFFIX} is not a list")
+        raise ValueError(f"{key}{NONFINITE_SUFFIX} is not a list")  # noqa: TRY004 - bad content
     for item in items:
         if (not isinstance(item, list) or len(item) != 2 or not isinstance(item[0], list)
                 or item[1] not in _NONFINITE or not item[0]):

@@ -199,9 +199,8 @@ def _take(scan: _Scan, rec: object) -> None:
         scan.metadata.setdefault(rec.name, dict(rec.metadata))
     elif isinstance(rec, Attachment):
         scan.attachments.append(rec)
-    elif isinstance(rec, Statistics):
-        if scan.statistics is None:
-            scan.statistics = rec
+    elif isinstance(rec, Statistics) and scan.statistics is None:
+        scan.statistics = rec
 
 
 def _scan(fh, size: int, path: Path) -> _Scan:

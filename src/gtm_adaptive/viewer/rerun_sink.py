@@ -284,7 +284,7 @@ class RerunSink:
                "--web-viewer-port", str(web_port)]
         self._server = subprocess.Popen(cmd, stdin=subprocess.DEVNULL,
                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                        preexec_fn=_end_with_parent)
+                                        preexec_fn=_end_with_parent)  # noqa: PLW1509
         _SERVERS.add(self._server)
         host = _host(self.address)
         deadline = time.monotonic() + SERVER_START_S
@@ -310,7 +310,7 @@ class RerunSink:
             return
         try:
             self.rec.disconnect()  # nothing more goes to it (and no complaint that it left)
-        except Exception:  # noqa: BLE001 - the server is ended anyway
+        except Exception:  # noqa: BLE001, S110 - the server is ended anyway
             pass
         _SERVERS.discard(server)
         _end(server)

@@ -11,6 +11,7 @@ from __future__ import annotations
 from gtm_adaptive.reproduce.studies import (
     actuators,
     criterion,
+    damage_cases,
     differences,
     margin_origin,
     paper_figures,
@@ -26,4 +27,5 @@ STUDIES = (
     actuators.STUDY,
     margin_origin.STUDY,
     differences.STUDY,
+    damage_cases.STUDY,
 )

@@ -598,7 +598,7 @@ def yaw_findings(r: DamageCases) -> list[str]:
             beta = max(f.peak_beta_deg for f in c.yaw.values())
             beta0 = max(f.peak_beta_deg for f in ref.yaw.values())
             s += (f", and the aircraft still flies: with N_β = {c.authority.n_beta:+.2f} 1/s² "
-                  f"its sideslip stays within {beta:.2f}° (undamaged, which yaws: {beta0:.2f}°) "
+                  f"its sideslip stays within {beta:.2g}° (undamaged, which yaws: {beta0:.2g}°) "
                   "while the yaw rate does not follow")
         s += (f". The FCC asks for up to {none.peak_cmd_deg['r']:.1f}° of rudder without "
               f"adaptation (undamaged {ref.yaw['none'].peak_cmd_deg['r']:.1f}°)")

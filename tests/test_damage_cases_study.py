@@ -56,7 +56,7 @@ def _rows(text: str, header_start: str) -> list[list[str]]:
 
 
 def test_the_section_has_a_row_per_case_and_controller(small_run):
-    out, rep, text = small_run
+    _out, _rep, text = small_run
     assert "## Beyond the paper\n\n### The FCC against every damage case" in text
     labels = [c.label for c in CONTROLLERS]
     for header in ("| case | controller | flight | RMS error roll",
@@ -126,7 +126,7 @@ def test_without_its_rudder_the_aircraft_does_not_yaw_and_without_its_fin_it_div
     rudder the yaw rate stays near zero however far the FCC moves the (ineffective) rudder, and
     the fin keeps the sideslip small; without the fin (N_β < 0) the sideslip grows by itself,
     more than doubling each second by the end."""
-    t, r0, beta0, dr0 = _yaw_step(None)
+    t, r0, _beta0, dr0 = _yaw_step(None)
     _, r1, beta1, dr1 = _yaw_step("rudder")
     _, r2, beta2, _ = _yaw_step("vertical_tail")
     end, before = len(t) - 1, int(np.searchsorted(t, t[-1] - 1.0))

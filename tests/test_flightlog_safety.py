@@ -13,8 +13,6 @@ import resource
 import signal
 import stat
 import sys
-import threading
-import time
 from pathlib import Path
 
 import numpy as np
@@ -221,30 +219,63 @@ def test_a_signal_during_a_hand_over_leaves_every_step_once(tmp_path: Path,
     assert np.array_equal(rec.data.t, flight.data.t[: flight.data.n])
 
 
-def test_a_signal_reaching_another_thread_cannot_cut_the_start_in_two(tmp_path: Path,
-                                                                     monkeypatch) -> None:
+_SIGNAL_AT_START = """
+import signal, sys, threading, time
+from pathlib import Path
+
+import numpy as np
+
+from gtm_adaptive.flightdata import STEP_CHANNELS, FlightData
+from gtm_adaptive.flightlog import McapSink, read_flight
+from gtm_adaptive.flightlog.writer_process import WriterProcess
+
+data = FlightData(240)
+data.t[:] = np.arange(240) / 120.0
+for spec in STEP_CHANNELS:
+    data.arrays[spec.topic][:] = 0.0
+data.n = 240
+helper = threading.Thread(target=time.sleep, args=(60,), daemon=True)
+helper.start()
+real_post = WriterProcess.post
+
+
+def post_then_signal(self, msg):
+    ok = real_post(self, msg)
+    if msg[0] == "open":
+        signal.pthread_kill(helper.ident, signal.SIGINT)
+        time.sleep(0.05)  # room for Python to run the handler here, if it may
+    return ok
+
+
+WriterProcess.post = post_then_signal
+path = Path(sys.argv[1])
+sink = McapSink(path)
+try:
+    sink.open(data, scenario_resolved={}, scenario_name="s", scenario_text="",
+              scenario_filename="s.toml", tuned_axes=[], target_pm_deg=None)
+    time.sleep(5.0)  # a signal late on a busy machine still lands inside the try
+    print("no interrupt")
+except KeyboardInterrupt:
+    print("interrupted")
+sink.close({"status": "interrupted", "reason": "", "t_end_s": 0.0, "steps": 0})
+rec = read_flight(path)
+print(rec.data.n, rec.status["status"], len(rec.warnings))
+"""
+
+
+def test_a_signal_reaching_another_thread_cannot_cut_the_start_in_two(tmp_path: Path) -> None:
     """SIGTERM right after the log was taken left an empty file: the signal reached another
     thread (blocking it in this one is not enough), so Python raised KeyboardInterrupt between
-    the `open` message and the file's descriptor, and the writer never got the file."""
-    helper = threading.Thread(target=time.sleep, args=(30,), daemon=True)
-    helper.start()
-    real_post = WriterProcess.post
+    the `open` message and the file's descriptor, and the writer never got the file. (In a
+    process of its own, so that the interrupt cannot reach the test run.)"""
+    import subprocess
 
-    def post_then_signal(self, msg):
-        ok = real_post(self, msg)
-        if msg[0] == "open":
-            signal.pthread_kill(helper.ident, signal.SIGINT)
-            time.sleep(0.05)  # room for Python to run the handler here, if it may
-        return ok
-
-    monkeypatch.setattr(WriterProcess, "post", post_then_signal)
-    path = tmp_path / "start.mcap"
-    sink = McapSink(path)
-    with pytest.raises(KeyboardInterrupt):
-        open_sink_existing(sink, small_flight())
-    sink.close({"status": "interrupted", "reason": "", "t_end_s": 0.0, "steps": 0})
-    rec = read_flight(path)
-    assert rec.data.n == 0 and rec.status["status"] == "interrupted" and rec.warnings == []
+    script = tmp_path / "signal_at_start.py"
+    script.write_text(_SIGNAL_AT_START)
+    run = subprocess.run([sys.executable, str(script), str(tmp_path / "start.mcap")],
+                         capture_output=True, text=True, timeout=120, check=False)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.split("\n")[:2] == ["interrupted", "0 interrupted 0"], run.stdout
 
 
 def test_steps_written_twice_by_the_earlier_writer_read_once(tmp_path: Path) -> None:

@@ -1,0 +1,620 @@
+"""The campaign file: base scenario, axes, how they combine, what is measured; and its cases.
+
+A campaign file is TOML::
+
+    name = "damage_severity"              # default: the file's stem
+    description = "..."
+    scenario = "../damaged_metrics_driven.toml"   # relative to this file, or absolute
+    measure = ["fly", "delay_margin"]     # any of MEASURES; default ["fly"]
+    set = ["duration_s=30"]               # overrides applied to every case (as --set)
+    combine = "grid"                      # grid | random | latin_hypercube
+    n = 64                                # cases drawn (random, latin_hypercube)
+    seed = 0                              # seed of the draw (random, latin_hypercube)
+
+    [[axes]]                              # one table per swept key
+    key = "damage.severity"               # any scenario key, as --set names it
+    values = [0.0, 0.5, 1.0]              # a list, or "all" (every value a choice key allows)
+    # or a range: start, stop and one of step / count (grid), or start and stop alone (drawn
+    # uniformly; integers when both are integers); scale = "log" spaces or draws
+    # logarithmically
+    label = "severity"                    # name in the report (default: the key)
+
+    [delay_margin]                        # options of the delay_margin measure
+    resolution_s = 0.005
+    max_delay_s = 0.5
+    plant = "jsbsim"
+
+    [margins]
+    axis = "q"                            # default: the scenario's first tuner axis
+
+    [report]
+    metrics = ["delay_margin.tolerated_delay_s"]   # columns drawn (default: by measure)
+
+A **grid** is every combination of the axes' values, the first axis varying slowest. **random**
+draws each axis independently, ``n`` times; **latin_hypercube** splits each axis into ``n``
+equal strata and draws one value in each, in a random order per axis (a list or a stepped range
+is split by its items). Both draw from ``numpy.random.default_rng(seed)``, axis after axis.
+
+Each case is the base scenario with the campaign's ``set`` and the case's axis values applied as
+``--set`` overrides; every case is validated (:func:`gtm_adaptive.scenario.parse_scenario`)
+before anything runs. A case is identified by a digest of its resolved scenario and its measures
+(with their options), so the same flight measured the same way is the same case, in any campaign.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import itertools
+import json
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gtm_adaptive.errors import ScenarioError, UserError
+from gtm_adaptive.scenario import Scenario, parse_scenario, schema, to_toml
+
+#: What a case can measure: the flight's summary (as ``fly --json``), the tolerated delay (the
+#: ``delay-margin`` search) and the BLSA margins at the case's adaptive gain (as ``margins
+#: --gamma-alpha0 --off-nominal --mimo``).
+MEASURES = ("fly", "delay_margin", "margins")
+COMBINE = ("grid", "random", "latin_hypercube")
+#: The delay-margin search's defaults, those of ``gtm-adaptive delay-margin``.
+DEFAULT_RESOLUTION_S = 0.005
+DEFAULT_MAX_DELAY_S = 0.5
+MAX_DELAY_LIMIT_S = 1.0
+#: The most cases a campaign may have (a guard against a grid that multiplies out by mistake).
+MAX_CASES = 1_000_000
+
+_TOP_KEYS = ("name", "description", "scenario", "measure", "set", "combine", "n", "seed", "axes",
+             "delay_margin", "margins", "report")
+_AXIS_KEYS = ("key", "values", "start", "stop", "step", "count", "scale", "label")
+_OPTION_KEYS = {"delay_margin": ("resolution_s", "max_delay_s", "plant"),
+                "margins": ("axis",), "report": ("metrics",)}
+
+__all__ = ["COMBINE", "MEASURES", "Axis", "Campaign", "CampaignError", "Case", "load_campaign",
+           "parse_campaign", "path_parts", "toml_value", "value_at"]
+
+
+class CampaignError(UserError):
+    """A campaign file that does not validate, or a case of it whose scenario does not."""
+
+
+# ---------------------------------------------------------------------------------------------
+# values and paths
+
+
+def toml_value(value: Any) -> str:
+    """A value as the TOML text of an override (``0.5``, ``"fixed"``, ``[1.0, 2.0]``)."""
+    return to_toml({"v": value}).strip()[len("v = "):]
+
+
+_SEGMENT = re.compile(r"([A-Za-z0-9_-]+)((?:\[\d+\])*)")
+
+
+def path_parts(key: str) -> list[str | int] | None:
+    """``"commands.q[0].amplitude_deg_s"`` as ``["commands", "q", 0, "amplitude_deg_s"]``."""
+    parts: list[str | int] = []
+    for segment in key.split("."):
+        m = _SEGMENT.fullmatch(segment.strip())
+        if not m:
+            return None
+        parts.append(m.group(1))
+        parts.extend(int(i) for i in re.findall(r"\[(\d+)\]", m.group(2)))
+    return parts
+
+
+def value_at(data: Any, key: str) -> Any:
+    """The value at a dotted key of plain data (None when absent)."""
+    node = data
+    for part in path_parts(key) or ():
+        try:
+            node = node[part]
+        except (KeyError, IndexError, TypeError):
+            return None
+    return node
+
+
+def flatten(data: Any, prefix: str = "") -> dict[str, Any]:
+    """Plain data as ``{dotted.key[i]: leaf}``: tables by ``.``, list items by ``[i]``."""
+    out: dict[str, Any] = {}
+    if isinstance(data, dict):
+        for k, v in data.items():
+            out.update(flatten(v, f"{prefix}.{k}" if prefix else str(k)))
+    elif isinstance(data, (list, tuple)) and data:
+        for i, v in enumerate(data):
+            out.update(flatten(v, f"{prefix}[{i}]"))
+    else:
+        out[prefix] = list(data) if isinstance(data, tuple) else data
+    return out
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _clean(v: float) -> float:
+    """A computed grid value without its rounding noise (0.30000000000000004 -> 0.3)."""
+    return float(f"{v:.12g}")
+
+
+# ---------------------------------------------------------------------------------------------
+# the campaign
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One swept key: a list of values, or a range (``start``, ``stop``) with a step or a count.
+
+    ``values`` is None for a continuous range (drawn by ``random`` or ``latin_hypercube``).
+    """
+
+    key: str
+    label: str
+    values: tuple | None
+    start: float | int | None = None
+    stop: float | int | None = None
+    scale: str = "linear"
+
+    @property
+    def integer(self) -> bool:
+        return isinstance(self.start, int) and isinstance(self.stop, int)
+
+    def draw(self, u: np.ndarray) -> list:
+        """Values at the quantiles ``u`` in [0, 1): items of the list, or points of the range."""
+        if self.values is not None:
+            idx = np.minimum((u * len(self.values)).astype(int), len(self.values) - 1)
+            return [self.values[i] for i in idx]
+        lo, hi = self.start, self.stop
+        if self.integer:
+            return [int(lo + min(math.floor(x * (hi - lo + 1)), hi - lo)) for x in u]
+        if self.scale == "log":
+            return [float(math.exp(math.log(lo) + x * (math.log(hi) - math.log(lo)))) for x in u]
+        return [float(lo + x * (hi - lo)) for x in u]
+
+
+@dataclass(frozen=True)
+class Case:
+    """One flight of a campaign, validated.
+
+    Attributes
+    ----------
+    index : int
+        Its place in the campaign (0-based).
+    id : str
+        Digest of the resolved scenario and the measures with their options.
+    values : dict
+        The axis values, by key, as the campaign gives them.
+    overrides : tuple of str
+        The ``--set`` strings that make the case from the base scenario (the campaign's ``set``
+        first): ``gtm-adaptive fly BASE --set ...`` flies it alone.
+    scenario : Scenario
+        The validated scenario.
+    """
+
+    index: int
+    id: str
+    values: dict
+    overrides: tuple[str, ...]
+    scenario: Scenario = field(repr=False, compare=False)
+
+    @property
+    def label(self) -> str:
+        return ", ".join(f"{k}={toml_value(v)}" for k, v in self.values.items())
+
+
+@dataclass
+class Campaign:
+    """A checked campaign file (see the module docstring); :meth:`cases` expands it."""
+
+    name: str
+    description: str
+    source: str
+    text: str
+    scenario_path: Path
+    scenario_text: str
+    measures: tuple[str, ...]
+    options: dict[str, dict]
+    overrides: tuple[str, ...]
+    axes: tuple[Axis, ...]
+    combine: str
+    n: int | None
+    seed: int
+    report: dict
+    _cases: list[Case] | None = field(default=None, repr=False)
+
+    # -- cases ---------------------------------------------------------------------------------
+    def assignments(self) -> list[dict]:
+        """Each case's axis values, in campaign order (before validation and de-duplication)."""
+        keys = [a.key for a in self.axes]
+        if not self.axes:
+            return [{}]
+        if self.combine == "grid":
+            return [dict(zip(keys, combo)) for combo in
+                    itertools.product(*(a.values for a in self.axes))]
+        rng = np.random.default_rng(self.seed)
+        columns = []
+        for axis in self.axes:
+            if self.combine == "random":
+                u = rng.random(self.n)
+            else:
+                u = (rng.permutation(self.n) + rng.random(self.n)) / self.n
+            columns.append(axis.draw(u))
+        return [dict(zip(keys, row)) for row in zip(*columns)]
+
+    def measure_spec(self) -> dict:
+        """The measures with their options: part of every case's digest."""
+        return {m: dict(self.options.get(m, {})) for m in self.measures}
+
+    def base(self) -> Scenario:
+        """The base scenario as its file gives it (without the campaign's ``set``)."""
+        return parse_scenario(self.scenario_text, source=str(self.scenario_path))
+
+    def cases(self) -> list[Case]:
+        """Every case, validated; cases with the same digest are one case (the first kept).
+
+        Raises
+        ------
+        CampaignError
+            A case whose scenario or measure options do not validate; the message names the
+            campaign, the case and the scenario key.
+        """
+        if self._cases is not None:
+            return self._cases
+        spec = self.measure_spec()
+        out: list[Case] = []
+        seen: set[str] = set()
+        assignments = self.assignments()
+        for i, values in enumerate(assignments):
+            overrides = (*self.overrides,
+                         *(f"{k}={toml_value(v)}" for k, v in values.items()))
+            where = (f"{self.source}: case {i + 1} of {len(assignments)}"
+                     + (f" ({', '.join(f'{k}={toml_value(v)}' for k, v in values.items())})"
+                        if values else ""))
+            try:
+                sc = parse_scenario(self.scenario_text, source=str(self.scenario_path),
+                                    overrides=overrides)
+            except ScenarioError as exc:
+                raise CampaignError(f"{where}: {exc}") from None
+            self._check_case_options(sc, where)
+            digest = case_digest(sc, spec)
+            if digest in seen:
+                continue
+            seen.add(digest)
+            out.append(Case(len(out), digest, values, overrides, sc))
+        self._cases = out
+        return out
+
+    def _check_case_options(self, sc: Scenario, where: str) -> None:
+        dm = self.options.get("delay_margin")
+        if "delay_margin" in self.measures and dm:
+            dt = sc.dt_s
+            if dm["max_delay_s"] < dt - 1e-12:
+                raise CampaignError(f"{where}: delay_margin.max_delay_s = {dm['max_delay_s']:g} "
+                                    f"is below one step ({dt:.6g} s); allowed: {dt:.6g} s <= "
+                                    f"max_delay_s <= {MAX_DELAY_LIMIT_S:g} s")
+
+    def scenario_columns(self, cases: list[Case] | None = None) -> list[str]:
+        """Scenario keys the table holds: the axes, then every other resolved key (flattened)
+        whose value differs from the base scenario's in some case."""
+        cases = self.cases() if cases is None else cases
+        base = flatten(self.base().resolved())
+        covered = [a.key for a in self.axes]
+        extra: dict[str, None] = {}
+        for case in cases:
+            for k, v in flatten(case.scenario.resolved()).items():
+                if k in ("name",) or any(k == a or k.startswith((a + ".", a + "["))
+                                         for a in covered):
+                    continue
+                if base.get(k, _MISSING) != v:
+                    extra.setdefault(k, None)
+        return [*covered, *extra]
+
+    def to_dict(self) -> dict:
+        """The campaign as plain data (``campaign.json`` in the output folder)."""
+        return {
+            "name": self.name, "description": self.description, "source": self.source,
+            "scenario": str(self.scenario_path), "measures": list(self.measures),
+            "options": self.measure_spec(), "set": list(self.overrides),
+            "combine": self.combine, "n": self.n, "seed": self.seed,
+            "axes": [{"key": a.key, "label": a.label,
+                      "values": list(a.values) if a.values is not None else None,
+                      "start": a.start, "stop": a.stop, "scale": a.scale} for a in self.axes],
+            "report": dict(self.report),
+        }
+
+
+_MISSING = object()
+
+
+def case_digest(scenario: Scenario, measure_spec: dict) -> str:
+    """The key of a case: a digest of its resolved scenario and its measures with options."""
+    blob = json.dumps({"scenario": scenario.to_toml(), "measures": measure_spec},
+                      sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]
+
+
+# ---------------------------------------------------------------------------------------------
+# loading and checks
+
+
+def load_campaign(path: str | Path) -> Campaign:
+    """Read and check a campaign file (its cases are checked by :meth:`Campaign.cases`).
+
+    Raises
+    ------
+    CampaignError
+        The file is missing or unreadable, is not TOML, or a key or value is not allowed; the
+        message names the file and the key.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise CampaignError(f"campaign file {str(p)!r} does not exist") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CampaignError(f"campaign file {str(p)!r} cannot be read: {exc}") from None
+    return parse_campaign(text, source=str(p), base_dir=p.resolve().parent)
+
+
+def _suggest(word: str, allowed) -> str:
+    close = difflib.get_close_matches(word, list(allowed), n=1, cutoff=0.6)
+    return f"; did you mean {json.dumps(close[0])}?" if close else ""
+
+
+class _Checker:
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def error(self, key: str, message: str) -> CampaignError:
+        return CampaignError(f"{self.source}: {key}: {message}")
+
+    def keys(self, table: dict, allowed, prefix: str, what: str) -> None:
+        for k in table:
+            if k not in allowed:
+                raise self.error(f"{prefix}{k}", f"unknown key; allowed keys in {what}: "
+                                 f"{', '.join(allowed)}{_suggest(k, allowed)}")
+
+    def string(self, table: dict, key: str, prefix: str = "", default=None,
+               choices=None) -> str | None:
+        v = table.get(key, default)
+        if v is None:
+            return None
+        if not isinstance(v, str):
+            raise self.error(prefix + key, f"must be a string, got {toml_value(v)}")
+        if choices is not None and v not in choices:
+            raise self.error(prefix + key, f"{json.dumps(v)} is not allowed; allowed: "
+                             f"{', '.join(json.dumps(c) for c in choices)}{_suggest(v, choices)}")
+        return v
+
+    def number(self, table: dict, key: str, prefix: str, default, lo=None, hi=None,
+               lo_open=False, integer=False):
+        v = table.get(key, default)
+        if v is None:
+            return None
+        ok = isinstance(v, int) if integer else _is_number(v)
+        if isinstance(v, bool) or not ok or (isinstance(v, float) and not math.isfinite(v)):
+            raise self.error(prefix + key, f"must be {'an integer' if integer else 'a number'}"
+                             f", got {toml_value(v)}")
+        if (lo is not None and (v <= lo if lo_open else v < lo)) or (hi is not None and v > hi):
+            rng = (f"{'>' if lo_open else '>='} {lo:g}" if hi is None
+                   else f"{lo:g} {'<' if lo_open else '<='} x <= {hi:g}")
+            raise self.error(prefix + key, f"{v!r} is out of range; allowed: x {rng}"
+                             if hi is None else f"{v!r} is out of range; allowed: {rng}")
+        return v
+
+    def strings(self, table: dict, key: str, default, choices=None,
+                prefix: str = "") -> tuple[str, ...]:
+        v = table.get(key, default)
+        key = prefix + key
+        if isinstance(v, str) and choices is not None:
+            v = [v]
+        if not isinstance(v, list) or not all(isinstance(s, str) for s in v):
+            raise self.error(key, f"must be a list of strings, got {toml_value(v)}")
+        for i, s in enumerate(v):
+            if choices is not None and s not in choices:
+                raise self.error(f"{key}[{i}]", f"{json.dumps(s)} is not allowed; allowed: "
+                                 f"{', '.join(json.dumps(c) for c in choices)}"
+                                 f"{_suggest(s, choices)}")
+            if choices is not None and s in v[:i]:
+                raise self.error(f"{key}[{i}]", f"{json.dumps(s)} is repeated")
+        return tuple(v)
+
+
+def _schema_key(key: str):
+    """The scenario schema entry of a dotted key (None for list items and unknown keys)."""
+    parts = path_parts(key)
+    if not parts or not all(isinstance(p, str) for p in parts):
+        return None
+    table, name = (".".join(parts[:-1]), parts[-1])
+    for k in schema().get(table, ()):
+        if k.name == name:
+            return k
+    return None
+
+
+def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
+    prefix = f"axes[{i}]."
+    if not isinstance(raw, dict):
+        raise ck.error(f"axes[{i}]", "must be a table ([[axes]] with key and values, or key, "
+                       f"start, stop and step or count), got {toml_value(raw)}")
+    ck.keys(raw, _AXIS_KEYS, prefix, "an axis")
+    key = ck.string(raw, "key", prefix)
+    if not key:
+        raise ck.error(prefix + "key", "is required: the scenario key to sweep, as --set names "
+                       "it (e.g. damage.severity, trim.mach, commands.q[0].amplitude_deg_s)")
+    if path_parts(key) is None:
+        raise ck.error(prefix + "key", f"{json.dumps(key)} is not a key; use dotted names with "
+                       "optional [index], as --set does")
+    label = ck.string(raw, "label", prefix) or key
+    scale = ck.string(raw, "scale", prefix, "linear", ("linear", "log"))
+    has_range = any(k in raw for k in ("start", "stop", "step", "count"))
+    if "values" in raw:
+        if has_range:
+            raise ck.error(prefix + "values", "is given with a range (start, stop, step, "
+                           "count); allowed: values, or a range, not both")
+        values = raw["values"]
+        if values == "all":
+            entry = _schema_key(key)
+            if entry is None or entry.kind != "choice":
+                raise ck.error(prefix + "values", f"\"all\" needs a key with a fixed set of "
+                               f"allowed values (a choice such as adaptation.law or "
+                               f"damage.case); {key} is not one")
+            values = list(entry.choices)
+        if not isinstance(values, list) or not values:
+            raise ck.error(prefix + "values", f"must be a non-empty list (or \"all\"), got "
+                           f"{toml_value(values)}")
+        for j, v in enumerate(values):
+            if isinstance(v, dict) or (isinstance(v, list) and any(isinstance(x, (dict, list))
+                                                                   for x in v)):
+                raise ck.error(f"{prefix}values[{j}]", "must be a number, string, boolean or "
+                               "a list of those")
+        return Axis(key, label, tuple(values), scale=scale)
+    if not has_range:
+        raise ck.error(prefix + "values", "is required: a list of values, \"all\", or a range "
+                       "(start, stop, and step or count)")
+    for k in ("start", "stop"):
+        if k not in raw:
+            raise ck.error(prefix + k, "is required for a range (start, stop, and step or "
+                           "count; or start and stop alone for random sampling)")
+    start = ck.number(raw, "start", prefix, None)
+    stop = ck.number(raw, "stop", prefix, None)
+    if not stop > start:
+        raise ck.error(prefix + "stop", f"{stop!r} is not above start = {start!r}; allowed: "
+                       "start < stop")
+    if scale == "log" and not start > 0:
+        raise ck.error(prefix + "start", f"{start!r}: a log scale needs start > 0")
+    if "step" in raw and "count" in raw:
+        raise ck.error(prefix + "count", "is given with step; allowed: one of step and count")
+    if "step" in raw:
+        if scale == "log":
+            raise ck.error(prefix + "step", "a log scale takes count, not step")
+        step = ck.number(raw, "step", prefix, None, lo=0, lo_open=True)
+        m = math.floor((stop - start) / step + 1e-9) + 1
+        if m > MAX_CASES:
+            raise ck.error(prefix + "step", f"gives {m} values; allowed: at most {MAX_CASES}")
+        integer = all(isinstance(x, int) for x in (start, step))
+        values = tuple(start + j * step if integer else _clean(start + j * step)
+                       for j in range(m))
+        return Axis(key, label, values, start, stop, scale)
+    if "count" in raw:
+        count = ck.number(raw, "count", prefix, None, lo=1, integer=True)
+        if count > MAX_CASES:
+            raise ck.error(prefix + "count", f"{count}; allowed: at most {MAX_CASES}")
+        if scale == "log":
+            grid = np.geomspace(start, stop, count) if count > 1 else np.array([start])
+        else:
+            grid = np.linspace(start, stop, count) if count > 1 else np.array([start])
+        return Axis(key, label, tuple(_clean(float(x)) for x in grid), start, stop, scale)
+    if combine == "grid":
+        raise ck.error(prefix + "step", "a grid needs the range's step or count (start and "
+                       "stop alone are for combine = \"random\" or \"latin_hypercube\")")
+    return Axis(key, label, None, start, stop, scale)
+
+
+def parse_campaign(text: str, *, source: str = "<string>",
+                   base_dir: str | Path | None = None) -> Campaign:
+    """Check a campaign given as TOML text; ``scenario`` is resolved against ``base_dir``.
+
+    Raises
+    ------
+    CampaignError
+        Not TOML, an unknown key, a wrong type or value, a missing or unreadable base scenario.
+    """
+    ck = _Checker(source)
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise CampaignError(f"{source}: not valid TOML: {exc}") from None
+    ck.keys(raw, _TOP_KEYS, "", "a campaign")
+    for table in ("delay_margin", "margins", "report"):
+        if table in raw:
+            if not isinstance(raw[table], dict):
+                raise ck.error(table, f"must be a table ([{table}]), got {toml_value(raw[table])}")
+            ck.keys(raw[table], _OPTION_KEYS[table], f"{table}.", f"[{table}]")
+    name = ck.string(raw, "name") or (Path(source).stem if source != "<string>" else "campaign")
+    description = ck.string(raw, "description") or ""
+    scen = ck.string(raw, "scenario")
+    if not scen:
+        raise ck.error("scenario", "is required: the base scenario file, relative to the "
+                       "campaign file or absolute")
+    scenario_path = Path(scen)
+    if not scenario_path.is_absolute():
+        scenario_path = Path(base_dir or ".") / scenario_path
+    try:
+        scenario_text = scenario_path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ck.error("scenario", f"{scen!r} does not exist (looked for {scenario_path})") \
+            from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ck.error("scenario", f"{scen!r} cannot be read: {exc}") from None
+    scenario_path = scenario_path.resolve()
+
+    measures = ck.strings(raw, "measure", ["fly"], MEASURES)
+    if not measures:
+        raise ck.error("measure", f"is empty; allowed: one or more of "
+                       f"{', '.join(json.dumps(m) for m in MEASURES)}")
+    overrides = ck.strings(raw, "set", [])
+    for i, item in enumerate(overrides):
+        if "=" not in item:
+            raise ck.error(f"set[{i}]", f"{json.dumps(item)} is not key=value (e.g. "
+                           "\"duration_s=30\")")
+    combine = ck.string(raw, "combine", default="grid", choices=COMBINE)
+    n = ck.number(raw, "n", "", None, lo=1, integer=True)
+    seed = ck.number(raw, "seed", "", 0, lo=0, integer=True)
+    if combine != "grid" and n is None:
+        raise ck.error("n", f"is required with combine = {json.dumps(combine)}: the number of "
+                       "cases to draw")
+    if combine == "grid" and "n" in raw:
+        raise ck.error("n", "is for combine = \"random\" or \"latin_hypercube\"; a grid has "
+                       "every combination of the axes' values")
+    axes_raw = raw.get("axes", [])
+    if not isinstance(axes_raw, list):
+        raise ck.error("axes", "must be an array of tables ([[axes]] entries)")
+    axes = tuple(_axis(ck, a, i, combine) for i, a in enumerate(axes_raw))
+    keys = [a.key for a in axes]
+    for i, k in enumerate(keys):
+        if k in keys[:i]:
+            raise ck.error(f"axes[{i}].key", f"{json.dumps(k)} is swept twice; each key at "
+                           "most once")
+    total = math.prod(len(a.values) for a in axes) if combine == "grid" else n
+    if total > MAX_CASES:
+        raise ck.error("axes", f"the grid has {total} cases; allowed: at most {MAX_CASES}")
+
+    options: dict[str, dict] = {}
+    dm = raw.get("delay_margin", {})
+    if "delay_margin" in measures:
+        from gtm_adaptive.assembly import PLANTS
+
+        res = ck.number(dm, "resolution_s", "delay_margin.", DEFAULT_RESOLUTION_S, lo=0,
+                        lo_open=True)
+        mx = ck.number(dm, "max_delay_s", "delay_margin.", DEFAULT_MAX_DELAY_S, lo=0,
+                       hi=MAX_DELAY_LIMIT_S, lo_open=True)
+        if res > mx:
+            raise ck.error("delay_margin.resolution_s", f"{res:g} is above max_delay_s = "
+                           f"{mx:g}; allowed: a resolution below the largest delay")
+        plant = ck.string(dm, "plant", "delay_margin.", "jsbsim", PLANTS)
+        options["delay_margin"] = {"resolution_s": float(res), "max_delay_s": float(mx),
+                                   "plant": plant}
+    elif dm:
+        raise ck.error("delay_margin", "options given but \"delay_margin\" is not measured "
+                       "(add it to measure)")
+    mg = raw.get("margins", {})
+    if "margins" in measures:
+        axis = ck.string(mg, "axis", "margins.", None, ("p", "q", "r"))
+        options["margins"] = {"axis": axis} if axis else {}
+    elif mg:
+        raise ck.error("margins", "options given but \"margins\" is not measured (add it to "
+                       "measure)")
+    report = dict(raw.get("report", {}))
+    if "metrics" in report:
+        report["metrics"] = list(ck.strings(report, "metrics", [], prefix="report."))
+    return Campaign(name=name, description=description, source=source, text=text,
+                    scenario_path=scenario_path, scenario_text=scenario_text,
+                    measures=measures, options=options, overrides=overrides, axes=axes,
+                    combine=combine, n=n, seed=seed, report=report)

@@ -1,0 +1,367 @@
+"""Running a campaign's cases as Dask futures, writing each finished task's rows at once.
+
+- **Cluster.** :func:`open_client` starts a ``LocalCluster`` of worker processes with one thread
+  each (the FCC holds the GIL, and each process keeps one JSBSim FDM), or connects to an
+  existing scheduler by address, whose workers must have this package installed (checked before
+  anything is submitted).
+- **Tasks.** Each task is :func:`gtm_adaptive.campaign.measures.run_batch` over a batch of cases
+  given as plain data (the resolved scenario's TOML text). Cases shorter than
+  :data:`TARGET_TASK_S` are batched together, but never so many that there are fewer than
+  :data:`TASKS_PER_WORKER` tasks per worker to share out.
+- **Results** stream back with ``as_completed``; every finished task's rows are written as one
+  Parquet part (:class:`~gtm_adaptive.campaign.table.PartWriter`) before the next result is
+  read, with the case's scenario columns added.
+- **Failures.** A case that raises is a row with its error (the task catches it). A task whose
+  worker died (``KilledWorker``: the local cluster's scheduler allows no silent retry, an
+  existing cluster its own ``allowed-failures``) is split and each of its cases submitted once
+  more on its own; a case whose worker dies again is a row with that error. Any other task error
+  makes rows with the error for its cases. One bad case never stops the campaign.
+- **Resume.** Cases whose id already has an ``ok`` row in the folder are skipped.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import logging
+import math
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from gtm_adaptive.campaign import measures, table
+from gtm_adaptive.campaign.spec import Campaign, CampaignError, Case, toml_value, value_at
+from gtm_adaptive.errors import UserError
+
+#: A task should take about this long (s): a task costs the scheduler about a millisecond.
+TARGET_TASK_S = 1.0
+#: At least this many tasks per worker, so that the last tasks share out evenly.
+TASKS_PER_WORKER = 4
+#: How long an existing cluster is given to have a worker (s).
+WORKER_WAIT_S = 30.0
+
+CASE_COLUMNS = ("case.index", "case.id", "case.status", "case.error", "case.attempts",
+                "case.wall_s", "case.worker", "case.overrides")
+
+__all__ = ["RunResult", "TARGET_TASK_S", "TASKS_PER_WORKER", "batches", "open_client",
+           "payload", "run"]
+
+
+@dataclass
+class RunResult:
+    """What one run of a campaign did."""
+
+    total: int = 0          # cases in the campaign
+    skipped: int = 0        # already done in the folder (resume)
+    submitted: int = 0      # cases run this time
+    ok: int = 0
+    failed: int = 0
+    departed: int = 0
+    retried: int = 0        # cases submitted again after their worker died
+    tasks: int = 0
+    workers: int = 0
+    elapsed_s: float = 0.0  # from the first submit to the last result
+    case_s: float = 0.0     # sum of the cases' own wall times
+    interrupted: bool = False
+    lost: str = ""          # why the cluster was lost, if it was
+    results: str | None = None
+
+    @property
+    def scheduling_overhead(self) -> float:
+        """``1 - case time / (workers x elapsed)``: the share of worker time not spent in cases."""
+        if self.elapsed_s <= 0 or self.workers <= 0:
+            return math.nan
+        return 1.0 - self.case_s / (self.workers * self.elapsed_s)
+
+    def as_dict(self) -> dict:
+        d = asdict(self)
+        o = self.scheduling_overhead
+        d["scheduling_overhead"] = o if math.isfinite(o) else None
+        return d
+
+
+# ---------------------------------------------------------------------------------------------
+# cluster
+
+
+def _worker_check() -> dict:
+    """Runs on each worker: the package and what a case flies import (so the first case's wall
+    time is its own), and the package's version."""
+    import gtm_adaptive.delay_margin  # noqa: F401
+    import gtm_adaptive.flight  # noqa: F401
+    import gtm_adaptive.mimo  # noqa: F401
+    import gtm_adaptive.summary  # noqa: F401
+    from gtm_adaptive._version import __version__
+
+    return {"gtm_adaptive": __version__}
+
+
+@contextlib.contextmanager
+def open_client(scheduler: str | None = None, workers: int | None = None,
+                dashboard_address: str | None = ":8787"):
+    """A Dask client: on a new local cluster, or on the scheduler at ``scheduler``.
+
+    Parameters
+    ----------
+    scheduler : str, optional
+        ``tcp://HOST:PORT`` of an existing scheduler.
+    workers : int, optional
+        Worker processes of the local cluster (default: the cores this process may use).
+    dashboard_address : str or None
+        Where the local cluster serves its dashboard (``":0"``: any free port; None: none).
+
+    Raises
+    ------
+    UserError
+        The scheduler cannot be reached, has no worker, or its workers cannot import the
+        package.
+    """
+    import dask
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        try:
+            client = Client(scheduler, timeout="10s")
+        except (OSError, TimeoutError) as exc:
+            raise UserError(f"--scheduler {scheduler}: cannot connect to the Dask scheduler: "
+                            f"{exc}; allowed: the tcp://HOST:PORT address that `dask "
+                            "scheduler` prints") from None
+        try:
+            try:
+                client.wait_for_workers(1, timeout=WORKER_WAIT_S)
+            except TimeoutError:
+                raise UserError(f"--scheduler {scheduler}: no worker joined the scheduler "
+                                f"within {WORKER_WAIT_S:g} s; start some with `dask worker "
+                                f"{scheduler}`") from None
+            try:
+                client.run(_worker_check)
+            except Exception as exc:  # noqa: BLE001 - any failure of the import on a worker
+                raise UserError(f"--scheduler {scheduler}: the cluster's workers cannot run "
+                                f"campaign tasks ({type(exc).__name__}: {exc}); install "
+                                "gtm-adaptive on every worker's Python") from None
+            yield client
+        finally:
+            client.close()
+        return
+    from gtm_adaptive.delay_margin import default_workers
+
+    n = workers or default_workers()
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                               dashboard_address=dashboard_address, silence_logs=logging.ERROR,
+                               scheduler_kwargs={"allowed_failures": 0})
+    try:
+        client = Client(cluster)
+        try:
+            client.run(_worker_check)
+            yield client
+        finally:
+            client.close()
+    finally:
+        cluster.close()
+
+
+def parallelism(client) -> int:
+    """Threads the cluster runs tasks on (one per worker process here)."""
+    try:
+        return max(1, sum(client.nthreads().values()))
+    except Exception:  # noqa: BLE001 - a cluster that cannot say: take one
+        return 1
+
+
+# ---------------------------------------------------------------------------------------------
+# tasks
+
+
+def payload(case: Case, campaign: Campaign, attempt: int = 1) -> dict:
+    """A case as the plain data a task receives."""
+    return {"id": case.id, "index": case.index, "scenario_toml": case.scenario.to_toml(),
+            "source": f"{campaign.scenario_path.name} (campaign {campaign.name}, case "
+                      f"{case.index})",
+            "measures": campaign.measure_spec(), "attempt": attempt}
+
+
+def batches(costs: list[float], workers: int, size: int | None = None) -> list[list[int]]:
+    """Consecutive groups of case positions: about :data:`TARGET_TASK_S` of work each, at least
+    :data:`TASKS_PER_WORKER` groups per worker when there are enough cases (or ``size`` each)."""
+    n = len(costs)
+    if n == 0:
+        return []
+    if size is None:
+        mean = sum(costs) / n
+        by_cost = max(1, math.ceil(TARGET_TASK_S / max(mean, 1e-3)))
+        by_balance = max(1, n // (TASKS_PER_WORKER * max(1, workers)))
+        size = min(by_cost, by_balance)
+    return [list(range(i, min(n, i + size))) for i in range(0, n, size)]
+
+
+def _scenario_values(case: Case, columns: list[str], axis_keys: set[str]) -> dict:
+    resolved = case.scenario.resolved()
+    out = {}
+    for k in columns:
+        v = value_at(resolved, k)
+        if k in axis_keys and isinstance(v, (list, dict)):
+            v = toml_value(v)
+        out[k] = v
+    return out
+
+
+def _failed_row(case: Case, error: str, attempts: int) -> dict:
+    return {"case.id": case.id, "case.index": case.index, "case.status": "failed",
+            "case.error": error, "case.attempts": attempts, "case.wall_s": None,
+            "case.worker": None}
+
+
+def _is_worker_death(exc: BaseException) -> bool:
+    from distributed import KilledWorker
+
+    return isinstance(exc, KilledWorker)
+
+
+def _write_json(path: Path, obj) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(obj, indent=1, default=str) + "\n", encoding="utf-8")
+    tmp.replace(path)
+
+
+def prepare(campaign: Campaign, out_dir: str | Path, resume: bool) -> tuple[list[Case], set]:
+    """Check the folder, write the campaign into it; the cases and the ids already done."""
+    out = Path(out_dir)
+    cases = campaign.cases()
+    done = table.done_ids(out)
+    if not resume and any((out / table.PARTS).glob("part-*.parquet")):
+        raise CampaignError(f"--out {out}: holds the results of a campaign ({len(done)} cases "
+                            "done); add --resume to continue it, or choose another folder")
+    (out / "campaign.toml").write_text(campaign.text, encoding="utf-8")
+    _write_json(out / "campaign.json", {
+        **campaign.to_dict(),
+        "scenario_columns": campaign.scenario_columns(cases),
+        "cases": [{"index": c.index, "id": c.id, "values": c.values,
+                   "overrides": list(c.overrides)} for c in cases]})
+    return cases, done
+
+
+def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False,
+        batch_size: int | None = None, progress=None, task=None) -> RunResult:
+    """Run the campaign's cases not yet done in ``out_dir`` on ``client``'s cluster.
+
+    Parameters
+    ----------
+    campaign : Campaign
+    out_dir : path
+        The campaign folder (created by the caller).
+    client : distributed.Client
+    resume : bool
+        Continue the campaign already in ``out_dir`` (without it a folder with results is
+        refused).
+    batch_size : int, optional
+        Cases per task (default: sized by :func:`batches`).
+    progress : callable, optional
+        ``progress(done, failed, total)`` after each finished task (``done`` counts the cases
+        already in the folder).
+    task : callable, optional
+        The task function (default :func:`gtm_adaptive.campaign.measures.run_batch`).
+
+    Returns
+    -------
+    RunResult
+        Also on Ctrl-C (``interrupted``) and when the cluster is lost (``lost``): every case
+        whose task finished is in the folder's parts and in ``results.parquet``.
+    """
+    from distributed import as_completed
+
+    task = task or measures.run_batch
+    out = Path(out_dir)
+    started = time.time()
+    cases, done = prepare(campaign, out, resume)
+    order = {c.id: c.index for c in cases}
+    todo = [c for c in cases if c.id not in done]
+    result = RunResult(total=len(cases), skipped=len(cases) - len(todo))
+    columns = campaign.scenario_columns(cases)
+    axis_keys = {a.key for a in campaign.axes}
+    first = [*CASE_COLUMNS, *columns]
+    by_id = {c.id: c for c in todo}
+    writer = table.PartWriter(out)
+    workers = parallelism(client)
+    result.workers = workers
+    spec = campaign.measure_spec()
+    groups = batches([measures.estimate_s(c.scenario, spec) for c in todo], workers,
+                     batch_size)
+    pending: dict = {}
+    t0 = time.perf_counter()
+
+    def submit(group: list[Case], attempt: int) -> None:
+        fut = client.submit(task, [payload(c, campaign, attempt) for c in group], pure=False)
+        pending[fut] = (group, attempt)
+        result.tasks += 1
+        ac.add(fut)
+
+    def record(rows: list[dict]) -> None:
+        for r in rows:
+            case = by_id[r["case.id"]]
+            r["case.overrides"] = list(case.overrides)
+            r.update(_scenario_values(case, columns, axis_keys))
+            if r.get("case.status") == "ok":
+                result.ok += 1
+                if r.get("fly.status") == "departed":
+                    result.departed += 1
+            else:
+                result.failed += 1
+            if r.get("case.wall_s"):
+                result.case_s += r["case.wall_s"]
+        writer.write(rows, first)
+
+    ac = as_completed()
+    result.submitted = len(todo)
+    if progress:
+        progress(result.skipped, 0, result.total)
+    try:
+        for g in groups:
+            submit([todo[i] for i in g], 1)
+        for fut in ac:
+            group, attempt = pending.pop(fut)
+            if fut.status == "finished":
+                rows = fut.result()
+            else:
+                exc = fut.exception() if fut.status == "error" else None
+                if exc is None:  # cancelled: the scheduler went away
+                    result.lost = (f"the task was cancelled ({fut.status}); the connection "
+                                   "to the scheduler was lost")
+                    break
+                if _is_worker_death(exc) and attempt == 1:
+                    for c in group:
+                        submit([c], 2)
+                        result.retried += 1
+                    continue
+                what = ("the worker running it died" + (" again" if attempt > 1 else "")
+                        if _is_worker_death(exc) else "the task failed")
+                rows = [_failed_row(c, f"{what}: {type(exc).__name__}: {exc}", attempt)
+                        for c in group]
+            record(rows)
+            if progress:
+                progress(result.skipped + result.ok + result.failed, result.failed,
+                         result.total)
+    except KeyboardInterrupt:
+        result.interrupted = True
+    except OSError as exc:  # the connection to an existing scheduler broke
+        result.lost = f"{type(exc).__name__}: {exc}"
+    finally:
+        result.elapsed_s = time.perf_counter() - t0
+        if pending:
+            with contextlib.suppress(Exception):
+                client.cancel(list(pending))
+        path = table.write_results(out, order)
+        result.results = str(path) if path else None
+        _append_run(out, started, result)
+    return result
+
+
+def _append_run(out: Path, started: float, result: RunResult) -> None:
+    path = out / "runs.json"
+    try:
+        runs = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        runs = []
+    runs.append({"started": time.strftime("%Y-%m-%dT%H:%M:%S", time.localtime(started)),
+                 "finished": time.strftime("%Y-%m-%dT%H:%M:%S"), **result.as_dict()})
+    _write_json(path, runs)

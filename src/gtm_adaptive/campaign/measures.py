@@ -1,0 +1,182 @@
+"""What a worker does with a case: fly it, search its tolerated delay, analyse its margins.
+
+A task receives plain data (the case's resolved scenario as TOML text, its measures and their
+options) and builds everything from it in the worker's process: a JSBSim FDM cannot be pickled,
+and one worker thread per process keeps one FDM per process. Each measure gives the same numbers
+as the command that measures one scenario:
+
+- ``fly``: the summary of ``gtm-adaptive fly --json`` (without its ``logs``);
+- ``delay_margin``: the result of ``gtm-adaptive delay-margin --json`` (without ``logs``,
+  ``scenario`` and ``criterion``; the probes as one JSON text), the search run with
+  ``workers=1`` inside the task (its result does not depend on the worker count);
+- ``margins``: the row of ``gtm-adaptive margins SCENARIO --gamma-alpha0 --gammas G
+  --off-nominal --mimo --json`` for the analysed axis (``[margins] axis``, default the
+  scenario's first tuner axis) at the case's own ``G = Gamma alpha0``: the target's solution for
+  a tuned gain, ``gamma * basis_scale**2`` for a fixed one (alpha0 taken as the bias neuron's
+  share, as the three-axis analysis does), 0 without adaptation.
+
+A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
+``fly.rms_error_dps.q``, ``delay_margin.bracket_s[1]``, ``margins.mimo_damaged.tdm_s``), and the
+case's own: ``case.id``, ``case.index``, ``case.status`` (``ok`` or ``failed``; a departure is a
+result and is ``ok``), ``case.error``, ``case.attempts``, ``case.wall_s``, ``case.worker``, and
+``version.*`` (package, JSBSim, Python, numpy, source revision) of the worker that ran it.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+import os
+import socket
+import time
+import traceback
+
+from gtm_adaptive.campaign.spec import flatten
+
+__all__ = ["estimate_s", "measure_delay_margin", "measure_fly", "measure_margins", "run_batch",
+           "run_case"]
+
+
+def _finite_or_none(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def measure_fly(scenario) -> dict:
+    """The flight's summary, as ``fly --json`` prints it (without ``logs``)."""
+    from gtm_adaptive.flight import Flight
+    from gtm_adaptive.summary import summarize
+
+    flight = Flight(scenario)
+    status = flight.run()
+    return summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
+
+
+def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
+                         plant: str = "jsbsim") -> dict:
+    """The tolerated delay, as ``delay-margin --json`` prints it (the probes as JSON text)."""
+    from gtm_adaptive.delay_margin import search
+
+    result = search(scenario, resolution_s=resolution_s, max_delay_s=max_delay_s, workers=1,
+                    plant=plant)
+    d = result.as_dict()
+    probes = [{k: _finite_or_none(v) for k, v in p.items()} for p in d.pop("probes")]
+    for key in ("logs", "scenario", "criterion"):
+        d.pop(key, None)
+    d["unstable_without_delay"] = d["bracket_s"][0] is None
+    d["n_probes"] = len(probes)
+    d["probes"] = json.dumps(probes, allow_nan=False)
+    return d
+
+
+def design_gamma_alpha0(scenario, axis: str) -> float:
+    """The ``Gamma alpha0`` the case's adaptive law holds on ``axis`` (see the module text)."""
+    from gtm_adaptive import blsa
+    from gtm_adaptive.fcc.loop import AxisLoop
+
+    j = "pqr".index(axis)
+    c, a = scenario.controller, scenario.adaptation
+    if a.mode == "tuned":
+        loop = AxisLoop.from_gains(c.kp[j], c.ki[j], c.lyapunov_q[j])
+        return blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, *loop.gains).gamma_alpha0
+    if a.mode == "fixed":
+        return float(a.gamma[j]) * a.basis_scale ** 2
+    return 0.0
+
+
+def measure_margins(scenario, axis: str | None = None) -> dict:
+    """The BLSA margins at the case's ``Gamma alpha0``: the ideal loop (eq 30), the off-nominal
+    loop of the damaged aircraft (eq 29) and the three axes (ideal, ideal with the actuators and
+    hold, damaged with them), as a row of ``margins --json``."""
+    from gtm_adaptive import blsa, mimo
+    from gtm_adaptive.assembly import damaged_model, nominal_model
+    from gtm_adaptive.fcc.loop import AxisLoop
+
+    axis = axis or scenario.tuner.axes[0]
+    j = "pqr".index(axis)
+    c = scenario.controller
+    loop = AxisLoop.from_gains(c.kp[j], c.ki[j], c.lyapunov_q[j])
+    g = design_gamma_alpha0(scenario, axis)
+    row = {"axis": axis, **blsa.margins_table(*loop.gains, [g])[0]}
+    nominal, damaged = nominal_model(scenario), damaged_model(scenario)
+    m = blsa.offnominal_margins(*loop.gains[:2], g, *loop.gains[2:],
+                                a_true=float(damaged.A1[j, j]), b_true=float(damaged.B[j, j]),
+                                a_nom=float(nominal.A1[j, j]), b_nom=float(nominal.B[j, j]))
+    row["pm_offnominal_deg"] = m.pm_deg
+    row["tdm_offnominal_s"] = m.tdm_s
+    row["mimo_ideal"] = mimo.scenario_margins(scenario, g).as_dict()
+    row["mimo_ideal_lags"] = mimo.scenario_margins(scenario, g, lags=True).as_dict()
+    row["mimo_damaged"] = mimo.scenario_margins(scenario, g, damaged=True, lags=True).as_dict()
+    return row
+
+
+@functools.lru_cache(maxsize=1)
+def _version_columns() -> dict:
+    from gtm_adaptive.flightlog.format import versions
+
+    v = versions()
+    return {f"version.{k}": v[k] for k in ("gtm_adaptive", "jsbsim", "python", "numpy",
+                                           "source_revision", "source_modified")}
+
+
+def run_case(payload: dict) -> dict:
+    """Measure one case (a dict of :meth:`gtm_adaptive.campaign.engine.payload`); never raises
+    for a failing case: the row then has ``case.status = "failed"`` and ``case.error``."""
+    from gtm_adaptive.scenario import parse_scenario
+
+    t0 = time.perf_counter()
+    row: dict = {"case.id": payload["id"], "case.index": payload["index"],
+                 "case.status": "ok", "case.error": None,
+                 "case.attempts": payload.get("attempt", 1)}
+    try:
+        sc = parse_scenario(payload["scenario_toml"], source=payload["source"])
+        for name, opts in payload["measures"].items():
+            if name == "fly":
+                out = measure_fly(sc)
+            elif name == "delay_margin":
+                out = measure_delay_margin(sc, **opts)
+            elif name == "margins":
+                out = measure_margins(sc, **opts)
+            else:
+                raise ValueError(f"unknown measure {name!r}")
+            row.update(flatten(out, name))
+    except Exception as exc:  # one bad case is a row, not the end of the campaign
+        last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
+        where = f" (at {last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
+        row["case.status"] = "failed"
+        row["case.error"] = f"{type(exc).__name__}: {exc}{where}"
+    row["case.wall_s"] = time.perf_counter() - t0
+    row["case.worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    row.update(_version_columns())
+    return row
+
+
+def run_batch(payloads: list[dict]) -> list[dict]:
+    """The task a worker runs: the cases of a batch, one after the other."""
+    return [run_case(p) for p in payloads]
+
+
+#: Rough cost of a closed-loop step and of setting a flight up (trim), for batching only.
+STEP_S = 6.0e-5
+FLIGHT_SETUP_S = 0.03
+MARGINS_S = 0.5
+
+
+def estimate_s(scenario, measures: dict) -> float:
+    """A rough run time of a case (s), used only to size batches."""
+    flight = scenario.n_steps * STEP_S + FLIGHT_SETUP_S
+    total = 0.0
+    for name, opts in measures.items():
+        if name == "fly":
+            total += flight
+        elif name == "delay_margin":
+            dt = scenario.dt_s
+            hi = max(2, math.floor(opts["max_delay_s"] / dt + 1e-9))
+            res = max(1, math.ceil(opts["resolution_s"] / dt - 1e-9))
+            rounds = max(1, math.ceil(math.log(max(hi / res, 2.0), 3)))
+            total += (2 + 2 * rounds) * flight
+        elif name == "margins":
+            total += MARGINS_S
+    return total

@@ -19,7 +19,8 @@ from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
 
 # Subcommand modules, in the order ``--help`` lists them.
-COMMANDS = ("fly", "trim", "linearize", "margins", "replay", "delay_margin", "reproduce")
+COMMANDS = ("fly", "trim", "linearize", "margins", "replay", "delay_margin", "reproduce",
+            "campaign", "campaign_report")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,408 @@
+"""``DIR/report.md`` and its figure, from a campaign's table (``gtm-adaptive campaign-report``).
+
+The figure has one panel row per metric (``[report] metrics``, default by measure: the
+tolerated delay, the pitch and roll RMS tracking errors, the three-axis damaged delay margin).
+The swept axes whose values are numbers set the layout; the others (a controller, a law, a
+damage case) make the series:
+
+- a grid over one numeric axis: a line per series against it;
+- a grid over two numeric axes: a heat map per series;
+- a grid over none: bars per series;
+- anything else (three or more numeric axes, random or Latin-hypercube samples): the spread, a
+  histogram per series and the metric against each numeric axis.
+
+Failed cases (no measure) are marked with a red ``x`` at the bottom of the panel (a hatched cell
+in a heat map); departed cases (the flight departed, or the flight without added delay was
+already unstable) with a black triangle (a ``D`` in a heat map).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+from gtm_adaptive.campaign.spec import CampaignError
+from gtm_adaptive.campaign.table import RESULTS
+
+FIGURE = "figure.png"
+#: The columns drawn by default, per measure.
+DEFAULT_METRICS = {
+    "delay_margin": ("delay_margin.tolerated_delay_s",),
+    "fly": ("fly.rms_error_dps.q", "fly.rms_error_dps.p"),
+    "margins": ("margins.mimo_damaged.tdm_s",),
+}
+LABELS = {
+    "delay_margin.tolerated_delay_s": "tolerated delay (s)",
+    "delay_margin.tdm_estimate_s": "BLSA TDM estimate (s)",
+    "fly.rms_error_dps.p": "roll-rate RMS error (deg/s)",
+    "fly.rms_error_dps.q": "pitch-rate RMS error (deg/s)",
+    "fly.rms_error_dps.r": "yaw-rate RMS error (deg/s)",
+    "margins.mimo_damaged.tdm_s": "3-axis delay margin,\ndamaged + lags (s)",
+    "margins.mimo_ideal_lags.tdm_s": "3-axis delay margin,\nideal + lags (s)",
+    "margins.tdm_offnominal_s": "TDM, off-nominal eq 29 (s)",
+    "margins.pm_offnominal_deg": "PM, off-nominal eq 29 (deg)",
+    "margins.tdm_s": "TDM, G* eq 30 (s)",
+}
+MAX_TABLE_ROWS = 200
+
+__all__ = ["DEFAULT_METRICS", "FIGURE", "layout", "load", "metrics_of", "write_report"]
+
+
+def _num(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def load(out_dir: str | Path) -> tuple[dict, list[dict], list[dict]]:
+    """The campaign (``campaign.json``), the table's rows and the runs of a campaign folder.
+
+    Raises
+    ------
+    CampaignError
+        The folder holds no campaign or no table.
+    """
+    import pyarrow.parquet as pq
+
+    out = Path(out_dir)
+    try:
+        spec = json.loads((out / "campaign.json").read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CampaignError(f"{out}: no campaign.json; allowed: the --out folder of "
+                            "`gtm-adaptive campaign`") from None
+    except (OSError, ValueError) as exc:
+        raise CampaignError(f"{out}/campaign.json cannot be read: {exc}") from None
+    path = out / RESULTS
+    if not path.is_file():
+        from gtm_adaptive.campaign.table import write_results
+
+        order = {c["id"]: c["index"] for c in spec.get("cases", [])}
+        if write_results(out, order) is None:
+            raise CampaignError(f"{out}: no finished case yet (no {RESULTS} and no parts)")
+    rows = pq.read_table(path).to_pylist()
+    try:
+        runs = json.loads((out / "runs.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        runs = []
+    return spec, rows, runs
+
+
+def metrics_of(spec: dict, rows: list[dict]) -> list[str]:
+    """The columns drawn: ``[report] metrics``, or the defaults of the measures present."""
+    names = set().union(*(r.keys() for r in rows)) if rows else set()
+    chosen = spec.get("report", {}).get("metrics")
+    if chosen:
+        for i, m in enumerate(chosen):
+            if m not in names:
+                numeric = sorted(k for k in names if any(_num(r.get(k)) for r in rows)
+                                 and not k.startswith(("case.", "version.")))
+                raise CampaignError(f"report.metrics[{i}]: {json.dumps(m)} is not a column "
+                                    f"of the table; allowed: {', '.join(numeric)}")
+        return list(chosen)
+    out = []
+    for measure in ("delay_margin", "fly", "margins"):
+        if measure in spec.get("measures", []):
+            out.extend(m for m in DEFAULT_METRICS[measure] if m in names)
+    return out
+
+
+def layout(spec: dict, rows: list[dict]) -> tuple[str, list[dict], list[dict]]:
+    """``(kind, numeric axes, series axes)``; kind is ``lines``, ``heatmap``, ``bars`` or
+    ``spread``. Axes with a single value are left out."""
+    numeric, series = [], []
+    for axis in spec.get("axes", []):
+        values = [r.get(axis["key"]) for r in rows]
+        distinct = {json.dumps(v, sort_keys=True) for v in values}
+        if len(distinct) < 2:
+            continue
+        if all(_num(v) for v in values if v is not None):
+            numeric.append(axis)
+        else:
+            series.append(axis)
+    if spec.get("combine", "grid") != "grid" or len(numeric) > 2:
+        return "spread", numeric, series
+    return {0: "bars", 1: "lines", 2: "heatmap"}[len(numeric)], numeric, series
+
+
+def _series_of(rows: list[dict], series_axes: list[dict]) -> dict[str, list[dict]]:
+    groups: dict[str, list[dict]] = {}
+    for r in rows:
+        label = ", ".join(f"{a['label']} = {_text(r.get(a['key']))}" for a in series_axes)
+        groups.setdefault(label or "all cases", []).append(r)
+    return groups
+
+
+def _text(v) -> str:
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return str(v)
+
+
+def _failed(r: dict) -> bool:
+    return r.get("case.status") != "ok"
+
+
+def _departed(r: dict) -> bool:
+    return r.get("fly.status") == "departed" or r.get("delay_margin.unstable_without_delay") is True
+
+
+def _value(r: dict, metric: str) -> float:
+    v = r.get(metric)
+    return float(v) if _num(v) and not _failed(r) else math.nan
+
+
+def _label(metric: str) -> str:
+    return LABELS.get(metric, metric)
+
+
+def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
+    """Draw the campaign's figure into ``path``; returns the layout's kind."""
+    import numpy as np
+
+    from gtm_adaptive.plotting import pyplot
+
+    plt = pyplot()
+    kind, numeric, series_axes = layout(spec, rows)
+    groups = _series_of(rows, series_axes)
+    nm = max(1, len(metrics))
+    if kind == "heatmap":
+        ncols = len(groups)
+        fig, axs = plt.subplots(nm, ncols, figsize=(4.2 * ncols + 1, 3.4 * nm), squeeze=False)
+    elif kind == "spread":
+        ncols = 1 + len(numeric)
+        fig, axs = plt.subplots(nm, ncols, figsize=(3.8 * ncols, 2.9 * nm), squeeze=False)
+    else:
+        fig, axs = plt.subplots(nm, 1, figsize=(7.0, 2.8 * nm + 0.4), squeeze=False,
+                                sharex=True)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    marked = {"failed": False, "departed": False}
+
+    def mark(ax, xs, rs, ys):
+        for x, r, y in zip(xs, rs, ys):
+            if _failed(r):
+                ax.plot([x], [0.0], "x", color="red", ms=9, mew=2, zorder=5,
+                        transform=ax.get_xaxis_transform())
+                marked["failed"] = True
+            elif _departed(r):
+                ax.plot([x], [y if math.isfinite(y) else 0.0], "v", color="black", ms=8,
+                        zorder=5)
+                marked["departed"] = True
+
+    for i, metric in enumerate(metrics):
+        if kind == "lines":
+            ax = axs[i][0]
+            key = numeric[0]["key"]
+            for j, (label, rs) in enumerate(groups.items()):
+                rs = sorted(rs, key=lambda r: r.get(key))
+                xs = [r.get(key) for r in rs]
+                ys = [_value(r, metric) for r in rs]
+                ax.plot(xs, ys, "o-", color=colors[j % len(colors)], label=label, ms=4)
+                mark(ax, xs, rs, ys)
+            ax.set_ylabel(_label(metric))
+            ax.grid(True, alpha=0.3)
+            if i == nm - 1:
+                ax.set_xlabel(numeric[0]["label"])
+        elif kind == "bars":
+            ax = axs[i][0]
+            labels = list(groups)
+            ys = [float(np.nanmedian([_value(r, metric) for r in rs]))
+                  if any(math.isfinite(_value(r, metric)) for r in rs) else math.nan
+                  for rs in groups.values()]
+            ax.bar(range(len(labels)), [0.0 if math.isnan(y) else y for y in ys],
+                   color=[colors[j % len(colors)] for j in range(len(labels))])
+            for j, rs in enumerate(groups.values()):
+                mark(ax, [j] * len(rs), rs, [_value(r, metric) for r in rs])
+            ax.set_xticks(range(len(labels)), labels, rotation=20, ha="right", fontsize=8)
+            ax.set_ylabel(_label(metric))
+            ax.grid(True, axis="y", alpha=0.3)
+        elif kind == "heatmap":
+            ky, kx = numeric[0]["key"], numeric[1]["key"]
+            yv = sorted({r.get(ky) for r in rows})
+            xv = sorted({r.get(kx) for r in rows})
+            finite = [_value(r, metric) for r in rows if math.isfinite(_value(r, metric))]
+            vmin, vmax = (min(finite), max(finite)) if finite else (0.0, 1.0)
+            for j, (label, rs) in enumerate(groups.items()):
+                ax = axs[i][j]
+                grid = np.full((len(yv), len(xv)), np.nan)
+                for r in rs:
+                    grid[yv.index(r.get(ky)), xv.index(r.get(kx))] = _value(r, metric)
+                im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis",
+                               vmin=vmin, vmax=vmax)
+                for r in rs:
+                    yi, xi = yv.index(r.get(ky)), xv.index(r.get(kx))
+                    v = grid[yi, xi]
+                    if _failed(r):
+                        ax.add_patch(plt.Rectangle((xi - 0.5, yi - 0.5), 1, 1, fill=False,
+                                                   hatch="xx", edgecolor="red", lw=0))
+                        ax.text(xi, yi, "failed", ha="center", va="center", color="red",
+                                fontsize=7)
+                        marked["failed"] = True
+                    else:
+                        text = f"{v:.3g}" + (" D" if _departed(r) else "")
+                        marked["departed"] |= _departed(r)
+                        ax.text(xi, yi, text, ha="center", va="center", fontsize=7,
+                                color="white" if v < (vmin + vmax) / 2 else "black")
+                ax.set_xticks(range(len(xv)), [_text(v) for v in xv], fontsize=8)
+                ax.set_yticks(range(len(yv)), [_text(v) for v in yv], fontsize=8)
+                ax.set_xlabel(numeric[1]["label"])
+                ax.set_ylabel(numeric[0]["label"])
+                ax.set_title(f"{label}\n{_label(metric)}".replace("\n", " "), fontsize=9)
+                fig.colorbar(im, ax=ax, shrink=0.85)
+        else:  # spread
+            ax = axs[i][0]
+            for j, (label, rs) in enumerate(groups.items()):
+                ys = [v for v in (_value(r, metric) for r in rs) if math.isfinite(v)]
+                if ys:
+                    ax.hist(ys, bins=min(20, max(5, len(ys) // 4)), alpha=0.55,
+                            color=colors[j % len(colors)], label=label)
+                    ax.axvline(float(np.median(ys)), color=colors[j % len(colors)], ls="--")
+            ax.set_xlabel(_label(metric))
+            ax.set_ylabel("cases")
+            for c, axis in enumerate(numeric):
+                ax2 = axs[i][c + 1]
+                for j, (label, rs) in enumerate(groups.items()):
+                    xs = [r.get(axis["key"]) for r in rs]
+                    ys = [_value(r, metric) for r in rs]
+                    ax2.plot(xs, ys, "o", ms=3, alpha=0.7, color=colors[j % len(colors)])
+                    mark(ax2, xs, rs, ys)
+                ax2.set_xlabel(axis["label"])
+                ax2.set_ylabel(_label(metric))
+                ax2.grid(True, alpha=0.3)
+    handles, labels = [], []
+    for ax in fig.axes:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    from matplotlib.lines import Line2D
+
+    if marked["failed"]:
+        handles.append(Line2D([], [], ls="", marker="x", color="red", mew=2))
+        labels.append("failed (no measure)")
+    if marked["departed"]:
+        handles.append(Line2D([], [], ls="", marker="v", color="black"))
+        labels.append("departed / unstable without delay" if kind != "heatmap"
+                      else "D: departed / unstable without delay")
+    title = spec.get("name", "campaign")
+    fig.suptitle(title, fontsize=11)
+    if handles:
+        fig.legend(handles, labels, loc="lower center", ncol=min(4, len(labels)), fontsize=8,
+                   frameon=False)
+    fig.tight_layout(rect=(0, 0.06 if handles else 0, 1, 0.96))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return kind
+
+
+def _stats(values: list[float]) -> str:
+    vs = sorted(v for v in values if math.isfinite(v))
+    if not vs:
+        return "-"
+    med = vs[len(vs) // 2] if len(vs) % 2 else 0.5 * (vs[len(vs) // 2 - 1] + vs[len(vs) // 2])
+    return f"{med:.4g} [{vs[0]:.4g}, {vs[-1]:.4g}]"
+
+
+def write_report(out_dir: str | Path) -> Path:
+    """Write ``DIR/report.md`` and ``DIR/figure.png`` from the folder's table; returns the path.
+
+    Raises
+    ------
+    CampaignError
+        The folder holds no campaign or table, or ``[report] metrics`` names a column the table
+        does not have.
+    """
+    out = Path(out_dir)
+    spec, rows, runs = load(out)
+    metrics = metrics_of(spec, rows)
+    kind = draw(out / FIGURE, spec, rows, metrics) if rows and metrics else None
+    axes = spec.get("axes", [])
+    n_failed = sum(_failed(r) for r in rows)
+    n_dep = sum(_departed(r) and not _failed(r) for r in rows)
+    total = len(spec.get("cases", rows))
+    L = [f"# Campaign {spec.get('name', '')}", ""]
+    if spec.get("description"):
+        L += [spec["description"], ""]
+    combine = spec.get("combine", "grid")
+    how = combine if combine == "grid" else f"{combine}, n = {spec.get('n')}, seed = " \
+                                            f"{spec.get('seed')}"
+    L += [f"- base scenario: `{spec.get('scenario')}`"
+          + (f", with `{'`, `'.join(spec['set'])}`" if spec.get("set") else ""),
+          f"- axes ({how}): " + ", ".join(f"`{a['key']}`" for a in axes),
+          f"- measures: {', '.join(spec.get('measures', []))}"
+          + ("; delay-margin search: " + ", ".join(
+              f"{k} = {v}" for k, v in spec["options"]["delay_margin"].items())
+             if "delay_margin" in spec.get("options", {}) else ""),
+          f"- cases: {total} in the campaign, {len(rows)} in the table, "
+          f"{len(rows) - n_failed} measured, {n_failed} failed, {n_dep} departed"]
+    for r in runs:
+        if r.get("submitted"):
+            over = r.get("scheduling_overhead")
+            L.append(f"- run {r.get('started')}: {r['submitted']} cases in {r['tasks']} tasks "
+                     f"on {r['workers']} workers, {r['elapsed_s']:.1f} s"
+                     + (f", worker time outside cases {100 * over:.1f} %"
+                        if over is not None else "")
+                     + (" (interrupted)" if r.get("interrupted") else "")
+                     + (f" (cluster lost: {r['lost']})" if r.get("lost") else ""))
+    versions = sorted({(r.get("version.gtm_adaptive"), r.get("version.source_revision"))
+                       for r in rows if r.get("version.gtm_adaptive")})
+    if versions:
+        L.append("- flown by: " + "; ".join(f"gtm-adaptive {v} at {rev[:12]}"
+                                            for v, rev in versions))
+    L.append("")
+    if kind:
+        L += [f"![{spec.get('name')}]({FIGURE})", "",
+              f"Layout: {kind}. " + {
+                  "lines": "one line per series against the numeric axis.",
+                  "heatmap": "one heat map per series; D marks a departure.",
+                  "bars": "the median per series.",
+                  "spread": "histograms (median dashed) and each metric against each numeric "
+                            "axis.",
+              }[kind], ""]
+    _, numeric, series_axes = layout(spec, rows)
+    groups = _series_of(rows, series_axes)
+    if metrics:
+        L += ["## Per series: median [min, max]", "",
+              "| series | cases | " + " | ".join(f"`{m}`" for m in metrics) + " |",
+              "|---|---|" + "---|" * len(metrics)]
+        for label, rs in groups.items():
+            L.append(f"| {label} | {len(rs)} | "
+                     + " | ".join(_stats([_value(r, m) for r in rs]) for m in metrics) + " |")
+        L.append("")
+    if rows and len(rows) <= MAX_TABLE_ROWS:
+        keys = [a["key"] for a in axes]
+        status_col = "fly.status" if any("fly.status" in r for r in rows) else None
+        L += ["## Cases", "",
+              "| # | " + " | ".join(f"`{k}`" for k in keys)
+              + " | " + " | ".join(f"`{m}`" for m in metrics)
+              + (" | flight" if status_col else "") + " | case |",
+              "|---|" + "---|" * (len(keys) + len(metrics) + (1 if status_col else 0) + 1)]
+        for r in rows:
+            vals = [_text(r.get(k)) for k in keys]
+            ms = ["-" if not math.isfinite(_value(r, m)) else f"{_value(r, m):.4g}"
+                  for m in metrics]
+            st = [str(r.get(status_col) or "-")] if status_col else []
+            L.append(f"| {r.get('case.index')} | " + " | ".join(vals + ms + st)
+                     + f" | {r.get('case.status')} |")
+        L.append("")
+    failed = [r for r in rows if _failed(r)]
+    if failed:
+        L += ["## Failed cases", ""]
+        for r in failed[:50]:
+            L.append(f"- case {r.get('case.index')} (`{'` `'.join(r.get('case.overrides') or [])}`"
+                     f"): {r.get('case.error')}")
+        if len(failed) > 50:
+            L.append(f"- ... and {len(failed) - 50} more (see the table's `case.error`)")
+        L.append("")
+    L += ["## The table", "",
+          f"`{RESULTS}` has one row per case: `case.*` (id, status, error, attempts, wall time, "
+          "worker, the `--set` overrides that fly it alone), the swept keys and every other "
+          "scenario key that differs from the base, the measures (`fly.*`, `delay_margin.*`, "
+          "`margins.*`: the JSON paths of `fly --json`, `delay-margin --json`, `margins "
+          "--json`) and `version.*`.", "",
+          "```python",
+          "import duckdb",
+          f"duckdb.sql(\"SELECT * FROM '{RESULTS}'\").df()        # or:",
+          f"import pandas; pandas.read_parquet(\"{RESULTS}\")",
+          "```", ""]
+    path = out / "report.md"
+    path.write_text("\n".join(L), encoding="utf-8")
+    return path

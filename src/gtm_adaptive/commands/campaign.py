@@ -1,0 +1,212 @@
+"""``gtm-adaptive campaign CAMPAIGN.toml --out DIR``: many flights of one scenario, on Dask.
+
+The campaign file names a base scenario, the keys to sweep (``[[axes]]``), how to combine them
+(a grid, random or Latin-hypercube samples) and what to measure per case (``fly``,
+``delay_margin``, ``margins``); see ``scenarios/campaigns/`` and the README. Every case's
+scenario is validated before anything runs.
+
+The cases run as Dask futures: on a new local cluster of ``--workers`` processes (one thread
+each), or on an existing cluster with ``--scheduler tcp://HOST:8786`` (or the
+``DASK_SCHEDULER_ADDRESS`` environment variable), whose workers have gtm-adaptive installed.
+Short cases are batched. Each finished task's rows are written at once to ``DIR/parts/``, so
+Ctrl-C, a crash or a lost scheduler loses no finished case; ``--resume`` skips the cases already
+done. At the end ``DIR/results.parquet`` holds every case once and ``DIR/report.md`` the figures
+(``gtm-adaptive campaign-report DIR`` rebuilds it).
+
+Exit code: 0 every case was measured (a departure is a result), 1 some cases failed or the
+cluster was lost (their rows say why; ``--resume`` runs them again), 2 bad input, 130
+interrupted (every finished case is kept).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+from gtm_adaptive.commands._common import output_folder, print_json, sigterm_as_interrupt
+from gtm_adaptive.commands.delay_margin import check_workers
+from gtm_adaptive.errors import UserError
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "campaign", help="sweeps and Monte Carlo over many flights, on a Dask cluster",
+        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("campaign", metavar="CAMPAIGN.toml", help="the campaign file")
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="folder for the table, its parts and the report (created if missing)")
+    p.add_argument("--resume", action="store_true",
+                   help="continue the campaign in DIR: skip the cases already done")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, default=None, metavar="N",
+                       help="worker processes of the local cluster (default: the cores this "
+                            "process may use)")
+    where.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                       help="run on an existing Dask cluster, e.g. tcp://HOST:8786 (default: "
+                            "$DASK_SCHEDULER_ADDRESS if set, else a local cluster)")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="allow --workers above the number of cores")
+    p.add_argument("--batch-size", type=int, default=None, metavar="N",
+                   help="cases per task (default: sized so a task takes about a second)")
+    p.add_argument("--dashboard-address", default=":8787", metavar="[HOST]:PORT",
+                   help="where the local cluster serves the Dask dashboard (default :8787; "
+                        ":0 for any free port)")
+    p.add_argument("--dry-run", action="store_true",
+                   help="validate the campaign and list its cases; run nothing")
+    p.add_argument("--no-report", action="store_true", help="do not write DIR/report.md")
+    p.add_argument("--json", action="store_true", help="print the run's result as one JSON "
+                   "object")
+    p.add_argument("--quiet", action="store_true", help="no progress output")
+    p.set_defaults(func=run)
+
+
+class CaseProgress:
+    """A progress line on stderr: cases done of the total, failed, and the time left."""
+
+    def __init__(self, label: str, enabled: bool = True) -> None:
+        self.label = label
+        self.enabled = enabled
+        self.tty = sys.stderr.isatty()
+        self.t0 = time.monotonic()
+        self.start_done: int | None = None
+        self.shown = False
+        self._last_step = -1
+
+    def __call__(self, done: int, failed: int, total: int) -> None:
+        if not self.enabled or total <= 0:
+            return
+        if self.start_done is None:
+            self.start_done = done
+            self.t0 = time.monotonic()
+        ran = done - self.start_done
+        elapsed = time.monotonic() - self.t0
+        left = "?"
+        if ran > 0 and done < total:
+            left = _duration(elapsed / ran * (total - done))
+        elif done >= total:
+            left = "0 s"
+        pct = int(100 * done / total)
+        text = (f"{self.label}: {done}/{total} cases ({pct} %), {failed} failed, "
+                f"{_duration(elapsed)} elapsed, {left} left")
+        if self.tty:
+            width = 20
+            bar = "#" * (width * done // total) + "-" * (width - width * done // total)
+            sys.stderr.write(f"\r[{bar}] {text}\033[K")
+            sys.stderr.flush()
+            self.shown = True
+        elif pct // 10 != self._last_step or done >= total:
+            if pct // 10 != self._last_step:
+                sys.stderr.write(text + "\n")
+                sys.stderr.flush()
+            self._last_step = pct // 10
+
+    def close(self) -> None:
+        if self.shown:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+            self.shown = False
+
+
+def _duration(s: float) -> str:
+    if s < 60:
+        return f"{s:.0f} s"
+    if s < 3600:
+        return f"{int(s // 60)} min {int(s % 60):02d} s"
+    return f"{int(s // 3600)} h {int(s % 3600 // 60):02d} min"
+
+
+def run(args) -> int:
+    from gtm_adaptive.campaign import engine
+    from gtm_adaptive.campaign.spec import load_campaign
+
+    campaign = load_campaign(args.campaign)
+    if args.batch_size is not None and args.batch_size < 1:
+        raise UserError(f"--batch-size {args.batch_size}: allowed: an integer >= 1")
+    scheduler = args.scheduler or (os.environ.get("DASK_SCHEDULER_ADDRESS") or None
+                                   if args.workers is None else None)
+    if args.oversubscribe and scheduler:
+        raise UserError("--oversubscribe is for the local cluster's --workers; an existing "
+                        "cluster has the workers it has")
+    check_workers(args.workers, args.oversubscribe)
+    cases = campaign.cases()
+    if args.dry_run:
+        return _dry_run(campaign, cases, args)
+    out = output_folder(args.out, "--out")
+    engine.prepare(campaign, out, args.resume)  # refuses a used folder before a cluster starts
+    progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)
+    with sigterm_as_interrupt():
+        with engine.open_client(scheduler, args.workers,
+                                args.dashboard_address or None) as client:
+            link = getattr(client, "dashboard_link", None)
+            if not args.quiet:
+                where = f"scheduler {scheduler}" if scheduler else "a local cluster"
+                print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
+                      f"({engine.parallelism(client)} workers)", file=sys.stderr)
+                if link:
+                    print(f"Dask dashboard: {link}", file=sys.stderr, flush=True)
+            try:
+                result = engine.run(campaign, out, client, resume=args.resume,
+                                    batch_size=args.batch_size, progress=progress)
+            finally:
+                progress.close()
+    report = None
+    if not args.no_report and result.results:
+        from gtm_adaptive.campaign.report import write_report
+
+        report = str(write_report(out))
+    d = {**result.as_dict(), "report": report, "out": str(out)}
+    if args.json:
+        print_json(d)
+    else:
+        print(_summary_text(campaign.name, d))
+    if result.interrupted:
+        print(f"gtm-adaptive campaign: interrupted; the finished cases are kept in {out} "
+              "(--resume continues)", file=sys.stderr)
+        return 130
+    if result.lost:
+        print(f"gtm-adaptive campaign: the cluster was lost ({result.lost}); the finished "
+              f"cases are kept in {out} (--resume continues)", file=sys.stderr)
+        return 1
+    return 1 if result.failed else 0
+
+
+def _summary_text(name: str, d: dict) -> str:
+    lines = [f"campaign {name}: {d['total']} cases: {d['ok'] + d['skipped']} done "
+             f"({d['skipped']} from before), {d['failed']} failed, {d['departed']} departed "
+             f"this run"]
+    if d["submitted"]:
+        over = d["scheduling_overhead"]
+        lines.append(f"  ran {d['submitted']} cases in {d['tasks']} tasks on {d['workers']} "
+                     f"workers: {d['elapsed_s']:.1f} s"
+                     + (f" ({d['submitted'] / d['elapsed_s']:.2f} cases/s; worker time "
+                        f"outside cases {100 * over:.1f} %)"
+                        if d["elapsed_s"] > 0 and over is not None else ""))
+    if d["retried"]:
+        lines.append(f"  {d['retried']} cases were run again after their worker died")
+    if d["results"]:
+        lines.append(f"  table: {d['results']}")
+    if d["report"]:
+        lines.append(f"  report: {d['report']}")
+    return "\n".join(lines)
+
+
+def _dry_run(campaign, cases, args) -> int:
+    from gtm_adaptive.campaign.measures import estimate_s
+
+    spec = campaign.measure_spec()
+    cost = sum(estimate_s(c.scenario, spec) for c in cases)
+    if args.json:
+        print_json({"name": campaign.name, "measures": list(campaign.measures),
+                    "cases": [{"index": c.index, "id": c.id, "values": c.values,
+                               "overrides": list(c.overrides)} for c in cases],
+                    "estimate_s": cost})
+        return 0
+    print(f"campaign {campaign.name}: {len(cases)} valid cases of "
+          f"{campaign.scenario_path.name}, measuring {', '.join(campaign.measures)} "
+          f"(about {_duration(cost)} of flying on one core)")
+    for c in cases:
+        print(f"  {c.index:5d}  {c.id}  {c.label or '(the base scenario)'}")
+    return 0

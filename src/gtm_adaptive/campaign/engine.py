@@ -37,8 +37,9 @@ from gtm_adaptive.errors import UserError
 TARGET_TASK_S = 1.0
 #: At least this many tasks per worker, so that the last tasks share out evenly.
 TASKS_PER_WORKER = 4
-#: How long an existing cluster is given to have a worker (s).
+#: How long an existing cluster is given to have a worker, and to answer at all (s).
 WORKER_WAIT_S = 30.0
+CONNECT_TIMEOUT_S = 10.0
 
 CASE_COLUMNS = ("case.index", "case.id", "case.status", "case.error", "case.attempts",
                 "case.wall_s", "case.worker", "case.overrides")
@@ -121,7 +122,7 @@ def open_client(scheduler: str | None = None, workers: int | None = None,
 
     if scheduler:
         try:
-            client = Client(scheduler, timeout="10s")
+            client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
         except (OSError, TimeoutError) as exc:
             raise UserError(f"--scheduler {scheduler}: cannot connect to the Dask scheduler: "
                             f"{exc}; allowed: the tcp://HOST:PORT address that `dask "
@@ -146,7 +147,10 @@ def open_client(scheduler: str | None = None, workers: int | None = None,
     from gtm_adaptive.delay_margin import default_workers
 
     n = workers or default_workers()
-    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+    # One task per worker thread at a time (no task waits on a worker), so a worker that dies
+    # takes only the task it was running with it; no silent retry by the scheduler.
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                          "distributed.scheduler.worker-saturation": 1.0}):
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                                dashboard_address=dashboard_address, silence_logs=logging.ERROR,
                                scheduler_kwargs={"allowed_failures": 0})

@@ -42,7 +42,7 @@ WORKER_WAIT_S = 30.0
 CONNECT_TIMEOUT_S = 10.0
 
 CASE_COLUMNS = ("case.index", "case.id", "case.status", "case.error", "case.attempts",
-                "case.wall_s", "case.worker", "case.overrides")
+                "case.wall_s", "case.started", "case.worker", "case.overrides")
 
 __all__ = ["RunResult", "TARGET_TASK_S", "TASKS_PER_WORKER", "batches", "open_client",
            "payload", "run"]
@@ -63,21 +63,30 @@ class RunResult:
     workers: int = 0
     elapsed_s: float = 0.0  # from the first submit to the last result
     case_s: float = 0.0     # sum of the cases' own wall times
+    gap_s: float = 0.0      # sum over workers of the time between one case's end and the next
     interrupted: bool = False
     lost: str = ""          # why the cluster was lost, if it was
     results: str | None = None
 
     @property
-    def scheduling_overhead(self) -> float:
-        """``1 - case time / (workers x elapsed)``: the share of worker time not spent in cases."""
+    def scheduling_cost(self) -> float:
+        """Time the workers wait between cases (dispatch, results, the client's writing) as a
+        share of the time they spend in cases: ``gap_s / case_s``."""
+        return self.gap_s / self.case_s if self.case_s > 0 else math.nan
+
+    @property
+    def idle(self) -> float:
+        """``1 - case time / (workers x elapsed)``: the share of worker time not spent in cases,
+        the scheduling cost and the last tasks' imbalance together."""
         if self.elapsed_s <= 0 or self.workers <= 0:
             return math.nan
         return 1.0 - self.case_s / (self.workers * self.elapsed_s)
 
     def as_dict(self) -> dict:
         d = asdict(self)
-        o = self.scheduling_overhead
-        d["scheduling_overhead"] = o if math.isfinite(o) else None
+        for name in ("scheduling_cost", "idle"):
+            v = getattr(self, name)
+            d[name] = v if math.isfinite(v) else None
         return d
 
 
@@ -120,6 +129,30 @@ def open_client(scheduler: str | None = None, workers: int | None = None,
     import dask
     from distributed import Client, LocalCluster
 
+    with _quiet_distributed(), _open_client(Client, LocalCluster, dask, scheduler, workers,
+                                            dashboard_address) as client:
+        yield client
+
+
+@contextlib.contextmanager
+def _quiet_distributed():
+    """Dask's own log records stay off the terminal: the campaign reports what happened (a
+    worker's death, a lost scheduler) in its rows and its messages."""
+    names = ["distributed", *(n for n in list(logging.root.manager.loggerDict)
+                              if n.startswith("distributed."))]
+    logs = [logging.getLogger(n) for n in names]  # some have levels of their own (config)
+    levels = [log.level for log in logs]
+    for log in logs:
+        log.setLevel(logging.CRITICAL)
+    try:
+        yield
+    finally:
+        for log, level in zip(logs, levels):
+            log.setLevel(level)
+
+
+@contextlib.contextmanager
+def _open_client(Client, LocalCluster, dask, scheduler, workers, dashboard_address):  # noqa: N803
     if scheduler:
         try:
             client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
@@ -152,8 +185,9 @@ def open_client(scheduler: str | None = None, workers: int | None = None,
     with dask.config.set({"distributed.scheduler.allowed-failures": 0,
                           "distributed.scheduler.worker-saturation": 1.0}):
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=dashboard_address, silence_logs=logging.ERROR,
-                               scheduler_kwargs={"allowed_failures": 0})
+                               dashboard_address=dashboard_address, silence_logs=logging.CRITICAL,
+                               scheduler_kwargs={"allowed_failures": 0},
+                               preload=["gtm_adaptive.campaign.worker_setup"])
     try:
         client = Client(cluster)
         try:
@@ -163,6 +197,16 @@ def open_client(scheduler: str | None = None, workers: int | None = None,
             client.close()
     finally:
         cluster.close()
+
+
+def dashboard_link(client) -> str | None:
+    """The address of the cluster's dashboard, if it serves one."""
+    try:
+        if "dashboard" not in client.scheduler_info().get("services", {}):
+            return None
+        return client.dashboard_link
+    except Exception:  # noqa: BLE001 - no dashboard to show
+        return None
 
 
 def parallelism(client) -> int:
@@ -213,7 +257,7 @@ def _scenario_values(case: Case, columns: list[str], axis_keys: set[str]) -> dic
 def _failed_row(case: Case, error: str, attempts: int) -> dict:
     return {"case.id": case.id, "case.index": case.index, "case.status": "failed",
             "case.error": error, "case.attempts": attempts, "case.wall_s": None,
-            "case.worker": None}
+            "case.started": None, "case.worker": None}
 
 
 def _is_worker_death(exc: BaseException) -> bool:
@@ -292,6 +336,7 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
     groups = batches([measures.estimate_s(c.scenario, spec) for c in todo], workers,
                      batch_size)
     pending: dict = {}
+    spans: dict = {}  # worker -> (start, end) of its cases, for the gaps between them
     t0 = time.perf_counter()
 
     def submit(group: list[Case], attempt: int) -> None:
@@ -313,6 +358,8 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
                 result.failed += 1
             if r.get("case.wall_s"):
                 result.case_s += r["case.wall_s"]
+                spans.setdefault(r.get("case.worker"), []).append(
+                    (r["case.started"], r["case.started"] + r["case.wall_s"]))
         writer.write(rows, first)
 
     ac = as_completed()
@@ -351,6 +398,10 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
         result.lost = f"{type(exc).__name__}: {exc}"
     finally:
         result.elapsed_s = time.perf_counter() - t0
+        for worker_spans in spans.values():
+            worker_spans.sort()
+            result.gap_s += sum(max(0.0, b[0] - a[1])
+                                for a, b in zip(worker_spans, worker_spans[1:]))
         if pending:
             with contextlib.suppress(Exception):
                 client.cancel(list(pending))

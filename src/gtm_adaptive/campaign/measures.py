@@ -18,7 +18,8 @@ as the command that measures one scenario:
 A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
 ``fly.rms_error_dps.q``, ``delay_margin.bracket_s[1]``, ``margins.mimo_damaged.tdm_s``), and the
 case's own: ``case.id``, ``case.index``, ``case.status`` (``ok`` or ``failed``; a departure is a
-result and is ``ok``), ``case.error``, ``case.attempts``, ``case.wall_s``, ``case.worker``, and
+result and is ``ok``), ``case.error``, ``case.attempts``, ``case.wall_s``, ``case.started``
+(Unix time), ``case.worker``, and
 ``version.*`` (package, JSBSim, Python, numpy, source revision) of the worker that ran it.
 """
 
@@ -126,6 +127,7 @@ def run_case(payload: dict) -> dict:
     for a failing case: the row then has ``case.status = "failed"`` and ``case.error``."""
     from gtm_adaptive.scenario import parse_scenario
 
+    started = time.time()
     t0 = time.perf_counter()
     row: dict = {"case.id": payload["id"], "case.index": payload["index"],
                  "case.status": "ok", "case.error": None,
@@ -148,6 +150,7 @@ def run_case(payload: dict) -> dict:
         row["case.status"] = "failed"
         row["case.error"] = f"{type(exc).__name__}: {exc}{where}"
     row["case.wall_s"] = time.perf_counter() - t0
+    row["case.started"] = started
     row["case.worker"] = f"{socket.gethostname()}:{os.getpid()}"
     row.update(_version_columns())
     return row

@@ -107,17 +107,16 @@ def metrics_of(spec: dict, rows: list[dict]) -> list[str]:
 
 def layout(spec: dict, rows: list[dict]) -> tuple[str, list[dict], list[dict]]:
     """``(kind, numeric axes, series axes)``; kind is ``lines``, ``heatmap``, ``bars`` or
-    ``spread``. Axes with a single value are left out."""
+    ``spread``. Numeric axes with a single value are left out."""
     numeric, series = [], []
     for axis in spec.get("axes", []):
         values = [r.get(axis["key"]) for r in rows]
         distinct = {json.dumps(v, sort_keys=True) for v in values}
-        if len(distinct) < 2:
-            continue
         if all(_num(v) for v in values if v is not None):
-            numeric.append(axis)
+            if len(distinct) > 1:
+                numeric.append(axis)
         else:
-            series.append(axis)
+            series.append(axis)  # named in the labels even with one value (one law today)
     if spec.get("combine", "grid") != "grid" or len(numeric) > 2:
         return "spread", numeric, series
     return {0: "bars", 1: "lines", 2: "heatmap"}[len(numeric)], numeric, series
@@ -133,7 +132,7 @@ def _series_of(rows: list[dict], series_axes: list[dict]) -> dict[str, list[dict
 
 def _text(v) -> str:
     if isinstance(v, float):
-        return f"{v:.4g}"
+        return f"{v:.6g}"
     return str(v)
 
 
@@ -249,11 +248,14 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                 fig.colorbar(im, ax=ax, shrink=0.85)
         else:  # spread
             ax = axs[i][0]
+            every = [v for v in (_value(r, metric) for r in rows) if math.isfinite(v)]
+            edges = (np.histogram_bin_edges(every, bins=min(30, max(8, len(every) // 3)))
+                     if every else 10)
             for j, (label, rs) in enumerate(groups.items()):
                 ys = [v for v in (_value(r, metric) for r in rs) if math.isfinite(v)]
                 if ys:
-                    ax.hist(ys, bins=min(20, max(5, len(ys) // 4)), alpha=0.55,
-                            color=colors[j % len(colors)], label=label)
+                    ax.hist(ys, bins=edges, alpha=0.55, color=colors[j % len(colors)],
+                            label=label)
                     ax.axvline(float(np.median(ys)), color=colors[j % len(colors)], ls="--")
             ax.set_xlabel(_label(metric))
             ax.set_ylabel("cases")
@@ -283,11 +285,15 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
         labels.append("departed / unstable without delay" if kind != "heatmap"
                       else "D: departed / unstable without delay")
     title = spec.get("name", "campaign")
-    fig.suptitle(title, fontsize=11)
+    height = fig.get_size_inches()[1]
+    top = 1.0 - 0.45 / height  # the title's strip, in inches whatever the figure's height
+    fig.suptitle(title, fontsize=11, y=1.0 - 0.12 / height, va="top")
     if handles:
-        fig.legend(handles, labels, loc="lower center", ncol=min(4, len(labels)), fontsize=8,
-                   frameon=False)
-    fig.tight_layout(rect=(0, 0.06 if handles else 0, 1, 0.96))
+        rows_needed = math.ceil(len(labels) / 4)
+        fig.legend(handles, labels, loc="upper center", ncol=min(4, len(labels)), fontsize=8,
+                   frameon=False, bbox_to_anchor=(0.5, top + 0.05 / height))
+        top -= (0.22 * rows_needed + 0.05) / height
+    fig.tight_layout(rect=(0, 0, 1, top))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return kind
@@ -335,11 +341,11 @@ def write_report(out_dir: str | Path) -> Path:
           f"{len(rows) - n_failed} measured, {n_failed} failed, {n_dep} departed"]
     for r in runs:
         if r.get("submitted"):
-            over = r.get("scheduling_overhead")
+            cost = r.get("scheduling_cost")
             L.append(f"- run {r.get('started')}: {r['submitted']} cases in {r['tasks']} tasks "
                      f"on {r['workers']} workers, {r['elapsed_s']:.1f} s"
-                     + (f", worker time outside cases {100 * over:.1f} %"
-                        if over is not None else "")
+                     + (f", scheduling cost {100 * cost:.1f} % of case time"
+                        if cost is not None else "")
                      + (" (interrupted)" if r.get("interrupted") else "")
                      + (f" (cluster lost: {r['lost']})" if r.get("lost") else ""))
     versions = sorted({(r.get("version.gtm_adaptive"), r.get("version.source_revision"))

@@ -140,7 +140,7 @@ def run(args) -> int:
     with sigterm_as_interrupt():
         with engine.open_client(scheduler, args.workers,
                                 args.dashboard_address or None) as client:
-            link = getattr(client, "dashboard_link", None)
+            link = engine.dashboard_link(client)
             if not args.quiet:
                 where = f"scheduler {scheduler}" if scheduler else "a local cluster"
                 print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
@@ -175,15 +175,17 @@ def run(args) -> int:
 
 def _summary_text(name: str, d: dict) -> str:
     lines = [f"campaign {name}: {d['total']} cases: {d['ok'] + d['skipped']} done "
-             f"({d['skipped']} from before), {d['failed']} failed, {d['departed']} departed "
-             f"this run"]
+             f"({d['skipped']} from before), {d['failed']} failed, {d['departed']} departed; "
+             f"{d['total'] - d['ok'] - d['skipped'] - d['failed']} not run"]
+    ran = d["ok"] + d["failed"]
     if d["submitted"]:
-        over = d["scheduling_overhead"]
-        lines.append(f"  ran {d['submitted']} cases in {d['tasks']} tasks on {d['workers']} "
-                     f"workers: {d['elapsed_s']:.1f} s"
-                     + (f" ({d['submitted'] / d['elapsed_s']:.2f} cases/s; worker time "
-                        f"outside cases {100 * over:.1f} %)"
-                        if d["elapsed_s"] > 0 and over is not None else ""))
+        cost, idle = d["scheduling_cost"], d["idle"]
+        lines.append(f"  ran {ran} of {d['submitted']} cases to run, in {d['tasks']} tasks on "
+                     f"{d['workers']} workers: {d['elapsed_s']:.1f} s"
+                     + (f" ({ran / d['elapsed_s']:.2f} cases/s)" if d["elapsed_s"] > 0 else ""))
+        if cost is not None and idle is not None:
+            lines.append(f"  scheduling cost {100 * cost:.1f} % of case time; worker time "
+                         f"outside cases {100 * idle:.1f} % (with the last tasks' imbalance)")
     if d["retried"]:
         lines.append(f"  {d['retried']} cases were run again after their worker died")
     if d["results"]:

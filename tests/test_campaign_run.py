@@ -29,7 +29,7 @@ VENV_BIN = Path(sys.executable).parent
 SHORT = ["duration_s=12.0", "damage.time_s=1.0", "commands.q[0].start_s=1.0",
          "commands.q[0].half_period_s=1.0"]
 #: Columns that differ between two runs of the same case.
-VOLATILE = ("case.wall_s", "case.started", "case.worker", "case.attempts")
+VOLATILE = ("case.wall_s", "case.cpu_s", "case.started", "case.worker", "case.attempts")
 
 
 def write_campaign(path: Path, body: str, overrides=SHORT) -> Path:

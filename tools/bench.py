@@ -11,7 +11,16 @@ Measures, on the same aircraft, step and damaged scenario (``damaged_metrics_dri
     compressed and written by the log's writer process; (c0) the same log written in the
     flight's own process (``McapSink(path, background=False)``), for comparison;
 (d) (c) with a Rerun recording to a temporary ``.rrd`` file;
-(e) one delay-margin search (:func:`gtm_adaptive.delay_margin.search`), wall time.
+(e) one delay-margin search (:func:`gtm_adaptive.delay_margin.search`), wall time;
+(f) campaign throughput: the same campaign (fly-only cases that differ by their noise seed) run
+    on a local Dask cluster of 1 and of 2 worker processes, in cases per second from the first
+    submit to the last result (the cluster's start is not timed; each worker has flown one case
+    before); the scheduling cost: the time each worker waits between the end of one case and
+    the start of the next (dispatch, results, the client's writing of the table), summed, over
+    the time spent in cases; and the idle share, ``1 - sum of case times / (workers x
+    elapsed)``, which adds the last tasks' imbalance. A case's CPU share (its worker process' CPU
+    time over its wall time) tells a machine shared with other jobs: below 100 % the workers
+    waited for a core.
 
 Only the stepping is timed (loading and trimming the aircraft, and the start of the log's writer
 process, reported on its own, are not); a flight's time includes closing its sinks (for the
@@ -25,6 +34,7 @@ Usage::
     python tools/bench.py            # 60 s flights, 5 repetitions
     python tools/bench.py --quick    # a short smoke run
     python tools/bench.py --json     # one JSON object
+    python tools/bench.py --campaign # only (f), the campaign throughput
 """
 
 from __future__ import annotations
@@ -133,6 +143,75 @@ def delay_margin_wall(scenario) -> tuple[float, float]:
     t0 = time.perf_counter()
     result = search(scenario, resolution_s=0.005)
     return time.perf_counter() - t0, result.tolerated_delay_s
+
+
+def campaign_run(workers: int, n_cases: int, duration_s: float) -> dict[str, float]:
+    """One timed campaign of ``n_cases`` fly-only cases on a local cluster of ``workers``."""
+    from gtm_adaptive.campaign import engine
+    from gtm_adaptive.campaign.measures import run_case
+    from gtm_adaptive.campaign.spec import parse_campaign
+
+    path = scenarios_dir() / SCENARIO
+    campaign = parse_campaign(
+        f'scenario = "{path}"\nset = ["duration_s={duration_s!r}", "sensors.noise=true"]\n'
+        f'[[axes]]\nkey = "sensors.seed"\nstart = 0\nstop = {n_cases - 1}\nstep = 1\n',
+        source="bench-campaign.toml")
+    warm = engine.payload(campaign.cases()[0], campaign)
+    with tempfile.TemporaryDirectory(prefix="gtm-bench-campaign-") as tmp, \
+            engine.open_client(workers=workers, dashboard_address=None) as client:
+        client.run(run_case, warm)  # every worker has flown once: imports and model cache
+        r = engine.run(campaign, tmp, client)
+    if r.ok != n_cases:
+        raise SystemExit(f"the benchmark campaign did not measure every case: {r.as_dict()}")
+    return {"cases_per_s": r.submitted / r.elapsed_s, "overhead": r.scheduling_cost,
+            "idle": r.idle, "tasks": r.tasks, "elapsed_s": r.elapsed_s, "case_s": r.case_s,
+            "cpu_share": r.cpu_s / r.case_s, "load": os.getloadavg()[0]}
+
+
+def run_campaign(reps: int, n_cases: int = 48, duration_s: float = 40.0) -> dict[str, object]:
+    """(f): 1 and 2 workers on the same cases, interleaved, median of ``reps``."""
+    runs: dict[int, list[dict]] = {1: [], 2: []}
+    for rep in range(reps):
+        for w in (1, 2):
+            runs[w].append(campaign_run(w, n_cases, duration_s))
+            print(f"  campaign repetition {rep + 1}/{reps}, {w} worker(s): "
+                  f"{runs[w][-1]['cases_per_s']:.2f} cases/s, scheduling cost "
+                  f"{100 * runs[w][-1]['overhead']:.1f} %", file=sys.stderr)
+    out: dict[str, object] = {"campaign_cases": n_cases, "campaign_duration_s": duration_s,
+                              "campaign_repetitions": reps}
+    for w in (1, 2):
+        out[f"campaign_cases_per_s_{w}w"] = statistics.median(r["cases_per_s"] for r in runs[w])
+        out[f"campaign_scheduling_cost_{w}w"] = statistics.median(r["overhead"] for r in runs[w])
+        out[f"campaign_idle_{w}w"] = statistics.median(r["idle"] for r in runs[w])
+        out[f"campaign_tasks_{w}w"] = runs[w][0]["tasks"]
+        out[f"campaign_case_s_{w}w"] = statistics.median(r["case_s"] / n_cases for r in runs[w])
+        out[f"campaign_cpu_share_{w}w"] = statistics.median(r["cpu_share"] for r in runs[w])
+    out["campaign_load_average"] = statistics.median(r["load"] for w in (1, 2) for r in runs[w])
+    out["campaign_speedup_2w"] = out["campaign_cases_per_s_2w"] / out["campaign_cases_per_s_1w"]
+    out["campaign_targets"] = {
+        "campaign_speedup_2w >= 1.8": out["campaign_speedup_2w"] >= 1.8,
+        "campaign_scheduling_cost < 0.05": max(out["campaign_scheduling_cost_1w"],
+                                               out["campaign_scheduling_cost_2w"]) < 0.05,
+    }
+    return out
+
+
+def campaign_table(r: dict[str, object]) -> str:
+    lines = [f"(f) campaign: {r['campaign_cases']} fly-only cases of {r['campaign_duration_s']:g} "
+             f"s flights, local cluster, median of {r['campaign_repetitions']}"]
+    for w in (1, 2):
+        lines.append(f"  {w} worker{'s' if w > 1 else ' '}: {r[f'campaign_cases_per_s_{w}w']:.2f} "
+                     f"cases/s in {r[f'campaign_tasks_{w}w']} tasks "
+                     f"({r[f'campaign_case_s_{w}w']:.3f} s a case, of which "
+                     f"{100 * r[f'campaign_cpu_share_{w}w']:.0f} % on a CPU), scheduling cost "
+                     f"{100 * r[f'campaign_scheduling_cost_{w}w']:.1f} % of case time; "
+                     f"worker time outside cases {100 * r[f'campaign_idle_{w}w']:.1f} %")
+    lines.append(f"  2 workers / 1 worker: {r['campaign_speedup_2w']:.2f}x (1-minute load average "
+                 f"at the end of the runs: {r['campaign_load_average']:.1f} on "
+                 f"{os.cpu_count()} cores)")
+    lines.append("  targets: " + ", ".join(f"{k}: {'yes' if v else 'NO'}"
+                                           for k, v in r["campaign_targets"].items()))
+    return "\n".join(lines)
 
 
 def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, object]:
@@ -246,16 +325,29 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--duration", type=float, default=None, help="flight length, s (default 60)")
     p.add_argument("--reps", type=int, default=None, help="repetitions (default 5)")
     p.add_argument("--no-delay-margin", action="store_true", help="skip (e)")
+    p.add_argument("--no-campaign", action="store_true", help="skip (f)")
+    p.add_argument("--campaign", action="store_true", help="run only (f), the campaign "
+                   "throughput with 1 and 2 workers")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     args = p.parse_args(argv)
     duration = args.duration or (10.0 if args.quick else 60.0)
     reps = args.reps or (2 if args.quick else 5)
-    r = run(duration, reps, not args.no_delay_margin)
+    campaign_reps = args.reps or (1 if args.quick else 3)
+    campaign_cases = 16 if args.quick else 48
+    if args.campaign:
+        r = {**run_campaign(campaign_reps, campaign_cases), "machine": machine()}
+        text = campaign_table(r)
+    else:
+        r = run(duration, reps, not args.no_delay_margin)
+        text = table(r)
+        if not args.no_campaign:
+            r.update(run_campaign(campaign_reps, campaign_cases))
+            text += "\n" + campaign_table(r)
     if args.json:
         json.dump(r, sys.stdout, indent=2)
         sys.stdout.write("\n")
     else:
-        print(table(r))
+        print(text)
     return 0
 
 

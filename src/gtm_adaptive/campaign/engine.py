@@ -42,7 +42,7 @@ WORKER_WAIT_S = 30.0
 CONNECT_TIMEOUT_S = 10.0
 
 CASE_COLUMNS = ("case.index", "case.id", "case.status", "case.error", "case.attempts",
-                "case.wall_s", "case.started", "case.worker", "case.overrides")
+                "case.wall_s", "case.cpu_s", "case.started", "case.worker", "case.overrides")
 
 __all__ = ["RunResult", "TARGET_TASK_S", "TASKS_PER_WORKER", "batches", "open_client",
            "payload", "run"]
@@ -63,6 +63,7 @@ class RunResult:
     workers: int = 0
     elapsed_s: float = 0.0  # from the first submit to the last result
     case_s: float = 0.0     # sum of the cases' own wall times
+    cpu_s: float = 0.0      # sum of the cases' CPU times (below case_s on a shared machine)
     gap_s: float = 0.0      # sum over workers of the time between one case's end and the next
     interrupted: bool = False
     lost: str = ""          # why the cluster was lost, if it was
@@ -257,7 +258,7 @@ def _scenario_values(case: Case, columns: list[str], axis_keys: set[str]) -> dic
 def _failed_row(case: Case, error: str, attempts: int) -> dict:
     return {"case.id": case.id, "case.index": case.index, "case.status": "failed",
             "case.error": error, "case.attempts": attempts, "case.wall_s": None,
-            "case.started": None, "case.worker": None}
+            "case.cpu_s": None, "case.started": None, "case.worker": None}
 
 
 def _is_worker_death(exc: BaseException) -> bool:
@@ -358,6 +359,7 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
                 result.failed += 1
             if r.get("case.wall_s"):
                 result.case_s += r["case.wall_s"]
+                result.cpu_s += r.get("case.cpu_s") or 0.0
                 spans.setdefault(r.get("case.worker"), []).append(
                     (r["case.started"], r["case.started"] + r["case.wall_s"]))
         writer.write(rows, first)

@@ -18,8 +18,9 @@ as the command that measures one scenario:
 A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
 ``fly.rms_error_dps.q``, ``delay_margin.bracket_s[1]``, ``margins.mimo_damaged.tdm_s``), and the
 case's own: ``case.id``, ``case.index``, ``case.status`` (``ok`` or ``failed``; a departure is a
-result and is ``ok``), ``case.error``, ``case.attempts``, ``case.wall_s``, ``case.started``
-(Unix time), ``case.worker``, and
+result and is ``ok``), ``case.error``, ``case.attempts``, ``case.wall_s``, ``case.cpu_s`` (the
+worker process' CPU time: below the wall time when the machine is shared), ``case.started`` (Unix
+time), ``case.worker``, and
 ``version.*`` (package, JSBSim, Python, numpy, source revision) of the worker that ran it.
 """
 
@@ -129,6 +130,7 @@ def run_case(payload: dict) -> dict:
 
     started = time.time()
     t0 = time.perf_counter()
+    c0 = time.process_time()
     row: dict = {"case.id": payload["id"], "case.index": payload["index"],
                  "case.status": "ok", "case.error": None,
                  "case.attempts": payload.get("attempt", 1)}
@@ -150,6 +152,7 @@ def run_case(payload: dict) -> dict:
         row["case.status"] = "failed"
         row["case.error"] = f"{type(exc).__name__}: {exc}{where}"
     row["case.wall_s"] = time.perf_counter() - t0
+    row["case.cpu_s"] = time.process_time() - c0
     row["case.started"] = started
     row["case.worker"] = f"{socket.gethostname()}:{os.getpid()}"
     row.update(_version_columns())

@@ -56,6 +56,8 @@ def _num(v) -> bool:
 def load(out_dir: str | Path) -> tuple[dict, list[dict], list[dict]]:
     """The campaign (``campaign.json``), the table's rows and the runs of a campaign folder.
 
+    ``results.parquet`` is gathered again from the parts first.
+
     Raises
     ------
     CampaignError
@@ -71,13 +73,13 @@ def load(out_dir: str | Path) -> tuple[dict, list[dict], list[dict]]:
                             "`gtm-adaptive campaign`") from None
     except (OSError, ValueError) as exc:
         raise CampaignError(f"{out}/campaign.json cannot be read: {exc}") from None
-    path = out / RESULTS
-    if not path.is_file():
-        from gtm_adaptive.campaign.table import write_results
+    from gtm_adaptive.campaign.table import write_results
 
-        order = {c["id"]: c["index"] for c in spec.get("cases", [])}
-        if write_results(out, order) is None:
-            raise CampaignError(f"{out}: no finished case yet (no {RESULTS} and no parts)")
+    # the parts are what was measured: gather them again (a run killed with -9 left no table)
+    order = {c["id"]: c["index"] for c in spec.get("cases", [])}
+    path = write_results(out, order) or out / RESULTS
+    if not path.is_file():
+        raise CampaignError(f"{out}: no finished case yet (no {RESULTS} and no parts)")
     rows = pq.read_table(path).to_pylist()
     try:
         runs = json.loads((out / "runs.json").read_text(encoding="utf-8"))
@@ -244,7 +246,7 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                 ax.set_yticks(range(len(yv)), [_text(v) for v in yv], fontsize=8)
                 ax.set_xlabel(numeric[1]["label"])
                 ax.set_ylabel(numeric[0]["label"])
-                ax.set_title(f"{label}\n{_label(metric)}".replace("\n", " "), fontsize=9)
+                ax.set_title(f"{label}: {_label(metric)}".replace("\n", " "), fontsize=9)
                 fig.colorbar(im, ax=ax, shrink=0.85)
         else:  # spread
             ax = axs[i][0]

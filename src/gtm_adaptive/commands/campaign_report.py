@@ -1,9 +1,10 @@
 """``gtm-adaptive campaign-report DIR``: rebuild a campaign's report from its table.
 
-Reads ``DIR/campaign.json`` and ``DIR/results.parquet`` (gathered from ``DIR/parts/`` when it is
-missing, e.g. after a crash) and writes ``DIR/report.md`` and ``DIR/figure.png``: for one swept
-numeric axis a line per series (a controller, a law), for two a heat map, otherwise the spread;
-failed and departed cases are marked.
+Reads ``DIR/campaign.json`` and the table (gathered again from ``DIR/parts/`` into
+``DIR/results.parquet``, so a run killed without finishing is reported too) and writes
+``DIR/report.md`` and ``DIR/figure.png``: for one swept numeric axis a line per series (a
+controller, a law), for two a heat map, otherwise the spread; failed and departed cases are
+marked.
 """
 
 from __future__ import annotations

@@ -243,6 +243,36 @@ values = ["tuned", "fixed"]
     assert [stable(r) for r in resumed] == [stable(r) for r in rows_of(straight)]
 
 
+def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
+    path = write_campaign(tmp_path / "c.toml", '[[axes]]\nkey = "damage.severity"\n'
+                          'start = 0.0\nstop = 1.0\ncount = 40\n', ["duration_s=6.0"])
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [str(VENV_BIN / "gtm-adaptive"), "campaign", str(path), "--out", str(out),
+         "--workers", "2", "--batch-size", "1", "--dashboard-address", ":0", "--no-report"],
+        start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and proc.poll() is None:
+            if len(list((out / "parts").glob("part-*.parquet"))) >= 2:
+                break
+            time.sleep(0.02)
+        assert proc.poll() is None, "the campaign ended before Ctrl-C"
+        os.killpg(proc.pid, signal.SIGINT)  # as a terminal does: the whole process group
+        stdout, stderr = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(30)
+    assert proc.returncode == 130
+    assert "Traceback" not in stderr and stderr.count("interrupted") == 1
+    rows = rows_of(out)
+    parts = len(list((out / "parts").glob("part-*.parquet")))
+    assert 2 <= len(rows) == parts < 40
+    assert all(r["case.status"] == "ok" for r in rows)
+    assert f"{len(rows)} done" in stdout
+
+
 # ---------------------------------------------------------------------------------------------
 # a cluster made by hand: dask scheduler and two dask workers on 127.0.0.1
 

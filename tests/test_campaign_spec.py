@@ -152,6 +152,13 @@ def test_bad_campaign_is_refused_naming_the_key(tmp_path, capsys, text, key):
     assert not (tmp_path / "out").exists()
 
 
+def test_out_is_required_to_run(tmp_path, capsys):
+    path = tmp_path / "c.toml"
+    path.write_text(f'scenario = "{BASE}"\n')
+    assert main(["campaign", str(path)]) == 2
+    assert "--out DIR is required" in capsys.readouterr().err
+
+
 def test_missing_scenario_and_missing_file_are_refused(tmp_path, capsys):
     path = tmp_path / "c.toml"
     path.write_text('scenario = "nowhere.toml"\n')

@@ -36,8 +36,9 @@ def add_parser(sub) -> None:
         description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
         formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("campaign", metavar="CAMPAIGN.toml", help="the campaign file")
-    p.add_argument("--out", required=True, metavar="DIR",
-                   help="folder for the table, its parts and the report (created if missing)")
+    p.add_argument("--out", metavar="DIR",
+                   help="folder for the table, its parts and the report (created if missing; "
+                        "required unless --dry-run)")
     p.add_argument("--resume", action="store_true",
                    help="continue the campaign in DIR: skip the cases already done")
     where = p.add_mutually_exclusive_group()
@@ -111,6 +112,8 @@ class CaseProgress:
 
 
 def _duration(s: float) -> str:
+    if s < 10:
+        return f"{s:.1f} s"
     if s < 60:
         return f"{s:.0f} s"
     if s < 3600:
@@ -134,6 +137,8 @@ def run(args) -> int:
     cases = campaign.cases()
     if args.dry_run:
         return _dry_run(campaign, cases, args)
+    if not args.out:
+        raise UserError("--out DIR is required: the folder for the campaign's table and report")
     out = output_folder(args.out, "--out")
     engine.prepare(campaign, out, args.resume)  # refuses a used folder before a cluster starts
     progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)

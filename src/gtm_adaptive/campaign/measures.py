@@ -11,9 +11,10 @@ as the command that measures one scenario:
   ``workers=1`` inside the task (its result does not depend on the worker count);
 - ``margins``: the row of ``gtm-adaptive margins SCENARIO --gamma-alpha0 --gammas G
   --off-nominal --mimo --json`` for the analysed axis (``[margins] axis``, default the
-  scenario's first tuner axis) at the case's own ``G = Gamma alpha0``: the target's solution for
-  a tuned gain, ``gamma * basis_scale**2`` for a fixed one (alpha0 taken as the bias neuron's
-  share, as the three-axis analysis does), 0 without adaptation.
+  scenario's first tuner axis) at the case's own ``G = Gamma alpha0``: the law's tuned gain for
+  its target, or the fixed ``gamma``, times ``alpha0 = basis_scale**2`` (the bias neuron's share,
+  as the three-axis analysis takes it), 0 without adaptation. Laws of another structure (L1)
+  have no ``Gamma alpha0``: their cases measure ``fly`` and ``delay_margin``.
 
 A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
 ``fly.rms_error_dps.q``, ``delay_margin.bracket_s[1]``, ``margins.mimo_damaged.tdm_s``), and the
@@ -74,44 +75,53 @@ def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
 
 
 def design_gamma_alpha0(scenario, axis: str) -> float:
-    """The ``Gamma alpha0`` the case's adaptive law holds on ``axis`` (see the module text)."""
-    from gtm_adaptive import blsa
-    from gtm_adaptive.fcc.loop import AxisLoop
+    """The ``Gamma alpha0`` the case's adaptive law holds on ``axis`` (see the module text).
+
+    Tuned: the law's own tuner analysis (:func:`gtm_adaptive.fcc.laws.axis_analysis`) gives the
+    gain that holds the target at ``alpha0 = basis_scale**2``, within the tuner's clamps; fixed:
+    that axis' ``gamma`` times the same ``alpha0``; no adaptation: 0.
+
+    Raises
+    ------
+    UserError
+        For a law of another structure than MRAC's family (L1), which has no ``Gamma alpha0``.
+    """
+    from gtm_adaptive.assembly import fcc_parameters
+    from gtm_adaptive.errors import UserError
+    from gtm_adaptive.fcc.laws import axis_analysis, law_module
+    from gtm_adaptive.fcc.loop import LoopConstants
 
     j = "pqr".index(axis)
-    c, a = scenario.controller, scenario.adaptation
-    if a.mode == "tuned":
-        loop = AxisLoop.from_gains(c.kp[j], c.ki[j], c.lyapunov_q[j])
-        return blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, *loop.gains).gamma_alpha0
+    a, t = scenario.adaptation, scenario.tuner
+    if a.mode == "off":
+        return 0.0
+    if not hasattr(law_module(a.law), "LAW"):
+        raise UserError(f"adaptation.law = {a.law!r}: the margins measure takes a law of the "
+                        "MRAC family, whose linear equivalent has a Gamma alpha0; measure "
+                        "fly and delay_margin for this law")
+    alpha0 = a.basis_scale ** 2
     if a.mode == "fixed":
-        return float(a.gamma[j]) * a.basis_scale ** 2
-    return 0.0
+        return float(a.gamma[j]) * alpha0
+    params = fcc_parameters(scenario)
+    loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
+    analysis = axis_analysis(a.law, loops, j, dict(params.law_settings), params.dt)
+    gamma = analysis.gamma_for_target(t.target_pm_deg, alpha0, t.gamma_min, t.gamma_max)
+    return float(gamma) * alpha0
 
 
 def measure_margins(scenario, axis: str | None = None) -> dict:
     """The BLSA margins at the case's ``Gamma alpha0``: the ideal loop (eq 30), the off-nominal
     loop of the damaged aircraft (eq 29) and the three axes (ideal, ideal with the actuators and
-    hold, damaged with them), as a row of ``margins --json``."""
-    from gtm_adaptive import blsa, mimo
-    from gtm_adaptive.assembly import damaged_model, nominal_model
-    from gtm_adaptive.fcc.loop import AxisLoop
+    hold, damaged with them), as the row of ``margins --gamma-alpha0 --gammas G --off-nominal
+    --mimo --json`` (:mod:`gtm_adaptive.margins`), with ``axis`` and ``gamma_alpha0``."""
+    from gtm_adaptive import margins
 
     axis = axis or scenario.tuner.axes[0]
-    j = "pqr".index(axis)
-    c = scenario.controller
-    loop = AxisLoop.from_gains(c.kp[j], c.ki[j], c.lyapunov_q[j])
-    g = design_gamma_alpha0(scenario, axis)
-    row = {"axis": axis, **blsa.margins_table(*loop.gains, [g])[0]}
-    nominal, damaged = nominal_model(scenario), damaged_model(scenario)
-    m = blsa.offnominal_margins(*loop.gains[:2], g, *loop.gains[2:],
-                                a_true=float(damaged.A1[j, j]), b_true=float(damaged.B[j, j]),
-                                a_nom=float(nominal.A1[j, j]), b_nom=float(nominal.B[j, j]))
-    row["pm_offnominal_deg"] = m.pm_deg
-    row["tdm_offnominal_s"] = m.tdm_s
-    row["mimo_ideal"] = mimo.scenario_margins(scenario, g).as_dict()
-    row["mimo_ideal_lags"] = mimo.scenario_margins(scenario, g, lags=True).as_dict()
-    row["mimo_damaged"] = mimo.scenario_margins(scenario, g, damaged=True, lags=True).as_dict()
-    return row
+    g = margins.scenario_axis_gains(scenario, axis)
+    rows = margins.table(g, [design_gamma_alpha0(scenario, axis)])
+    margins.add_off_nominal(rows, g, margins.off_nominal_plant(axis, scenario))
+    margins.add_three_axis(rows, scenario, scenario.source_name)
+    return {"axis": axis, **rows[0]}
 
 
 @functools.lru_cache(maxsize=1)

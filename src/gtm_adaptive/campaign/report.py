@@ -3,7 +3,8 @@
 The figure has one panel row per metric (``[report] metrics``, default by measure: the
 tolerated delay, the pitch and roll RMS tracking errors, the three-axis damaged delay margin).
 The swept axes whose values are numbers set the layout; the others (a controller, a law, a
-damage case) make the series:
+damage case) make the series, except that a grid of categorical axes alone is a heat map of the
+first two with several values (laws x damage cases):
 
 - a grid over one numeric axis: a line per series against it;
 - a grid over two numeric axes: a heat map per series;
@@ -108,8 +109,10 @@ def metrics_of(spec: dict, rows: list[dict]) -> list[str]:
 
 
 def layout(spec: dict, rows: list[dict]) -> tuple[str, list[dict], list[dict]]:
-    """``(kind, numeric axes, series axes)``; kind is ``lines``, ``heatmap``, ``bars`` or
-    ``spread``. Numeric axes with a single value are left out."""
+    """``(kind, plotted axes, series axes)``; kind is ``lines``, ``heatmap``, ``bars`` or
+    ``spread``. The plotted axes are the numeric ones with more than one value; a grid of none
+    but two or more categorical axes with several values (laws x damage cases) is a heat map of
+    the first two of those."""
     numeric, series = [], []
     for axis in spec.get("axes", []):
         values = [r.get(axis["key"]) for r in rows]
@@ -121,7 +124,24 @@ def layout(spec: dict, rows: list[dict]) -> tuple[str, list[dict], list[dict]]:
             series.append(axis)  # named in the labels even with one value (one law today)
     if spec.get("combine", "grid") != "grid" or len(numeric) > 2:
         return "spread", numeric, series
+    if not numeric:
+        several = [a for a in series
+                   if len({json.dumps(r.get(a["key"])) for r in rows}) > 1]
+        if len(several) >= 2:
+            return "heatmap", several[:2], [a for a in series if a not in several[:2]]
     return {0: "bars", 1: "lines", 2: "heatmap"}[len(numeric)], numeric, series
+
+
+def _levels(rows: list[dict], key: str) -> list:
+    """An axis' values in the table: sorted numbers, or other values in order of appearance."""
+    values = [r.get(key) for r in rows]
+    if all(_num(v) for v in values if v is not None):
+        return sorted({v for v in values if v is not None})
+    seen: list = []
+    for v in values:
+        if v not in seen:
+            seen.append(v)
+    return seen
 
 
 def _series_of(rows: list[dict], series_axes: list[dict]) -> dict[str, list[dict]]:
@@ -159,7 +179,7 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
     """Draw the campaign's figure into ``path``; returns the layout's kind."""
     import numpy as np
 
-    from gtm_adaptive.plotting import pyplot
+    from gtm_adaptive.plots import pyplot
 
     plt = pyplot()
     kind, numeric, series_axes = layout(spec, rows)
@@ -217,8 +237,8 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
             ax.grid(True, axis="y", alpha=0.3)
         elif kind == "heatmap":
             ky, kx = numeric[0]["key"], numeric[1]["key"]
-            yv = sorted({r.get(ky) for r in rows})
-            xv = sorted({r.get(kx) for r in rows})
+            yv = _levels(rows, ky)
+            xv = _levels(rows, kx)
             finite = [_value(r, metric) for r in rows if math.isfinite(_value(r, metric))]
             vmin, vmax = (min(finite), max(finite)) if finite else (0.0, 1.0)
             for j, (label, rs) in enumerate(groups.items()):
@@ -242,7 +262,9 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                         marked["departed"] |= _departed(r)
                         ax.text(xi, yi, text, ha="center", va="center", fontsize=7,
                                 color="white" if v < (vmin + vmax) / 2 else "black")
-                ax.set_xticks(range(len(xv)), [_text(v) for v in xv], fontsize=8)
+                ax.set_xticks(range(len(xv)), [_text(v) for v in xv], fontsize=8,
+                              rotation=0 if all(_num(v) for v in xv) else 30,
+                              ha="center" if all(_num(v) for v in xv) else "right")
                 ax.set_yticks(range(len(yv)), [_text(v) for v in yv], fontsize=8)
                 ax.set_xlabel(numeric[1]["label"])
                 ax.set_ylabel(numeric[0]["label"])

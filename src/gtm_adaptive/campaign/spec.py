@@ -465,7 +465,7 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
                 raise ck.error(prefix + "values", f"\"all\" needs a key with a fixed set of "
                                f"allowed values (a choice such as adaptation.law or "
                                f"damage.case); {key} is not one")
-            values = list(entry.choices)
+            values = list(entry.allowed)  # the registry's names, read now
         if not isinstance(values, list) or not values:
             raise ck.error(prefix + "values", f"must be a non-empty list (or \"all\"), got "
                            f"{toml_value(values)}")

@@ -246,8 +246,9 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                 grid = np.full((len(yv), len(xv)), np.nan)
                 for r in rs:
                     grid[yv.index(r.get(ky)), xv.index(r.get(kx))] = _value(r, metric)
-                im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis",
-                               vmin=vmin, vmax=vmax)
+                # numbers grow upwards; categories (laws, cases) read from the top
+                im = ax.imshow(grid, origin="lower" if all(_num(v) for v in yv) else "upper",
+                               aspect="auto", cmap="viridis", vmin=vmin, vmax=vmax)
                 for r in rs:
                     yi, xi = yv.index(r.get(ky)), xv.index(r.get(kx))
                     v = grid[yi, xi]

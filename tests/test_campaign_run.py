@@ -243,6 +243,24 @@ values = ["tuned", "fixed"]
     assert [stable(r) for r in resumed] == [stable(r) for r in rows_of(straight)]
 
 
+def test_resume_of_an_edited_campaign_flies_only_its_new_cases(tmp_path, client):
+    from gtm_adaptive.campaign.spec import CampaignError
+
+    out = tmp_path / "out"
+    out.mkdir()
+    axis = '[[axes]]\nkey = "damage.severity"\nvalues = [{}]\n'
+    first = write_campaign(tmp_path / "a.toml", axis.format("0.0, 1.0"), ["duration_s=3.0"])
+    engine.run(load_campaign(first), out, client)
+    with pytest.raises(CampaignError, match="--resume"):
+        engine.run(load_campaign(first), out, client)
+    edited = write_campaign(tmp_path / "b.toml", axis.format("0.0, 0.5, 1.0"), ["duration_s=3.0"])
+    result = engine.run(load_campaign(edited), out, client, resume=True)
+    assert result.skipped == 2 and result.submitted == 1 and result.ok == 1
+    rows = rows_of(out)
+    assert [r["damage.severity"] for r in rows] == [0.0, 0.5, 1.0]
+    assert [r["case.index"] for r in rows] == [0, 1, 2]
+
+
 def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
     path = write_campaign(tmp_path / "c.toml", '[[axes]]\nkey = "damage.severity"\n'
                           'start = 0.0\nstop = 1.0\ncount = 40\n', ["duration_s=6.0"])

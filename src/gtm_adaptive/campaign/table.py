@@ -21,6 +21,7 @@ from __future__ import annotations
 import json
 import os
 import time
+import uuid
 from pathlib import Path
 
 import pyarrow as pa
@@ -56,7 +57,9 @@ class PartWriter:
     def __init__(self, out_dir: str | Path) -> None:
         self.folder = Path(out_dir) / PARTS
         self.folder.mkdir(parents=True, exist_ok=True)
-        self.stem = f"part-{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
+        # unique to this writer (two runs of one process in one second must not share names)
+        # and in the order the writers were made
+        self.stem = f"part-{time.time_ns():020d}-{os.getpid()}-{uuid.uuid4().hex[:8]}"
         self.count = 0
 
     def write(self, rows: list[dict], first: list[str] = ()) -> Path:

@@ -79,7 +79,7 @@ values = [15000.0, 45000.0]
 
 
 def test_local_cluster_campaign_gives_one_row_per_case(measured):
-    campaign, result, out = measured
+    _campaign, result, out = measured
     rows = rows_of(out)
     assert [r["case.index"] for r in rows] == [0, 1, 2, 3]
     assert len({r["case.id"] for r in rows}) == 4

@@ -7,10 +7,10 @@ import json
 import numpy as np
 import pytest
 
+from gtm_adaptive.campaign import spec as spec_module
 from gtm_adaptive.campaign.spec import CampaignError, parse_campaign
 from gtm_adaptive.cli import main
 from gtm_adaptive.commands import delay_margin as dm_command
-from gtm_adaptive.campaign import spec as spec_module
 from gtm_adaptive.paths import scenarios_dir
 
 BASE = scenarios_dir() / "damaged_metrics_driven.toml"

@@ -197,8 +197,8 @@ def run_campaign(reps: int, n_cases: int = 48, duration_s: float = 40.0) -> dict
 
 
 def campaign_table(r: dict[str, object]) -> str:
-    lines = [f"(f) campaign: {r['campaign_cases']} fly-only cases of {r['campaign_duration_s']:g} "
-             f"s flights, local cluster, median of {r['campaign_repetitions']}"]
+    lines = [(f"(f) campaign: {r['campaign_cases']} fly-only cases of {r['campaign_duration_s']:g} "
+             f"s flights, local cluster, median of {r['campaign_repetitions']}")]
     for w in (1, 2):
         lines.append(f"  {w} worker{'s' if w > 1 else ' '}: {r[f'campaign_cases_per_s_{w}w']:.2f} "
                      f"cases/s in {r[f'campaign_tasks_{w}w']} tasks "

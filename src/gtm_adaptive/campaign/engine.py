@@ -22,6 +22,7 @@
 from __future__ import annotations
 
 import contextlib
+import itertools
 import json
 import logging
 import math
@@ -44,8 +45,15 @@ CONNECT_TIMEOUT_S = 10.0
 CASE_COLUMNS = ("case.index", "case.id", "case.status", "case.error", "case.attempts",
                 "case.wall_s", "case.cpu_s", "case.started", "case.worker", "case.overrides")
 
-__all__ = ["RunResult", "TARGET_TASK_S", "TASKS_PER_WORKER", "batches", "open_client",
-           "payload", "run"]
+__all__ = [
+    "TARGET_TASK_S",
+    "TASKS_PER_WORKER",
+    "RunResult",
+    "batches",
+    "open_client",
+    "payload",
+    "run",
+]
 
 
 @dataclass
@@ -98,9 +106,9 @@ class RunResult:
 def _worker_check() -> dict:
     """Runs on each worker: the package and what a case flies import (so the first case's wall
     time is its own), and the package's version."""
-    import gtm_adaptive.delay_margin  # noqa: F401
-    import gtm_adaptive.flight  # noqa: F401
-    import gtm_adaptive.mimo  # noqa: F401
+    import gtm_adaptive.delay_margin
+    import gtm_adaptive.flight
+    import gtm_adaptive.mimo
     import gtm_adaptive.summary  # noqa: F401
     from gtm_adaptive._version import __version__
 
@@ -153,7 +161,7 @@ def _quiet_distributed():
 
 
 @contextlib.contextmanager
-def _open_client(Client, LocalCluster, dask, scheduler, workers, dashboard_address):  # noqa: N803
+def _open_client(Client, LocalCluster, dask, scheduler, workers, dashboard_address):
     if scheduler:
         try:
             client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
@@ -403,7 +411,7 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
         for worker_spans in spans.values():
             worker_spans.sort()
             result.gap_s += sum(max(0.0, b[0] - a[1])
-                                for a, b in zip(worker_spans, worker_spans[1:]))
+                                for a, b in itertools.pairwise(worker_spans))
         if pending:
             with contextlib.suppress(Exception):
                 client.cancel(list(pending))

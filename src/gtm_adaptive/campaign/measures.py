@@ -156,7 +156,7 @@ def run_case(payload: dict) -> dict:
             else:
                 raise ValueError(f"unknown measure {name!r}")
             row.update(flatten(out, name))
-    except Exception as exc:  # one bad case is a row, not the end of the campaign
+    except Exception as exc:  # noqa: BLE001 - one bad case is a row, not the end of the campaign
         last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
         where = f" (at {last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
         row["case.status"] = "failed"

@@ -362,8 +362,8 @@ def write_report(out_dir: str | Path) -> Path:
           + ("; delay-margin search: " + ", ".join(
               f"{k} = {v}" for k, v in spec["options"]["delay_margin"].items())
              if "delay_margin" in spec.get("options", {}) else ""),
-          f"- cases: {total} in the campaign, {len(rows)} in the table, "
-          f"{len(rows) - n_failed} measured, {n_failed} failed, {n_dep} departed"]
+          (f"- cases: {total} in the campaign, {len(rows)} in the table, "
+          f"{len(rows) - n_failed} measured, {n_failed} failed, {n_dep} departed")]
     for r in runs:
         if r.get("submitted"):
             cost = r.get("scheduling_cost")
@@ -388,7 +388,7 @@ def write_report(out_dir: str | Path) -> Path:
                   "spread": "histograms (median dashed) and each metric against each numeric "
                             "axis.",
               }[kind], ""]
-    _, numeric, series_axes = layout(spec, rows)
+    _, _numeric, series_axes = layout(spec, rows)
     groups = _series_of(rows, series_axes)
     if metrics:
         L += ["## Per series: median [min, max]", "",
@@ -424,11 +424,11 @@ def write_report(out_dir: str | Path) -> Path:
             L.append(f"- ... and {len(failed) - 50} more (see the table's `case.error`)")
         L.append("")
     L += ["## The table", "",
-          f"`{RESULTS}` has one row per case: `case.*` (id, status, error, attempts, wall time, "
+          (f"`{RESULTS}` has one row per case: `case.*` (id, status, error, attempts, wall time, "
           "worker, the `--set` overrides that fly it alone), the swept keys and every other "
           "scenario key that differs from the base, the measures (`fly.*`, `delay_margin.*`, "
           "`margins.*`: the JSON paths of `fly --json`, `delay-margin --json`, `margins "
-          "--json`) and `version.*`.", "",
+          "--json`) and `version.*`."), "",
           "```python",
           "import duckdb",
           f"duckdb.sql(\"SELECT * FROM '{RESULTS}'\").df()        # or:",

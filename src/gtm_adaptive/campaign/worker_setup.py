@@ -10,7 +10,7 @@ from __future__ import annotations
 import signal
 
 
-def dask_setup(worker) -> None:  # noqa: ARG001 - the preload interface
+def dask_setup(worker) -> None:
     """Called by Dask in each worker process as it starts."""
     try:
         signal.signal(signal.SIGINT, signal.SIG_IGN)

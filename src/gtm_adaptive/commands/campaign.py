@@ -142,21 +142,20 @@ def run(args) -> int:
     out = output_folder(args.out, "--out")
     engine.prepare(campaign, out, args.resume)  # refuses a used folder before a cluster starts
     progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)
-    with sigterm_as_interrupt():
-        with engine.open_client(scheduler, args.workers,
-                                args.dashboard_address or None) as client:
-            link = engine.dashboard_link(client)
-            if not args.quiet:
-                where = f"scheduler {scheduler}" if scheduler else "a local cluster"
-                print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
-                      f"({engine.parallelism(client)} workers)", file=sys.stderr)
-                if link:
-                    print(f"Dask dashboard: {link}", file=sys.stderr, flush=True)
-            try:
-                result = engine.run(campaign, out, client, resume=args.resume,
-                                    batch_size=args.batch_size, progress=progress)
-            finally:
-                progress.close()
+    with sigterm_as_interrupt(), engine.open_client(scheduler, args.workers,
+                            args.dashboard_address or None) as client:
+        link = engine.dashboard_link(client)
+        if not args.quiet:
+            where = f"scheduler {scheduler}" if scheduler else "a local cluster"
+            print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
+                  f"({engine.parallelism(client)} workers)", file=sys.stderr)
+            if link:
+                print(f"Dask dashboard: {link}", file=sys.stderr, flush=True)
+        try:
+            result = engine.run(campaign, out, client, resume=args.resume,
+                                batch_size=args.batch_size, progress=progress)
+        finally:
+            progress.close()
     report = None
     if not args.no_report and result.results:
         from gtm_adaptive.campaign.report import write_report
@@ -179,9 +178,9 @@ def run(args) -> int:
 
 
 def _summary_text(name: str, d: dict) -> str:
-    lines = [f"campaign {name}: {d['total']} cases: {d['ok'] + d['skipped']} done "
+    lines = [(f"campaign {name}: {d['total']} cases: {d['ok'] + d['skipped']} done "
              f"({d['skipped']} from before), {d['failed']} failed, {d['departed']} departed; "
-             f"{d['total'] - d['ok'] - d['skipped'] - d['failed']} not run"]
+             f"{d['total'] - d['ok'] - d['skipped'] - d['failed']} not run")]
     ran = d["ok"] + d["failed"]
     if d["submitted"]:
         cost, idle = d["scheduling_cost"], d["idle"]

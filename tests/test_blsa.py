@@ -237,3 +237,20 @@ def test_offnominal_loop_matches_the_block_diagram(pitch):
 def test_offnominal_refuses_zero_nominal_control_power(pitch):
     with pytest.raises(UserError, match="b_nom"):
         blsa.offnominal_open_loop(*pitch[:2], 1.0, *pitch[2:], -1.0, -5.0, -1.0, 0.0)
+
+
+@pytest.mark.parametrize("leak", [1e-3, 1.0, 1e3, 3e4, 1e5, 1e6, 1e7])
+@pytest.mark.parametrize("g", [0.0, 1.0, 370.0, 1e4, 1e6])
+def test_the_leaky_loop_margins_hold_at_large_leakages(leak, g):
+    """sigma = 10 at Gamma = 1e5 is a leakage of 1e6 1/s: the closed form must not lose the
+    crossover to cancellation there (python-control's margins of the same loop)."""
+    import control
+
+    kp, ki = blsa.pi_gains(2.5)
+    p = blsa.lyapunov_p(kp, ki)
+    p12, p22 = p[0, 1], p[1, 1]
+    m = blsa.loop_margins(kp, ki, g, p12, p22, leak)
+    _gm, pm, _sm, _wpc, wgc, _wms = control.stability_margins(
+        blsa.loop_open_loop(kp, ki, g, p12, p22, leak))
+    assert m.pm_deg == pytest.approx(float(pm), abs=1e-5)
+    assert m.wg_rad_s == pytest.approx(float(wgc), rel=1e-6)

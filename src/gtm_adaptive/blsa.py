@@ -285,6 +285,45 @@ def _cubic_real_roots(b: float, c: float, d: float) -> list[float]:
     return out
 
 
+def _stiff_cubic_real_roots(b: float, c: float, d: float) -> list[float]:
+    """Real roots of ``x^3 + b x^2 + c x + d`` when ``|b|`` dwarfs the other roots.
+
+    The closed form of :func:`_cubic_real_roots` finds the large root (near ``-b``) to full
+    relative precision but loses the small ones to cancellation against ``b / 3``. Here the large
+    root ``r1`` is taken from it (Newton-polished) and the other two from Vieta's relations,
+    ``r2 r3 = -d / r1`` and ``r2 + r3 = (c - r2 r3) / r1``, solved as a quadratic without
+    cancellation, then polished.
+    """
+    r1 = max(_cubic_real_roots(b, c, d), key=abs)
+    if r1 == 0.0:
+        return _cubic_real_roots(b, c, d)
+    prod = -d / r1
+    bq = -(c - prod) / r1                      # x^2 + bq x + prod = 0
+    disc = bq * bq - 4.0 * prod
+    if disc < 0.0:
+        return [r1]
+    qq = -0.5 * (bq + math.copysign(math.sqrt(disc), bq))
+    out = [r1]
+    for x in ([qq, prod / qq] if qq != 0.0 else [0.0]):
+        for _ in range(8):
+            fx = ((x + b) * x + c) * x + d
+            dfx = (3.0 * x + 2.0 * b) * x + c
+            if dfx == 0.0:
+                break
+            step = fx / dfx
+            x -= step
+            if abs(step) <= 1e-15 * max(1.0, abs(x)):
+                break
+        out.append(x)
+    return out
+
+
+#: Leakage (1/s) above which :func:`_leaky_margins` finds its crossovers with
+#: :func:`_stiff_cubic_real_roots` (the closed form alone is exact below it, and loses the
+#: crossovers to cancellation from about 1e5 1/s).
+STIFF_LEAKAGE = 1.0e4
+
+
 def _ideal_margins(kp: float, ki: float, g: float, p12: float, p22: float) -> Margins:
     """Margins of eq 30 for already-validated inputs (the fast path of the tuner)."""
     if g == 0.0:
@@ -386,8 +425,8 @@ def _leaky_margins(kp: float, ki: float, g: float, p12: float, p22: float,
     phase margin at a crossover is ``atan2(n1 w, n0 - n2 w^2) - atan2(w, lambda)``.
     """
     n2, n1, n0 = kp, kp * lam + ki + g * p22, ki * lam + g * p12
-    xs = [x for x in _cubic_real_roots(lam * lam - n2 * n2, 2.0 * n0 * n2 - n1 * n1, -n0 * n0)
-          if x > 0.0]
+    roots = _stiff_cubic_real_roots if lam > STIFF_LEAKAGE else _cubic_real_roots
+    xs = [x for x in roots(lam * lam - n2 * n2, 2.0 * n0 * n2 - n1 * n1, -n0 * n0) if x > 0.0]
     best_pm, best_w, tdm = math.inf, math.nan, math.inf
     for x in xs:
         w = math.sqrt(x)

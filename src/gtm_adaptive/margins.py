@@ -12,6 +12,13 @@ prints them and :mod:`gtm_adaptive.reproduce` reports them. For one axis:
   ``alpha0`` or against ``Gamma alpha0``); :func:`add_off_nominal` adds eq 29's margins with
   the damaged aircraft's own linearization (:func:`off_nominal_plant`).
 
+For any registered adaptive law (:mod:`gtm_adaptive.fcc.laws`), the same against the law's own
+gain: :func:`law_axis` builds the law's analysis of one axis with its scenario keys,
+:func:`law_table` gives its margins against ``Gamma`` (the MRAC family: its linear equivalent
+over a window, with MRAC's ``G*`` beside it) or against the filter bandwidth ``omega_c`` (L1:
+its loop ``L0``), :func:`law_limit` its largest margin and :func:`law_target` the gain of the
+tuner's target.
+
 For the three axes at the surface commands (:mod:`gtm_adaptive.mimo`): :func:`add_three_axis`
 adds their margins to the rows and :func:`three_axis_delay_margins` gives the delay margins of
 given loop gains with the scenario's actuators and hold. :func:`tuned_gain_tdm` is one axis'
@@ -32,10 +39,11 @@ from gtm_adaptive import blsa
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.loop import AXES, AxisLoop, LoopConstants
 
-__all__ = ["AXES", "AXIS_NAMES", "RANGES", "AxisGains", "Range", "add_off_nominal",
-           "add_three_axis", "axis_gains", "check", "margins_at", "off_nominal_plant",
-           "reachable_limit", "scenario_axis_gains", "table",
-           "target_margins", "three_axis_delay_margins", "tuned_gain_tdm"]
+__all__ = ["AXES", "AXIS_NAMES", "RANGES", "AxisGains", "LawAxis", "LawTarget", "Range",
+           "add_off_nominal", "add_three_axis", "axis_gains", "check", "law_axis", "law_limit",
+           "law_table", "law_target", "margins_at", "off_nominal_plant", "reachable_limit",
+           "scenario_axis_gains", "table", "target_margins", "three_axis_delay_margins",
+           "tuned_gain_tdm"]
 
 AXIS_NAMES = {"p": "roll", "q": "pitch", "r": "yaw"}
 #: Natural frequencies of the PI error dynamics per axis when none is given (rad/s).
@@ -46,6 +54,11 @@ DEFAULT_TARGET_PM_DEG = 45.0
 #: Default abscissae of the Fig 2 table: Gamma at one alpha0, or Gamma alpha0.
 GAMMA_GRID = (10, 20, 50, 100, 200, 300, 500, 700, 1000, 1500, 2000, 3000)
 GAMMA_ALPHA0_GRID = (0, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000)
+#: Default abscissae of a law's table whose gain is a filter bandwidth (L1's omega_c, rad/s).
+OMEGA_C_GRID = (0, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200)
+#: Default bracket of the tuner's gain, when no scenario gives one (``tuner.gamma_min``,
+#: ``tuner.gamma_max``).
+DEFAULT_GAMMA_BOUNDS = (1.0, 1.0e5)
 #: The paper's fixed adaptive gain, marked on Fig 2 when no scenario gives one.
 PAPER_FIXED_GAMMA = 1000.0
 
@@ -118,13 +131,18 @@ def _ranges() -> dict[str, Range]:
         "gamma": gamma,
         "alpha0": alpha0,
         "gamma_alpha0": Range("product Gamma*alpha0", "1/s", 0.0, gamma.high * alpha0.high),
+        "omega_c": Range.of_key("filter bandwidth omega_c of the l1 law", "adaptation.l1",
+                                "omega_c_rad_s", low=0.0),
+        "abs_epb": Range("window mean of |e'Pb| of the emod law", "rad/s", 0.0, 10.0),
     }
 
 
 #: Allowed inputs: the PI design, gains, Lyapunov weight, Gamma and target margin as a scenario
 #: allows them (Gamma also 0, the Fig 4 limit); alpha0 from the tuner's floor for a vanished
 #: excitation (1e-6) to far above any basis of this aircraft; Gamma*alpha0 up to the product of
-#: the two. Within them eqs 29-32 stay finite; beyond them (e.g. alpha0 = 1e300) they overflow.
+#: the two; L1's omega_c as its scenario key allows it (also 0, the PI loop); e-modification's
+#: window mean of |e'Pb| up to 10 (an error of tens of rad/s). Within them eqs 29-32 and the laws'
+#: loops stay finite; beyond them (e.g. alpha0 = 1e300) they overflow.
 RANGES = _ranges()
 
 
@@ -371,3 +389,251 @@ def tuned_gain_tdm(scenario, axis: str) -> float:
     target = blsa.solve_gamma_alpha0(scenario.tuner.target_pm_deg, *loops.q.gains)
     kp, ki, p12, p22 = loops[axis].gains
     return blsa.ideal_margins(kp, ki, target.gamma_alpha0, p12, p22).tdm_s
+
+
+# -- any registered adaptive law ------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class LawAxis:
+    """One adaptive law's BLSA analysis of one axis.
+
+    Attributes
+    ----------
+    law : str
+        The registered name (``adaptation.law``).
+    title : str
+        The law's one-line title.
+    settings : dict
+        Its keys ``[adaptation.<law>]``, every one filled in.
+    gains : AxisGains
+        The axis' loop.
+    analysis : AxisAnalysis
+        The law's analysis of the axis (:func:`gtm_adaptive.fcc.laws.axis_analysis`): its
+        margins against the gain, its limit and the gain of a target.
+    abs_epb : float or None
+        The window mean of ``|e'Pb|`` that e-modification's leakage takes (None for the other
+        laws).
+    """
+
+    law: str
+    title: str
+    settings: dict
+    gains: AxisGains
+    analysis: object
+    abs_epb: float | None = None
+
+    @property
+    def filtered(self) -> bool:
+        """Whether the law's gain is a filter bandwidth (L1's ``omega_c``) rather than
+        ``Gamma`` of the MRAC family (whose linear equivalent is that of eq 27 with a leakage)."""
+        from gtm_adaptive.fcc.laws import law_module
+
+        return not hasattr(law_module(self.law), "LAW")
+
+    def leakage(self, gamma: float, alpha0: float) -> float:
+        """The leakage ``lambda`` (1/s) of the linear equivalent at ``gamma`` and ``alpha0``."""
+        return self.analysis.law.linear_equivalent(self.analysis.axis, gamma, alpha0).leakage
+
+    def product_only(self) -> bool:
+        """Whether the linear equivalent depends on ``Gamma alpha0`` alone (MRAC, projection,
+        optimal control modification), so that a table against the product means something."""
+        for g in (1.0, 57.4, 1000.0):
+            a = self.analysis.law.linear_equivalent(self.analysis.axis, g, 1.0)
+            b = self.analysis.law.linear_equivalent(self.analysis.axis, g / 4.0, 4.0)
+            if not (math.isclose(a.gamma_alpha0, b.gamma_alpha0, rel_tol=1e-12)
+                    and math.isclose(a.leakage, b.leakage, rel_tol=1e-12, abs_tol=1e-300)):
+                return False
+        return True
+
+
+def law_axis(g: AxisGains, law: str, settings: Mapping[str, float] | None = None, *,
+             abs_epb: float | None = None, labels: Mapping[str, str] | None = None) -> LawAxis:
+    """The analysis of law ``law`` on the axis of ``g``.
+
+    Parameters
+    ----------
+    g : AxisGains
+    law : str
+        A registered law.
+    settings : mapping, optional
+        The law's keys (those not given take their defaults), e.g.
+        ``scenario.adaptation.law_settings(law)``.
+    abs_epb : float, optional
+        e-modification only: the window mean of ``|e'Pb|`` in its leakage
+        ``mu Gamma mean|e'Pb|`` (default 0, where its linear equivalent is MRAC's).
+    labels : mapping, optional
+        What to call ``abs_epb`` in an error message.
+
+    Raises
+    ------
+    UserError
+        A law that is not registered, ``abs_epb`` for a law other than e-modification or out
+        of its range, or settings the law does not take (a ScenarioError naming the key).
+    """
+    from gtm_adaptive.fcc.laws import axis_analysis, law_module, law_names
+
+    labels = labels or {}
+    if law not in law_names():
+        raise UserError(f"adaptive law {law!r} is not registered; allowed: "
+                        f"{', '.join(law_names())}")
+    module = law_module(law)
+    j = AXES.index(g.axis)
+    loops = LoopConstants.from_gains([g.kp] * 3, [g.ki] * 3, [g.q] * 3)
+    analysis = axis_analysis(law, loops, j, dict(settings or {}))
+    has_window = hasattr(getattr(analysis, "law", None), "abs_epb_sum")
+    if abs_epb is not None and not has_window:
+        raise UserError(f"{labels.get('abs_epb', 'abs_epb')} applies to the emod law only "
+                        f"(its leakage mu Gamma mean|e'Pb|); the {law} law has no such term")
+    if has_window:
+        abs_epb = check("abs_epb", 0.0 if abs_epb is None else abs_epb, labels.get("abs_epb"))
+        analysis.law.abs_epb_sum[j] = abs_epb
+        analysis.law.abs_epb_count[j] = 1
+    owner = getattr(analysis, "law", None)
+    resolved = dict(getattr(owner, "settings", None) or {})
+    return LawAxis(law, module.TITLE, resolved, g, analysis, abs_epb if has_window else None)
+
+
+def law_table(la: LawAxis, grid: Iterable[float], alpha0: float | None = None, *,
+              labels: Mapping[str, str] | None = None) -> list[dict]:
+    """The law's margins against its gain.
+
+    Parameters
+    ----------
+    la : LawAxis
+    grid : iterable of float
+        ``Gamma`` at ``alpha0``, or ``Gamma alpha0`` when ``alpha0`` is None (a law whose linear
+        equivalent depends on the product alone); for a filtered law (L1) ``omega_c`` (rad/s),
+        and ``alpha0`` must be None.
+    alpha0 : float, optional
+    labels : mapping, optional
+        What to call ``grid`` (key ``"grid"``) and ``alpha0`` in an error message.
+
+    Returns
+    -------
+    list of dict
+        The MRAC family: ``gamma`` and ``alpha0`` (with ``alpha0`` given), ``gamma_alpha0``,
+        ``leakage_1_s``, ``pm_deg``, ``wg_rad_s``, ``tdm_s``, and MRAC's ``G*`` (eq 30) at the
+        same ``Gamma alpha0``: ``mrac_pm_deg``, ``mrac_tdm_s``. L1: ``omega_c_rad_s``,
+        ``pm_deg``, ``wg_rad_s``, ``tdm_s`` of ``L0``.
+
+    Raises
+    ------
+    UserError
+        A value out of its range, ``alpha0`` for L1, a table against ``Gamma alpha0`` for a law
+        whose leakage needs ``Gamma`` and ``alpha0`` apart, or margins that are not finite.
+    """
+    labels = labels or {}
+    g = la.gains
+    check("alpha0", alpha0, labels.get("alpha0"))
+    rows = []
+    if la.filtered:
+        if alpha0 is not None:
+            raise UserError(f"{labels.get('alpha0', 'alpha0')}: the {la.law} law's gain is the "
+                            "filter bandwidth omega_c, which no alpha0 scales; give omega_c "
+                            "values alone")
+        for v in grid:
+            wc = check("omega_c", v, labels.get("grid"))
+            m = la.analysis.margins(wc, 1.0)
+            rows.append({"omega_c_rad_s": wc, "pm_deg": m.pm_deg, "wg_rad_s": m.wg_rad_s,
+                         "tdm_s": m.tdm_s})
+    else:
+        if alpha0 is None and not la.product_only():
+            raise UserError(f"the {la.law} law's linear equivalent depends on Gamma and alpha0 "
+                            f"apart (its leakage at Gamma = 1000: {la.leakage(1000.0, 1.0):g} "
+                            "1/s at alpha0 = 1, "
+                            f"{la.leakage(250.0, 4.0):g} 1/s at Gamma = 250, alpha0 = 4); "
+                            "tabulate against Gamma at one alpha0 instead")
+        for v in grid:
+            if alpha0 is None:
+                ga = check("gamma_alpha0", v, labels.get("grid"))
+                gamma, a0 = ga, 1.0
+            else:
+                gamma, a0 = check("gamma", v, labels.get("grid")), alpha0
+            m = la.analysis.margins(gamma, a0)
+            mrac = blsa.ideal_margins(g.kp, g.ki, gamma * a0, g.p12, g.p22)
+            row: dict = {}
+            if alpha0 is not None:
+                row.update(gamma=gamma, alpha0=a0)
+            row.update(gamma_alpha0=gamma * a0, leakage_1_s=la.leakage(gamma, a0),
+                       pm_deg=m.pm_deg, wg_rad_s=m.wg_rad_s, tdm_s=m.tdm_s,
+                       mrac_pm_deg=mrac.pm_deg, mrac_tdm_s=mrac.tdm_s)
+            rows.append(row)
+    for r in rows:
+        if not all(math.isfinite(r[k]) for k in ("pm_deg", "tdm_s", "wg_rad_s")):
+            at = r.get("omega_c_rad_s", r.get("gamma", r.get("gamma_alpha0")))
+            raise UserError(f"the {la.law} law's margins at {at:g} are not finite for "
+                            f"k_p = {g.kp:g}, k_i = {g.ki:g}, q = {g.q:g} and "
+                            f"{la.settings}; choose values nearer the defaults")
+    return rows
+
+
+def law_limit(la: LawAxis) -> blsa.Margins:
+    """The law's largest reachable phase margin (its ``Gamma -> 0`` limit, or for the optimal
+    control modification the larger of that and its ``Gamma -> inf`` limit); for L1 the
+    ``omega_c -> 0`` limit of ``L0``, whose ``tdm_s`` is the largest time-delay margin."""
+    return la.analysis.max_phase_margin()
+
+
+@dataclass(frozen=True)
+class LawTarget:
+    """The gain the metrics tuner would set for the target, and its margins.
+
+    Attributes
+    ----------
+    target_pm_deg : float
+        The target phase margin (deg).
+    target_value : float
+        What the tuner holds: the phase margin (deg), or for L1 the time-delay margin of ``L0``
+        (s) that corresponds to it.
+    gain : float
+        ``Gamma`` (at the ``alpha0`` of the search; ``Gamma alpha0`` when it is 1), or L1's
+        ``omega_c`` (rad/s).
+    alpha0 : float
+        The ``alpha0`` of the search (1 for L1 and for a table against ``Gamma alpha0``).
+    margins : Margins
+        The law's margins at ``gain``.
+    every_gain : bool
+        Whether the target holds at ``gamma_max``, the top of the bracket, the tuner then having
+        nothing to limit (a leakage that keeps the margin above the target).
+    gamma_min, gamma_max : float
+        The bracket of the search.
+    """
+
+    target_pm_deg: float
+    target_value: float
+    gain: float
+    alpha0: float
+    margins: blsa.Margins
+    every_gain: bool
+    gamma_min: float
+    gamma_max: float
+
+
+def law_target(la: LawAxis, alpha0: float | None = None,
+               bounds: tuple[float, float] = DEFAULT_GAMMA_BOUNDS) -> LawTarget:
+    """The gain that holds the axis' target (``la.gains.target_pm_deg``), as the metrics tuner
+    finds it (:meth:`~gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_for_target`).
+
+    Parameters
+    ----------
+    la : LawAxis
+    alpha0 : float, optional
+        The window's ``alpha0`` (None: 1, the gain is then ``Gamma alpha0``; L1 ignores it).
+    bounds : (float, float)
+        ``(tuner.gamma_min, tuner.gamma_max)``.
+
+    Raises
+    ------
+    UnreachableMarginError
+        A target the law cannot reach on this axis (naming its limit).
+    """
+    t = la.gains.target_pm_deg
+    la.analysis.check_target(t)
+    a0 = 1.0 if (alpha0 is None or la.filtered) else float(alpha0)
+    lo, hi = (float(b) for b in bounds)
+    gain = la.analysis.gamma_for_target(t, a0, lo, hi)
+    target = la.analysis.target_value(t)
+    m = la.analysis.margins(gain, a0)
+    every = gain >= hi and la.analysis.metric(hi, a0) >= target
+    return LawTarget(t, target, gain, a0, m, every, lo, hi)

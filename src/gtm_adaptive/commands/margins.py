@@ -14,6 +14,14 @@ margin common to the three channels on the undamaged model (the ideal plant) wit
 the scenario's actuators and sample-and-hold, the same on the damaged model with them, and that
 damaged loop's simultaneous (singular-value) phase margin.
 
+``--law LAW`` gives the same against the gain of another adaptive law (default: SCENARIO's
+``adaptation.law``, or mrac): for the MRAC family (sigma, emod, projection, ocm) the margins of
+its linear equivalent over a window, eq 27 with the law's leakage, against Gamma, with MRAC's
+G* beside them; for l1 the margins of its loop L0(s) against the filter bandwidth omega_c
+(``--gammas`` then lists omega_c in rad/s). The law's own keys come from SCENARIO (``--set
+adaptation.ocm.nu=1``); e-modification's leakage also takes the window mean of |e'Pb|
+(``--abs-epb``, default 0, where it is MRAC's).
+
 Every number has an allowed range: the PI design and gains, the Lyapunov weight, Gamma and the
 target margin those of the same scenario keys (Gamma also 0), 1e-06 <= alpha0 <= 1e4; a value
 outside it is refused with its range. The analysis is the library's (gtm_adaptive.margins,
@@ -28,11 +36,13 @@ from pathlib import Path
 
 from gtm_adaptive import blsa, margins
 from gtm_adaptive.errors import UserError
+from gtm_adaptive.fcc.laws import DEFAULT_LAW, law_module, law_names
 from gtm_adaptive.margins import AXES, AXIS_NAMES, DEFAULT_ALPHA0, DEFAULT_TARGET_PM_DEG
 
 #: The flag of each input, named in error messages.
 LABELS = {"omega_n": "--omega-n", "zeta": "--zeta", "kp": "--kp", "ki": "--ki", "q": "--q",
-          "target_pm_deg": "--target-pm", "alpha0": "--alpha0", "grid": "--gammas"}
+          "target_pm_deg": "--target-pm", "alpha0": "--alpha0", "grid": "--gammas",
+          "abs_epb": "--abs-epb"}
 
 
 def add_parser(subparsers) -> None:
@@ -64,7 +74,7 @@ def add_parser(subparsers) -> None:
                    help="tabulate against the product Gamma*alpha0 instead of Gamma")
     p.add_argument("--gammas", metavar="LIST",
                    help="comma-separated values of Gamma (or of Gamma*alpha0 with "
-                        "--gamma-alpha0) for the table")
+                        "--gamma-alpha0; of omega_c in rad/s with --law l1) for the table")
     p.add_argument("--target-pm", type=float, metavar="DEG",
                    help=f"target phase margin to solve for (default {DEFAULT_TARGET_PM_DEG:g} "
                         "deg, or the scenario's tuner.target_pm_deg)")
@@ -76,6 +86,13 @@ def add_parser(subparsers) -> None:
     p.add_argument("--mimo", action="store_true",
                    help="add the three-axis margins at the surface commands (uniform delay "
                         "margin, ideal and damaged with actuators; singular-value phase margin)")
+    p.add_argument("--law", choices=law_names(), metavar="LAW",
+                   help="the adaptive law whose margins to give, one of "
+                        f"{', '.join(law_names())} (default: SCENARIO's adaptation.law, or "
+                        "mrac); its keys come from SCENARIO and --set")
+    p.add_argument("--abs-epb", type=float, metavar="X",
+                   help="emod only: the window mean of |e'Pb| in its leakage mu Gamma "
+                        "mean|e'Pb| (default 0, where its linear equivalent is MRAC's)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
@@ -116,6 +133,12 @@ def run(args) -> int:
     g = margins.axis_gains(args.axis, scenario=scenario, source=args.scenario,
                            omega_n=args.omega_n, zeta=args.zeta, kp=args.kp, ki=args.ki,
                            q=args.q_weight, target_pm_deg=args.target_pm, labels=LABELS)
+    law = args.law or (scenario.adaptation.law if scenario is not None else DEFAULT_LAW)
+    if law != DEFAULT_LAW:
+        return _run_law(args, scenario, g, law)
+    if args.abs_epb is not None:
+        raise UserError("--abs-epb applies to --law emod only (its leakage mu Gamma "
+                        "mean|e'Pb|); the mrac law has no such term")
     alpha0 = None if args.gamma_alpha0 else (
         args.alpha0 if args.alpha0 is not None else DEFAULT_ALPHA0)
     if args.gamma_alpha0 and args.alpha0 is not None:
@@ -129,13 +152,7 @@ def run(args) -> int:
     try:
         target = margins.target_margins(g)
     except blsa.UnreachableMarginError as exc:
-        if args.target_pm is None and g.scenario:
-            where = f"tuner.target_pm_deg of {g.scenario} (or give --target-pm)"
-        elif args.target_pm is None:
-            where = f"--target-pm (default {DEFAULT_TARGET_PM_DEG:g})"
-        else:
-            where = "--target-pm"
-        raise blsa.UnreachableMarginError(f"{where}: {exc}") from None
+        raise _unreachable(args, g, exc) from None
     rows = margins.table(g, grid, alpha0, labels=LABELS)
     plants = three = None
     if args.off_nominal or args.mimo:
@@ -156,6 +173,10 @@ def run(args) -> int:
 
         out = {
             "axis": g.axis,
+            "law": law,
+            "law_title": law_module(law).TITLE,
+            "law_settings": {},
+            "abs_epb": None,
             "gains": g.as_dict(),
             "scenario": g.scenario,
             "abscissa": "gamma_alpha0" if alpha0 is None else "gamma",
@@ -179,6 +200,150 @@ def run(args) -> int:
         return 0
     _print_text(g, alpha0, limit, target, rows, args.plot, plants, three)
     return 0
+
+
+def _unreachable(args, g, exc) -> blsa.UnreachableMarginError:
+    """The target's error, naming where the target came from."""
+    if args.target_pm is None and g.scenario:
+        where = f"tuner.target_pm_deg of {g.scenario} (or give --target-pm)"
+    elif args.target_pm is None:
+        where = f"--target-pm (default {DEFAULT_TARGET_PM_DEG:g})"
+    else:
+        where = "--target-pm"
+    return blsa.UnreachableMarginError(f"{where}: {exc}")
+
+
+def _run_law(args, scenario, g, law: str) -> int:
+    """``--law`` for a law other than MRAC: its margins against its own gain."""
+    for flag, given in (("--off-nominal", args.off_nominal), ("--mimo", args.mimo)):
+        if given:
+            raise UserError(f"{flag} analyses MRAC's linear equivalent (eq 27); it is not "
+                            f"available with --law {law} (use --law mrac)")
+    settings = scenario.adaptation.law_settings(law) if scenario is not None else {}
+    la = margins.law_axis(g, law, settings, abs_epb=args.abs_epb, labels=LABELS)
+    if la.filtered and (args.alpha0 is not None or args.gamma_alpha0):
+        flag = "--alpha0" if args.alpha0 is not None else "--gamma-alpha0"
+        raise UserError(f"{flag}: the {law} law's gain is the filter bandwidth omega_c, which "
+                        "no alpha0 scales; give omega_c values with --gammas")
+    if args.gamma_alpha0 and args.alpha0 is not None:
+        raise UserError("--alpha0 and --gamma-alpha0 exclude each other: the table is against "
+                        "Gamma at one alpha0, or against the product Gamma*alpha0")
+    if la.filtered:
+        alpha0 = None
+    elif args.gamma_alpha0:
+        alpha0 = None
+    else:
+        alpha0 = args.alpha0 if args.alpha0 is not None else DEFAULT_ALPHA0
+    if args.gammas:
+        grid = _parse_list(args.gammas, "--gammas")
+    elif la.filtered:
+        grid = list(margins.OMEGA_C_GRID)
+    else:
+        grid = list(margins.GAMMA_ALPHA0_GRID if alpha0 is None else margins.GAMMA_GRID)
+    rows = margins.law_table(la, grid, alpha0, labels=LABELS)
+    limit = margins.law_limit(la)
+    bounds = ((scenario.tuner.gamma_min, scenario.tuner.gamma_max) if scenario is not None
+              else margins.DEFAULT_GAMMA_BOUNDS)
+    try:
+        target = margins.law_target(la, alpha0, bounds)
+    except blsa.UnreachableMarginError as exc:
+        raise _unreachable(args, g, exc) from None
+    if args.plot:
+        _plot_law(Path(args.plot), la, alpha0, limit, target)
+    if args.json:
+        from gtm_adaptive.commands._common import print_json
+
+        t = target.margins
+        print_json({
+            "axis": g.axis,
+            "law": law,
+            "law_title": la.title,
+            "law_settings": la.settings,
+            "abs_epb": la.abs_epb,
+            "gains": g.as_dict(),
+            "scenario": g.scenario,
+            "abscissa": ("omega_c_rad_s" if la.filtered else
+                         "gamma_alpha0" if alpha0 is None else "gamma"),
+            "alpha0": alpha0,
+            "pm_max_deg": limit.pm_deg,
+            "pm_max_wg_rad_s": limit.wg_rad_s,
+            "pm_max_tdm_s": limit.tdm_s,
+            "target": {
+                "pm_deg": target.target_pm_deg,
+                "holds": "tdm_s" if la.filtered else "pm_deg",
+                "value": target.target_value,
+                "gain": target.gain,
+                "every_gain": target.every_gain,
+                "gamma_bounds": [target.gamma_min, target.gamma_max],
+                "margins": {"pm_deg": t.pm_deg, "wg_rad_s": t.wg_rad_s, "tdm_s": t.tdm_s},
+            },
+            "rows": rows,
+            "plot": args.plot,
+        })
+        return 0
+    _print_law_text(la, alpha0, limit, target, rows, args.plot)
+    return 0
+
+
+def _keys_text(la) -> str:
+    keys = ", ".join(f"{k} = {v:g}" for k, v in la.settings.items()) or "none of its own"
+    if la.abs_epb is not None:
+        keys += f"; window mean |e'Pb| = {la.abs_epb:g}"
+    return keys
+
+
+def _print_law_text(la, alpha0, limit, target, rows, plot) -> None:
+    g = la.gains
+    src = f" from {g.scenario}" if g.scenario else ""
+    t = target.margins
+    if la.filtered:
+        print(f"Margins of the {la.law} law's loop L0(s) = [(k_p s + k_i)(s + w_c) + w_c s^2] "
+              f"/ s^3 against its filter bandwidth w_c, {AXIS_NAMES[g.axis]} axis ({g.axis})")
+        print(f"  law: {la.title}; keys{src}: {_keys_text(la)}")
+        print(f"  gains{src}: k_p = {g.kp:.5g}, k_i = {g.ki:.5g}")
+        print(f"  largest time-delay margin (w_c -> 0, the PI loop): {limit.tdm_s:.4f} s, "
+              f"phase margin {limit.pm_deg:.2f} deg at w_g = {limit.wg_rad_s:.3f} rad/s")
+        print(f"  target: TDM {target.target_value:.4f} s (for {target.target_pm_deg:g} deg): "
+              f"w_c = {target.gain:.4g} rad/s, phase margin {t.pm_deg:.2f} deg, "
+              f"w_g = {t.wg_rad_s:.3f} rad/s"
+              + (" (held at every w_c of the bracket)" if target.every_gain else ""))
+        print()
+        print(f"  {'w_c':>10} {'phase margin':>13} {'w_g':>9} {'TDM':>8}")
+        print(f"  {'(rad/s)':>10} {'(deg)':>13} {'(rad/s)':>9} {'(s)':>8}")
+        for r in rows:
+            print(f"  {r['omega_c_rad_s']:10.4g} {r['pm_deg']:13.2f} {r['wg_rad_s']:9.3f} "
+                  f"{r['tdm_s']:8.4f}")
+    else:
+        print(f"BLSA margins of the {la.law} law's linear equivalent (eq 27 with its leakage "
+              f"lambda), {AXIS_NAMES[g.axis]} axis ({g.axis})")
+        print(f"  law: {la.title}; keys{src}: {_keys_text(la)}")
+        print(f"  gains{src}: k_p = {g.kp:.5g}, k_i = {g.ki:.5g}; Q = {g.q:g} I -> "
+              f"P12 = {g.p12:.5g}, P22 = {g.p22:.5g}")
+        print(f"  largest reachable phase margin: {limit.pm_deg:.2f} deg at w_g = "
+              f"{limit.wg_rad_s:.3f} rad/s, TDM {limit.tdm_s:.3f} s")
+        name = "Gamma*alpha0" if alpha0 is None else "Gamma"
+        at = "" if alpha0 is None else f" at alpha0 = {alpha0:g}"
+        line = (f"  target {target.target_pm_deg:g} deg: {name} = {target.gain:.4g}{at}, "
+                f"phase margin {t.pm_deg:.2f} deg, w_g = {t.wg_rad_s:.3f} rad/s, "
+                f"TDM {t.tdm_s:.3f} s")
+        if target.every_gain:
+            line += (f" (the margin stays above the target for every {name} up to "
+                     f"tuner.gamma_max = {target.gamma_max:g})")
+        print(line)
+        print()
+        head = f"  {'Gamma':>10} " if alpha0 is not None else "  "
+        unit = f"  {'':>10} " if alpha0 is not None else "  "
+        print(f"{head}{'Gamma*alpha0':>13} {'lambda':>9} {'phase margin':>13} {'w_g':>9} "
+              f"{'TDM':>8} {'MRAC PM':>8} {'MRAC TDM':>9}")
+        print(f"{unit}{'':>13} {'(1/s)':>9} {'(deg)':>13} {'(rad/s)':>9} {'(s)':>8} "
+              f"{'(deg)':>8} {'(s)':>9}")
+        for r in rows:
+            lead = f"  {r['gamma']:10.4g} " if alpha0 is not None else "  "
+            print(f"{lead}{r['gamma_alpha0']:13.4g} {r['leakage_1_s']:9.4g} {r['pm_deg']:13.2f} "
+                  f"{r['wg_rad_s']:9.3f} {r['tdm_s']:8.4f} {r['mrac_pm_deg']:8.2f} "
+                  f"{r['mrac_tdm_s']:9.4f}")
+    if plot:
+        print(f"\n  plot: {plot}")
 
 
 def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -> None:
@@ -241,14 +406,28 @@ def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -
         print(f"\n  plot: {plot}")
 
 
-def _plot(path: Path, g, alpha0: float, limit, target) -> None:
-    from gtm_adaptive.plots.margins import margins_figure
-
+def _check_plot_path(path: Path) -> None:
     if path.suffix.lower() != ".png":
         raise UserError(f"--plot: {path} must be a .png file")
     if not path.parent.exists():
         raise UserError(f"--plot: folder {path.parent} does not exist")
+
+
+def _plot(path: Path, g, alpha0: float, limit, target) -> None:
+    from gtm_adaptive.plots.margins import margins_figure
+
+    _check_plot_path(path)
     try:
         margins_figure(path, g, alpha0, limit, target)
+    except OSError as exc:
+        raise UserError(f"--plot: cannot write {path}: {exc}") from None
+
+
+def _plot_law(path: Path, la, alpha0, limit, target) -> None:
+    from gtm_adaptive.plots.margins import law_margins_figure
+
+    _check_plot_path(path)
+    try:
+        law_margins_figure(path, la, alpha0, limit, target)
     except OSError as exc:
         raise UserError(f"--plot: cannot write {path}: {exc}") from None

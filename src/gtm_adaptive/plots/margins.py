@@ -148,3 +148,68 @@ def paper_figures(out: Path, g: AxisGains, alpha0: float, limit, target) -> dict
         fig.tight_layout()
         files[label] = save(fig, Path(out) / name)
     return files
+
+
+def draw_law_margins(ax_pm, ax_tdm, la, alpha0: float | None, limit, target) -> None:
+    """One law's phase margin (``ax_pm``) and time-delay margin (``ax_tdm``) against its gain.
+
+    ``la`` is a :class:`gtm_adaptive.margins.LawAxis`, ``limit`` and ``target`` the results of
+    :func:`gtm_adaptive.margins.law_limit` and :func:`gtm_adaptive.margins.law_target`. For the
+    MRAC family the abscissa is ``Gamma`` at ``alpha0`` (``Gamma alpha0`` when None) and MRAC's
+    ``G*`` is drawn beside the law; for L1 it is ``omega_c``.
+    """
+    g = la.gains
+    if la.filtered:
+        xs = np.logspace(-2, 3, 300)
+        name, fixed = "filter bandwidth omega_c (rad/s)", la.settings.get("omega_c_rad_s")
+        m = [la.analysis.margins(x, 1.0) for x in xs]
+        mrac = None
+    else:
+        a0 = 1.0 if alpha0 is None else alpha0
+        xs = np.logspace(0, 4, 300) if alpha0 is not None else np.logspace(-1, 4, 300)
+        name = "adaptive gain Gamma" if alpha0 is not None else "Gamma * alpha0"
+        fixed = (g.scenario_gamma or PAPER_FIXED_GAMMA) if alpha0 is not None else None
+        m = [la.analysis.margins(x, a0) for x in xs]
+        mrac = [blsa.ideal_margins(g.kp, g.ki, x * a0, g.p12, g.p22) for x in xs]
+    t = target.margins
+    for ax, key, unit, lim in ((ax_pm, "pm_deg", "phase margin (deg)", limit.pm_deg),
+                               (ax_tdm, "tdm_s", "time-delay margin phi_m / w_g (s)",
+                                limit.tdm_s)):
+        ax.semilogx(xs, [getattr(x, key) for x in m], color="C0", label=f"{la.law}")
+        if mrac is not None:
+            ax.semilogx(xs, [getattr(x, key) for x in mrac], color="0.5", ls="--", lw=1,
+                        label="mrac (G*, eq 30)")
+        ax.axhline(lim, color="0.6", ls=":", lw=1, label=f"limit {lim:.3g}")
+        ax.plot([target.gain], [getattr(t, key)], "o", color="C2",
+                label=f"target: {target.gain:.4g}")
+        if fixed:
+            fm = la.analysis.margins(fixed, 1.0 if alpha0 is None else alpha0)
+            ax.plot([fixed], [getattr(fm, key)], "s", color="C3",
+                    label=f"fixed {fixed:g}: {getattr(fm, key):.3g}")
+        ax.set_xlabel(name)
+        ax.set_ylabel(unit)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    ax_pm.set_ylim(0, 90)
+    ax_tdm.set_ylim(bottom=0)
+    at = "" if la.filtered or alpha0 is None else f", alpha0 = {alpha0:g}"
+    ax_pm.set_title(f"{la.law}: phase margin{at}")
+    ax_tdm.set_title(f"{la.law}: time-delay margin{at}")
+
+
+def law_margins_figure(path: Path, la, alpha0: float | None, limit, target) -> str:
+    """:func:`draw_law_margins` in one PNG file; returns its name.
+
+    Raises
+    ------
+    OSError
+        The file cannot be written.
+    """
+    plt = pyplot()
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.6))
+    keys = ", ".join(f"{k} = {v:g}" for k, v in la.settings.items())
+    fig.suptitle(f"{la.title}, {AXIS_NAMES[la.gains.axis]} axis"
+                 + (f" ({keys})" if keys else ""), fontsize=10)
+    draw_law_margins(ax[0], ax[1], la, alpha0, limit, target)
+    fig.tight_layout()
+    return save(fig, path, dpi=110)

@@ -54,3 +54,45 @@ def test_the_fixed_gain_flight_of_each_law_completes(law):
     assert np.all(gamma == fixed)
     uad = flight.data.column(FCC, "uad_p_rad_s2")
     assert np.max(np.abs(uad)) > 0.1   # the law compensates the roll moment of the damage
+
+
+@pytest.mark.parametrize("mode", ["tuned", "fixed"])
+@pytest.mark.parametrize("law", law_names())
+def test_fly_and_replay_each_law_from_the_command_line(tmp_path, capsys, law, mode):
+    """``gtm-adaptive fly --set adaptation.law=LAW`` completes a short flight for every law,
+    with the law's own BLSA estimate in its summary, and ``replay`` reads it back from the log."""
+    import json
+
+    from gtm_adaptive.cli import main
+    from gtm_adaptive.fcc.laws import axis_analysis
+    from gtm_adaptive.fcc.loop import LoopConstants
+    from gtm_adaptive.flightlog.reader import read_flight
+
+    log = tmp_path / f"{law}-{mode}.mcap"
+    rc = main(["fly", "--set", f"adaptation.law={law}", "--set", f"adaptation.mode={mode}",
+               "--set", "duration_s=4", "--mcap", str(log), "--json"])
+    assert rc == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["status"] == "completed"
+    est = summary["tdm_estimate_s"]["q"]
+    assert 0.0 < est["min"] <= est["median"] <= est["max"] < 0.3
+    rec = read_flight(log)
+    assert rec.scenario_resolved["adaptation"]["law"] == law
+    windows = rec.windows["q"]
+    assert len(windows) == 6
+    sc = load_scenario(SCENARIO, [f"adaptation.law={law}"])
+    if law != "emod":   # e-modification's leakage takes the window's mean |e'Pb|, not logged
+        analysis = axis_analysis(law, LoopConstants.from_controller(sc.controller), 1,
+                                 sc.adaptation.law_settings(law))
+        for w in windows:
+            assert w["tdm_est_s"] == pytest.approx(
+                analysis.margins(w["gamma"], w["alpha0"]).tdm_s, rel=1e-9)
+    if mode == "fixed":
+        assert {w["gamma"] for w in windows} == {20.0 if law == "l1" else 1000.0}
+    assert main(["replay", str(log), "--json"]) == 0
+    replayed = json.loads(capsys.readouterr().out)
+    assert replayed["status"] == "completed"
+    assert replayed["tdm_estimate_s"] == summary["tdm_estimate_s"]
+    assert replayed["rms_error_dps"] == summary["rms_error_dps"]
+    assert main(["replay", str(log)]) == 0
+    assert "BLSA estimate, q axis" in capsys.readouterr().out

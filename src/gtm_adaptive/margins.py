@@ -17,7 +17,8 @@ gain: :func:`law_axis` builds the law's analysis of one axis with its scenario k
 :func:`law_table` gives its margins against ``Gamma`` (the MRAC family: its linear equivalent
 over a window, with MRAC's ``G*`` beside it) or against the filter bandwidth ``omega_c`` (L1:
 its loop ``L0``), :func:`law_limit` its largest margin and :func:`law_target` the gain of the
-tuner's target.
+tuner's target; :func:`lagged_tdm` takes the actuator's and the hold's lags, which every one of
+these loops leaves out, off a margin.
 
 For the three axes at the surface commands (:mod:`gtm_adaptive.mimo`): :func:`add_three_axis`
 adds their margins to the rows and :func:`three_axis_delay_margins` gives the delay margins of
@@ -40,10 +41,10 @@ from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.loop import AXES, AxisLoop, LoopConstants
 
 __all__ = ["AXES", "AXIS_NAMES", "RANGES", "AxisGains", "LawAxis", "LawTarget", "Range",
-           "add_off_nominal", "add_three_axis", "axis_gains", "check", "law_axis", "law_limit",
-           "law_table", "law_target", "margins_at", "off_nominal_plant", "reachable_limit",
-           "scenario_axis_gains", "table", "target_margins", "three_axis_delay_margins",
-           "tuned_gain_tdm"]
+           "add_off_nominal", "add_three_axis", "axis_gains", "check", "lagged_tdm", "law_axis",
+           "law_limit", "law_table", "law_target", "margins_at", "off_nominal_plant",
+           "reachable_limit", "scenario_axis_gains", "table", "target_margins",
+           "three_axis_delay_margins", "tuned_gain_tdm"]
 
 AXIS_NAMES = {"p": "roll", "q": "pitch", "r": "yaw"}
 #: Natural frequencies of the PI error dynamics per axis when none is given (rad/s).
@@ -637,3 +638,31 @@ def law_target(la: LawAxis, alpha0: float | None = None,
     m = la.analysis.margins(gain, a0)
     every = gain >= hi and la.analysis.metric(hi, a0) >= target
     return LawTarget(t, target, gain, a0, m, every, lo, hi)
+
+
+def lagged_tdm(pm_deg: float, wg_rad_s: float, actuator_bandwidth_rad_s: float,
+               hold_s: float) -> float:
+    """The time-delay margin of a loop once the lags that the BLSA loops leave out are added:
+    a first-order actuator and a hold, to first order (the crossover kept where it is).
+
+    ``(phi_m - atan(w_g / w_a) - w_g hold) / w_g``: the actuator's phase at the crossover and
+    the hold's delay (half a step for a zero-order hold) come off the phase margin.
+
+    Parameters
+    ----------
+    pm_deg, wg_rad_s : float
+        The loop's phase margin (deg) and gain crossover (rad/s), e.g. a window's estimate.
+    actuator_bandwidth_rad_s : float
+        ``w_a`` of the lag ``w_a / (s + w_a)`` (inf: none).
+    hold_s : float
+        The hold's equivalent delay (s).
+
+    Returns
+    -------
+    float
+        nan when the crossover is not finite and positive.
+    """
+    if not (math.isfinite(wg_rad_s) and wg_rad_s > 0.0 and math.isfinite(pm_deg)):
+        return math.nan
+    lag = math.atan(wg_rad_s / actuator_bandwidth_rad_s) if actuator_bandwidth_rad_s else 0.0
+    return (math.radians(pm_deg) - lag - wg_rad_s * hold_s) / wg_rad_s

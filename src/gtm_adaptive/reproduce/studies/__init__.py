@@ -12,6 +12,7 @@ from gtm_adaptive.reproduce.studies import (
     actuators,
     criterion,
     differences,
+    laws,
     margin_origin,
     paper_figures,
     tuned_axes,
@@ -25,5 +26,6 @@ STUDIES = (
     tuned_axes.STUDY,
     actuators.STUDY,
     margin_origin.STUDY,
+    laws.STUDY,
     differences.STUDY,
 )

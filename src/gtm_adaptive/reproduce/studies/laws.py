@@ -319,7 +319,7 @@ def run(ex: Experiments, done: Results) -> LawStudy:
 def draw(s: LawStudy, out: Path) -> dict[str, str]:
     """``laws.png``: tolerated delay against the RMS tracking error, a panel per setup."""
     from matplotlib.lines import Line2D
-    from matplotlib.ticker import ScalarFormatter
+    from matplotlib.ticker import LogLocator, NullFormatter, ScalarFormatter
 
     from gtm_adaptive.plots import pyplot, save
 
@@ -340,29 +340,32 @@ def draw(s: LawStudy, out: Path) -> dict[str, str]:
             if math.isfinite(r.est):
                 ax.plot([r.rms_all, r.rms_all], [r.tolerated_s, r.est], ":", color=c, lw=1)
                 ax.plot([r.rms_all], [r.est], "x", color=c, ms=5)
-            ax.annotate(r.label, (r.rms_all, r.tolerated_s), textcoords="offset points",
-                        xytext=(6, 3), fontsize=7, color=c)
+            if r.keys:
+                ax.annotate(r.keys, (r.rms_all, r.tolerated_s), textcoords="offset points",
+                            xytext=(6, -3), fontsize=7, color=c)
         if setup.key == "paper" and s.baseline:
             rms = math.sqrt(sum(v * v for v in s.baseline["rms"].values()) / len(AXES))
             ax.plot([rms], [tolerated(s.baseline["bracket"])], "*", ms=11, color="0.4")
             ax.annotate("no adaptation", (rms, tolerated(s.baseline["bracket"])),
                         textcoords="offset points", xytext=(6, 3), fontsize=7, color="0.4")
         ax.set_xscale("log")
+        ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
         ax.xaxis.set_major_formatter(ScalarFormatter())
-        ax.xaxis.set_minor_formatter(ScalarFormatter())
-        ax.tick_params(axis="x", which="minor", labelsize=7)
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("RMS rate-tracking error of p, q, r together, no added delay (deg/s)")
         ax.set_title(setup.label, fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("tolerated added delay (s)")
     axes[0].set_ylim(bottom=-0.005)
-    handles = [Line2D([], [], marker="o", ls="none", color="0.3", label="metrics-driven 45°"),
+    handles = [Line2D([], [], marker="o", ls="none", color=colors[law], label=law)
+               for law in s.laws]
+    handles += [Line2D([], [], marker="o", ls="none", color="0.3", label="metrics-driven 45°"),
                Line2D([], [], marker="s", ls="none", mfc="none", color="0.3",
                       label="fixed: Γ = 1000, l1 ω_c"),
                Line2D([], [], marker="^", ls="none", mfc="none", color="0.3",
                       label="fixed, stronger key"),
                Line2D([], [], marker="x", ls=":", color="0.3", label="its BLSA estimate")]
-    fig.legend(handles=handles, fontsize=8, loc="lower center", ncol=4)
+    fig.legend(handles=handles, fontsize=8, loc="lower center", ncol=len(handles))
     fig.suptitle("The adaptive laws: tolerated delay against tracking error (25 % wing-tip loss)")
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     return {"laws": save(fig, Path(out) / "laws.png")}

@@ -13,6 +13,7 @@ from gtm_adaptive.reproduce.studies import (
     criterion,
     damage_cases,
     differences,
+    laws,
     margin_origin,
     paper_figures,
     tuned_axes,
@@ -26,6 +27,7 @@ STUDIES = (
     tuned_axes.STUDY,
     actuators.STUDY,
     margin_origin.STUDY,
+    laws.STUDY,
     differences.STUDY,
     damage_cases.STUDY,
 )

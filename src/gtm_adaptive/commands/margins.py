@@ -228,9 +228,7 @@ def _run_law(args, scenario, g, law: str) -> int:
     if args.gamma_alpha0 and args.alpha0 is not None:
         raise UserError("--alpha0 and --gamma-alpha0 exclude each other: the table is against "
                         "Gamma at one alpha0, or against the product Gamma*alpha0")
-    if la.filtered:
-        alpha0 = None
-    elif args.gamma_alpha0:
+    if la.filtered or args.gamma_alpha0:
         alpha0 = None
     else:
         alpha0 = args.alpha0 if args.alpha0 is not None else DEFAULT_ALPHA0

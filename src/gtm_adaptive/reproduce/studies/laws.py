@@ -443,13 +443,13 @@ def _commands(s: LawStudy) -> list[str]:
                     and r.setup == "paper" and not r.keys), None)
     if example is None:
         return []
-    return [f"Each row is a `gtm-adaptive delay-margin` search, e.g. "
+    return [(f"Each row is a `gtm-adaptive delay-margin` search, e.g. "
             f"`{command('delay-margin', example.path, example.overrides)}`, and a "
             "`gtm-adaptive fly … --json` flight without added delay: the fixed gains from "
             f"`{FIXED}`, the metrics-driven ones from `{ADJUSTED}`, with `--set "
             "adaptation.law=LAW`, the stronger key (`--set adaptation.sigma.sigma=0.01`, …) "
             "and, for the transport actuators, the overrides of the actuator study. The BLSA "
-            "margins of each law against its gain: `gtm-adaptive margins --law LAW`.", ""]
+            "margins of each law against its gain: `gtm-adaptive margins --law LAW`."), ""]
 
 
 #: Where each law's robustness claim is made.
@@ -532,8 +532,8 @@ def _claims(s: LawStudy) -> list[str]:
             " | " + ("**holds**" if not by["above"] else "**does not hold**") + " |")
     if not rows:
         return []
-    L = ["The literature's claims, as the flights find them. A law keeps more delay than "
-         "MRAC when it tolerates more than MRAC under the same condition (one step at least):",
+    L = [("The literature's claims, as the flights find them. A law keeps more delay than "
+         "MRAC when it tolerates more than MRAC under the same condition (one step at least):"),
          "", "| claim | source | found | verdict |", "|---|---|---|---|", *rows, ""]
     rest = lagged["above"]
     if off:
@@ -571,16 +571,16 @@ def _why(s: LawStudy) -> list[str]:
     t0 = {x: tolerated(s.bias_only[x]) for x in family}
     t1 = {x: s.row("paper", x, "fixed").tolerated_s for x in family}
     below = [x for x in mods if t1[x] < t1[DEFAULT_LAW]]
-    L = [f"#### Why fixed-gain {_names(below) if below else 'modifications'} "
-         f"{_verb(below, 'tolerates', 'tolerate')} less delay than MRAC", "",
+    L = [(f"#### Why fixed-gain {_names(below) if below else 'modifications'} "
+         f"{_verb(below, 'tolerates', 'tolerate')} less delay than MRAC"), "",
          ("The fixed-Γ = 1000 flights again with the bias neuron alone (`--set "
           f"{BIAS_ONLY}`, k = 0, where each law is its linear equivalent, eq 27 with its "
           "leakage, exactly) beside the default basis (k = 1); and each law flown at fixed "
           f"MRAC's tolerated delay ({mrac.tolerated_s:.3f} s, k = 1), with the largest norm of "
           "its weights on each axis (`/adaptive` `wnorm_*`) there and without added delay:"),
          "",
-         "| law | tolerated delay, k = 0 (s) | tolerated delay, k = 1 (s) | largest ‖W‖ p / q / r,"
-         " no added delay | at MRAC's tolerated delay | that flight |",
+         ("| law | tolerated delay, k = 0 (s) | tolerated delay, k = 1 (s) | largest ‖W‖ p / q / r,"
+         " no added delay | at MRAC's tolerated delay | that flight |"),
          "|---|---|---|---|---|---|"]
     for law in family:
         r = s.row("paper", law, "fixed")

@@ -13,7 +13,17 @@ SURFACES = ("aileron_left_rad", "aileron_right_rad", "spoiler_left_rad", "spoile
             "elevator_rad", "stabilizer_rad", "rudder_rad")
 
 
-def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | None = None) -> dict:
+def flown(scenario) -> dict:
+    """What was flown, for a summary: the scenario's name, adaptive law and damage."""
+    d = scenario.damage
+    return {"scenario": scenario.name, "law": scenario.adaptation.law,
+            "adaptation": scenario.adaptation.mode,
+            "damage": ({"case": d.case, "severity": d.severity, "time_s": d.time_s}
+                       if d.enabled else None)}
+
+
+def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | None = None,
+              scenario=None) -> dict:
     """Flight summary as one JSON-able dict.
 
     Parameters
@@ -26,6 +36,8 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
         Command limits; with it, the time each axis' command spent at its limit is reported.
     dt : float, optional
         Step, for the saturated time (default: from the time column).
+    scenario : Scenario, optional
+        The scenario flown; with it the summary names it, its law and its damage (``flown``).
 
     Returns
     -------
@@ -34,7 +46,7 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
         ``max_error_dps`` (per axis p, q, r), ``max_uad`` (rad/s², per axis), ``max_surface_deg``,
         ``saturated_s`` (per axis), ``gamma_final`` (per axis), and for tuned axes
         ``pm_estimate_deg`` / ``tdm_estimate_s`` (min, median, max over the windows after the
-        first).
+        first); with ``scenario``, ``flown`` (:func:`flown`).
     """
     n = data.n
     t = data.times()
@@ -73,6 +85,8 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
     if pm:
         out["pm_estimate_deg"] = pm
         out["tdm_estimate_s"] = tdm
+    if scenario is not None:
+        out["flown"] = flown(scenario)
     return out
 
 
@@ -82,6 +96,12 @@ def format_summary(s: dict, name: str = "") -> str:
     head = f"flight {name}: " if name else "flight: "
     status = s["status"] + (f" ({s['reason']})" if s.get("reason") else "")
     lines.append(f"{head}{status} after {s['duration_s']:.2f} s simulated")
+    if "flown" in s:
+        f = s["flown"]
+        dmg = f["damage"]
+        damage = (f"damage {dmg['case']} at {dmg['time_s']:g} s, severity {dmg['severity']:g}"
+                  if dmg else "no damage")
+        lines.append(f"law {f['law']} ({f['adaptation']}), {damage}")
     lines.append(f"{'axis':<6}{'rms err':>10}{'max err':>10}{'max|u_ad|':>11}{'Gamma end':>11}"
                  + (f"{'saturated':>11}" if "saturated_s" in s else ""))
     lines.append(f"{'':<6}{'deg/s':>10}{'deg/s':>10}{'rad/s2':>11}{'':>11}"

@@ -54,7 +54,7 @@ def measure_fly(scenario) -> dict:
 
     flight = Flight(scenario)
     status = flight.run()
-    return summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
+    return summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt, flight.scenario)
 
 
 def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,

@@ -196,7 +196,7 @@ def _run(args) -> int:
             return 130 if interrupted else 1
         status = flight.status
         summary = summarize(data, status.as_dict(), getattr(flight, "delta_max", None),
-                            flight.dt)
+                            flight.dt, scenario)
         logs = [str(s.path) for s in sinks
                 if getattr(s, "path", None) and getattr(s, "opened", True)]
         summary["logs"] = logs

@@ -77,7 +77,7 @@ def _run(args) -> int:
                             "t_end_s": float(rec.data.t[rec.data.n - 1]) if rec.data.n else 0.0,
                             "steps": rec.data.n}
     summary = summarize(rec.data, status, command_limits_rad(load_fdm(scenario.dt_s)),
-                        scenario.dt_s)
+                        scenario.dt_s, scenario)
     summary["log"] = str(rec.path)
     summary["truncated"] = rec.truncated
     summary["steps_expected"] = rec.steps_expected

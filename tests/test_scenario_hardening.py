@@ -175,7 +175,8 @@ def test_the_reachability_check_copes_at_the_corners_of_the_ranges(kp, ki, q):
         try:
             sc = parse_scenario(text + f"target_pm_deg = {target}\n")
         except ScenarioError as exc:
-            assert "tuner.target_pm_deg" in str(exc) and "cannot be reached" in str(exc)
+            assert "tuner.target_pm_deg" in str(exc) and ("cannot be reached" in str(exc) or (
+                "only with a gain outside" in str(exc)))
         else:
             assert sc.controller.kp[0] == kp
 

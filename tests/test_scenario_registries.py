@@ -165,3 +165,18 @@ def test_a_law_default_outside_its_range_is_a_fault_of_the_law(monkeypatch):
     register_law(monkeypatch, "bad", (Parameter("nu", 20.0, "weight", "", 0.0, 10.0),))
     with pytest.raises(ValueError, match=r"'bad'.*nu has the default 20, outside its range"):
         parse_scenario(FIXED)
+
+
+def test_a_target_the_law_holds_only_outside_the_gain_bounds_is_refused():
+    """OCM's margin rises again at very high gain (to 89.8 deg for nu = 0.1): 70 deg is within
+    its limit but needs a gain far above tuner.gamma_max; the flight would sit at a bound."""
+    from gtm_adaptive.errors import ScenarioError
+    from gtm_adaptive.paths import scenarios_dir
+    from gtm_adaptive.scenario import load_scenario
+
+    path = scenarios_dir() / "damaged_metrics_driven.toml"
+    with pytest.raises(ScenarioError, match=r"tuner.target_pm_deg.*ocm law reaches it only "
+                                            r"with a gain outside \[tuner.gamma_min"):
+        load_scenario(path, ["adaptation.law=ocm", "tuner.target_pm_deg=70"])
+    for law in ("mrac", "sigma", "emod", "projection", "ocm", "l1"):
+        load_scenario(path, [f"adaptation.law={law}"])  # 45 deg is held by every law

@@ -474,26 +474,41 @@ def _check_gamma_bounds(sc, ctx) -> None:
 
 def _check_reachable(sc, ctx) -> None:
     """Each tuned axis' target must be reachable by the scenario's adaptive law with the axis'
-    PI gains (the law's own BLSA analysis; for MRAC eqs 30-32)."""
+    PI gains (the law's own BLSA analysis; for MRAC eqs 30-32), and by a gain inside
+    ``[tuner.gamma_min, tuner.gamma_max]`` at the window mean ``alpha0 = basis_scale**2`` (the
+    bias neuron's share of beta'beta, nearly all of it): a target the law reaches only far
+    outside the bounds would fly at a bound and miss it."""
     if sc.adaptation.mode != "tuned":
         return
     from gtm_adaptive.fcc.laws import axis_analysis
     from gtm_adaptive.fcc.loop import LoopConstants
 
-    c = sc.controller
+    c, t = sc.controller, sc.tuner
     law = sc.adaptation.law
-    target = sc.tuner.target_pm_deg
-    for axis in sc.tuner.axes:
+    target = t.target_pm_deg
+    alpha0 = sc.adaptation.basis_scale ** 2
+    for axis in t.axes:
         j = AXES.index(axis)
         try:
             loops = LoopConstants.from_controller(c)
-            axis_analysis(law, loops, j, sc.adaptation.law_settings(law),
-                          1.0 / sc.rate_hz).check_target(target)
+            analysis = axis_analysis(law, loops, j, sc.adaptation.law_settings(law),
+                                     1.0 / sc.rate_hz)
+            analysis.check_target(target)
+            gain = analysis.gamma_for_target(target, alpha0, t.gamma_min, t.gamma_max)
+            got, want = analysis.metric(gain, alpha0), analysis.target_value(target)
         except (UserError, ValueError, ArithmeticError, RuntimeError) as exc:
             raise ctx.error("tuner.target_pm_deg", f"{number_text(target)} deg cannot be "
                             f"reached by the {law} law on axis {axis} (kp = {c.kp[j]:.6g}, "
                             f"ki = {c.ki[j]:.6g}): {exc}; allowed: 1 <= tuner.target_pm_deg <= "
                             "that limit") from None
+        if got < want - 0.02 * abs(want):
+            raise ctx.error("tuner.target_pm_deg", f"{number_text(target)} deg: on axis {axis} "
+                            f"the {law} law reaches it only with a gain outside [tuner.gamma_min, "
+                            f"tuner.gamma_max] = [{number_text(t.gamma_min)}, "
+                            f"{number_text(t.gamma_max)}] (at alpha0 = basis_scale^2 = "
+                            f"{alpha0:.3g} the gain {gain:.4g} gives {got:.4g} against "
+                            f"{want:.4g}); allowed: a target the law holds within the bounds "
+                            "(lower it, or widen the bounds)")
 
 
 class _TunerDerived:

@@ -110,6 +110,48 @@ def test_half_severity_gives_about_half_the_mass_change():
     np.testing.assert_allclose(half[big], expected[big], rtol=0.03)
 
 
+#: Everything the damage system writes: case states, lost surfaces, point masses.
+DAMAGE_OUTPUTS = ([c.state_property for c in damage.CASES.values()] + [damage.STATE]
+                  + [f"damage/{s}-effectiveness" for s in ("rudder", "left-aileron",
+                                                           "left-elevator", "left-stabilizer")]
+                  + [f"inertia/pointmass-weight-lbs[{i}]" for i in range(20)]
+                  + [f"inertia/pointmass-location-{a}-inches[{i}]" for a in "XYZ" for i in (0, 1)])
+
+
+def damage_outputs(fdm) -> list[float]:
+    return [fdm[p] for p in DAMAGE_OUTPUTS] + list(mass_state(fdm))
+
+
+def test_the_damage_system_runs_only_when_its_arming_changes():
+    fdm = armed(damage.get_case("left_elevator"), trigger_s=0.05)
+    assert fdm["damage/update"] == 0.0  # the initial conditions ran it; nothing changed since
+    fdm.run()
+    assert fdm["damage/update"] == 0.0
+    while fdm.get_sim_time() < 0.05:
+        fdm.run()
+    assert fdm["damage/update"] == 1.0  # the step that reached the trigger
+    fdm.run()
+    assert fdm["damage/update"] == 0.0 and fdm["damage/left-elevator-loss"] == 1.0
+
+
+@pytest.mark.parametrize("change", ["cancel", "other case", "severity"])
+def test_a_change_of_arming_gives_the_outputs_of_an_aircraft_armed_so_from_the_start(change):
+    fdm = armed(damage.get_case("vertical_tail"), trigger_s=-1.0)
+    if change == "cancel":
+        fdm[damage.TRIGGER_TIME] = 1.0e9
+        fresh = armed(None)
+    elif change == "other case":
+        fdm[damage.CASE_CMD] = 6.0
+        fresh = armed(damage.get_case("left_stabilizer"), trigger_s=-1.0)
+    else:
+        fdm[damage.SEVERITY_CMD] = 0.25
+        fresh = armed(damage.get_case("vertical_tail"), severity=0.25, trigger_s=-1.0)
+    for _ in range(2):  # JSBSim's mass balance runs before the systems: one step later
+        fdm.run()
+        fresh.run()
+    assert damage_outputs(fdm) == damage_outputs(fresh)  # to the bit
+
+
 # --- lost surfaces ----------------------------------------------------------------------------
 
 SURFACES = {  # test offsets added after the actuators of the surfaces a case can lose

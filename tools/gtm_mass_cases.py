@@ -322,7 +322,9 @@ def _guard(body: list[str], pad: str, otherwise: str) -> list[str]:
 
 
 def _xml_mass_channel(solution: dict, pad: str) -> list[str]:
-    out = [f'{pad}<channel name="Mass">',
+    out = [f'{pad}<channel name="Mass" execute="damage/update">',
+           (f"{pad}  <!-- Run only when the arming changes (damage/update): the weights and "
+            "locations written are those of the last run until then -->"),
            f"{pad}  <!-- Each lost part: three point masses keeping (1 - loss) of their weight -->"]
     inner = pad + "        "
     for k, part in enumerate(PARTS):

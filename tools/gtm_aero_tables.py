@@ -12,12 +12,14 @@ functions and replaces the three generated blocks of ``gtm.xml`` with them:
     Beyond the database's alpha range (-5 to 16 deg), CX, CZ and Cm follow a stall extension
     (:data:`STALL_BELOW`, :data:`STALL_ABOVE`) on top of the clamped tables.
 ``damage``
-    The static increments of the active case (``aero/coefficient/<C>_damage``: per case, its
-    table over the case's alpha x beta grid times its state property), the rate-damping factors
-    (``aero/coefficient/<C>_<rate>_factor``: 1 - sum of state x (1 - scale(alpha))) and the
-    rate-derivative increments (``aero/coefficient/<C>_<rate>_increment``: sum of state x
-    increment(alpha)). A case's terms are evaluated only while it is active, and none while the
-    aircraft is undamaged (``damage/state`` = 0), which keeps the undamaged step cheap.
+    The static increments of the active case (``aero/coefficient/<C>_damage``: its table over
+    the case's alpha x beta grid times its state), the rate-damping factors
+    (``aero/coefficient/<C>_<rate>_factor``: 1 - state x (1 - scale(alpha))) and the
+    rate-derivative increments (``aero/coefficient/<C>_<rate>_increment``: state x
+    increment(alpha)). The armed case's table is picked by its number (a JSBSim ``<switch>``
+    on ``damage/case-cmd``, which evaluates only the entry it selects), so that a damaged step
+    evaluates one table per term and no other case's, and an undamaged step (``damage/state``
+    = 0) none.
 
 Everything else in ``gtm.xml`` is written by hand. Run from the repository root::
 
@@ -167,69 +169,82 @@ def _when_damaged(body: list[str], pad: str, otherwise: str) -> list[str]:
             + [f"{pad}  <value>{otherwise}</value>", f"{pad}</ifthen>"])
 
 
-def _guarded(state: str, body: list[str], pad: str) -> list[str]:
-    """``state x body`` while ``state`` > 0, else 0, without evaluating the body at 0."""
-    return ([f"{pad}<ifthen>",
-             f"{pad}  <gt><property>{state}</property><value>0</value></gt>",
-             f"{pad}  <product>",
-             f"{pad}    <property>{state}</property>"]
-            + body
-            + [f"{pad}  </product>", f"{pad}  <value>0</value>", f"{pad}</ifthen>"])
+def _by_case(entries: dict[int, list[str]], labels: dict[int, str], pad: str) -> list[str]:
+    """The entry of the armed case (``damage/case-cmd``), 0 for a case without one.
+
+    A JSBSim ``<switch>`` evaluates only the entry its index selects. It is read only while a
+    case is active, and then the case number is exactly one of the cases (each case's state is
+    nonzero only while ``damage/case-cmd`` equals its number), so the index is always in range.
+    """
+    out = [f"{pad}<switch>",
+           f"{pad}  <property>damage/case-cmd</property>",
+           f"{pad}  <value>0</value>"]
+    for number in range(1, max(labels) + 1):
+        if number in labels:
+            out.append(f"{pad}  <!-- case {number}: {labels[number]} -->")
+        out += entries.get(number, [f"{pad}  <value>0</value>"])
+    out += [f"{pad}</switch>"]
+    return out
+
+
+def _state_times(table: list[str], pad: str) -> list[str]:
+    """``damage/state`` times ``table`` (written at ``pad`` + 2)."""
+    return ([f"{pad}<product>", f"{pad}  <property>damage/state</property>"] + table
+            + [f"{pad}</product>"])
 
 
 def damage_block(db: dict, pad: str) -> list[str]:
-    """Every case's static increments, their sums, the rate factors and increments."""
+    """Every case's static increments, the rate factors and the rate-derivative increments.
+
+    Each is ``damage/state`` times the armed case's table, chosen by the case number, while a
+    case is active (``damage/state`` > 0), and its undamaged value otherwise: exactly the sum
+    over the cases of each case's state times its table, since one case at most is active and
+    its state is then ``damage/state``.
+    """
     grid = db["damage_grid"]
     rate_alpha = db["rate_grid"]["alpha_deg"]
     cases = sorted(db["damage_cases"], key=lambda c: c["case"])
+    labels = {c["case"]: c["name"] for c in cases}
     out = []
     for name in COEFFICIENTS:
         out += [f'{pad}<function name="aero/coefficient/{name}_damage">',
-                (f"{pad}  <description>{name} increment of the active damage case: per case, "
-                 f"its table over the case's alpha x beta grid times its state</description>")]
-        terms = [f"{pad}    <sum>", f"{pad}      <value>0</value>"]
-        for case in cases:
-            state = CASE_STATES[case["case"]]
-            terms += [f"{pad}      <!-- case {case['case']}: {case['name']} -->"]
-            body = table_2d(grid["alpha_deg"], grid["beta_deg"], case["static_increment"][name],
-                            pad + "          ")
-            terms += _guarded(state, body, pad + "      ")
-        terms += [f"{pad}    </sum>"]
-        out += _when_damaged(terms, pad + "  ", "0")
+                (f"{pad}  <description>{name} increment of the active damage case: its state "
+                 f"times its table over the case's alpha x beta grid</description>")]
+        tables = {c["case"]: table_2d(grid["alpha_deg"], grid["beta_deg"],
+                                      c["static_increment"][name], pad + "        ")
+                  for c in cases}
+        body = ([f"{pad}    <product>", f"{pad}      <property>damage/state</property>"]
+                + _by_case(tables, labels, pad + "      ")
+                + [f"{pad}    </product>"])
+        out += _when_damaged(body, pad + "  ", "0")
         out += [f"{pad}</function>"]
     for key in RATE_KEYS:
         scaled = [c for c in cases if key in c.get("rate_damping_scale", {})]
         added = [c for c in cases if key in c.get("rate_derivative_increment", {})]
         if scaled:
             out += [f'{pad}<function name="aero/coefficient/{key}_factor">',
-                    (f"{pad}  <description>Factor on the nominal {key} contribution: 1 - sum "
-                     f"of state x (1 - scale(alpha)), cases "
+                    (f"{pad}  <description>Factor on the nominal {key} contribution: 1 - the "
+                     f"active case's state x (1 - scale(alpha)), cases "
                      f"{', '.join(str(c['case']) for c in scaled)}</description>")]
-            terms = [f"{pad}    <difference>",
-                     f"{pad}      <value>1</value>",
-                     f"{pad}      <sum>",
-                     f"{pad}        <value>0</value>"]
-            for c in scaled:
-                one_minus = [1.0 - v for v in c["rate_damping_scale"][key]]
-                terms += _guarded(CASE_STATES[c["case"]],
-                                  table_1d(rate_alpha, one_minus, pad + "            "),
-                                  pad + "        ")
-            terms += [f"{pad}      </sum>", f"{pad}    </difference>"]
-            out += _when_damaged(terms, pad + "  ", "1")
+            entries = {c["case"]: _state_times(
+                table_1d(rate_alpha, [1.0 - v for v in c["rate_damping_scale"][key]],
+                         pad + "          "), pad + "        ")
+                       for c in scaled}
+            body = ([f"{pad}    <difference>", f"{pad}      <value>1</value>"]
+                    + _by_case(entries, labels, pad + "      ")
+                    + [f"{pad}    </difference>"])
+            out += _when_damaged(body, pad + "  ", "1")
             out += [f"{pad}</function>"]
         if added:
             out += [f'{pad}<function name="aero/coefficient/{key}_increment">',
-                    (f"{pad}  <description>Increment of the {key} derivative: sum of state x "
-                     f"increment(alpha), cases "
+                    (f"{pad}  <description>Increment of the {key} derivative: the active case's "
+                     f"state x increment(alpha), cases "
                      f"{', '.join(str(c['case']) for c in added)}</description>")]
-            terms = [f"{pad}    <sum>", f"{pad}      <value>0</value>"]
-            for c in added:
-                terms += _guarded(CASE_STATES[c["case"]],
-                                  table_1d(rate_alpha, c["rate_derivative_increment"][key],
-                                           pad + "          "),
-                                  pad + "      ")
-            terms += [f"{pad}    </sum>"]
-            out += _when_damaged(terms, pad + "  ", "0")
+            entries = {c["case"]: _state_times(
+                table_1d(rate_alpha, c["rate_derivative_increment"][key], pad + "        "),
+                pad + "      ")
+                       for c in added}
+            out += _when_damaged(_by_case(entries, labels, pad + "    "), pad + "  ", "0")
             out += [f"{pad}</function>"]
     return out
 

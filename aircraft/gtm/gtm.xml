@@ -531,6 +531,30 @@
     <property value="10.8">aero/elevator-half-arm-ft</property>
     <property value="11.3">aero/stabilizer-half-arm-ft</property>
 
+    <!-- The dimensional factors of the forces and moments, once a step. Each axis function
+         below starts its product with one of them: a product is taken left to right, so
+         (q-bar S) x C is q-bar x S x C to the bit, with two property reads fewer. -->
+    <function name="aero/qbarS-lbs">
+      <description>q-bar S</description>
+      <product>
+        <property>aero/qbar-psf</property>
+        <property>metrics/Sw-sqft</property>
+      </product>
+    </function>
+    <function name="aero/qbarSb-lbsft">
+      <description>q-bar S b</description>
+      <product>
+        <property>aero/qbarS-lbs</property>
+        <property>metrics/bw-ft</property>
+      </product>
+    </function>
+    <function name="aero/qbarScbar-lbsft">
+      <description>q-bar S c-bar</description>
+      <product>
+        <property>aero/qbarS-lbs</property>
+        <property>metrics/cbarw-ft</property>
+      </product>
+    </function>
     <function name="aero/sin-alpha">
       <sin><property>aero/alpha-rad</property></sin>
     </function>
@@ -2744,8 +2768,7 @@
       <function name="aero/force/X_basic">
         <description>Axial force of the clean aircraft (tables and stall extension)</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <sum>
             <property>aero/coefficient/CX_basic</property>
             <property>aero/coefficient/CX_stall</property>
@@ -2755,8 +2778,7 @@
       <function name="aero/force/X_controls">
         <description>Axial force of the surfaces: CL sin(alpha) - CD cos(alpha)</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <difference>
             <product>
               <property>aero/coefficient/CL_controls</property>
@@ -2772,8 +2794,7 @@
       <function name="aero/force/X_qhat">
         <description>Axial force due to pitch rate: CL_qhat qhat sin(alpha), times the damage factor</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <property>aero/coefficient/CL_qhat</property>
           <property>aero/sin-alpha</property>
           <property>aero/coefficient/CX_qhat_factor</property>
@@ -2782,8 +2803,7 @@
       <function name="aero/force/X_damage">
         <description>Axial force increment of the active damage case</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <property>aero/coefficient/CX_damage</property>
         </product>
       </function>
@@ -2793,16 +2813,14 @@
       <function name="aero/force/Y_basic">
         <description>Side force of the clean aircraft (tables)</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <property>aero/coefficient/CY_basic</property>
         </product>
       </function>
       <function name="aero/force/Y_controls">
         <description>Side force of the surfaces</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <sum>
             <property>aero/coefficient/CY_right_aileron</property>
             <property>aero/coefficient/CY_left_aileron</property>
@@ -2814,8 +2832,7 @@
       <function name="aero/force/Y_rhat">
         <description>Side force due to yaw rate: (CY_rhat x factor + increment) rhat</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <property>aero/rhat</property>
           <sum>
             <product>
@@ -2840,8 +2857,7 @@
       <function name="aero/force/Y_damage">
         <description>Side force increment of the active damage case</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <property>aero/coefficient/CY_damage</property>
         </product>
       </function>
@@ -2851,8 +2867,7 @@
       <function name="aero/force/Z_basic">
         <description>Normal force of the clean aircraft (tables and stall extension), Z down</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <sum>
             <property>aero/coefficient/CZ_basic</property>
             <property>aero/coefficient/CZ_stall</property>
@@ -2862,8 +2877,7 @@
       <function name="aero/force/Z_controls">
         <description>Normal force of the surfaces: -CL cos(alpha) - CD sin(alpha)</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <value>-1</value>
           <sum>
             <product>
@@ -2880,8 +2894,7 @@
       <function name="aero/force/Z_qhat">
         <description>Normal force due to pitch rate: -CL_qhat qhat cos(alpha), times the damage factor</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <value>-1</value>
           <property>aero/coefficient/CL_qhat</property>
           <property>aero/cos-alpha</property>
@@ -2891,8 +2904,7 @@
       <function name="aero/force/Z_damage">
         <description>Normal force increment of the active damage case</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
+          <property>aero/qbarS-lbs</property>
           <property>aero/coefficient/CZ_damage</property>
         </product>
       </function>
@@ -2902,18 +2914,14 @@
       <function name="aero/moment/Cl_basic">
         <description>Rolling moment of the clean aircraft (tables)</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/coefficient/Cl_basic</property>
         </product>
       </function>
       <function name="aero/moment/Cl_controls">
         <description>Rolling moment of the surfaces</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <sum>
             <property>aero/coefficient/Cl_right_aileron</property>
             <property>aero/coefficient/Cl_left_aileron</property>
@@ -2927,9 +2935,7 @@
       <function name="aero/moment/Cl_phat">
         <description>Roll damping: Cl_phat phat, times the damage factor</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/phat</property>
           <property>aero/coefficient/Cl_phat_factor</property>
           <table>
@@ -2949,9 +2955,7 @@
       <function name="aero/moment/Cl_qhat">
         <description>Roll due to pitch rate: the damage increment (nominal 0) x qhat</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/qhat</property>
           <property>aero/coefficient/Cl_qhat_increment</property>
         </product>
@@ -2959,9 +2963,7 @@
       <function name="aero/moment/Cl_rhat">
         <description>Roll due to yaw rate: Cl_rhat rhat, times the damage factor</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/rhat</property>
           <property>aero/coefficient/Cl_rhat_factor</property>
           <table>
@@ -2981,9 +2983,7 @@
       <function name="aero/moment/Cl_damage">
         <description>Rolling moment increment of the active damage case</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/coefficient/Cl_damage</property>
         </product>
       </function>
@@ -2993,9 +2993,7 @@
       <function name="aero/moment/Cm_basic">
         <description>Pitching moment of the clean aircraft (tables and stall extension)</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/cbarw-ft</property>
+          <property>aero/qbarScbar-lbsft</property>
           <sum>
             <property>aero/coefficient/Cm_basic</property>
             <property>aero/coefficient/Cm_stall</property>
@@ -3005,9 +3003,7 @@
       <function name="aero/moment/Cm_controls">
         <description>Pitching moment of the elevator and stabilizer halves</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/cbarw-ft</property>
+          <property>aero/qbarScbar-lbsft</property>
           <sum>
             <property>aero/coefficient/Cm_elevator_left</property>
             <property>aero/coefficient/Cm_elevator_right</property>
@@ -3019,9 +3015,7 @@
       <function name="aero/moment/Cm_qhat">
         <description>Pitch damping: Cm_qhat qhat, times the damage factor</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/cbarw-ft</property>
+          <property>aero/qbarScbar-lbsft</property>
           <property>aero/qhat</property>
           <property>aero/coefficient/Cm_qhat_factor</property>
           <table>
@@ -3041,9 +3035,7 @@
       <function name="aero/moment/Cm_damage">
         <description>Pitching moment increment of the active damage case</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/cbarw-ft</property>
+          <property>aero/qbarScbar-lbsft</property>
           <property>aero/coefficient/Cm_damage</property>
         </product>
       </function>
@@ -3053,18 +3045,14 @@
       <function name="aero/moment/Cn_basic">
         <description>Yawing moment of the clean aircraft (tables)</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/coefficient/Cn_basic</property>
         </product>
       </function>
       <function name="aero/moment/Cn_controls">
         <description>Yawing moment of the surfaces</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <sum>
             <property>aero/coefficient/Cn_right_aileron</property>
             <property>aero/coefficient/Cn_left_aileron</property>
@@ -3077,9 +3065,7 @@
       <function name="aero/moment/Cn_phat">
         <description>Yaw due to roll rate: Cn_phat phat</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/phat</property>
           <table>
             <independentVar lookup="row">aero/alpha-deg</independentVar>
@@ -3098,9 +3084,7 @@
       <function name="aero/moment/Cn_rhat">
         <description>Yaw damping: Cn_rhat rhat, times the damage factor</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/rhat</property>
           <property>aero/coefficient/Cn_rhat_factor</property>
           <table>
@@ -3120,9 +3104,7 @@
       <function name="aero/moment/Cn_damage">
         <description>Yawing moment increment of the active damage case</description>
         <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
+          <property>aero/qbarSb-lbsft</property>
           <property>aero/coefficient/Cn_damage</property>
         </product>
       </function>

@@ -512,7 +512,8 @@
     Aerodynamics, all about AERORP = 25 % MAC. Forces in body axes (X forward, Y right, Z down),
     moments in body axes (ROLL, PITCH, YAW). Coefficients are computed first, as functions of
     <aerodynamics> itself (aero/coefficient/..., evaluated in the order written, each only from
-    those above it); the axes then apply them with q-bar, S and b or c-bar.
+    those above it); the axes then apply them with q-bar, S and b or c-bar. A coefficient that
+    one function alone uses is written inside it, with its name (see the control surfaces).
 
     - The static aerodynamics of the clean aircraft are the GTM database's body-axis tables over
       alpha x beta (generated block "basic"); beyond their alpha range (-5..16 deg) a stall
@@ -2112,61 +2113,6 @@
         </table>
       </product>
     </function>
-    <function name="aero/coefficient/Cm_elevator_left">
-      <description>Pitching moment of the left elevator half</description>
-      <product>
-        <value>0.5</value>
-        <property>fcs/left-elevator-pos-rad</property>
-        <value>57.2957795</value>
-        <property>damage/left-elevator-effectiveness</property>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0      -0.03289
-             2      -0.03264
-             4       -0.0322
-             6      -0.03199
-             8      -0.03156
-            10      -0.03051
-            12      -0.02954
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cm_elevator_right">
-      <description>Pitching moment of the right elevator half</description>
-      <product>
-        <value>0.5</value>
-        <property>fcs/right-elevator-pos-rad</property>
-        <value>57.2957795</value>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0      -0.03289
-             2      -0.03264
-             4       -0.0322
-             6      -0.03199
-             8      -0.03156
-            10      -0.03051
-            12      -0.02954
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cl_elevator">
-      <description>Rolling moment of the elevator halves' lift at their arm (left lift rolls right)</description>
-      <product>
-        <difference>
-          <property>aero/coefficient/CL_elevator_left</property>
-          <property>aero/coefficient/CL_elevator_right</property>
-        </difference>
-        <property>aero/elevator-half-arm-ft</property>
-        <quotient>
-          <value>1</value>
-          <property>metrics/bw-ft</property>
-        </quotient>
-      </product>
-    </function>
 
     <!-- Stabilizer: two halves of one surface, each half the effect of the whole (per deg, TE
          down +); its lift, which the figures do not give, is Cm_stab x CL_elev/Cm_elev (the
@@ -2212,84 +2158,32 @@
         </table>
       </product>
     </function>
-    <function name="aero/coefficient/Cm_stabilizer_left">
-      <description>Pitching moment of the left stabilizer half</description>
-      <product>
-        <value>0.5</value>
-        <property>fcs/left-stabilizer-pos-rad</property>
-        <value>57.2957795</value>
-        <property>damage/left-stabilizer-effectiveness</property>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0      -0.05711
-             2       -0.0585
-             4       -0.0586
-             6      -0.05839
-             8        -0.058
-            10      -0.05666
-            12       -0.0549
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cm_stabilizer_right">
-      <description>Pitching moment of the right stabilizer half</description>
-      <product>
-        <value>0.5</value>
-        <property>fcs/right-stabilizer-pos-rad</property>
-        <value>57.2957795</value>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0      -0.05711
-             2       -0.0585
-             4       -0.0586
-             6      -0.05839
-             8        -0.058
-            10      -0.05666
-            12       -0.0549
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cl_stabilizer">
-      <description>Rolling moment of the stabilizer halves' lift at their arm (left lift rolls right)</description>
-      <product>
-        <difference>
-          <property>aero/coefficient/CL_stabilizer_left</property>
-          <property>aero/coefficient/CL_stabilizer_right</property>
-        </difference>
-        <property>aero/stabilizer-half-arm-ft</property>
-        <quotient>
-          <value>1</value>
-          <property>metrics/bw-ft</property>
-        </quotient>
-      </product>
-    </function>
 
-    <!-- Ailerons, nonlinear: the figures' +-10 and +-20 deg increments of the right aileron at
-         alpha 4 deg, interpolated in deflection. The left aileron is the mirror image (CY, Cl,
-         Cn change sign), times its effectiveness (0 once the wing tip is lost). -->
-    <function name="aero/coefficient/CL_right_aileron">
-      <description>Lift of the right aileron</description>
-      <table>
-        <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
-        <tableData>
-         -0.349066     -0.0321
-         -0.174533     -0.0088
-                 0           0
-          0.174533      0.0298
-          0.349066      0.0417
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/CL_left_aileron">
-      <description>Lift of the left aileron</description>
-      <product>
-        <property>damage/left-aileron-effectiveness</property>
-        <table>
-          <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
+    <!-- The coefficients of the ailerons, spoilers and rudder, and the pitching and rolling
+         moments of the elevator and stabilizer halves, are each used by one function only, and
+         are written inside it: the lift and drag terms in CL_controls and CD_controls below,
+         the side force and the moments in the axes. Each keeps its name (a named element nested
+         in a function is a property too, evaluated when it is read, from the same inputs); the
+         one it is nested in evaluates it directly, without the caching and the property read a
+         function of its own costs every step.
+         - Ailerons, nonlinear: the figures' +-10 and +-20 deg increments of the right aileron at
+           alpha 4 deg, interpolated in deflection. The left aileron is the mirror image (CY,
+           Cl, Cn change sign), times its effectiveness (0 once the wing tip is lost).
+         - Roll spoilers (up +): the figures' 0/30/65 deg table; the left one is the mirror image.
+         - Rudder: CY, Cl, Cn = derivative(alpha) x an effective deflection that reproduces the
+           figures' 10 and 30 deg values at alpha 4 deg; CL and CD from the table, even in
+           deflection. All times its effectiveness (0 once it is lost).
+         Lift and drag of the surfaces (stability axes), turned into X and Z by the axes. -->
+    <function name="aero/coefficient/CL_controls">
+      <description>Lift of every control surface</description>
+      <sum>
+        <property>aero/coefficient/CL_elevator_left</property>
+        <property>aero/coefficient/CL_elevator_right</property>
+        <property>aero/coefficient/CL_stabilizer_left</property>
+        <property>aero/coefficient/CL_stabilizer_right</property>
+        <!-- CL_right_aileron: Lift of the right aileron -->
+        <table name="aero/coefficient/CL_right_aileron">
+          <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
           <tableData>
            -0.349066     -0.0321
            -0.174533     -0.0088
@@ -2298,27 +2192,60 @@
             0.349066      0.0417
           </tableData>
         </table>
-      </product>
+        <!-- CL_left_aileron: Lift of the left aileron -->
+        <product name="aero/coefficient/CL_left_aileron">
+          <property>damage/left-aileron-effectiveness</property>
+          <table>
+            <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
+            <tableData>
+             -0.349066     -0.0321
+             -0.174533     -0.0088
+                     0           0
+              0.174533      0.0298
+              0.349066      0.0417
+            </tableData>
+          </table>
+        </product>
+        <!-- CL_right_spoiler: Lift of the right roll spoiler -->
+        <table name="aero/coefficient/CL_right_spoiler">
+          <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
+          <tableData>
+                   0           0
+            0.523599     -0.1002
+             1.13446     -0.2219
+          </tableData>
+        </table>
+        <!-- CL_left_spoiler: Lift of the left roll spoiler -->
+        <table name="aero/coefficient/CL_left_spoiler">
+          <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
+          <tableData>
+                   0           0
+            0.523599     -0.1002
+             1.13446     -0.2219
+          </tableData>
+        </table>
+        <!-- CL_rudder: Lift of the rudder -->
+        <product name="aero/coefficient/CL_rudder">
+          <property>damage/rudder-effectiveness</property>
+          <table>
+            <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
+            <tableData>
+             -0.523599      0.0039
+             -0.174533      0.0148
+                     0           0
+              0.174533      0.0148
+              0.523599      0.0039
+            </tableData>
+          </table>
+        </product>
+      </sum>
     </function>
-    <function name="aero/coefficient/CD_right_aileron">
-      <description>Drag of the right aileron</description>
-      <table>
-        <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
-        <tableData>
-         -0.349066     -0.0002
-         -0.174533      -0.002
-                 0           0
-          0.174533     -0.0013
-          0.349066      0.0027
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/CD_left_aileron">
-      <description>Drag of the left aileron</description>
-      <product>
-        <property>damage/left-aileron-effectiveness</property>
-        <table>
-          <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
+    <function name="aero/coefficient/CD_controls">
+      <description>Drag of every control surface</description>
+      <sum>
+        <!-- CD_right_aileron: Drag of the right aileron -->
+        <table name="aero/coefficient/CD_right_aileron">
+          <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
           <tableData>
            -0.349066     -0.0002
            -0.174533      -0.002
@@ -2327,402 +2254,52 @@
             0.349066      0.0027
           </tableData>
         </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/CY_right_aileron">
-      <description>Side force of the right aileron</description>
-      <table>
-        <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
-        <tableData>
-         -0.349066           0
-         -0.174533     -0.0004
-                 0           0
-          0.174533     -0.0036
-          0.349066     -0.0077
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/CY_left_aileron">
-      <description>Side force of the left aileron (mirror image)</description>
-      <product>
-        <value>-1</value>
-        <property>damage/left-aileron-effectiveness</property>
-        <table>
-          <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
-          <tableData>
-           -0.349066           0
-           -0.174533     -0.0004
-                   0           0
-            0.174533     -0.0036
-            0.349066     -0.0077
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cl_right_aileron">
-      <description>Rolling moment of the right aileron, scaled over alpha by Cl_right_aileron_per_deg(alpha)/its 4 deg value</description>
-      <product>
-        <table>
-          <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
-          <tableData>
-           -0.349066      0.0149
-           -0.174533      0.0079
-                   0           0
-            0.174533     -0.0057
-            0.349066     -0.0097
-          </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0       1.05615
-             2        1.0438
-             4             1
-             6      0.900485
-             8      0.815376
-            10      0.741144
-            12      0.548141
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cl_left_aileron">
-      <description>Rolling moment of the left aileron (mirror image)</description>
-      <product>
-        <value>-1</value>
-        <property>damage/left-aileron-effectiveness</property>
-        <table>
-          <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
-          <tableData>
-           -0.349066      0.0149
-           -0.174533      0.0079
-                   0           0
-            0.174533     -0.0057
-            0.349066     -0.0097
-          </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0       1.05615
-             2        1.0438
-             4             1
-             6      0.900485
-             8      0.815376
-            10      0.741144
-            12      0.548141
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cn_right_aileron">
-      <description>Yawing moment of the right aileron</description>
-      <table>
-        <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
-        <tableData>
-         -0.349066      0.0016
-         -0.174533      0.0009
-                 0           0
-          0.174533      0.0005
-          0.349066      0.0008
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/Cn_left_aileron">
-      <description>Yawing moment of the left aileron (mirror image)</description>
-      <product>
-        <value>-1</value>
-        <property>damage/left-aileron-effectiveness</property>
-        <table>
-          <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
-          <tableData>
-           -0.349066      0.0016
-           -0.174533      0.0009
-                   0           0
-            0.174533      0.0005
-            0.349066      0.0008
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cn_aileron_alpha">
-      <description>Alpha dependence of the aileron yaw derivative about its alpha 4 deg value (right - left mirror)</description>
-      <product>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0    1.9003e-05
-             2       5.4e-06
-             4             0
-             6    -1.805e-05
-             8    -1.781e-05
-            10    1.2143e-05
-            12     2.883e-05
-          </tableData>
-        </table>
-        <difference>
-          <property>fcs/right-aileron-pos-rad</property>
-          <product>
-            <property>fcs/left-aileron-pos-rad</property>
-            <property>damage/left-aileron-effectiveness</property>
-          </product>
-        </difference>
-        <value>57.2957795</value>
-      </product>
-    </function>
-
-    <!-- Roll spoilers (up +): the figures' 0/30/65 deg table; the left one is the mirror image. -->
-    <function name="aero/coefficient/CL_right_spoiler">
-      <description>Lift of the right roll spoiler</description>
-      <table>
-        <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
-        <tableData>
-                 0           0
-          0.523599     -0.1002
-           1.13446     -0.2219
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/CL_left_spoiler">
-      <description>Lift of the left roll spoiler</description>
-      <table>
-        <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
-        <tableData>
-                 0           0
-          0.523599     -0.1002
-           1.13446     -0.2219
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/CD_right_spoiler">
-      <description>Drag of the right roll spoiler</description>
-      <table>
-        <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
-        <tableData>
-                 0           0
-          0.523599      0.0067
-           1.13446      0.0286
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/CD_left_spoiler">
-      <description>Drag of the left roll spoiler</description>
-      <table>
-        <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
-        <tableData>
-                 0           0
-          0.523599      0.0067
-           1.13446      0.0286
-        </tableData>
-      </table>
-    </function>
-    <function name="aero/coefficient/CY_spoilers">
-      <description>Side force of the roll spoilers (right - left mirror)</description>
-      <difference>
-        <table>
-          <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
-          <tableData>
-                   0           0
-            0.523599     -0.0048
-             1.13446     -0.0103
-          </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
-          <tableData>
-                   0           0
-            0.523599     -0.0048
-             1.13446     -0.0103
-          </tableData>
-        </table>
-      </difference>
-    </function>
-    <function name="aero/coefficient/Cl_spoilers">
-      <description>Rolling moment of the roll spoilers (right - left mirror)</description>
-      <difference>
-        <table>
-          <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
-          <tableData>
-                   0           0
-            0.523599      0.0209
-             1.13446       0.041
-          </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
-          <tableData>
-                   0           0
-            0.523599      0.0209
-             1.13446       0.041
-          </tableData>
-        </table>
-      </difference>
-    </function>
-    <function name="aero/coefficient/Cn_spoilers">
-      <description>Yawing moment of the roll spoilers (right - left mirror)</description>
-      <difference>
-        <table>
+        <!-- CD_left_aileron: Drag of the left aileron -->
+        <product name="aero/coefficient/CD_left_aileron">
+          <property>damage/left-aileron-effectiveness</property>
+          <table>
+            <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
+            <tableData>
+             -0.349066     -0.0002
+             -0.174533      -0.002
+                     0           0
+              0.174533     -0.0013
+              0.349066      0.0027
+            </tableData>
+          </table>
+        </product>
+        <!-- CD_right_spoiler: Drag of the right roll spoiler -->
+        <table name="aero/coefficient/CD_right_spoiler">
           <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
           <tableData>
                    0           0
             0.523599      0.0067
-             1.13446      0.0169
+             1.13446      0.0286
           </tableData>
         </table>
-        <table>
+        <!-- CD_left_spoiler: Drag of the left roll spoiler -->
+        <table name="aero/coefficient/CD_left_spoiler">
           <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
           <tableData>
                    0           0
             0.523599      0.0067
-             1.13446      0.0169
+             1.13446      0.0286
           </tableData>
         </table>
-      </difference>
-    </function>
-
-    <!-- Rudder: CY, Cl, Cn = derivative(alpha) x an effective deflection that reproduces the
-         figures' 10 and 30 deg values at alpha 4 deg; CL and CD from the table, even in
-         deflection. All times its effectiveness (0 once it is lost). -->
-    <function name="aero/coefficient/CL_rudder">
-      <description>Lift of the rudder</description>
-      <product>
-        <property>damage/rudder-effectiveness</property>
-        <table>
-          <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
-          <tableData>
-           -0.523599      0.0039
-           -0.174533      0.0148
-                   0           0
-            0.174533      0.0148
-            0.523599      0.0039
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/CD_rudder">
-      <description>Drag of the rudder</description>
-      <product>
-        <property>damage/rudder-effectiveness</property>
-        <table>
-          <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
-          <tableData>
-           -0.523599      0.0174
-           -0.174533      0.0015
-                   0           0
-            0.174533      0.0015
-            0.523599      0.0174
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/CY_rudder">
-      <description>Side force of the rudder</description>
-      <product>
-        <property>damage/rudder-effectiveness</property>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0      0.005814
-             2      0.005838
-             4      0.005896
-             6      0.005959
-             8         0.006
-            10      0.005984
-            12      0.005906
-          </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
-          <tableData>
-           -0.523599    -22.3881
-           -0.174533    -10.0068
-                   0           0
-            0.174533     10.0068
-            0.523599     22.3881
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cl_rudder">
-      <description>Rolling moment of the rudder</description>
-      <product>
-        <property>damage/rudder-effectiveness</property>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0     0.0005383
-             2     0.0005315
-             4     0.0005129
-             6       0.00049
-             8     0.0004766
-            10     0.0005143
-            12     0.0005698
-          </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
-          <tableData>
-           -0.523599    -21.2517
-           -0.174533    -9.94346
-                   0           0
-            0.174533     9.94346
-            0.523599     21.2517
-          </tableData>
-        </table>
-      </product>
-    </function>
-    <function name="aero/coefficient/Cn_rudder">
-      <description>Yawing moment of the rudder</description>
-      <product>
-        <property>damage/rudder-effectiveness</property>
-        <table>
-          <independentVar lookup="row">aero/alpha-deg</independentVar>
-          <tableData>
-             0     -0.003004
-             2     -0.002983
-             4     -0.002956
-             6     -0.002939
-             8     -0.002925
-            10     -0.002896
-            12     -0.002829
-          </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
-          <tableData>
-           -0.523599    -22.8687
-           -0.174533    -10.0135
-                   0           0
-            0.174533     10.0135
-            0.523599     22.8687
-          </tableData>
-        </table>
-      </product>
-    </function>
-
-    <!-- Lift and drag of the surfaces (stability axes), turned into X and Z by the axes. -->
-    <function name="aero/coefficient/CL_controls">
-      <description>Lift of every control surface</description>
-      <sum>
-        <property>aero/coefficient/CL_elevator_left</property>
-        <property>aero/coefficient/CL_elevator_right</property>
-        <property>aero/coefficient/CL_stabilizer_left</property>
-        <property>aero/coefficient/CL_stabilizer_right</property>
-        <property>aero/coefficient/CL_right_aileron</property>
-        <property>aero/coefficient/CL_left_aileron</property>
-        <property>aero/coefficient/CL_right_spoiler</property>
-        <property>aero/coefficient/CL_left_spoiler</property>
-        <property>aero/coefficient/CL_rudder</property>
-      </sum>
-    </function>
-    <function name="aero/coefficient/CD_controls">
-      <description>Drag of every control surface</description>
-      <sum>
-        <property>aero/coefficient/CD_right_aileron</property>
-        <property>aero/coefficient/CD_left_aileron</property>
-        <property>aero/coefficient/CD_right_spoiler</property>
-        <property>aero/coefficient/CD_left_spoiler</property>
-        <property>aero/coefficient/CD_rudder</property>
+        <!-- CD_rudder: Drag of the rudder -->
+        <product name="aero/coefficient/CD_rudder">
+          <property>damage/rudder-effectiveness</property>
+          <table>
+            <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
+            <tableData>
+             -0.523599      0.0174
+             -0.174533      0.0015
+                     0           0
+              0.174533      0.0015
+              0.523599      0.0174
+            </tableData>
+          </table>
+        </product>
       </sum>
     </function>
 
@@ -2822,10 +2399,77 @@
         <product>
           <property>aero/qbarS-lbs</property>
           <sum>
-            <property>aero/coefficient/CY_right_aileron</property>
-            <property>aero/coefficient/CY_left_aileron</property>
-            <property>aero/coefficient/CY_spoilers</property>
-            <property>aero/coefficient/CY_rudder</property>
+            <!-- CY_right_aileron: Side force of the right aileron -->
+            <table name="aero/coefficient/CY_right_aileron">
+              <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
+              <tableData>
+               -0.349066           0
+               -0.174533     -0.0004
+                       0           0
+                0.174533     -0.0036
+                0.349066     -0.0077
+              </tableData>
+            </table>
+            <!-- CY_left_aileron: Side force of the left aileron (mirror image) -->
+            <product name="aero/coefficient/CY_left_aileron">
+              <value>-1</value>
+              <property>damage/left-aileron-effectiveness</property>
+              <table>
+                <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
+                <tableData>
+                 -0.349066           0
+                 -0.174533     -0.0004
+                         0           0
+                  0.174533     -0.0036
+                  0.349066     -0.0077
+                </tableData>
+              </table>
+            </product>
+            <!-- CY_spoilers: Side force of the roll spoilers (right - left mirror) -->
+            <difference name="aero/coefficient/CY_spoilers">
+              <table>
+                <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
+                <tableData>
+                         0           0
+                  0.523599     -0.0048
+                   1.13446     -0.0103
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
+                <tableData>
+                         0           0
+                  0.523599     -0.0048
+                   1.13446     -0.0103
+                </tableData>
+              </table>
+            </difference>
+            <!-- CY_rudder: Side force of the rudder -->
+            <product name="aero/coefficient/CY_rudder">
+              <property>damage/rudder-effectiveness</property>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0      0.005814
+                   2      0.005838
+                   4      0.005896
+                   6      0.005959
+                   8         0.006
+                  10      0.005984
+                  12      0.005906
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
+                <tableData>
+                 -0.523599    -22.3881
+                 -0.174533    -10.0068
+                         0           0
+                  0.174533     10.0068
+                  0.523599     22.3881
+                </tableData>
+              </table>
+            </product>
           </sum>
         </product>
       </function>
@@ -2923,12 +2567,127 @@
         <product>
           <property>aero/qbarSb-lbsft</property>
           <sum>
-            <property>aero/coefficient/Cl_right_aileron</property>
-            <property>aero/coefficient/Cl_left_aileron</property>
-            <property>aero/coefficient/Cl_spoilers</property>
-            <property>aero/coefficient/Cl_rudder</property>
-            <property>aero/coefficient/Cl_elevator</property>
-            <property>aero/coefficient/Cl_stabilizer</property>
+            <!-- Cl_right_aileron: Rolling moment of the right aileron, scaled over alpha by Cl_right_aileron_per_deg(alpha)/its 4 deg value -->
+            <product name="aero/coefficient/Cl_right_aileron">
+              <table>
+                <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
+                <tableData>
+                 -0.349066      0.0149
+                 -0.174533      0.0079
+                         0           0
+                  0.174533     -0.0057
+                  0.349066     -0.0097
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0       1.05615
+                   2        1.0438
+                   4             1
+                   6      0.900485
+                   8      0.815376
+                  10      0.741144
+                  12      0.548141
+                </tableData>
+              </table>
+            </product>
+            <!-- Cl_left_aileron: Rolling moment of the left aileron (mirror image) -->
+            <product name="aero/coefficient/Cl_left_aileron">
+              <value>-1</value>
+              <property>damage/left-aileron-effectiveness</property>
+              <table>
+                <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
+                <tableData>
+                 -0.349066      0.0149
+                 -0.174533      0.0079
+                         0           0
+                  0.174533     -0.0057
+                  0.349066     -0.0097
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0       1.05615
+                   2        1.0438
+                   4             1
+                   6      0.900485
+                   8      0.815376
+                  10      0.741144
+                  12      0.548141
+                </tableData>
+              </table>
+            </product>
+            <!-- Cl_spoilers: Rolling moment of the roll spoilers (right - left mirror) -->
+            <difference name="aero/coefficient/Cl_spoilers">
+              <table>
+                <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
+                <tableData>
+                         0           0
+                  0.523599      0.0209
+                   1.13446       0.041
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
+                <tableData>
+                         0           0
+                  0.523599      0.0209
+                   1.13446       0.041
+                </tableData>
+              </table>
+            </difference>
+            <!-- Cl_rudder: Rolling moment of the rudder -->
+            <product name="aero/coefficient/Cl_rudder">
+              <property>damage/rudder-effectiveness</property>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0     0.0005383
+                   2     0.0005315
+                   4     0.0005129
+                   6       0.00049
+                   8     0.0004766
+                  10     0.0005143
+                  12     0.0005698
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
+                <tableData>
+                 -0.523599    -21.2517
+                 -0.174533    -9.94346
+                         0           0
+                  0.174533     9.94346
+                  0.523599     21.2517
+                </tableData>
+              </table>
+            </product>
+            <!-- Cl_elevator: Rolling moment of the elevator halves' lift at their arm (left lift rolls right) -->
+            <product name="aero/coefficient/Cl_elevator">
+              <difference>
+                <property>aero/coefficient/CL_elevator_left</property>
+                <property>aero/coefficient/CL_elevator_right</property>
+              </difference>
+              <property>aero/elevator-half-arm-ft</property>
+              <quotient>
+                <value>1</value>
+                <property>metrics/bw-ft</property>
+              </quotient>
+            </product>
+            <!-- Cl_stabilizer: Rolling moment of the stabilizer halves' lift at their arm (left lift rolls right) -->
+            <product name="aero/coefficient/Cl_stabilizer">
+              <difference>
+                <property>aero/coefficient/CL_stabilizer_left</property>
+                <property>aero/coefficient/CL_stabilizer_right</property>
+              </difference>
+              <property>aero/stabilizer-half-arm-ft</property>
+              <quotient>
+                <value>1</value>
+                <property>metrics/bw-ft</property>
+              </quotient>
+            </product>
           </sum>
         </product>
       </function>
@@ -3005,10 +2764,80 @@
         <product>
           <property>aero/qbarScbar-lbsft</property>
           <sum>
-            <property>aero/coefficient/Cm_elevator_left</property>
-            <property>aero/coefficient/Cm_elevator_right</property>
-            <property>aero/coefficient/Cm_stabilizer_left</property>
-            <property>aero/coefficient/Cm_stabilizer_right</property>
+            <!-- Cm_elevator_left: Pitching moment of the left elevator half -->
+            <product name="aero/coefficient/Cm_elevator_left">
+              <value>0.5</value>
+              <property>fcs/left-elevator-pos-rad</property>
+              <value>57.2957795</value>
+              <property>damage/left-elevator-effectiveness</property>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0      -0.03289
+                   2      -0.03264
+                   4       -0.0322
+                   6      -0.03199
+                   8      -0.03156
+                  10      -0.03051
+                  12      -0.02954
+                </tableData>
+              </table>
+            </product>
+            <!-- Cm_elevator_right: Pitching moment of the right elevator half -->
+            <product name="aero/coefficient/Cm_elevator_right">
+              <value>0.5</value>
+              <property>fcs/right-elevator-pos-rad</property>
+              <value>57.2957795</value>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0      -0.03289
+                   2      -0.03264
+                   4       -0.0322
+                   6      -0.03199
+                   8      -0.03156
+                  10      -0.03051
+                  12      -0.02954
+                </tableData>
+              </table>
+            </product>
+            <!-- Cm_stabilizer_left: Pitching moment of the left stabilizer half -->
+            <product name="aero/coefficient/Cm_stabilizer_left">
+              <value>0.5</value>
+              <property>fcs/left-stabilizer-pos-rad</property>
+              <value>57.2957795</value>
+              <property>damage/left-stabilizer-effectiveness</property>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0      -0.05711
+                   2       -0.0585
+                   4       -0.0586
+                   6      -0.05839
+                   8        -0.058
+                  10      -0.05666
+                  12       -0.0549
+                </tableData>
+              </table>
+            </product>
+            <!-- Cm_stabilizer_right: Pitching moment of the right stabilizer half -->
+            <product name="aero/coefficient/Cm_stabilizer_right">
+              <value>0.5</value>
+              <property>fcs/right-stabilizer-pos-rad</property>
+              <value>57.2957795</value>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0      -0.05711
+                   2       -0.0585
+                   4       -0.0586
+                   6      -0.05839
+                   8        -0.058
+                  10      -0.05666
+                  12       -0.0549
+                </tableData>
+              </table>
+            </product>
           </sum>
         </product>
       </function>
@@ -3054,11 +2883,100 @@
         <product>
           <property>aero/qbarSb-lbsft</property>
           <sum>
-            <property>aero/coefficient/Cn_right_aileron</property>
-            <property>aero/coefficient/Cn_left_aileron</property>
-            <property>aero/coefficient/Cn_aileron_alpha</property>
-            <property>aero/coefficient/Cn_spoilers</property>
-            <property>aero/coefficient/Cn_rudder</property>
+            <!-- Cn_right_aileron: Yawing moment of the right aileron -->
+            <table name="aero/coefficient/Cn_right_aileron">
+              <independentVar lookup="row">fcs/right-aileron-pos-rad</independentVar>
+              <tableData>
+               -0.349066      0.0016
+               -0.174533      0.0009
+                       0           0
+                0.174533      0.0005
+                0.349066      0.0008
+              </tableData>
+            </table>
+            <!-- Cn_left_aileron: Yawing moment of the left aileron (mirror image) -->
+            <product name="aero/coefficient/Cn_left_aileron">
+              <value>-1</value>
+              <property>damage/left-aileron-effectiveness</property>
+              <table>
+                <independentVar lookup="row">fcs/left-aileron-pos-rad</independentVar>
+                <tableData>
+                 -0.349066      0.0016
+                 -0.174533      0.0009
+                         0           0
+                  0.174533      0.0005
+                  0.349066      0.0008
+                </tableData>
+              </table>
+            </product>
+            <!-- Cn_aileron_alpha: Alpha dependence of the aileron yaw derivative about its alpha 4 deg value (right - left mirror) -->
+            <product name="aero/coefficient/Cn_aileron_alpha">
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0    1.9003e-05
+                   2       5.4e-06
+                   4             0
+                   6    -1.805e-05
+                   8    -1.781e-05
+                  10    1.2143e-05
+                  12     2.883e-05
+                </tableData>
+              </table>
+              <difference>
+                <property>fcs/right-aileron-pos-rad</property>
+                <product>
+                  <property>fcs/left-aileron-pos-rad</property>
+                  <property>damage/left-aileron-effectiveness</property>
+                </product>
+              </difference>
+              <value>57.2957795</value>
+            </product>
+            <!-- Cn_spoilers: Yawing moment of the roll spoilers (right - left mirror) -->
+            <difference name="aero/coefficient/Cn_spoilers">
+              <table>
+                <independentVar lookup="row">fcs/right-spoiler-pos-rad</independentVar>
+                <tableData>
+                         0           0
+                  0.523599      0.0067
+                   1.13446      0.0169
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">fcs/left-spoiler-pos-rad</independentVar>
+                <tableData>
+                         0           0
+                  0.523599      0.0067
+                   1.13446      0.0169
+                </tableData>
+              </table>
+            </difference>
+            <!-- Cn_rudder: Yawing moment of the rudder -->
+            <product name="aero/coefficient/Cn_rudder">
+              <property>damage/rudder-effectiveness</property>
+              <table>
+                <independentVar lookup="row">aero/alpha-deg</independentVar>
+                <tableData>
+                   0     -0.003004
+                   2     -0.002983
+                   4     -0.002956
+                   6     -0.002939
+                   8     -0.002925
+                  10     -0.002896
+                  12     -0.002829
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">fcs/rudder-pos-rad</independentVar>
+                <tableData>
+                 -0.523599    -22.8687
+                 -0.174533    -10.0135
+                         0           0
+                  0.174533     10.0135
+                  0.523599     22.8687
+                </tableData>
+              </table>
+            </product>
           </sum>
         </product>
       </function>

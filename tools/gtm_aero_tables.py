@@ -3,23 +3,30 @@
 The aircraft's static aerodynamics and the six damage cases' aerodynamic increments come from
 NASA's GTM DesignSim aero database ("version 0.2 with damage", LAR-17625), kept on its own grid
 points in ``aircraft/gtm/data/gtm-aero-tables.json``. This tool turns that file into JSBSim
-functions and replaces the three generated blocks of ``gtm.xml`` with them:
+functions and replaces the generated blocks of ``gtm.xml`` with them (21, each between its
+markers):
 
-``basic``
-    The clean aircraft's body-axis CX, CY, CZ, Cl, Cm, Cn over alpha x beta (2-D tables on the
-    database's breakpoints): ``aero/coefficient/<C>_basic``.
-``stall``
-    Beyond the database's alpha range (-5 to 16 deg), CX, CZ and Cm follow a stall extension
-    (:data:`STALL_BELOW`, :data:`STALL_ABOVE`) on top of the clamped tables.
-``damage``
-    The static increments of the active case (``aero/coefficient/<C>_damage``: its table over
-    the case's alpha x beta grid times its state), the rate-damping factors
+``<C> basic`` (C = CX, CY, CZ, Cl, Cm, Cn)
+    The axis function of the clean aircraft's coefficient (``aero/force/X_basic`` ...
+    ``aero/moment/Cn_basic``): q-bar S (b, c-bar) times the database's 2-D table over alpha x
+    beta on its own breakpoints (``aero/coefficient/<C>_basic``), and for CX, CZ and Cm, beyond
+    the database's alpha range (-5 to 16 deg), a stall extension (:data:`STALL_BELOW`,
+    :data:`STALL_ABOVE`) on top of the clamped table (``aero/coefficient/<C>_stall``).
+``<C> damage``
+    The axis function of the active case's static increment (``aero/force/X_damage`` ...):
+    q-bar S (b, c-bar) times ``aero/coefficient/<C>_damage``, the case's table over its own
+    alpha x beta grid times its state.
+``<C>_<rate> factor``, ``<C>_<rate> increment``
+    Inside the hand-written rate terms: the rate-damping factors
     (``aero/coefficient/<C>_<rate>_factor``: 1 - state x (1 - scale(alpha))) and the
     rate-derivative increments (``aero/coefficient/<C>_<rate>_increment``: state x
-    increment(alpha)). The armed case's table is picked by its number (a JSBSim ``<switch>``
-    on ``damage/case-cmd``, which evaluates only the entry it selects), so that a damaged step
-    evaluates one table per term and no other case's, and an undamaged step (``damage/state``
-    = 0) none.
+    increment(alpha)).
+
+The armed case's table is picked by its number (a JSBSim ``<switch>`` on ``damage/case-cmd``,
+which evaluates only the entry it selects), so that a damaged step evaluates one table per term
+and no other case's, and an undamaged step (``damage/state`` = 0) none. Every coefficient is a
+named element inside the one function that uses it: it is a property (evaluated when read, from
+the same inputs), and costs no caching and no property read of its own each step.
 
 Everything else in ``gtm.xml`` is written by hand. Run from the repository root::
 
@@ -52,6 +59,28 @@ CASE_STATES = {
     5: "damage/left-elevator-loss",
     6: "damage/left-stabilizer-loss",
 }
+#: Each coefficient's axis function (its name without the _basic / _damage suffix), the
+#: dimensional factor it starts with, and the descriptions of its clean-aircraft and damage
+#: functions.
+AXES = {
+    "CX": ("aero/force/X", "aero/qbarS-lbs",
+           "Axial force of the clean aircraft (tables and stall extension)",
+           "Axial force increment of the active damage case"),
+    "CY": ("aero/force/Y", "aero/qbarS-lbs", "Side force of the clean aircraft (tables)",
+           "Side force increment of the active damage case"),
+    "CZ": ("aero/force/Z", "aero/qbarS-lbs",
+           "Normal force of the clean aircraft (tables and stall extension), Z down",
+           "Normal force increment of the active damage case"),
+    "Cl": ("aero/moment/Cl", "aero/qbarSb-lbsft", "Rolling moment of the clean aircraft (tables)",
+           "Rolling moment increment of the active damage case"),
+    "Cm": ("aero/moment/Cm", "aero/qbarScbar-lbsft",
+           "Pitching moment of the clean aircraft (tables and stall extension)",
+           "Pitching moment increment of the active damage case"),
+    "Cn": ("aero/moment/Cn", "aero/qbarSb-lbsft", "Yawing moment of the clean aircraft (tables)",
+           "Yawing moment increment of the active damage case"),
+}
+#: The coefficients with a stall extension beyond the tables' alpha range.
+STALL_COEFFICIENTS = ("CX", "CZ", "Cm")
 #: The order of the rate terms in the generated block (every key the database uses).
 RATE_KEYS = ("CX_qhat", "CZ_qhat", "Cm_qhat", "Cl_qhat", "Cl_phat", "Cn_phat",
              "CY_rhat", "Cl_rhat", "Cn_rhat")
@@ -82,11 +111,16 @@ def _num(value: float) -> str:
     return "0" if text in ("-0", "0") else text
 
 
+def _named(name: str | None) -> str:
+    return f' name="{name}"' if name else ""
+
+
 def table_2d(rows_deg: list[float], cols_deg: list[float], values: list[list[float]],
-             pad: str) -> list[str]:
-    """A JSBSim 2-D table over alpha (rows) and beta (columns), degrees."""
+             pad: str, name: str | None = None) -> list[str]:
+    """A JSBSim 2-D table over alpha (rows) and beta (columns), degrees; ``name``: its
+    property."""
     width = 16
-    out = [f"{pad}<table>",
+    out = [f"{pad}<table{_named(name)}>",
            f'{pad}  <independentVar lookup="row">aero/alpha-deg</independentVar>',
            f'{pad}  <independentVar lookup="column">aero/beta-deg</independentVar>',
            f"{pad}  <tableData>",
@@ -97,9 +131,10 @@ def table_2d(rows_deg: list[float], cols_deg: list[float], values: list[list[flo
     return out
 
 
-def table_1d(rows_deg: list[float], values: list[float], pad: str) -> list[str]:
-    """A JSBSim 1-D table over alpha, degrees."""
-    out = [f"{pad}<table>",
+def table_1d(rows_deg: list[float], values: list[float], pad: str,
+             name: str | None = None) -> list[str]:
+    """A JSBSim 1-D table over alpha, degrees; ``name``: its property."""
+    out = [f"{pad}<table{_named(name)}>",
            f'{pad}  <independentVar lookup="row">aero/alpha-deg</independentVar>',
            f"{pad}  <tableData>"]
     out += [f"{pad}    {_num(a):>8} {_num(v):>14}" for a, v in zip(rows_deg, values, strict=True)]
@@ -107,17 +142,31 @@ def table_1d(rows_deg: list[float], values: list[float], pad: str) -> list[str]:
     return out
 
 
-def basic_block(db: dict, pad: str) -> list[str]:
-    """The clean aircraft's six static coefficients as 2-D tables."""
+def basic_axis_block(db: dict, name: str, pad: str) -> list[str]:
+    """The axis function of the clean aircraft's coefficient ``name``.
+
+    q-bar S (b, c-bar) times its 2-D table, named ``aero/coefficient/<name>_basic``, plus for
+    CX, CZ and Cm the stall extension, ``aero/coefficient/<name>_stall``.
+    """
     grid = db["nominal_grid"]
-    out = []
-    for name in COEFFICIENTS:
-        out += [f'{pad}<function name="aero/coefficient/{name}_basic">',
-                (f"{pad}  <description>{name} of the clean aircraft, body axes, about 25 % MAC, "
-                 f"stabilizer 0 (database alpha x beta)</description>")]
-        out += table_2d(grid["alpha_deg"], grid["beta_deg"], db["nominal"][name], pad + "  ")
-        out += [f"{pad}</function>"]
-    return out
+    alphas = grid["alpha_deg"]
+    axis, factor, description, _ = AXES[name]
+    terms = ([(f"{pad}    <!-- {name}_basic: {name} of the clean aircraft, body axes, about "
+               "25 % MAC, stabilizer 0 (database alpha x beta) -->")]
+             + table_2d(alphas, grid["beta_deg"], db["nominal"][name], pad + "    ",
+                        f"aero/coefficient/{name}_basic"))
+    if name in STALL_COEFFICIENTS:
+        rows, ext = stall_rows(db)
+        terms += ([(f"{pad}    <!-- {name}_stall: {name} beyond the tables' alpha range "
+                    f"({_num(alphas[0])} to {_num(alphas[-1])} deg, zero inside): the stall "
+                    "extension -->")]
+                  + table_1d(rows, ext[name], pad + "    ", f"aero/coefficient/{name}_stall"))
+        terms = [f"{pad}    <sum>"] + ["  " + line for line in terms] + [f"{pad}    </sum>"]
+    return ([f'{pad}<function name="{axis}_basic">',
+             f"{pad}  <description>{description}</description>",
+             f"{pad}  <product>",
+             f"{pad}    <property>{factor}</property>"]
+            + terms + [f"{pad}  </product>", f"{pad}</function>"])
 
 
 def stall_rows(db: dict) -> tuple[list[float], dict[str, list[float]]]:
@@ -146,24 +195,10 @@ def stall_rows(db: dict) -> tuple[list[float], dict[str, list[float]]]:
     return rows, ext
 
 
-def stall_block(db: dict, pad: str) -> list[str]:
-    """The extension of CX, CZ, Cm beyond the database's alpha range (zero inside it)."""
-    rows, ext = stall_rows(db)
-    grid = db["nominal_grid"]["alpha_deg"]
-    out = []
-    for name in ("CX", "CZ", "Cm"):
-        out += [f'{pad}<function name="aero/coefficient/{name}_stall">',
-                (f"{pad}  <description>{name} beyond the tables' alpha range "
-                 f"({_num(grid[0])} to {_num(grid[-1])} deg, zero inside): the stall "
-                 f"extension</description>")]
-        out += table_1d(rows, ext[name], pad + "  ")
-        out += [f"{pad}</function>"]
-    return out
-
-
-def _when_damaged(body: list[str], pad: str, otherwise: str) -> list[str]:
-    """``body`` while any case is active (damage/state > 0), else ``otherwise``."""
-    return ([f"{pad}<ifthen>",
+def _when_damaged(body: list[str], pad: str, otherwise: str, name: str) -> list[str]:
+    """``body`` while any case is active (damage/state > 0), else ``otherwise``; ``name``: its
+    property."""
+    return ([f"{pad}<ifthen{_named(name)}>",
              f"{pad}  <gt><property>damage/state</property><value>0</value></gt>"]
             + body
             + [f"{pad}  <value>{otherwise}</value>", f"{pad}</ifthen>"])
@@ -193,59 +228,81 @@ def _state_times(table: list[str], pad: str) -> list[str]:
             + [f"{pad}</product>"])
 
 
-def damage_block(db: dict, pad: str) -> list[str]:
-    """Every case's static increments, the rate factors and the rate-derivative increments.
+def _labels(db: dict) -> dict[int, str]:
+    return {c["case"]: c["name"] for c in db["damage_cases"]}
 
-    Each is ``damage/state`` times the armed case's table, chosen by the case number, while a
-    case is active (``damage/state`` > 0), and its undamaged value otherwise: exactly the sum
-    over the cases of each case's state times its table, since one case at most is active and
-    its state is then ``damage/state``.
+
+def damage_axis_block(db: dict, name: str, pad: str) -> list[str]:
+    """The axis function of the damage increment of ``name``: q-bar S (b, c-bar) times
+    ``aero/coefficient/<name>_damage``, the armed case's state times its table over the case's
+    alpha x beta grid, chosen by the case number while a case is active, else 0.
+
+    That is exactly the sum over the cases of each case's state times its table, since one case
+    at most is active and its state is then ``damage/state``.
     """
     grid = db["damage_grid"]
+    axis, factor, _, description = AXES[name]
+    tables = {c["case"]: table_2d(grid["alpha_deg"], grid["beta_deg"],
+                                  c["static_increment"][name], pad + "          ")
+              for c in db["damage_cases"]}
+    body = ([f"{pad}      <product>", f"{pad}        <property>damage/state</property>"]
+            + _by_case(tables, _labels(db), pad + "        ")
+            + [f"{pad}      </product>"])
+    return ([f'{pad}<function name="{axis}_damage">',
+             f"{pad}  <description>{description}</description>",
+             f"{pad}  <product>",
+             f"{pad}    <property>{factor}</property>",
+             (f"{pad}    <!-- {name}_damage: {name} increment of the active damage case: its "
+              "state times its table over the case's alpha x beta grid -->")]
+            + _when_damaged(body, pad + "    ", "0", f"aero/coefficient/{name}_damage")
+            + [f"{pad}  </product>", f"{pad}</function>"])
+
+
+def rate_terms(db: dict) -> list[tuple[str, str]]:
+    """The rate terms the cases change: (key, "factor" or "increment"), in the database's keys."""
+    out = []
+    for key in RATE_KEYS:
+        for kind, field in (("factor", "rate_damping_scale"),
+                            ("increment", "rate_derivative_increment")):
+            if any(key in c.get(field, {}) for c in db["damage_cases"]):
+                out.append((key, kind))
+    return out
+
+
+def rate_block(db: dict, key: str, kind: str, pad: str) -> list[str]:
+    """``aero/coefficient/<key>_factor``, the factor on a nominal rate term (1 - the active
+    case's state x (1 - scale(alpha)), else 1), or ``<key>_increment``, the increment of its
+    derivative (the active case's state x increment(alpha), else 0)."""
     rate_alpha = db["rate_grid"]["alpha_deg"]
-    cases = sorted(db["damage_cases"], key=lambda c: c["case"])
-    labels = {c["case"]: c["name"] for c in cases}
+    field = "rate_damping_scale" if kind == "factor" else "rate_derivative_increment"
+    cases = sorted((c for c in db["damage_cases"] if key in c.get(field, {})),
+                   key=lambda c: c["case"])
+    numbers = ", ".join(str(c["case"]) for c in cases)
+    inner = pad + ("    " if kind == "factor" else "  ")
+    entries = {c["case"]: _state_times(
+        table_1d(rate_alpha, [1.0 - v for v in c[field][key]] if kind == "factor"
+                 else c[field][key], inner + "    "), inner + "  ")
+               for c in cases}
+    if kind == "factor":
+        comment = (f"{pad}<!-- {key}_factor: factor on the nominal {key} contribution: 1 - the "
+                   f"active case's state x (1 - scale(alpha)), cases {numbers} -->")
+        body = ([f"{pad}  <difference>", f"{pad}    <value>1</value>"]
+                + _by_case(entries, _labels(db), pad + "    ") + [f"{pad}  </difference>"])
+        return [comment] + _when_damaged(body, pad, "1", f"aero/coefficient/{key}_factor")
+    comment = (f"{pad}<!-- {key}_increment: increment of the {key} derivative: the active "
+               f"case's state x increment(alpha), cases {numbers} -->")
+    return [comment] + _when_damaged(_by_case(entries, _labels(db), pad + "  "), pad, "0",
+                                     f"aero/coefficient/{key}_increment")
+
+
+def blocks(db: dict) -> list[tuple[str, object]]:
+    """Every generated block: its name and the function that writes it at a given indent."""
     out = []
     for name in COEFFICIENTS:
-        out += [f'{pad}<function name="aero/coefficient/{name}_damage">',
-                (f"{pad}  <description>{name} increment of the active damage case: its state "
-                 f"times its table over the case's alpha x beta grid</description>")]
-        tables = {c["case"]: table_2d(grid["alpha_deg"], grid["beta_deg"],
-                                      c["static_increment"][name], pad + "        ")
-                  for c in cases}
-        body = ([f"{pad}    <product>", f"{pad}      <property>damage/state</property>"]
-                + _by_case(tables, labels, pad + "      ")
-                + [f"{pad}    </product>"])
-        out += _when_damaged(body, pad + "  ", "0")
-        out += [f"{pad}</function>"]
-    for key in RATE_KEYS:
-        scaled = [c for c in cases if key in c.get("rate_damping_scale", {})]
-        added = [c for c in cases if key in c.get("rate_derivative_increment", {})]
-        if scaled:
-            out += [f'{pad}<function name="aero/coefficient/{key}_factor">',
-                    (f"{pad}  <description>Factor on the nominal {key} contribution: 1 - the "
-                     f"active case's state x (1 - scale(alpha)), cases "
-                     f"{', '.join(str(c['case']) for c in scaled)}</description>")]
-            entries = {c["case"]: _state_times(
-                table_1d(rate_alpha, [1.0 - v for v in c["rate_damping_scale"][key]],
-                         pad + "          "), pad + "        ")
-                       for c in scaled}
-            body = ([f"{pad}    <difference>", f"{pad}      <value>1</value>"]
-                    + _by_case(entries, labels, pad + "      ")
-                    + [f"{pad}    </difference>"])
-            out += _when_damaged(body, pad + "  ", "1")
-            out += [f"{pad}</function>"]
-        if added:
-            out += [f'{pad}<function name="aero/coefficient/{key}_increment">',
-                    (f"{pad}  <description>Increment of the {key} derivative: the active case's "
-                     f"state x increment(alpha), cases "
-                     f"{', '.join(str(c['case']) for c in added)}</description>")]
-            entries = {c["case"]: _state_times(
-                table_1d(rate_alpha, c["rate_derivative_increment"][key], pad + "        "),
-                pad + "      ")
-                       for c in added}
-            out += _when_damaged(_by_case(entries, labels, pad + "    "), pad + "  ", "0")
-            out += [f"{pad}</function>"]
+        out.append((f"{name} basic", lambda pad, n=name: basic_axis_block(db, n, pad)))
+        out.append((f"{name} damage", lambda pad, n=name: damage_axis_block(db, n, pad)))
+    for key, kind in rate_terms(db):
+        out.append((f"{key} {kind}", lambda pad, k=key, t=kind: rate_block(db, k, t, pad)))
     return out
 
 
@@ -264,12 +321,9 @@ def replace_block(text: str, name: str, lines: list[str]) -> str:
 
 def render(text: str, db: dict) -> str:
     """``gtm.xml``'s text with its generated blocks rewritten from ``db``."""
-    pad = _block_indent(text, "basic")
-    text = replace_block(text, "basic", basic_block(db, pad))
-    pad = _block_indent(text, "stall")
-    text = replace_block(text, "stall", stall_block(db, pad))
-    pad = _block_indent(text, "damage")
-    return replace_block(text, "damage", damage_block(db, pad))
+    for name, write in blocks(db):
+        text = replace_block(text, name, write(_block_indent(text, name)))
+    return text
 
 
 def _block_indent(text: str, name: str) -> str:

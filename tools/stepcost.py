@@ -133,7 +133,7 @@ def callgrind(spec_path: Path, steps: int) -> Path:
     cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
            sys.executable, str(Path(__file__).resolve()), "--replay", str(spec_path),
            f"{steps:06d}"]
-    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
+    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, check=False)
     if proc.returncode != 0:
         raise SystemExit(f"callgrind failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
     return out
@@ -229,10 +229,10 @@ def measure(label: str, scenario: str, overrides: list[str], top: int,
 
 
 def report(r: dict[str, object]) -> str:
-    lines = [f"{r['flight']} ({r['scenario']}{' ' + ' '.join(r['overrides']) if r['overrides'] else ''}"
-             f"; steps {r['window_s'][0]:g}-{r['window_s'][1]:g} s, {r['counted_steps']} steps): "
-             f"{r['instructions_per_step']:,.0f} instructions per step "
-             f"(and {r['strncmp_per_step']:,.0f} in libc's strncmp, left out)"]
+    flown = " ".join([r["scenario"], *r["overrides"]])
+    lines = [(f"{r['flight']} ({flown}; steps {r['window_s'][0]:g}-{r['window_s'][1]:g} s, "
+              f"{r['counted_steps']} steps): {r['instructions_per_step']:,.0f} instructions per "
+              f"step (and {r['strncmp_per_step']:,.0f} in libc's strncmp, left out)")]
     lines.append("  JSBSim models, inclusive, per step:")
     for m, v in r["models_per_step"].items():
         lines.append(f"    {v:10,.0f}  {m}")

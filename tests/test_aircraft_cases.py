@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import shutil
 import sys
 
 import numpy as np
@@ -255,14 +256,55 @@ def test_without_its_left_half_the_stabilizer_pitches_half_and_rolls():
     assert roll_l < -1e-3
 
 
-def test_the_generated_mass_model_is_the_tools_solution():
+def _tool(name: str):
+    """The generator ``tools/<name>.py`` as a module."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location(
-        "gtm_mass_cases", aircraft_dir().parent / "tools" / "gtm_mass_cases.py")
+        name, aircraft_dir().parent / "tools" / f"{name}.py")
     tool = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = tool  # its dataclass looks its module up
+    sys.modules[spec.name] = tool  # a dataclass looks its module up
     spec.loader.exec_module(tool)
+    return tool
+
+
+def test_the_generated_mass_model_is_the_tools_solution():
+    tool = _tool("gtm_mass_cases")
     gtm, dmg = tool.render(tool.solve(DB))
     assert gtm == tool.GTM_XML.read_text(), "run python tools/gtm_mass_cases.py"
     assert dmg == tool.DAMAGE_XML.read_text(), "run python tools/gtm_mass_cases.py"
+
+
+def test_the_case_channel_and_the_scripts_are_the_registrys():
+    tool = _tool("gtm_damage_cases")
+    rendered = tool.render()
+    assert sorted(p.name for p, text in rendered.items() if text is not None) == sorted(
+        ["damage.xml"] + [f"damage_case_{n}.xml" for n in damage.case_names()])
+    assert tool.stale(rendered) == [], "run python tools/gtm_damage_cases.py"
+
+
+def test_the_case_tool_finds_a_stale_file_and_rewrites_it(tmp_path, monkeypatch, capsys):
+    tool = _tool("gtm_damage_cases")
+    gtm = tmp_path / "aircraft" / "gtm"
+    shutil.copytree(tool.AIRCRAFT / "Systems", gtm / "Systems")
+    shutil.copytree(tool.SCRIPTS, gtm / "scripts")
+    monkeypatch.setattr(tool, "ROOT", tmp_path)
+    monkeypatch.setattr(tool, "DAMAGE_XML", gtm / "Systems" / "damage.xml")
+    monkeypatch.setattr(tool, "SCRIPTS", gtm / "scripts")
+    assert tool.main(["--check"]) == 0
+    good = {p: p.read_text() for p in [tool.DAMAGE_XML, *tool.SCRIPTS.iterdir()]}
+    wingtip = tool.SCRIPTS / "damage_case_left_wingtip.xml"
+    wingtip.write_text(wingtip.read_text().replace('"damage/case-cmd" value="4"',
+                                                   '"damage/case-cmd" value="5"'))
+    tool.DAMAGE_XML.write_text(tool.DAMAGE_XML.read_text().replace("case-cmd EQ 6",
+                                                                   "case-cmd EQ 7"))
+    gone = tool.SCRIPTS / "damage_case_no_such_case.xml"
+    gone.write_text(wingtip.read_text())
+    capsys.readouterr()
+    assert tool.main(["--check"]) == 1
+    out = capsys.readouterr().out
+    assert all(p.name in out for p in (wingtip, tool.DAMAGE_XML, gone)), out
+    assert tool.main([]) == 0
+    assert not gone.exists()
+    assert {p: p.read_text() for p in [tool.DAMAGE_XML, *tool.SCRIPTS.iterdir()]} == good
+    assert tool.main(["--check"]) == 0

@@ -1,13 +1,14 @@
 <?xml version="1.0"?>
 <!--
-  Damage case 5 in plain JSBSim: the GTM-like twin-jet trimmed at 15,000 ft, Mach 0.6, loses the
-  left elevator at t = 2 s with every control held at its trim value. Run it with the jsbsim
-  command of the jsbsim Python package, its root option set to the folder holding aircraft/gtm
-  (the command line and what the flight shows are in aircraft/gtm/README.md). It writes
+  Damage case 5 (left_elevator) in plain JSBSim: left elevator lost. The GTM-like twin-jet, trimmed
+  at 15,000 ft, Mach 0.6, is damaged at t = 2 s with every control held at its trim value. Run it
+  with the jsbsim command of the jsbsim Python package, its root option set to the folder holding
+  aircraft/gtm (the command line and what the flight shows are in aircraft/gtm/README.md). It writes
   damage_case_left_elevator.csv (the state, the damage and the mass properties at 60 Hz) in the
-  output folder.
+  output folder. Written by tools/gtm_damage_cases.py from gtm_adaptive.plant.damage.CASES (do not
+  edit).
 -->
-<runscript name="GTM-like twin-jet, damage case 5 (left elevator off), controls held">
+<runscript name="GTM-like twin-jet, damage case 5 (left elevator lost), controls held">
   <use aircraft="gtm" initialize="damage_case_init"/>
 
   <run start="0.0" end="20.0" dt="0.0083333333">

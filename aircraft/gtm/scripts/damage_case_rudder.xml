@@ -1,12 +1,13 @@
 <?xml version="1.0"?>
 <!--
-  Damage case 1 in plain JSBSim: the GTM-like twin-jet trimmed at 15,000 ft, Mach 0.6, loses the
-  rudder at t = 2 s with every control held at its trim value. Run it with the jsbsim command of
-  the jsbsim Python package, its root option set to the folder holding aircraft/gtm (the command
-  line and what the flight shows are in aircraft/gtm/README.md). It writes damage_case_rudder.csv
-  (the state, the damage and the mass properties at 60 Hz) in the output folder.
+  Damage case 1 (rudder) in plain JSBSim: rudder lost. The GTM-like twin-jet, trimmed at 15,000 ft,
+  Mach 0.6, is damaged at t = 2 s with every control held at its trim value. Run it with the jsbsim
+  command of the jsbsim Python package, its root option set to the folder holding aircraft/gtm (the
+  command line and what the flight shows are in aircraft/gtm/README.md). It writes
+  damage_case_rudder.csv (the state, the damage and the mass properties at 60 Hz) in the output
+  folder. Written by tools/gtm_damage_cases.py from gtm_adaptive.plant.damage.CASES (do not edit).
 -->
-<runscript name="GTM-like twin-jet, damage case 1 (rudder off), controls held">
+<runscript name="GTM-like twin-jet, damage case 1 (rudder lost), controls held">
   <use aircraft="gtm" initialize="damage_case_init"/>
 
   <run start="0.0" end="20.0" dt="0.0083333333">

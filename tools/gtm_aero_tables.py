@@ -1,6 +1,6 @@
 """Write the GTM database's alpha-beta tables into the aircraft (``aircraft/gtm/gtm.xml``).
 
-The aircraft's static aerodynamics and the six damage cases' aerodynamic increments come from
+The aircraft's static aerodynamics and the damage cases' aerodynamic increments come from
 NASA's GTM DesignSim aero database ("version 0.2 with damage", LAR-17625), kept on its own grid
 points in ``aircraft/gtm/data/gtm-aero-tables.json``. This tool turns that file into JSBSim
 functions and replaces the generated blocks of ``gtm.xml`` with them (21, each between its
@@ -22,9 +22,11 @@ markers):
     rate-derivative increments (``aero/coefficient/<C>_<rate>_increment``: state x
     increment(alpha)).
 
-The armed case's table is picked by its number (a JSBSim ``<switch>`` on ``damage/case-cmd``,
-which evaluates only the entry it selects), so that a damaged step evaluates one table per term
-and no other case's, and an undamaged step (``damage/state`` = 0) none. Every coefficient is a
+The cases are those of the registry (``gtm_adaptive.plant.damage.CASES``), each with the entry
+of the data file's ``damage_cases`` that has its number. The armed case's table is picked by its
+number (a JSBSim ``<switch>`` on ``damage/case-cmd``, which evaluates only the entry it
+selects), so that a damaged step evaluates one table per term and no other case's, and an
+undamaged step (``damage/state`` = 0) none. Every coefficient is a
 named element inside the one function that uses it: it is a property (evaluated when read, from
 the same inputs), and costs no caching and no property read of its own each step.
 
@@ -44,21 +46,14 @@ import re
 import sys
 from pathlib import Path
 
+from gtm_adaptive.plant.damage import CASES, case_names
+
 ROOT = Path(__file__).resolve().parents[1]
 AIRCRAFT = ROOT / "aircraft" / "gtm"
 DATA = AIRCRAFT / "data" / "gtm-aero-tables.json"
 GTM_XML = AIRCRAFT / "gtm.xml"
 
 COEFFICIENTS = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
-#: The damage state property of each case (release numbering), as the damage system sets it.
-CASE_STATES = {
-    1: "damage/rudder-loss",
-    2: "damage/vertical-tail-loss",
-    3: "damage/left-outboard-flap-loss",
-    4: "damage/left-wingtip-loss",
-    5: "damage/left-elevator-loss",
-    6: "damage/left-stabilizer-loss",
-}
 #: Each coefficient's axis function (its name without the _basic / _damage suffix), the
 #: dimensional factor it starts with, and the descriptions of its clean-aircraft and damage
 #: functions.
@@ -228,8 +223,28 @@ def _state_times(table: list[str], pad: str) -> list[str]:
             + [f"{pad}</product>"])
 
 
+def damage_cases(db: dict) -> list[dict]:
+    """The data of the registered cases (:data:`gtm_adaptive.plant.damage.CASES`), in the
+    release's order; the data file may hold more cases, which the aircraft does not carry.
+
+    Raises
+    ------
+    SystemExit
+        Naming a registered case that the data file has no entry for.
+    """
+    data = {c["case"]: c for c in db["damage_cases"]}
+    out = []
+    for name in case_names():
+        number = CASES[name].number
+        if number not in data:
+            raise SystemExit(f"{DATA}: no damage_cases entry with \"case\": {number} "
+                             f"(the registered case {name!r})")
+        out.append(data[number])
+    return out
+
+
 def _labels(db: dict) -> dict[int, str]:
-    return {c["case"]: c["name"] for c in db["damage_cases"]}
+    return {c["case"]: c["name"] for c in damage_cases(db)}
 
 
 def damage_axis_block(db: dict, name: str, pad: str) -> list[str]:
@@ -244,7 +259,7 @@ def damage_axis_block(db: dict, name: str, pad: str) -> list[str]:
     axis, factor, _, description = AXES[name]
     tables = {c["case"]: table_2d(grid["alpha_deg"], grid["beta_deg"],
                                   c["static_increment"][name], pad + "          ")
-              for c in db["damage_cases"]}
+              for c in damage_cases(db)}
     body = ([f"{pad}      <product>", f"{pad}        <property>damage/state</property>"]
             + _by_case(tables, _labels(db), pad + "        ")
             + [f"{pad}      </product>"])
@@ -264,7 +279,7 @@ def rate_terms(db: dict) -> list[tuple[str, str]]:
     for key in RATE_KEYS:
         for kind, field in (("factor", "rate_damping_scale"),
                             ("increment", "rate_derivative_increment")):
-            if any(key in c.get(field, {}) for c in db["damage_cases"]):
+            if any(key in c.get(field, {}) for c in damage_cases(db)):
                 out.append((key, kind))
     return out
 
@@ -275,7 +290,7 @@ def rate_block(db: dict, key: str, kind: str, pad: str) -> list[str]:
     derivative (the active case's state x increment(alpha), else 0)."""
     rate_alpha = db["rate_grid"]["alpha_deg"]
     field = "rate_damping_scale" if kind == "factor" else "rate_derivative_increment"
-    cases = sorted((c for c in db["damage_cases"] if key in c.get(field, {})),
+    cases = sorted((c for c in damage_cases(db) if key in c.get(field, {})),
                    key=lambda c: c["case"])
     numbers = ", ".join(str(c["case"]) for c in cases)
     inner = pad + ("    " if kind == "factor" else "  ")

@@ -1,4 +1,4 @@
-"""Mass, CG and inertia of the six damage cases: point masses solved from the release's figures.
+"""Mass, CG and inertia of the damage cases: point masses solved from the release's figures.
 
 NASA's GTM simulation gives, for each damage case, ten mass figures: the weight change, the CG
 shift (3) and the inertia change (Ixx, Iyy, Izz, Ixz, Iyz, Ixy), scaled to full size in
@@ -20,6 +20,10 @@ CG, and the release adds its increments to the CG-referenced inertia of its equa
 With a severity s below 1 the parts keep (1 - s) of their weight and the fuel moves s times the
 shift.
 
+The cases are those of the registry (``gtm_adaptive.plant.damage.CASES``): each defines one part
+of :data:`PARTS` from its figures (the entry of the data file's ``damage_cases`` with its number),
+and its state property takes the parts it loses away.
+
 Run from the repository root::
 
     python tools/gtm_mass_cases.py           # solve, write gtm.xml and Systems/damage.xml
@@ -36,6 +40,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from gtm_adaptive.plant.damage import CASES, case_names
 
 ROOT = Path(__file__).resolve().parents[1]
 AIRCRAFT = ROOT / "aircraft" / "gtm"
@@ -76,31 +82,38 @@ class Part:
     ----------
     name : str
         Point-mass name stem in gtm.xml.
-    states : tuple of str
-        The damage state properties under which it is lost.
-    case : int
-        The case whose figures define it (with ``contains`` already known).
+    lost_in : tuple of str
+        The registered cases (:data:`gtm_adaptive.plant.damage.CASES`) that lose it. The first
+        is the case whose figures define it (with ``contains`` already known).
     contains : str or None
         The part it is the rest of (the vertical tail's fin contains the rudder's case).
     """
 
     name: str
-    states: tuple[str, ...]
-    case: int
+    lost_in: tuple[str, ...]
     contains: str | None = None
 
+    @property
+    def case(self) -> int:
+        """Number of the case whose figures define the part."""
+        return CASES[self.lost_in[0]].number
 
+    @property
+    def states(self) -> tuple[str, ...]:
+        """The state properties of the cases that lose it."""
+        return tuple(CASES[name].state_property for name in self.lost_in)
+
+
+#: Every case defines one part (the first of its ``lost_in``); a case that loses more (the
+#: vertical tail, the left stabilizer) also names the parts of the cases it contains.
 PARTS = (
-    Part("rudder", ("damage/rudder-loss", "damage/vertical-tail-loss"), 1),
-    Part("fin", ("damage/vertical-tail-loss",), 2, contains="rudder"),
-    Part("left-outboard-flap", ("damage/left-outboard-flap-loss",), 3),
-    Part("left-wing-tip", ("damage/left-wingtip-loss",), 4),
-    Part("left-elevator", ("damage/left-elevator-loss", "damage/left-stabilizer-loss"), 5),
-    Part("left-stabilizer", ("damage/left-stabilizer-loss",), 6, contains="left-elevator"),
+    Part("rudder", ("rudder", "vertical_tail")),
+    Part("fin", ("vertical_tail",), contains="rudder"),
+    Part("left-outboard-flap", ("left_outboard_flap",)),
+    Part("left-wing-tip", ("left_wingtip",)),
+    Part("left-elevator", ("left_elevator", "left_stabilizer")),
+    Part("left-stabilizer", ("left_stabilizer",), contains="left-elevator"),
 )
-CASE_STATES = {1: "damage/rudder-loss", 2: "damage/vertical-tail-loss",
-               3: "damage/left-outboard-flap-loss", 4: "damage/left-wingtip-loss",
-               5: "damage/left-elevator-loss", 6: "damage/left-stabilizer-loss"}
 #: Point-mass indices in gtm.xml: the wing fuel first, then three per part in PARTS order.
 FUEL_INDEX = (0, 1)
 
@@ -179,6 +192,37 @@ def _cloud(m: float, second: np.ndarray, first_target: np.ndarray) -> dict:
     return {"m": m, "first": first, "second": second_model, "points": points}
 
 
+def registered_cases(db: dict) -> dict[int, dict]:
+    """The data of every registered case, by number, in the release's order.
+
+    Raises
+    ------
+    SystemExit
+        Naming a registered case the data file has no entry for, a part lost in a case that is
+        not registered, or a registered case that defines no part of :data:`PARTS` or several.
+    """
+    data = {c["case"]: c for c in db["damage_cases"]}
+    for part in PARTS:
+        unknown = [name for name in part.lost_in if name not in CASES]
+        if unknown:
+            raise SystemExit(f"{Path(__file__).name}: part {part.name!r} is lost in "
+                             f"{', '.join(unknown)}, which is not a registered damage case "
+                             f"(registered: {', '.join(case_names())})")
+    out = {}
+    for name in case_names():
+        number = CASES[name].number
+        if number not in data:
+            raise SystemExit(f"{DATA}: no damage_cases entry with \"case\": {number} "
+                             f"(the registered case {name!r})")
+        defines = [p.name for p in PARTS if p.lost_in[0] == name]
+        if len(defines) != 1:
+            raise SystemExit(f"{Path(__file__).name}: the case {name!r} must define exactly one "
+                             f"part of PARTS (the first of its lost_in), not {len(defines)}"
+                             + (f" ({', '.join(defines)})" if defines else ""))
+        out[number] = data[number]
+    return out
+
+
 def solve(db: dict) -> dict:
     """Point masses of every part and the fuel shift of every case.
 
@@ -188,7 +232,7 @@ def solve(db: dict) -> dict:
         ``parts``: name -> {weight_lbs, points_in (3 structural positions)};
         ``fuel_shift_in``: case -> structural shift of both wing-fuel masses (in).
     """
-    cases = {c["case"]: c for c in db["damage_cases"]}
+    cases = registered_cases(db)
     wf = sum(w for w, _ in WING_FUEL) / LB_PER_SLUG
     clouds: dict[str, dict] = {}
     shifts: dict[int, np.ndarray] = {}
@@ -258,7 +302,8 @@ def mass_properties(masses: list[tuple[float, np.ndarray]], base_: dict) -> dict
 
 def configuration(solution: dict, case: int | None, severity: float = 1.0) -> list:
     """Point masses (weight, position) with ``case`` applied at ``severity`` (None: nominal)."""
-    state = CASE_STATES.get(case)
+    state = None if case is None else next(
+        c.state_property for c in CASES.values() if c.number == case)
     out = []
     for name, w, r in point_masses(solution):
         if name.endswith("wing-fuel") and case is not None:
@@ -428,8 +473,7 @@ def report(db: dict, solution: dict) -> list[str]:
                      + " ".join(f"{s:5.2f}" for s in pts.std(axis=0) * np.sqrt(1.5)) + " ft")
     b = base(solution)
     nominal = mass_properties(configuration(solution, None), b)
-    for case in sorted(c["case"] for c in db["damage_cases"]):
-        c = next(x for x in db["damage_cases"] if x["case"] == case)
+    for case, c in registered_cases(db).items():
         fig = case_figures(c)
         got = increments(nominal, mass_properties(configuration(solution, case), b))
         s = solution["fuel_shift_in"][case]
@@ -454,7 +498,7 @@ def check_in_jsbsim(db: dict) -> tuple[bool, list[str]]:
                          i["izz"], -i["ixz"], i["iyz"], i["ixy"]])
 
     ok, lines = True, []
-    for c in sorted(db["damage_cases"], key=lambda x: x["case"]):
+    for c in registered_cases(db).values():
         fdm = load_fdm()
         fdm["damage/case-cmd"] = float(c["case"])
         fdm["damage/trigger-time-s"] = 1.0e9

@@ -24,6 +24,7 @@ import numpy as np
 
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.paths import jsbsim_root
+from gtm_adaptive.plant import damage
 
 AIRCRAFT = "gtm"
 
@@ -52,11 +53,12 @@ SURFACES = (
 )
 LEFT_AILERON_TEST_OFFSET = "fcs/left-aileron-test-offset-rad"
 
-# Damage (computed inside the aircraft from the simulation time).
-DAMAGE_TRIGGER = "damage/trigger-time-s"
-DAMAGE_SEVERITY = "damage/severity-cmd"
-DAMAGE_STATE = "damage/left-wingtip-loss"
-NEVER = 1.0e9
+# Damage (computed inside the aircraft from the simulation time): the arming properties of
+# gtm_adaptive.plant.damage, and the state of the case the aircraft arms by default.
+DAMAGE_TRIGGER = damage.TRIGGER_TIME
+DAMAGE_SEVERITY = damage.SEVERITY_CMD
+DAMAGE_STATE = damage.CASES[damage.DEFAULT_CASE].state_property
+NEVER = damage.NEVER_S
 
 # Aerodynamic reference point (25 % MAC) in the structural frame, inches: gtm.xml's AERORP.
 AERORP_IN = np.array([1100.0, 0.0, 0.0])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from gtm_adaptive.flightdata import AIRCRAFT
+from gtm_adaptive.plant.damage import CASES, DEFAULT_CASE
 
 # Field of the aircraft channel -> JSBSim property (units in both names).
 PROPERTIES = {
@@ -33,7 +34,8 @@ PROPERTIES = {
     "stabilizer_rad": "fcs/stabilizer-pos-rad",
     "rudder_rad": "fcs/rudder-pos-rad",
     "throttle_norm": "fcs/throttle-pos-norm[0]",
-    "damage_norm": "damage/left-wingtip-loss",  # the flown case's state property (Sensors)
+    # the flown case's state property (Sensors); the default case's unless told
+    "damage_norm": CASES[DEFAULT_CASE].state_property,
 }
 assert tuple(PROPERTIES) == AIRCRAFT.fields
 
@@ -120,7 +122,7 @@ class Sensors:
         How the FCC's measurements are made of the row (noise).
     damage_property : str, optional
         The property read as ``damage_norm``: the state property of the damage case flown
-        (default: that of the wing-tip case).
+        (default: that of :data:`~gtm_adaptive.plant.damage.DEFAULT_CASE`, the wing tip).
     """
 
     def __init__(self, fdm, measurement: Measurement | None = None, *,

@@ -11,6 +11,7 @@ import json
 import math
 import shutil
 import sys
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -52,11 +53,21 @@ def armed(case: damage.DamageCase | None, *, severity: float = 1.0, trigger_s=-1
     return fdm
 
 
-def test_the_registry_names_the_six_cases_in_the_release_order():
-    assert damage.case_names() == ("rudder", "vertical_tail", "left_outboard_flap",
-                                   "left_wingtip", "left_elevator", "left_stabilizer")
-    assert [damage.get_case(n).number for n in damage.case_names()] == [1, 2, 3, 4, 5, 6]
+#: The release's six cases, as the registry names and numbers them.
+RELEASE = {"rudder": 1, "vertical_tail": 2, "left_outboard_flap": 3, "left_wingtip": 4,
+           "left_elevator": 5, "left_stabilizer": 6}
+
+
+def test_the_registry_carries_the_release_cases_each_with_its_data():
+    assert {n: damage.get_case(n).number for n in RELEASE} == RELEASE
     assert damage.get_case("left_wingtip").state_property == "damage/left-wingtip-loss"
+    numbers = [damage.get_case(n).number for n in damage.case_names()]
+    assert numbers == sorted(set(numbers)) and numbers[0] >= 1  # release order, one each
+    assert len({c.state_property for c in damage.CASES.values()}) == len(damage.CASES)
+    assert all(name == c.name for name, c in damage.CASES.items())
+    assert damage.DEFAULT_CASE in damage.CASES
+    data = {c["case"] for c in DB["damage_cases"]}
+    assert set(numbers) <= data, "every registered case needs its entry in the data file"
 
 
 @pytest.mark.parametrize("name", damage.case_names())
@@ -72,11 +83,12 @@ def test_each_case_reports_itself_and_only_itself(name):
     assert all(fdm[s] == 0.0 for s in states if s != case.state_property)
 
 
-def test_without_a_case_command_the_trigger_arms_the_wing_tip():
+def test_without_a_case_command_the_trigger_arms_the_default_case():
     fdm = load_fdm()
     fdm[damage.TRIGGER_TIME] = -1.0
     set_condition(fdm, CONDITION)
-    assert fdm["damage/left-wingtip-loss"] == 1.0
+    assert fdm[damage.CASE_CMD] == damage.get_case(damage.DEFAULT_CASE).number
+    assert fdm[damage.get_case(damage.DEFAULT_CASE).state_property] == 1.0
     none = armed(None)
     assert none[damage.STATE] == 0.0
 
@@ -111,12 +123,32 @@ def test_half_severity_gives_about_half_the_mass_change():
     np.testing.assert_allclose(half[big], expected[big], rtol=0.03)
 
 
+def _system_outputs(channels: tuple[str, ...]) -> list[str]:
+    """Every property the damage system's ``channels`` write: their components and outputs."""
+    system = ET.parse(aircraft_dir() / "gtm" / "Systems" / "damage.xml").getroot()
+    out = []
+    for channel in system.iter("channel"):
+        if channel.get("name") in channels:
+            for component in channel:
+                out += [component.get("name")] + [o.text.strip() for o in component.iter("output")]
+    return out
+
+
 #: Everything the damage system writes: case states, lost surfaces, point masses.
-DAMAGE_OUTPUTS = ([c.state_property for c in damage.CASES.values()] + [damage.STATE]
-                  + [f"damage/{s}-effectiveness" for s in ("rudder", "left-aileron",
-                                                           "left-elevator", "left-stabilizer")]
-                  + [f"inertia/pointmass-weight-lbs[{i}]" for i in range(20)]
-                  + [f"inertia/pointmass-location-{a}-inches[{i}]" for a in "XYZ" for i in (0, 1)])
+DAMAGE_OUTPUTS = _system_outputs(("Damage cases", "Lost surfaces", "Mass"))
+
+
+def test_the_damage_outputs_are_the_cases_the_lost_surfaces_and_the_point_masses():
+    assert {c.state_property for c in damage.CASES.values()} | {damage.STATE} <= set(
+        DAMAGE_OUTPUTS)
+    assert "damage/left-aileron-effectiveness" in DAMAGE_OUTPUTS
+    fdm = armed(None)
+    count = next(i for i in range(1000) if not fdm.get_property_manager().hasNode(
+        f"inertia/pointmass-weight-lbs[{i}]"))
+    assert count >= 20
+    assert {f"inertia/pointmass-weight-lbs[{i}]" for i in range(2, count)} <= set(DAMAGE_OUTPUTS)
+    assert {f"inertia/pointmass-location-{a}-inches[{i}]" for a in "XYZ" for i in (0, 1)} <= set(
+        DAMAGE_OUTPUTS)
 
 
 def damage_outputs(fdm) -> list[float]:
@@ -161,20 +193,18 @@ SURFACES = {  # test offsets added after the actuators of the surfaces a case ca
     "left elevator": "fcs/left-elevator-test-offset-rad",
     "left stabilizer": "fcs/left-stabilizer-test-offset-rad",
 }
-LOST = [("rudder", "rudder"), ("vertical_tail", "rudder"), ("left_wingtip", "left aileron"),
-        ("left_elevator", "left elevator"), ("left_stabilizer", "left elevator"),
-        ("left_stabilizer", "left stabilizer")]
+#: (case, surface) for every surface a registered case loses that the clean aircraft deflects:
+#: it has no flaps deployed, so a lost flap has nothing to deflect.
+LOST = [(name, surface) for name in damage.case_names()
+        for surface in next(c for c in DB["damage_cases"]
+                            if c["case"] == damage.get_case(name).number)["surfaces_lost"]
+        if "flap" not in surface]
 LOADS = [f"forces/fb{a}-aero-lbs" for a in "xyz"] + [f"moments/{a}-aero-lbsft" for a in "lmn"]
 
 
-def test_every_lost_surface_of_the_release_is_covered():
-    lost = {c["case"]: set(c["surfaces_lost"]) for c in DB["damage_cases"]}
-    covered = {}
-    for name, surface in LOST:
-        covered.setdefault(damage.get_case(name).number, set()).add(surface)
-    # The clean aircraft has no flaps deployed: case 3's lost flap has nothing to deflect.
-    assert lost.pop(3) == {"left outboard flap"}
-    assert covered == lost
+def test_every_lost_surface_has_a_test_offset():
+    assert {s for _, s in LOST} <= set(SURFACES), "a lost surface needs its test offset"
+    assert ("left_wingtip", "left aileron") in LOST and ("left_stabilizer", "left elevator") in LOST
 
 
 @pytest.mark.parametrize("damaged", [False, True], ids=["before", "after"])

@@ -10,6 +10,7 @@ import pytest
 
 from gtm_adaptive.flightdata import AIRCRAFT, FCC
 from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.plant.damage import case_names
 from gtm_adaptive.reproduce.experiments import Experiments, Options
 from gtm_adaptive.reproduce.studies import STUDIES, damage_cases
 from gtm_adaptive.reproduce.studies.damage_cases import (
@@ -27,9 +28,7 @@ ROOT = scenarios_dir().parent
 def test_the_study_is_in_the_report_and_quick_flies_fewer_cases():
     assert damage_cases.STUDY in STUDIES
     assert set(damage_cases.PLAN_QUICK.cases) < set(damage_cases.PLAN_FULL.cases)
-    assert damage_cases.PLAN_FULL.cases == (UNDAMAGED, "rudder", "vertical_tail",
-                                            "left_outboard_flap", "left_wingtip",
-                                            "left_elevator", "left_stabilizer")
+    assert damage_cases.PLAN_FULL.cases == (UNDAMAGED, *case_names())  # every registered case
 
 
 @pytest.fixture(scope="module")

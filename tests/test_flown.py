@@ -9,7 +9,7 @@ import pytest
 from gtm_adaptive.cli import main
 from gtm_adaptive.flightlog import read_flight
 from gtm_adaptive.paths import scenarios_dir
-from gtm_adaptive.plant.damage import case_names
+from gtm_adaptive.plant.damage import CASES, case_names
 
 
 @pytest.mark.parametrize("case, law", [("rudder", "sigma"), ("left_stabilizer", "l1")])
@@ -35,5 +35,4 @@ def test_an_undamaged_flight_says_so(capsys):
 
 
 def test_every_case_is_registered_with_its_own_name():
-    assert case_names() == ("rudder", "vertical_tail", "left_outboard_flap", "left_wingtip",
-                            "left_elevator", "left_stabilizer")
+    assert all(CASES[name].name == name for name in case_names())

@@ -104,7 +104,8 @@ def script(case: DamageCase) -> str:
              "from gtm_adaptive.plant.damage.CASES (do not edit).")
     outputs = [*SCRIPT_OUTPUTS_BEFORE, case.state_property, *SCRIPT_OUTPUTS_AFTER]
     lines = ['<?xml version="1.0"?>', "<!--",
-             *textwrap.wrap(about, width=100, initial_indent="  ", subsequent_indent="  "),
+             *textwrap.wrap(about, width=100, initial_indent="  ", subsequent_indent="  ",
+                           break_on_hyphens=False),
              "-->",
              (f'<runscript name="GTM-like twin-jet, damage case {case.number} ({case.title}), '
               'controls held">'),

@@ -1,9 +1,9 @@
 <?xml version="1.0"?>
 <!--
-  Damage case 3 (left_outboard_flap) in plain JSBSim: left outboard flap lost. The GTM-like twin-
-  jet, trimmed at 15,000 ft, Mach 0.6, is damaged at t = 2 s with every control held at its trim
-  value. Run it with the jsbsim command of the jsbsim Python package, its root option set to the
-  folder holding aircraft/gtm (the command line and what the flight shows are in
+  Damage case 3 (left_outboard_flap) in plain JSBSim: left outboard flap lost. The GTM-like
+  twin-jet, trimmed at 15,000 ft, Mach 0.6, is damaged at t = 2 s with every control held at its
+  trim value. Run it with the jsbsim command of the jsbsim Python package, its root option set to
+  the folder holding aircraft/gtm (the command line and what the flight shows are in
   aircraft/gtm/README.md). It writes damage_case_left_outboard_flap.csv (the state, the damage and
   the mass properties at 60 Hz) in the output folder. Written by tools/gtm_damage_cases.py from
   gtm_adaptive.plant.damage.CASES (do not edit).

@@ -230,7 +230,8 @@ def damage_cases(db: dict) -> list[dict]:
     Raises
     ------
     SystemExit
-        Naming a registered case that the data file has no entry for.
+        Naming a registered case that the data file has no entry for, or a rate term of its
+        entry that is not one of :data:`RATE_KEYS`.
     """
     data = {c["case"]: c for c in db["damage_cases"]}
     out = []
@@ -239,6 +240,11 @@ def damage_cases(db: dict) -> list[dict]:
         if number not in data:
             raise SystemExit(f"{DATA}: no damage_cases entry with \"case\": {number} "
                              f"(the registered case {name!r})")
+        for field in ("rate_damping_scale", "rate_derivative_increment"):
+            unknown = sorted(set(data[number].get(field, {})) - set(RATE_KEYS))
+            if unknown:
+                raise SystemExit(f"{DATA}: case {number} {field}: {', '.join(unknown)} is not a "
+                                 f"rate term of the aircraft ({', '.join(RATE_KEYS)})")
         out.append(data[number])
     return out
 

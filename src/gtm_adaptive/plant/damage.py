@@ -3,7 +3,11 @@
 Every case lives inside the aircraft (``aircraft/gtm/``): a JSBSim system arms it from three
 properties, the same for every case, and reports it in a property of its own. This registry
 names the cases and those properties, so that the scenario, the flight, trim and linearize take
-a case by name; a new case is one aircraft system file and one entry in :data:`CASES`.
+a case by name. A new case is one entry in :data:`CASES` and its data (its aerodynamic
+increments and mass figures in ``aircraft/gtm/data/gtm-aero-tables.json``, the part it loses in
+the mass tool's table, a lost control surface in the damage system's hand-written channel "Lost
+surfaces" if it has one); the aircraft's generators write the rest from them
+(``aircraft/gtm/README.md``, "A new damage case", gives the steps).
 
 Arming properties (inputs of the aircraft):
 

@@ -57,6 +57,11 @@ from typing import NamedTuple
 
 import numpy as np
 
+try:  # the signal module's own functions, without its enum wrappers (about 3 us a call each)
+    import _signal as _sig
+except ImportError:  # pragma: no cover - not CPython
+    _sig = signal
+
 from gtm_adaptive.flightdata import STEP_CHANNELS, FlightData
 from gtm_adaptive.flightlog.chunks import LogWriter
 from gtm_adaptive.flightlog.format import FlightLogError
@@ -80,7 +85,7 @@ the ring."""
 PARENT_CHECK_S = 1.0
 """How often an idle writer checks that the flight's process is still there, s."""
 
-HELD_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+HELD_SIGNALS = (int(signal.SIGINT), int(signal.SIGTERM))
 """The signals that interrupt a flight (Ctrl-C, SIGTERM)."""
 
 _THREAD_POOLS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
@@ -161,22 +166,23 @@ def held_signals():
     Python's handlers, which run in the main thread whichever thread the signal reaches: in the
     main thread the handlers are also swapped for ones that only note the signal. Blocks nest.
     """
-    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - not POSIX
+    if not hasattr(_sig, "pthread_sigmask"):  # pragma: no cover - not POSIX
         yield
         return
     noted: list[tuple[int, object]] = []
     old_handlers = {}
     if threading.current_thread() is threading.main_thread():
+        def note(signum, frame):
+            noted.append((signum, frame))
         for sig in HELD_SIGNALS:
-            old_handlers[sig] = signal.signal(sig, lambda signum, frame: noted.append(
-                (signum, frame)))
-    old_mask = signal.pthread_sigmask(signal.SIG_BLOCK, HELD_SIGNALS)
+            old_handlers[sig] = _sig.signal(sig, note)
+    old_mask = _sig.pthread_sigmask(_sig.SIG_BLOCK, HELD_SIGNALS)
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old_mask)
+        _sig.pthread_sigmask(_sig.SIG_SETMASK, old_mask)
         for sig, handler in old_handlers.items():
-            signal.signal(sig, handler)
+            _sig.signal(sig, handler)
         for signum, frame in noted:
             handler = old_handlers[signum]
             if callable(handler):

@@ -1,0 +1,137 @@
+"""Instructions per closed-loop step of a flight, counted with callgrind (not timed).
+
+``tools/bench.py`` times the flight loop, but the machine is shared, so two builds of the
+package compare better by what they execute. This tool counts, for the default damaged
+scenario, the instructions of one step of the whole flight process:
+
+``loop``
+    the closed loop with no sink (plant, sensors, FCC, tuner, delay, the flight's own rows);
+``log``
+    the same with the MCAP log written by its writer process (the default): the flight's own
+    instructions, and the writer process's apart;
+``log-in-process``
+    the same with the log encoded and written in the flight's process.
+
+How: each configuration is flown twice under ``valgrind --tool=callgrind``, for ``--short`` and
+``--long`` seconds of flight; everything but the extra steps is the same in the two processes,
+so the difference of their counts divided by the extra steps is the cost of one step (start-up,
+trim and the first windows cancel). BLAS thread pools are held to one thread
+(``OPENBLAS_NUM_THREADS=1`` and the like), whose idle spinning would otherwise be counted.
+About 1,000 instructions a step move between two runs of the same process (libc's ``strncmp``,
+which depends on the memory layout; see ``tools/stepcost.py``).
+
+Usage (from the repository root)::
+
+    python tools/loopcost.py                        # this checkout
+    python tools/loopcost.py --src ../other/src     # another checkout's package, same scenario
+    python tools/loopcost.py --json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIO = "damaged_metrics_driven.toml"
+THREAD_POOLS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+CONFIGS = ("loop", "log", "log-in-process")
+
+#: The flight run under callgrind: argv = config, duration (s), scratch folder, scenario.
+FLY = """
+import sys
+from pathlib import Path
+from gtm_adaptive.flight import Flight
+from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.scenario import load_scenario
+config, duration, scratch, name = sys.argv[1], sys.argv[2], Path(sys.argv[3]), sys.argv[4]
+scenario = load_scenario(scenarios_dir() / name, [f"duration_s={duration}"])
+sinks = []
+if config != "loop":
+    from gtm_adaptive.flightlog import McapSink
+    sinks = [McapSink(scratch / "flight.mcap", background=(config == "log"))]
+Flight(scenario, sinks=sinks).run()
+"""
+
+
+def count(src: Path, config: str, duration_s: float) -> tuple[int, int]:
+    """Instructions of the flight process and of its writer process (0 if none)."""
+    with tempfile.TemporaryDirectory(prefix="gtm-loopcost-") as tmp:
+        out = Path(tmp) / "callgrind.%p.out"
+        env = {**os.environ, **dict.fromkeys(THREAD_POOLS, "1"),
+               "PYTHONPATH": os.pathsep.join([str(src), os.environ.get("PYTHONPATH", "")])}
+        script = Path(tmp) / "fly.py"
+        script.write_text(FLY)
+        proc = subprocess.run(
+            ["valgrind", "--tool=callgrind", "--trace-children=yes",
+             f"--callgrind-out-file={out}", sys.executable, str(script), config,
+             str(duration_s), tmp, SCENARIO],
+            env=env, capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            raise SystemExit(f"loopcost: the {config} flight failed:\n{proc.stderr[-2000:]}")
+        by_pid = {int(pid): int(n.replace(",", "")) for pid, n in
+                  re.findall(r"==(\d+)== Collected : ([\d,]+)", proc.stderr)}
+        if not by_pid:
+            raise SystemExit("loopcost: valgrind reported no count")
+        first = min(by_pid)  # the flight starts first, its writer process after it
+        flight = by_pid[first]
+        writer = sum(n for pid, n in by_pid.items() if pid != first)
+        return flight, writer
+
+
+def measure(src: Path, short_s: float, long_s: float) -> dict[str, object]:
+    """Instructions per step of each configuration (see the module docstring)."""
+    rate_hz = 120.0
+    steps = round((long_s - short_s) * rate_hz)
+    result: dict[str, object] = {"src": str(src), "scenario": SCENARIO, "steps": steps}
+    for config in CONFIGS:
+        f1, w1 = count(src, config, short_s)
+        f2, w2 = count(src, config, long_s)
+        result[config] = {"flight": (f2 - f1) / steps, "writer": (w2 - w1) / steps}
+    return result
+
+
+def report(r: dict[str, object]) -> str:
+    loop = r["loop"]["flight"]
+    lines = [f"{r['scenario']} from {r['src']}: instructions per step, over {r['steps']} steps",
+             f"  closed loop, no log           {loop:9,.0f}"]
+    log = r["log"]
+    lines.append(f"  + MCAP log (writer process)   {log['flight']:9,.0f}   "
+                 f"(logging {log['flight'] - loop:,.0f}; writer process {log['writer']:,.0f})")
+    sync = r["log-in-process"]["flight"]
+    lines.append(f"  + MCAP log in the process     {sync:9,.0f}   (logging {sync - loop:,.0f})")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--src", type=Path, default=ROOT / "src",
+                   help="the folder holding the gtm_adaptive package to count (default: this "
+                        "checkout's src)")
+    p.add_argument("--short", type=float, default=5.0, help="shorter flight, s (default 5)")
+    p.add_argument("--long", type=float, default=15.0, help="longer flight, s (default 15)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    a = p.parse_args(argv)
+    if shutil.which("valgrind") is None:
+        print("loopcost: valgrind is not installed", file=sys.stderr)
+        return 2
+    if not (a.src / "gtm_adaptive").is_dir():
+        print(f"loopcost: --src {a.src}: no gtm_adaptive package there", file=sys.stderr)
+        return 2
+    if not 0 < a.short < a.long:
+        print("loopcost: need 0 < --short < --long", file=sys.stderr)
+        return 2
+    r = measure(a.src.resolve(), a.short, a.long)
+    print(json.dumps(r, indent=2) if a.json else report(r))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -262,8 +262,10 @@ def test_resume_of_an_edited_campaign_flies_only_its_new_cases(tmp_path, client)
 
 
 def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
+    # long enough (about a minute on 2 workers) that it cannot finish before the Ctrl-C lands,
+    # however long a loaded machine keeps this test from looking at the parts
     path = write_campaign(tmp_path / "c.toml", '[[axes]]\nkey = "damage.severity"\n'
-                          'start = 0.0\nstop = 1.0\ncount = 40\n', ["duration_s=6.0"])
+                          'start = 0.0\nstop = 1.0\ncount = 200\n', ["duration_s=20.0"])
     out = tmp_path / "out"
     proc = subprocess.Popen(
         [str(VENV_BIN / "gtm-adaptive"), "campaign", str(path), "--out", str(out),
@@ -286,7 +288,7 @@ def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
     assert "Traceback" not in stderr and stderr.count("interrupted") == 1
     rows = rows_of(out)
     parts = len(list((out / "parts").glob("part-*.parquet")))
-    assert 2 <= len(rows) == parts < 40
+    assert 2 <= len(rows) == parts < 200
     assert all(r["case.status"] == "ok" for r in rows)
     assert f"{len(rows)} done" in stdout
 

@@ -39,7 +39,6 @@ user code and starts in about a tenth of a second.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import mmap
 import os
@@ -49,7 +48,6 @@ import socket
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 from multiprocessing.connection import Connection
 from pathlib import Path
@@ -57,14 +55,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-try:  # the signal module's own functions, without its enum wrappers (about 3 us a call each)
-    import _signal as _sig
-except ImportError:  # pragma: no cover - not CPython
-    _sig = signal
-
 from gtm_adaptive.flightdata import STEP_CHANNELS, FlightData
 from gtm_adaptive.flightlog.chunks import LogWriter
 from gtm_adaptive.flightlog.format import FlightLogError
+from gtm_adaptive.signals import HELD_SIGNALS, held_signals
 
 RING_ROWS = 2048
 """Rows the ring holds (17 s of flight at 120 Hz, 0.8 MB): how far the flight may run ahead of
@@ -84,9 +78,6 @@ the ring."""
 
 PARENT_CHECK_S = 1.0
 """How often an idle writer checks that the flight's process is still there, s."""
-
-HELD_SIGNALS = (int(signal.SIGINT), int(signal.SIGTERM))
-"""The signals that interrupt a flight (Ctrl-C, SIGTERM)."""
 
 _THREAD_POOLS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 _BOOT = ("import json, sys; sys.path[:] = json.loads(sys.argv[1]); "
@@ -153,42 +144,6 @@ def _describe(exc: BaseException) -> str:
     if isinstance(exc, OSError) and exc.strerror:
         return exc.strerror
     return f"{type(exc).__name__}: {exc}"
-
-
-@contextlib.contextmanager
-def held_signals():
-    """Hold SIGINT and SIGTERM for the block: a signal that arrives meanwhile takes effect (its
-    handler runs, e.g. raising ``KeyboardInterrupt``) when the block ends.
-
-    Used where a step must not be cut in two: starting the writer (which inherits the blocked
-    mask, so it cannot be stopped by them before it ignores them), handing over a batch or a
-    message, taking the file, closing. Blocking the signals in this thread is not enough for
-    Python's handlers, which run in the main thread whichever thread the signal reaches: in the
-    main thread the handlers are also swapped for ones that only note the signal. Blocks nest.
-    """
-    if not hasattr(_sig, "pthread_sigmask"):  # pragma: no cover - not POSIX
-        yield
-        return
-    noted: list[tuple[int, object]] = []
-    old_handlers = {}
-    if threading.current_thread() is threading.main_thread():
-        def note(signum, frame):
-            noted.append((signum, frame))
-        for sig in HELD_SIGNALS:
-            old_handlers[sig] = _sig.signal(sig, note)
-    old_mask = _sig.pthread_sigmask(_sig.SIG_BLOCK, HELD_SIGNALS)
-    try:
-        yield
-    finally:
-        _sig.pthread_sigmask(_sig.SIG_SETMASK, old_mask)
-        for sig, handler in old_handlers.items():
-            _sig.signal(sig, handler)
-        for signum, frame in noted:
-            handler = old_handlers[signum]
-            if callable(handler):
-                handler(signum, frame)
-            elif handler == signal.SIG_DFL:
-                signal.raise_signal(signum)
 
 
 class WriterProcess:

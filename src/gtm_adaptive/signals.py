@@ -1,0 +1,60 @@
+"""Holding Ctrl-C and SIGTERM over a block that must not be cut in two.
+
+A flight, a log and a campaign are interrupted by SIGINT (Ctrl-C) and SIGTERM, which Python
+turns into ``KeyboardInterrupt`` wherever the main thread happens to be. A few blocks must
+finish whole once begun: handing a batch of rows to the log's writer, taking or closing a file,
+recording a finished campaign case and its row. :func:`held_signals` holds the two signals over
+such a block; one that arrives meanwhile takes effect as the block ends.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+
+try:  # the signal module's own functions, without its enum wrappers (about 3 us a call each)
+    import _signal as _sig
+except ImportError:  # pragma: no cover - not CPython
+    _sig = signal
+
+__all__ = ["HELD_SIGNALS", "held_signals"]
+
+HELD_SIGNALS = (int(signal.SIGINT), int(signal.SIGTERM))
+"""The signals that interrupt a flight or a campaign (Ctrl-C, SIGTERM)."""
+
+
+@contextlib.contextmanager
+def held_signals():
+    """Hold SIGINT and SIGTERM for the block: a signal that arrives meanwhile takes effect (its
+    handler runs, e.g. raising ``KeyboardInterrupt``) when the block ends.
+
+    Used where a step must not be cut in two: starting the writer (which inherits the blocked
+    mask, so it cannot be stopped by them before it ignores them), handing over a batch or a
+    message, taking the file, closing. Blocking the signals in this thread is not enough for
+    Python's handlers, which run in the main thread whichever thread the signal reaches: in the
+    main thread the handlers are also swapped for ones that only note the signal. Blocks nest.
+    """
+    if not hasattr(_sig, "pthread_sigmask"):  # pragma: no cover - not POSIX
+        yield
+        return
+    noted: list[tuple[int, object]] = []
+    old_handlers = {}
+    if threading.current_thread() is threading.main_thread():
+        def note(signum, frame):
+            noted.append((signum, frame))
+        for sig in HELD_SIGNALS:
+            old_handlers[sig] = _sig.signal(sig, note)
+    old_mask = _sig.pthread_sigmask(_sig.SIG_BLOCK, HELD_SIGNALS)
+    try:
+        yield
+    finally:
+        _sig.pthread_sigmask(_sig.SIG_SETMASK, old_mask)
+        for sig, handler in old_handlers.items():
+            _sig.signal(sig, handler)
+        for signum, frame in noted:
+            handler = old_handlers[signum]
+            if callable(handler):
+                handler(signum, frame)
+            elif handler == signal.SIG_DFL:
+                signal.raise_signal(signum)

@@ -33,6 +33,7 @@ from pathlib import Path
 from gtm_adaptive.campaign import measures, table
 from gtm_adaptive.campaign.spec import Campaign, CampaignError, Case, toml_value, value_at
 from gtm_adaptive.errors import UserError
+from gtm_adaptive.signals import held_signals
 
 #: A task should take about this long (s): a task costs the scheduler about a millisecond.
 TARGET_TASK_S = 1.0
@@ -355,10 +356,18 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
         ac.add(fut)
 
     def record(rows: list[dict]) -> None:
+        # whole or not at all: a Ctrl-C here waits for the part to be written and counted, so
+        # that the summary counts exactly the rows the table keeps
+        with held_signals():
+            _record(rows)
+
+    def _record(rows: list[dict]) -> None:
         for r in rows:
             case = by_id[r["case.id"]]
             r["case.overrides"] = list(case.overrides)
             r.update(_scenario_values(case, columns, axis_keys))
+        writer.write(rows, first)
+        for r in rows:
             if r.get("case.status") == "ok":
                 result.ok += 1
                 if r.get("fly.status") == "departed":
@@ -370,7 +379,6 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
                 result.cpu_s += r.get("case.cpu_s") or 0.0
                 spans.setdefault(r.get("case.worker"), []).append(
                     (r["case.started"], r["case.started"] + r["case.wall_s"]))
-        writer.write(rows, first)
 
     ac = as_completed()
     result.submitted = len(todo)

@@ -31,6 +31,18 @@ def cli(*args, env=None, **kw):
                           check=False, env=env, **kw)
 
 
+def test_the_readme_first_command_flies_the_default_scenario(tmp_path):
+    """``gtm-adaptive fly`` with no argument, as the README's set-up runs it: the default
+    scenario to its end, its summary printed, its log in ``flights/`` of the working folder."""
+    proc = cli("fly", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert "damaged_metrics_driven: completed after 40.00 s" in proc.stdout
+    logs = list((tmp_path / "flights").glob("damaged_metrics_driven-*.mcap"))
+    assert len(logs) == 1 and f"log: flights/{logs[0].name}" in proc.stdout
+    flight = read_flight(logs[0])
+    assert flight.status["status"] == "completed" and flight.data.n > 4800
+
+
 def test_fly_json_summary(tmp_path, capsys):
     code = main(["fly", DAMAGED, "--set", "duration_s=12", "--json", "--quiet",
                  "--mcap", str(tmp_path / "f.mcap")])

@@ -261,6 +261,28 @@ def test_resume_of_an_edited_campaign_flies_only_its_new_cases(tmp_path, client)
     assert [r["case.index"] for r in rows] == [0, 1, 2]
 
 
+def test_a_folder_another_campaign_runs_into_is_refused(tmp_path, capsys):
+    from gtm_adaptive.campaign import table
+
+    path = write_campaign(tmp_path / "c.toml", '[[axes]]\nkey = "damage.severity"\n'
+                          'values = [0.0]\n')
+    out = tmp_path / "out"
+    out.mkdir()
+    with table.hold_folder(out):  # as a campaign running in another process holds it
+        assert main(["campaign", str(path), "--out", str(out), "--workers", "1"]) == 2
+        err = capsys.readouterr().err
+        assert "another campaign is running into this folder" in err
+        assert f"(process {os.getpid()})" in err and "Traceback" not in err
+        assert sorted(p.name for p in out.iterdir()) == [table.LOCK]  # nothing written
+    # released when the holder is done, and by the operating system if it dies
+    probe = subprocess.run([sys.executable, "-c", (
+        "import os, sys; from gtm_adaptive.campaign import table\n"
+        "with table.hold_folder(sys.argv[1]): os._exit(0)"), str(out)], check=False)
+    assert probe.returncode == 0
+    with table.hold_folder(out):
+        pass
+
+
 def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
     # long enough (about a minute on 2 workers) that it cannot finish before the Ctrl-C lands,
     # however long a loaded machine keeps this test from looking at the parts

@@ -8,6 +8,7 @@ Layout of a campaign's output folder::
     DIR/results.parquet      every case of the campaign once, in campaign order
     DIR/runs.json            each run: start, end, workers, cases run and failed
     DIR/report.md            the report and its figures
+    DIR/.campaign.lock       held by the campaign running into DIR (see :func:`hold_folder`)
 
 A part is written to a temporary name and renamed into place, so a part is either whole or
 absent: a crash, Ctrl-C or a lost scheduler loses no case whose part was written, and at most
@@ -18,20 +19,69 @@ latest ``ok`` row, else its latest row.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import time
 import uuid
+from collections.abc import Iterator
 from pathlib import Path
+
+try:
+    import fcntl
+except ImportError:  # pragma: no cover - not POSIX: folders are not guarded
+    fcntl = None
 
 import pyarrow as pa
 import pyarrow.parquet as pq
 
 PARTS = "parts"
 RESULTS = "results.parquet"
+LOCK = ".campaign.lock"
 
-__all__ = ["PARTS", "RESULTS", "PartWriter", "done_ids", "gather", "read_parts", "rows_table",
-           "write_results"]
+__all__ = ["LOCK", "PARTS", "RESULTS", "FolderInUse", "PartWriter", "done_ids", "gather",
+           "hold_folder", "read_parts", "rows_table", "write_results"]
+
+
+class FolderInUse(Exception):
+    """Another process holds the campaign folder (its process id, if it wrote one)."""
+
+    def __init__(self, folder: Path, pid: str) -> None:
+        super().__init__(folder, pid)
+        self.folder = folder
+        self.pid = pid
+
+
+@contextlib.contextmanager
+def hold_folder(out_dir: str | Path) -> Iterator[None]:
+    """Hold the campaign folder ``out_dir`` for this process while the block runs.
+
+    Two campaigns running into one folder at once would mix their parts and overwrite each
+    other's table. The hold is an exclusive ``flock`` on ``DIR/.campaign.lock``, which the
+    operating system releases when the process ends however it ends, so a campaign killed
+    midway leaves no stale hold for ``--resume`` to clear.
+
+    Raises
+    ------
+    FolderInUse
+        Another process holds the folder.
+    """
+    if fcntl is None:  # pragma: no cover - not POSIX
+        yield
+        return
+    folder = Path(out_dir)
+    fd = os.open(folder / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            pid = os.pread(fd, 32, 0).decode("ascii", "replace").strip()
+            raise FolderInUse(folder, pid) from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        yield
+    finally:
+        os.close(fd)
 
 
 def _column(values: list) -> pa.Array:

@@ -140,27 +140,28 @@ def run(args) -> int:
     if not args.out:
         raise UserError("--out DIR is required: the folder for the campaign's table and report")
     out = output_folder(args.out, "--out")
-    engine.prepare(campaign, out, args.resume)  # refuses a used folder before a cluster starts
-    progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)
-    with sigterm_as_interrupt(), engine.open_client(scheduler, args.workers,
-                            args.dashboard_address or None) as client:
-        link = engine.dashboard_link(client)
-        if not args.quiet:
-            where = f"scheduler {scheduler}" if scheduler else "a local cluster"
-            print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
-                  f"({engine.parallelism(client)} workers)", file=sys.stderr)
-            if link:
-                print(f"Dask dashboard: {link}", file=sys.stderr, flush=True)
-        try:
-            result = engine.run(campaign, out, client, resume=args.resume,
-                                batch_size=args.batch_size, progress=progress)
-        finally:
-            progress.close()
-    report = None
-    if not args.no_report and result.results:
-        from gtm_adaptive.campaign.report import write_report
+    with engine.claim_folder(out):  # one campaign at a time into a folder
+        engine.prepare(campaign, out, args.resume)  # refuses a used folder before a cluster
+        progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)
+        with sigterm_as_interrupt(), engine.open_client(scheduler, args.workers,
+                                args.dashboard_address or None) as client:
+            link = engine.dashboard_link(client)
+            if not args.quiet:
+                where = f"scheduler {scheduler}" if scheduler else "a local cluster"
+                print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
+                      f"({engine.parallelism(client)} workers)", file=sys.stderr)
+                if link:
+                    print(f"Dask dashboard: {link}", file=sys.stderr, flush=True)
+            try:
+                result = engine.run(campaign, out, client, resume=args.resume,
+                                    batch_size=args.batch_size, progress=progress)
+            finally:
+                progress.close()
+        report = None
+        if not args.no_report and result.results:
+            from gtm_adaptive.campaign.report import write_report
 
-        report = str(write_report(out))
+            report = str(write_report(out))
     d = {**result.as_dict(), "report": report, "out": str(out)}
     if args.json:
         print_json(d)

@@ -23,18 +23,31 @@ HERE = Path(__file__).resolve().parent
 STORED = HERE.parent / "tests" / "data" / "regression_digests.json"
 
 
+def payload_digest(log_path: str | Path) -> str:
+    """SHA-256 over every message of an MCAP log (topic, log time, sequence, data) in file
+    order: equal for two logs of the same flight, whatever their metadata and attachments."""
+    from mcap.reader import make_reader
+
+    h = hashlib.sha256()
+    with open(log_path, "rb") as fh:
+        for _schema, channel, message in make_reader(fh).iter_messages(log_time_order=False):
+            h.update(channel.topic.encode())
+            h.update(message.log_time.to_bytes(8, "little"))
+            h.update(message.sequence.to_bytes(4, "little"))
+            h.update(len(message.data).to_bytes(4, "little"))
+            h.update(message.data)
+    return h.hexdigest()
+
+
 def flight_digests(scenario_path: Path) -> dict[str, str]:
     """Fly one scenario with an in-process MCAP log; digest its messages and its summary.
 
     Returns
     -------
     dict
-        ``payloads``: SHA-256 over every message of the log (topic, log time, sequence, data) in
-        file order; ``summary``: SHA-256 of the summary as canonical JSON; ``steps`` and
-        ``status`` as text, so that a mismatch is readable.
+        ``payloads``: :func:`payload_digest` of the log; ``summary``: SHA-256 of the summary
+        as canonical JSON; ``steps`` and ``status`` as text, so that a mismatch is readable.
     """
-    from mcap.reader import make_reader
-
     from gtm_adaptive.flight import Flight
     from gtm_adaptive.flightlog import McapSink
     from gtm_adaptive.scenario import load_scenario
@@ -45,18 +58,11 @@ def flight_digests(scenario_path: Path) -> dict[str, str]:
         log = Path(tmp) / "flight.mcap"
         flight = Flight(sc, sinks=[McapSink(log, background=False)])
         status = flight.run()
-        h = hashlib.sha256()
-        with open(log, "rb") as fh:
-            for _schema, channel, message in make_reader(fh).iter_messages(log_time_order=False):
-                h.update(channel.topic.encode())
-                h.update(message.log_time.to_bytes(8, "little"))
-                h.update(message.sequence.to_bytes(4, "little"))
-                h.update(len(message.data).to_bytes(4, "little"))
-                h.update(message.data)
+        payloads = payload_digest(log)
     summary = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
     text = json.dumps(summary, sort_keys=True, allow_nan=True)
     return {"status": status.status, "steps": str(status.steps),
-            "payloads": h.hexdigest(), "summary": hashlib.sha256(text.encode()).hexdigest()}
+            "payloads": payloads, "summary": hashlib.sha256(text.encode()).hexdigest()}
 
 
 def all_digests() -> dict[str, dict[str, str]]:

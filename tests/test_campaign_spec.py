@@ -81,6 +81,23 @@ def test_digest_depends_on_the_resolved_scenario_and_the_measures_only():
     assert c.cases()[0].id != b.cases()[0].id
 
 
+def test_keep_logs_is_off_by_default_and_leaves_the_cases_as_they_are():
+    axis = '[[axes]]\nkey = "damage.severity"\nvalues = [0.0, 1.0]\n'
+    plain, kept = campaign(axis), campaign("keep_logs = true\n" + axis)
+    assert plain.keep_logs is False and kept.keep_logs is True
+    assert kept.to_dict()["keep_logs"] is True
+    # the same flights measured the same way: the same cases, for --resume
+    assert [c.id for c in kept.cases()] == [c.id for c in plain.cases()]
+
+
+def test_keep_logs_wrong_type_says_what_is_allowed(tmp_path, capsys):
+    path = tmp_path / "bad.toml"
+    path.write_text(f'scenario = "{BASE}"\nkeep_logs = "yes"\n')
+    assert main(["campaign", str(path), "--dry-run"]) == 2
+    err = capsys.readouterr().err
+    assert 'bad.toml: keep_logs: must be true or false, got "yes"' in err
+
+
 def test_same_resolved_case_twice_is_one_case():
     c = campaign('[[axes]]\nkey = "duration_s"\nvalues = [10.0, 10, 12.0]\n')
     assert [k.values["duration_s"] for k in c.cases()] == [10.0, 12.0]
@@ -142,6 +159,9 @@ def test_random_draws_n_cases_within_the_range():
     ('measure = ["delay_margin"]\n[delay_margin]\nplant = "linear"', "delay_margin.plant"),
     ('set = ["duration_s"]', "set[0]"),
     ('set = ["delay_s=0.001"]', "delay_s"),
+    ('keep_logs = "yes"', "keep_logs"),
+    ('keep_logs = 1', "keep_logs"),
+    ('measure = ["margins"]\nkeep_logs = true', "keep_logs"),
 ])
 def test_bad_campaign_is_refused_naming_the_key(tmp_path, capsys, text, key):
     path = tmp_path / "bad.toml"

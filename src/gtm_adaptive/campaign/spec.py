@@ -10,6 +10,7 @@ A campaign file is TOML::
     combine = "grid"                      # grid | random | latin_hypercube
     n = 64                                # cases drawn (random, latin_hypercube)
     seed = 0                              # seed of the draw (random, latin_hypercube)
+    keep_logs = false                     # keep each case's MCAP log in DIR/logs/ (fly)
 
     [[axes]]                              # one table per swept key
     key = "damage.severity"               # any scenario key, as --set names it
@@ -39,6 +40,8 @@ Each case is the base scenario with the campaign's ``set`` and the case's axis v
 ``--set`` overrides; every case is validated (:func:`gtm_adaptive.scenario.parse_scenario`)
 before anything runs. A case is identified by a digest of its resolved scenario and its measures
 (with their options), so the same flight measured the same way is the same case, in any campaign.
+``keep_logs`` is not part of it: keeping a case's log does not change what the case measures
+(:mod:`gtm_adaptive.campaign.logs`).
 """
 
 from __future__ import annotations
@@ -71,8 +74,8 @@ MAX_DELAY_LIMIT_S = 1.0
 #: The most cases a campaign may have (a guard against a grid that multiplies out by mistake).
 MAX_CASES = 1_000_000
 
-_TOP_KEYS = ("name", "description", "scenario", "measure", "set", "combine", "n", "seed", "axes",
-             "delay_margin", "margins", "report")
+_TOP_KEYS = ("name", "description", "scenario", "measure", "set", "combine", "n", "seed",
+             "keep_logs", "axes", "delay_margin", "margins", "report")
 _AXIS_KEYS = ("key", "values", "start", "stop", "step", "count", "scale", "label")
 _OPTION_KEYS = {"delay_margin": ("resolution_s", "max_delay_s", "plant"),
                 "margins": ("axis",), "report": ("metrics",)}
@@ -226,6 +229,7 @@ class Campaign:
     n: int | None
     seed: int
     report: dict
+    keep_logs: bool = False
     _cases: list[Case] | None = field(default=None, repr=False)
 
     # -- cases ---------------------------------------------------------------------------------
@@ -322,6 +326,7 @@ class Campaign:
             "scenario": str(self.scenario_path), "measures": list(self.measures),
             "options": self.measure_spec(), "set": list(self.overrides),
             "combine": self.combine, "n": self.n, "seed": self.seed,
+            "keep_logs": self.keep_logs,
             "axes": [{"key": a.key, "label": a.label,
                       "values": list(a.values) if a.values is not None else None,
                       "start": a.start, "stop": a.stop, "scale": a.scale} for a in self.axes],
@@ -406,6 +411,12 @@ class _Checker:
                    else f"{lo:g} {'<' if lo_open else '<='} x <= {hi:g}")
             raise self.error(prefix + key, f"{v!r} is out of range; allowed: x {rng}"
                              if hi is None else f"{v!r} is out of range; allowed: {rng}")
+        return v
+
+    def boolean(self, table: dict, key: str, default: bool) -> bool:
+        v = table.get(key, default)
+        if not isinstance(v, bool):
+            raise self.error(key, f"must be true or false, got {toml_value(v)}")
         return v
 
     def strings(self, table: dict, key: str, default, choices=None,
@@ -567,6 +578,11 @@ def parse_campaign(text: str, *, source: str = "<string>",
     combine = ck.string(raw, "combine", default="grid", choices=COMBINE)
     n = ck.number(raw, "n", "", None, lo=1, integer=True)
     seed = ck.number(raw, "seed", "", 0, lo=0, integer=True)
+    keep_logs = ck.boolean(raw, "keep_logs", False)
+    if keep_logs and "fly" not in measures:
+        raise ck.error("keep_logs", f"keeps the MCAP logs of the \"fly\" measure, which this "
+                       f"campaign does not take (measure = {toml_value(list(measures))}); add "
+                       "\"fly\" to measure")
     if combine != "grid" and n is None:
         raise ck.error("n", f"is required with combine = {json.dumps(combine)}: the number of "
                        "cases to draw")
@@ -617,4 +633,4 @@ def parse_campaign(text: str, *, source: str = "<string>",
     return Campaign(name=name, description=description, source=source, text=text,
                     scenario_path=scenario_path, scenario_text=scenario_text,
                     measures=measures, options=options, overrides=overrides, axes=axes,
-                    combine=combine, n=n, seed=seed, report=report)
+                    combine=combine, n=n, seed=seed, report=report, keep_logs=keep_logs)

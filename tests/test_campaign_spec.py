@@ -98,6 +98,15 @@ def test_keep_logs_wrong_type_says_what_is_allowed(tmp_path, capsys):
     assert 'bad.toml: keep_logs: must be true or false, got "yes"' in err
 
 
+def test_keep_logs_flag_without_a_fly_measure_is_refused(tmp_path, capsys):
+    path = tmp_path / "c.toml"
+    path.write_text(f'scenario = "{BASE}"\nmeasure = ["margins"]\n')
+    assert main(["campaign", str(path), "--out", str(tmp_path / "out"), "--keep-logs"]) == 2
+    err = capsys.readouterr().err
+    assert "--keep-logs" in err and '"fly"' in err and "Traceback" not in err
+    assert not (tmp_path / "out").exists()
+
+
 def test_same_resolved_case_twice_is_one_case():
     c = campaign('[[axes]]\nkey = "duration_s"\nvalues = [10.0, 10, 12.0]\n')
     assert [k.values["duration_s"] for k in c.cases()] == [10.0, 12.0]

@@ -10,6 +10,7 @@ per case (the flight's summary, the tolerated delay, the BLSA margins). The part
 - :mod:`~gtm_adaptive.campaign.measures`: what a worker does with one case, from plain scenario
   text (a JSBSim FDM cannot be pickled, so each task builds its own);
 - :mod:`~gtm_adaptive.campaign.table`: the Parquet table, written in parts as cases finish;
+- :mod:`~gtm_adaptive.campaign.logs`: the cases' MCAP logs, kept with ``keep_logs``;
 - :mod:`~gtm_adaptive.campaign.engine`: the Dask futures that run the cases (a local cluster of
   worker processes, or an existing cluster by address), with batching, retries and resume;
 - :mod:`~gtm_adaptive.campaign.report`: ``report.md`` and its figures, from the table.
@@ -17,4 +18,4 @@ per case (the flight's summary, the tolerated delay, the BLSA margins). The part
 
 from __future__ import annotations
 
-__all__ = ["engine", "measures", "report", "spec", "table"]
+__all__ = ["engine", "logs", "measures", "report", "spec", "table"]

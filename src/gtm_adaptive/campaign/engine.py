@@ -16,7 +16,12 @@
   existing cluster its own ``allowed-failures``) is split and each of its cases submitted once
   more on its own; a case whose worker dies again is a row with that error. Any other task error
   makes rows with the error for its cases. One bad case never stops the campaign.
-- **Resume.** Cases whose id already has an ``ok`` row in the folder are skipped.
+- **Resume.** Cases whose id already has an ``ok`` row in the folder are skipped (with
+  ``keep_logs``: an ``ok`` row that names its log, so that a case measured without one flies
+  again for it).
+- **Logs.** With the campaign's ``keep_logs`` each case's ``fly`` measure writes its MCAP log,
+  in the worker, to ``DIR/logs/`` (:mod:`gtm_adaptive.campaign.logs`); a run first removes the
+  partial logs of the cases a kill left unfinished.
 """
 
 from __future__ import annotations
@@ -30,7 +35,7 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from gtm_adaptive.campaign import measures, table
+from gtm_adaptive.campaign import logs, measures, table
 from gtm_adaptive.campaign.spec import Campaign, CampaignError, Case, toml_value, value_at
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.signals import held_signals
@@ -231,12 +236,20 @@ def parallelism(client) -> int:
 # tasks
 
 
-def payload(case: Case, campaign: Campaign, attempt: int = 1) -> dict:
-    """A case as the plain data a task receives."""
-    return {"id": case.id, "index": case.index, "scenario_toml": case.scenario.to_toml(),
-            "source": f"{campaign.scenario_path.name} (campaign {campaign.name}, case "
-                      f"{case.index})",
-            "measures": campaign.measure_spec(), "attempt": attempt}
+def payload(case: Case, campaign: Campaign, attempt: int = 1, *,
+            log_folder: str | Path | None = None, log_name: str | None = None) -> dict:
+    """A case as the plain data a task receives; with ``log_folder`` (absolute: the workers
+    write there on their own file system) the ``fly`` measure keeps its log as ``log_name``
+    (default :func:`gtm_adaptive.campaign.logs.log_name`)."""
+    p = {"id": case.id, "index": case.index, "scenario_toml": case.scenario.to_toml(),
+         "source": f"{campaign.scenario_path.name} (campaign {campaign.name}, case "
+                   f"{case.index})",
+         "measures": campaign.measure_spec(), "attempt": attempt}
+    if log_folder is not None and "fly" in p["measures"]:
+        name = log_name or logs.log_name(case.index, case.id)
+        p["log"] = {"folder": str(log_folder), "name": name,
+                    "relative": f"{logs.LOGS}/{name}", "background": logs.BACKGROUND}
+    return p
 
 
 def batches(costs: list[float], workers: int, size: int | None = None) -> list[list[int]]:
@@ -303,10 +316,11 @@ def claim_folder(out_dir: str | Path):
 
 
 def prepare(campaign: Campaign, out_dir: str | Path, resume: bool) -> tuple[list[Case], set]:
-    """Check the folder, write the campaign into it; the cases and the ids already done."""
+    """Check the folder, write the campaign into it; the cases and the ids already done (with
+    ``keep_logs``: whose ``ok`` row names its log)."""
     out = Path(out_dir)
     cases = campaign.cases()
-    done = table.done_ids(out)
+    done = set(logs.done_logs(out)) if campaign.keep_logs else table.done_ids(out)
     if not resume and any((out / table.PARTS).glob("part-*.parquet")):
         raise CampaignError(f"--out {out}: holds the results of a campaign ({len(done)} cases "
                             "done); add --resume to continue it, or choose another folder")
@@ -359,6 +373,13 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
     axis_keys = {a.key for a in campaign.axes}
     first = [*CASE_COLUMNS, *columns]
     by_id = {c.id: c for c in todo}
+    log_folder = None
+    log_names: dict[str, str] = {}
+    if campaign.keep_logs:
+        log_folder = out.resolve() / logs.LOGS
+        logs.remove_partials(out)  # no case is running into the folder (it is held)
+        taken = set(logs.done_logs(out).values())
+        log_names = {c.id: logs.log_name(c.index, c.id, taken) for c in todo}
     writer = table.PartWriter(out)
     workers = parallelism(client)
     result.workers = workers
@@ -370,7 +391,9 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
     t0 = time.perf_counter()
 
     def submit(group: list[Case], attempt: int) -> None:
-        fut = client.submit(task, [payload(c, campaign, attempt) for c in group], pure=False)
+        fut = client.submit(task, [payload(c, campaign, attempt, log_folder=log_folder,
+                                           log_name=log_names.get(c.id)) for c in group],
+                            pure=False)
         pending[fut] = (group, attempt)
         result.tasks += 1
         ac.add(fut)

@@ -5,7 +5,9 @@ options) and builds everything from it in the worker's process: a JSBSim FDM can
 and one worker thread per process keeps one FDM per process. Each measure gives the same numbers
 as the command that measures one scenario:
 
-- ``fly``: the summary of ``gtm-adaptive fly --json`` (without its ``logs``);
+- ``fly``: the summary of ``gtm-adaptive fly --json`` (without its ``logs``); with the
+  campaign's ``keep_logs``, the flight writes its MCAP log (:mod:`gtm_adaptive.campaign.logs`)
+  and ``log`` is its path relative to the campaign folder;
 - ``delay_margin``: the result of ``gtm-adaptive delay-margin --json`` (without ``logs``,
   ``scenario`` and ``criterion``; the probes as one JSON text), the search run with
   ``workers=1`` inside the task (its result does not depend on the worker count);
@@ -47,14 +49,44 @@ def _finite_or_none(value):
     return value
 
 
-def measure_fly(scenario) -> dict:
-    """The flight's summary, as ``fly --json`` prints it (without ``logs``)."""
+def measure_fly(scenario, log: dict | None = None) -> dict:
+    """The flight's summary, as ``fly --json`` prints it (without ``logs``).
+
+    With ``log`` (the payload's: ``folder``, ``name``, ``relative``, ``background``) the flight
+    writes its MCAP log as ``fly`` does (:class:`gtm_adaptive.campaign.logs.CaseLog`), and the
+    summary has ``log``, the log's path relative to the campaign folder.
+
+    Raises
+    ------
+    FlightLogError
+        The log cannot be written (the case is then a failed row).
+    """
     from gtm_adaptive.flight import Flight
+    from gtm_adaptive.flightlog import FlightLogError
     from gtm_adaptive.summary import summarize
 
-    flight = Flight(scenario)
-    status = flight.run()
-    return summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt, flight.scenario)
+    kept = None
+    if log is not None:
+        from gtm_adaptive.campaign.logs import CaseLog
+
+        kept = CaseLog(log["folder"], log["name"], background=log["background"])
+    try:
+        flight = Flight(scenario, sinks=[kept.sink] if kept else [])
+        status = flight.run()
+    except FlightLogError as exc:  # a full disk: the message names the case's log
+        if kept is None:
+            raise
+        kept.discard()
+        raise FlightLogError(f"{kept.WHAT} {kept.path}: {exc}") from None
+    except BaseException:
+        if kept is not None:
+            kept.discard()
+        raise
+    out = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt, flight.scenario)
+    if kept is not None:
+        kept.keep()
+        out["log"] = log["relative"]
+    return out
 
 
 def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
@@ -148,7 +180,7 @@ def run_case(payload: dict) -> dict:
         sc = parse_scenario(payload["scenario_toml"], source=payload["source"])
         for name, opts in payload["measures"].items():
             if name == "fly":
-                out = measure_fly(sc)
+                out = measure_fly(sc, payload.get("log"))
             elif name == "delay_margin":
                 out = measure_delay_margin(sc, **opts)
             elif name == "margins":

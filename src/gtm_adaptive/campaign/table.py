@@ -5,6 +5,7 @@ Layout of a campaign's output folder::
     DIR/campaign.toml        the campaign file as given
     DIR/campaign.json        the campaign as data, with its cases (index, id, overrides)
     DIR/parts/part-*.parquet one file per finished task, written as it finishes
+    DIR/logs/case-*.mcap     each case's flight log, with keep_logs (:mod:`.logs`)
     DIR/results.parquet      every case of the campaign once, in campaign order
     DIR/runs.json            each run: start, end, workers, cases run and failed
     DIR/report.md            the report and its figures

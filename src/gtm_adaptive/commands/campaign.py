@@ -8,7 +8,10 @@ scenario is validated before anything runs.
 The cases run as Dask futures: on a new local cluster of ``--workers`` processes (one thread
 each), or on an existing cluster with ``--scheduler tcp://HOST:8786`` (or the
 ``DASK_SCHEDULER_ADDRESS`` environment variable), whose workers have gtm-adaptive installed.
-Short cases are batched. Each finished task's rows are written at once to ``DIR/parts/``, so
+Short cases are batched. With ``--keep-logs`` (or ``keep_logs = true``) each case's flight
+writes its MCAP log to ``DIR/logs/`` (on an existing cluster, on the workers' own file system:
+DIR must be shared, at the same path, for the logs to land in it). Each finished task's rows
+are written at once to ``DIR/parts/``, so
 Ctrl-C, a crash or a lost scheduler loses no finished case; ``--resume`` skips the cases already
 done. At the end ``DIR/results.parquet`` holds every case once and ``DIR/report.md`` the figures
 (``gtm-adaptive campaign-report DIR`` rebuilds it).
@@ -41,6 +44,9 @@ def add_parser(sub) -> None:
                         "required unless --dry-run)")
     p.add_argument("--resume", action="store_true",
                    help="continue the campaign in DIR: skip the cases already done")
+    p.add_argument("--keep-logs", action="store_true",
+                   help="keep each case's MCAP log (of its fly measure) in DIR/logs/, named in "
+                        "the table's fly.log (as the campaign file's keep_logs = true)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, metavar="N",
                        help="worker processes of the local cluster (default: the cores this "
@@ -126,6 +132,12 @@ def run(args) -> int:
     from gtm_adaptive.campaign.spec import load_campaign
 
     campaign = load_campaign(args.campaign)
+    if args.keep_logs:
+        if "fly" not in campaign.measures:
+            raise UserError(f"--keep-logs keeps the MCAP logs of the \"fly\" measure, which "
+                            f"{args.campaign} does not take (measure = "
+                            f"{', '.join(campaign.measures)}); add \"fly\" to its measure")
+        campaign.keep_logs = True
     if args.batch_size is not None and args.batch_size < 1:
         raise UserError(f"--batch-size {args.batch_size}: allowed: an integer >= 1")
     scheduler = args.scheduler or (os.environ.get("DASK_SCHEDULER_ADDRESS") or None

@@ -8,40 +8,27 @@ import json
 import os
 from pathlib import Path
 
-import pyarrow.parquet as pq
-import pytest
+import campaign_support as support
+from campaign_support import rows_of
 from regression_digests import payload_digest
 
 from gtm_adaptive.campaign import engine, logs
 from gtm_adaptive.campaign.spec import load_campaign
 from gtm_adaptive.cli import main
 from gtm_adaptive.flightlog import read_flight
-from gtm_adaptive.paths import scenarios_dir
 
-BASE = scenarios_dir() / "damaged_metrics_driven.toml"
+BASE = support.BASE
 #: Short flights: damage at 1 s, a 1 s pitch doublet at 1 s.
 SHORT = ["duration_s=4.0", "damage.time_s=1.0", "commands.q[0].start_s=1.0",
          "commands.q[0].half_period_s=1.0"]
 
 
 def write_campaign(path: Path, body: str, overrides=SHORT) -> Path:
-    sets = ", ".join(json.dumps(s) for s in overrides)
-    path.write_text(f'scenario = "{BASE}"\nset = [{sets}]\n{body}')
-    return path
+    return support.write_campaign(path, body, overrides)
 
 
 def severities(*values: float) -> str:
     return f'[[axes]]\nkey = "damage.severity"\nvalues = [{", ".join(map(repr, values))}]\n'
-
-
-@pytest.fixture(scope="module")
-def client():
-    with engine.open_client(workers=2, dashboard_address=":0") as c:
-        yield c
-
-
-def rows_of(folder: Path) -> list[dict]:
-    return pq.read_table(folder / "results.parquet").to_pylist()
 
 
 def fly_alone(row: dict, path: Path) -> Path:

@@ -14,15 +14,15 @@ import sys
 import time
 from pathlib import Path
 
-import pyarrow.parquet as pq
+import campaign_support as support
 import pytest
+from campaign_support import rows_of
 
 from gtm_adaptive.campaign import engine
 from gtm_adaptive.campaign.spec import flatten, load_campaign
 from gtm_adaptive.cli import main
-from gtm_adaptive.paths import scenarios_dir
 
-BASE = scenarios_dir() / "damaged_metrics_driven.toml"
+BASE = support.BASE
 VENV_BIN = Path(sys.executable).parent
 #: A short flight whose delay-margin search still brackets a delay: damage at 1 s, a 1 s pitch
 #: doublet at 1 s, 12 s of flight (the criterion compares the last 5 s with the 5 s before).
@@ -33,19 +33,7 @@ VOLATILE = ("case.wall_s", "case.cpu_s", "case.started", "case.worker", "case.at
 
 
 def write_campaign(path: Path, body: str, overrides=SHORT) -> Path:
-    sets = ", ".join(json.dumps(s) for s in overrides)
-    path.write_text(f'scenario = "{BASE}"\nset = [{sets}]\n{body}')
-    return path
-
-
-@pytest.fixture(scope="module")
-def client():
-    with engine.open_client(workers=2, dashboard_address=":0") as c:
-        yield c
-
-
-def rows_of(folder: Path) -> list[dict]:
-    return pq.read_table(folder / "results.parquet").to_pylist()
+    return support.write_campaign(path, body, overrides)
 
 
 def stable(row: dict) -> dict:

@@ -51,7 +51,6 @@ import hashlib
 import itertools
 import json
 import math
-import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -61,6 +60,7 @@ import numpy as np
 
 from gtm_adaptive.errors import ScenarioError, UserError
 from gtm_adaptive.scenario import Scenario, parse_scenario, schema, to_toml
+from gtm_adaptive.scenario.overrides import path_parts
 
 #: What a case can measure: the flight's summary (as ``fly --json``), the tolerated delay (the
 #: ``delay-margin`` search) and the BLSA margins at the case's adaptive gain (as ``margins
@@ -95,21 +95,6 @@ class CampaignError(UserError):
 def toml_value(value: Any) -> str:
     """A value as the TOML text of an override (``0.5``, ``"fixed"``, ``[1.0, 2.0]``)."""
     return to_toml({"v": value}).strip()[len("v = "):]
-
-
-_SEGMENT = re.compile(r"([A-Za-z0-9_-]+)((?:\[\d+\])*)")
-
-
-def path_parts(key: str) -> list[str | int] | None:
-    """``"commands.q[0].amplitude_deg_s"`` as ``["commands", "q", 0, "amplitude_deg_s"]``."""
-    parts: list[str | int] = []
-    for segment in key.split("."):
-        m = _SEGMENT.fullmatch(segment.strip())
-        if not m:
-            return None
-        parts.append(m.group(1))
-        parts.extend(int(i) for i in re.findall(r"\[(\d+)\]", m.group(2)))
-    return parts
 
 
 def value_at(data: Any, key: str) -> Any:

@@ -26,7 +26,9 @@ _SEGMENT = re.compile(r"([A-Za-z0-9_-]+)((?:\[[0-9]{1,9}\])*)")
 _BARE_TEXT_START = re.compile(r"""^\s*[\[{"']""")
 
 
-def _parse_path(key: str) -> list[str | int] | None:
+def path_parts(key: str) -> list[str | int] | None:
+    """An override's key as its path: ``"commands.q[0].amplitude_deg_s"`` as
+    ``["commands", "q", 0, "amplitude_deg_s"]``; None if it is not a key."""
     parts: list[str | int] = []
     for segment in key.split("."):
         m = _SEGMENT.fullmatch(segment.strip())
@@ -76,7 +78,7 @@ def apply_override(raw: dict[str, Any], item: str, ctx: Context) -> None:
         raise ScenarioError(f"{source}: override --set {shown}: expected key=value, e.g. "
                             "duration_s=120 or adaptation.gamma[1]=500")
     key_text, value_text = item.split("=", 1)
-    parts = _parse_path(key_text.strip())
+    parts = path_parts(key_text.strip())
     if not parts or not isinstance(parts[0], str):
         raise ScenarioError(f"{source}: override --set {shown}: "
                             f"{display_text(repr(key_text.strip()))} is not a key; use dotted "

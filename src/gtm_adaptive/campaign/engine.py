@@ -295,26 +295,6 @@ def _write_json(path: Path, obj) -> None:
     tmp.replace(path)
 
 
-@contextlib.contextmanager
-def claim_folder(out_dir: str | Path):
-    """Hold the campaign folder for the block (:func:`table.hold_folder`).
-
-    Raises
-    ------
-    CampaignError
-        Another campaign is running into the folder.
-    """
-    with contextlib.ExitStack() as stack:
-        try:
-            stack.enter_context(table.hold_folder(out_dir))
-        except table.FolderInUse as exc:
-            who = f" (process {exc.pid})" if exc.pid else ""
-            raise CampaignError(f"--out {out_dir}: another campaign is running into this "
-                                f"folder{who}; wait for it to end, or choose another folder"
-                                ) from None
-        yield
-
-
 def prepare(campaign: Campaign, out_dir: str | Path, resume: bool) -> tuple[list[Case], set]:
     """Check the folder, write the campaign into it; the cases and the ids already done (with
     ``keep_logs``: whose ``ok`` row names its log)."""

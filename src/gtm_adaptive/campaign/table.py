@@ -36,21 +36,14 @@ except ImportError:  # pragma: no cover - not POSIX: folders are not guarded
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from gtm_adaptive.campaign.spec import CampaignError
+
 PARTS = "parts"
 RESULTS = "results.parquet"
 LOCK = ".campaign.lock"
 
-__all__ = ["LOCK", "PARTS", "RESULTS", "FolderInUse", "PartWriter", "done_ids", "gather",
-           "hold_folder", "read_parts", "rows_table", "write_results"]
-
-
-class FolderInUse(Exception):
-    """Another process holds the campaign folder (its process id, if it wrote one)."""
-
-    def __init__(self, folder: Path, pid: str) -> None:
-        super().__init__(folder, pid)
-        self.folder = folder
-        self.pid = pid
+__all__ = ["LOCK", "PARTS", "RESULTS", "PartWriter", "done_ids", "gather", "hold_folder",
+           "read_parts", "rows_table", "write_results"]
 
 
 @contextlib.contextmanager
@@ -64,8 +57,8 @@ def hold_folder(out_dir: str | Path) -> Iterator[None]:
 
     Raises
     ------
-    FolderInUse
-        Another process holds the folder.
+    CampaignError
+        Another process holds the folder (named in the message, with its process id).
     """
     if fcntl is None:  # pragma: no cover - not POSIX
         yield
@@ -77,7 +70,10 @@ def hold_folder(out_dir: str | Path) -> Iterator[None]:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             pid = os.pread(fd, 32, 0).decode("ascii", "replace").strip()
-            raise FolderInUse(folder, pid) from None
+            who = f" (process {pid})" if pid else ""
+            raise CampaignError(f"--out {out_dir}: another campaign is running into this "
+                                f"folder{who}; wait for it to end, or choose another folder"
+                                ) from None
         os.ftruncate(fd, 0)
         os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
         yield

@@ -128,7 +128,7 @@ def _duration(s: float) -> str:
 
 
 def run(args) -> int:
-    from gtm_adaptive.campaign import engine
+    from gtm_adaptive.campaign import engine, table
     from gtm_adaptive.campaign.spec import load_campaign
 
     campaign = load_campaign(args.campaign)
@@ -152,7 +152,7 @@ def run(args) -> int:
     if not args.out:
         raise UserError("--out DIR is required: the folder for the campaign's table and report")
     out = output_folder(args.out, "--out")
-    with engine.claim_folder(out):  # one campaign at a time into a folder
+    with table.hold_folder(out):  # one campaign at a time into a folder
         engine.prepare(campaign, out, args.resume)  # refuses a used folder before a cluster
         progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)
         with sigterm_as_interrupt(), engine.open_client(scheduler, args.workers,

@@ -1,8 +1,8 @@
 """Instructions per bare JSBSim step of the aircraft, counted with callgrind (not timed).
 
-Counts what ``tools/bench.py`` times as its measure (a): ``fdm.run()`` plus reading every
-property the sensors read and writing the three commands, through held property nodes, with the
-commands a closed-loop flight of the scenario sent. Instructions do not depend on the load of a
+Counts what ``tools/bench.py`` times as its measure (a), with its code: ``fdm.run()`` plus
+reading every property the sensors read and writing the three commands, through held property
+nodes, with the commands a closed-loop flight of the scenario sent. Instructions do not depend on the load of a
 shared machine, so two builds of the aircraft compare exactly.
 
 How: the closed loop is flown once here (natively) to record its commands. Then, for each of two
@@ -89,34 +89,16 @@ def record_commands(scenario_name: str, overrides: list[str]) -> tuple[list, flo
 
 
 def replay(spec_path: str, steps: int) -> None:
-    """Load and trim the scenario's aircraft, then replay its first ``steps`` commands bare.
-
-    This is what runs under callgrind; it mirrors ``tools/bench.py``'s ``bare``.
-    """
+    """Load and trim the scenario's aircraft, then replay its first ``steps`` commands bare:
+    ``tools/bench.py``'s measure (a) itself. This is what runs under callgrind."""
     spec = json.loads(Path(spec_path).read_text())
-    from gtm_adaptive.flight import Flight
+    from bench import bare  # tools/, this script's folder
+
     from gtm_adaptive.paths import scenarios_dir
-    from gtm_adaptive.plant.actuators import COMMANDS
-    from gtm_adaptive.plant.sensors import PROPERTIES
     from gtm_adaptive.scenario import load_scenario
 
     scenario = load_scenario(scenarios_dir() / spec["scenario"], overrides=spec["overrides"])
-    flight = Flight(scenario)
-    flight.reset()
-    fdm = flight.plant.fdm
-    pm = fdm.get_property_manager()
-    getters = [pm.get_node(p, False).get_double_value for p in PROPERTIES.values()]
-    setters = [pm.get_node(c, False).set_double_value for c in COMMANDS]
-    row = [0.0] * len(getters)
-    run = fdm.run
-    sa, se, sr = setters
-    for ca, ce, cr in spec["commands"][:steps]:
-        for i, get in enumerate(getters):
-            row[i] = get()
-        sa(ca)
-        se(ce)
-        sr(cr)
-        run()
+    bare(scenario, spec["commands"][:steps])
 
 
 def callgrind(spec_path: Path, steps: int) -> Path:

@@ -16,7 +16,7 @@ from gtm_adaptive.errors import ScenarioError, UserError
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
 from gtm_adaptive.fcc.controller import OUT_ADAPTIVE, OUT_ERROR, OUT_UAD, OUTPUT_SIZE
 from gtm_adaptive.fcc.laws import DEFAULT_LAW, LAWS, law_module, law_names
-from gtm_adaptive.fcc.laws.base import resolve_settings
+from gtm_adaptive.fcc.laws.base import resolve_settings, setting_error
 from gtm_adaptive.fcc.loop import LoopConstants
 
 FAMILY = [n for n in law_names() if hasattr(law_module(n), "LAW")]
@@ -38,7 +38,7 @@ def test_each_module_declares_itself(name):
     defaults = resolve_settings(name, mod.PARAMETERS, {})
     assert defaults == {p.name: p.default for p in mod.PARAMETERS}
     for p in mod.PARAMETERS:
-        assert p.doc and p.check(p.default, name) == p.default
+        assert p.doc and p.check(p.default, name, setting_error) == p.default
 
 
 def test_settings_take_the_defaults_and_refuse_bad_keys_and_values():
@@ -48,11 +48,11 @@ def test_settings_take_the_defaults_and_refuse_bad_keys_and_values():
     assert law_module("sigma").LAW(7, loops, [1.0] * 3, DT, math.inf, {"sigma": 0.2}).sigma == 0.2
     with pytest.raises(ScenarioError, match=r"adaptation\.sigma: unknown key\(s\) mu; .* sigma"):
         law_module("sigma").LAW(7, loops, [1.0] * 3, DT, math.inf, {"mu": 1.0})
-    with pytest.raises(ScenarioError, match=r"adaptation\.sigma\.sigma = -1 .* 0 <= sigma"):
+    with pytest.raises(ScenarioError, match=r"adaptation\.sigma\.sigma: -1 is out of range; allowed: 0 <= x <= 10"):
         law_module("sigma").LAW(7, loops, [1.0] * 3, DT, math.inf, {"sigma": -1})
-    with pytest.raises(ScenarioError, match=r"adaptation\.projection\.bound = 0.0 .* 0 < bound"):
+    with pytest.raises(ScenarioError, match=r"adaptation\.projection\.bound: 0 is out of range; allowed: 0 < x"):
         law_module("projection").LAW(7, loops, [1.0] * 3, DT, math.inf, {"bound": 0.0})
-    with pytest.raises(ScenarioError, match=r"adaptation\.l1\.omega_c_rad_s must be a number"):
+    with pytest.raises(ScenarioError, match=r"adaptation\.l1\.omega_c_rad_s: must be a number"):
         resolve_settings("l1", law_module("l1").PARAMETERS, {"omega_c_rad_s": "fast"})
     with pytest.raises(ScenarioError, match=r"the mrac law takes no keys"):
         law_module("mrac").LAW(7, loops, [1.0] * 3, DT, math.inf, {"nu": 1.0})

@@ -53,7 +53,7 @@ def test_table_is_blsas_and_the_target_is_solved():
     ("zeta", 0.0), ("target_pm_deg", 1e-300), ("alpha0", math.nan), ("kp", math.inf),
 ])
 def test_values_outside_the_ranges_are_refused(name, value):
-    with pytest.raises(UserError, match=r"^--flag .* is out of range; allowed: .* <= x <"):
+    with pytest.raises(UserError, match=r"^--flag: .*(is out of range|got nan); allowed: .* <= x <"):
         margins.check(name, value, "--flag")
 
 
@@ -61,12 +61,12 @@ def test_the_analysis_is_finite_at_every_corner_of_the_ranges():
     """What the ranges promise: no allowed input overflows (an unreachable target is refused
     by name, which is a result, not an overflow)."""
     R = margins.RANGES
-    corners = [(R[k].low, R[k].high) for k in ("kp", "ki", "q", "alpha0")]
+    corners = [(R[k].lo, R[k].hi) for k in ("kp", "ki", "q", "alpha0")]
     for kp, ki, q, alpha0 in itertools.product(*corners):
         g = margins.axis_gains("q", kp=kp, ki=ki, q=q)
-        for gamma in (0.0, R["gamma"].high):
+        for gamma in (0.0, R["gamma"].hi):
             for row in (*margins.table(g, [gamma], alpha0),
-                        *margins.table(g, [min(gamma, R["gamma_alpha0"].high)])):
+                        *margins.table(g, [min(gamma, R["gamma_alpha0"].hi)])):
                 assert all(math.isfinite(row[k]) for k in ("pm_deg", "tdm_s", "wg_rad_s"))
         assert math.isfinite(margins.reachable_limit(g).pm_deg)
 
@@ -80,8 +80,8 @@ def test_the_ranges_are_the_scenarios():
     for name, key in (("kp", "kp"), ("ki", "ki"), ("q", "lyapunov_q"),
                       ("omega_n", "pi_omega_n_rad_s"), ("zeta", "pi_zeta")):
         r = margins.RANGES[name]
-        assert (r.low, r.high, r.source) == (keys[key].lo, keys[key].hi, f"controller.{key}")
+        assert (r.lo, r.hi) == (keys[key].lo, keys[key].hi) and f"controller.{key}" in r.doc
     with pytest.raises(ScenarioError, match=r"0\.01 <= x <= 100"):
         load_scenario(default_scenario_path(), ["controller.kp=[150.0, 150.0, 150.0]"])
-    with pytest.raises(UserError, match=r"0\.01 <= x <= 100 1/s"):
+    with pytest.raises(UserError, match=r"0\.01 <= x <= 100 \(1/s\)"):
         margins.axis_gains("q", kp=150.0)

@@ -69,7 +69,7 @@ def test_unreachable_target_is_a_clear_error(capsys):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["--kp", "-1"], ["--kp -1 is out of range", "allowed: 0.01 <= x <= 100 1/s"]),
+    (["--kp", "-1"], ["--kp: -1 1/s is out of range", "allowed: 0.01 <= x <= 100 (1/s)"]),
     (["--alpha0", "0"], ["--alpha0"]),
     (["--gammas", "1,x"], ["--gammas", "'x'"]),
     (["--gammas", "-5"], ["--gammas"]),
@@ -101,7 +101,7 @@ def test_values_that_overflow_are_refused_with_the_range(capsys, argv, flag):
     assert main(["margins", "--json", *argv]) == 2
     captured = capsys.readouterr()
     assert captured.out == ""
-    assert f"{flag} " in captured.err and "is out of range; allowed: " in captured.err
+    assert f"{flag}: " in captured.err and "is out of range; allowed: " in captured.err
     assert " x <" in captured.err and "Traceback" not in captured.err
 
 

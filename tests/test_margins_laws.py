@@ -209,15 +209,15 @@ def test_the_law_tables_at_the_corners_of_the_ranges_are_finite_or_refused():
     design gains and the flights' alpha0 it is finite up to the tuner's default gamma_max."""
     R = margins.RANGES
     strongest = (("sigma", {"sigma": 10.0}, {}), ("ocm", {"nu": 100.0}, {}),
-                 ("emod", {"mu": 100.0}, {"abs_epb": R["abs_epb"].high}))
-    for kp, ki in ((R["kp"].low, R["ki"].high), (R["kp"].high, R["ki"].low), (3.5, 6.25)):
+                 ("emod", {"mu": 100.0}, {"abs_epb": R["abs_epb"].hi}))
+    for kp, ki in ((R["kp"].lo, R["ki"].hi), (R["kp"].hi, R["ki"].lo), (3.5, 6.25)):
         g = margins.axis_gains("q", kp=kp, ki=ki)
         design = (kp, ki) == (3.5, 6.25)
         for law, settings, extra in strongest:
             la = margins.law_axis(g, law, settings, **extra)
-            for a0 in (R["alpha0"].low, 0.37, R["alpha0"].high):
+            for a0 in (R["alpha0"].lo, 0.37, R["alpha0"].hi):
                 for gamma in (0.0, 1.0, 1000.0, margins.DEFAULT_GAMMA_BOUNDS[1],
-                              R["gamma"].high):
+                              R["gamma"].hi):
                     try:
                         rows = margins.law_table(la, [gamma], a0)
                     except UserError as exc:
@@ -226,6 +226,6 @@ def test_the_law_tables_at_the_corners_of_the_ranges_are_finite_or_refused():
                         assert f"the {law} law's margins at" in str(exc)
                         continue
                     assert all(math.isfinite(rows[0][k]) for k in ("pm_deg", "tdm_s"))
-        rows = margins.law_table(margins.law_axis(g, "l1"), [0.0, R["omega_c"].high])
+        rows = margins.law_table(margins.law_axis(g, "l1"), [0.0, R["omega_c"].hi])
         assert all(math.isfinite(r["tdm_s"]) for r in rows)
 

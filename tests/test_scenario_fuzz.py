@@ -22,7 +22,7 @@ from gtm_adaptive.errors import ScenarioError
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.scenario import Scenario, load_scenario, parse_scenario, schema, to_toml
 from gtm_adaptive.scenario.tables import COMMAND_ELEMENT, TABLES, TOP
-from gtm_adaptive.scenario.writer import toml_value
+from gtm_adaptive.tomltext import toml_value
 
 FUZZ = settings(deadline=None, database=None, max_examples=100,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])

@@ -13,7 +13,7 @@ import pytest
 
 from gtm_adaptive.errors import ScenarioError
 from gtm_adaptive.fcc import laws
-from gtm_adaptive.fcc.laws import Parameter
+from gtm_adaptive.parameters import number
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.plant import damage
 from gtm_adaptive.scenario import docs, parse_scenario, schema, to_toml
@@ -41,8 +41,8 @@ def register_law(monkeypatch, name: str, parameters: tuple, title: str = "a test
 
 
 OCM = (
-    Parameter("nu", 0.1, "Modification weight nu.", "", 0.0, 10.0),
-    Parameter("omega_c_deg_s", 30.0, "A filter frequency.", "deg/s", 0.0, 1000.0, lo_open=True),
+    number(0.1, "Modification weight nu.", "", 0.0, 10.0, name="nu"),
+    number(30.0, "A filter frequency.", "deg/s", 0.0, 1000.0, lo_open=True, name="omega_c_deg_s"),
 )
 
 
@@ -162,7 +162,7 @@ def test_a_law_named_like_a_shared_key_is_a_fault_of_the_law(monkeypatch):
 
 
 def test_a_law_default_outside_its_range_is_a_fault_of_the_law(monkeypatch):
-    register_law(monkeypatch, "bad", (Parameter("nu", 20.0, "weight", "", 0.0, 10.0),))
+    register_law(monkeypatch, "bad", (number(20.0, "weight", "", 0.0, 10.0, name="nu"),))
     with pytest.raises(ValueError, match=r"'bad'.*nu has the default 20, outside its range"):
         parse_scenario(FIXED)
 

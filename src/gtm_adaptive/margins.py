@@ -32,6 +32,7 @@ one, within which the analysis stays finite: a value outside it is refused with 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -39,8 +40,9 @@ from dataclasses import dataclass
 from gtm_adaptive import blsa
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.loop import AXES, AxisLoop, LoopConstants
+from gtm_adaptive.parameters import REQUIRED, Key
 
-__all__ = ["AXES", "AXIS_NAMES", "RANGES", "AxisGains", "LawAxis", "LawTarget", "Range",
+__all__ = ["AXES", "AXIS_NAMES", "RANGES", "AxisGains", "LawAxis", "LawTarget",
            "add_off_nominal", "add_three_axis", "axis_gains", "check", "lagged_tdm", "law_axis",
            "law_limit", "law_table", "law_target", "margins_at", "off_nominal_plant",
            "reachable_limit", "scenario_axis_gains", "table", "target_margins",
@@ -64,94 +66,66 @@ DEFAULT_GAMMA_BOUNDS = (1.0, 1.0e5)
 PAPER_FIXED_GAMMA = 1000.0
 
 
-@dataclass(frozen=True)
-class Range:
-    """The allowed values of one input of the analysis: ``low (<|<=) x (<|<=) high``.
-
-    Attributes
-    ----------
-    what : str
-        What the input is, for the error message.
-    unit : str
-    low, high : float
-    low_open, high_open : bool
-        Whether the bound itself is excluded.
-    source : str
-        The scenario key whose range it is ("" for the analysis' own).
-    """
-
-    what: str
-    unit: str
-    low: float
-    high: float
-    low_open: bool = False
-    high_open: bool = False
-    source: str = ""
-
-    @classmethod
-    def of_key(cls, what: str, table: str, name: str, low: float | None = None) -> Range:
-        """The range of the scenario key ``table.name`` (:func:`gtm_adaptive.scenario.schema`),
-        its lower bound replaced by ``low`` (included) when given."""
-        from gtm_adaptive.scenario import schema
-
-        key = next(k for k in schema()[table] if k.name == name)
-        return cls(what, key.unit, key.lo if low is None else low, key.hi,
-                   key.lo_open if low is None else False, key.hi_open, f"{table}.{name}")
-
-    def text(self) -> str:
-        """The range as the error messages state it, e.g. ``0.01 <= x <= 100 1/s``."""
-        unit = f" {self.unit}" if self.unit else ""
-        return (f"{self.low:g} {'<' if self.low_open else '<='} x "
-                f"{'<' if self.high_open else '<='} {self.high:g}{unit}")
-
-    def check(self, value: float, label: str) -> float:
-        """``value`` as a float if it is in the range; else a :class:`UserError` naming
-        ``label``, the value and the range."""
-        v = float(value)
-        above = v > self.low if self.low_open else v >= self.low
-        below = v < self.high if self.high_open else v <= self.high
-        if not (math.isfinite(v) and above and below):
-            of = f", as {self.source} of a scenario" if self.source else ""
-            raise UserError(f"{label} {value:g} is out of range; allowed: {self.text()} "
-                            f"(the {self.what}{of})")
-        return v
+def _input(what: str, unit: str, lo: float, hi: float) -> Key:
+    """An input of the analysis that no scenario key matches."""
+    return Key("", "float", REQUIRED, f"the {what}", unit, lo, hi)
 
 
-def _ranges() -> dict[str, Range]:
-    gamma = Range.of_key("adaptive gain Gamma", "adaptation", "gamma", low=0.0)
-    alpha0 = Range("window mean alpha0 of beta'beta", "", 1e-6, 1e4)
+def _of_key(what: str, table: str, name: str, low: float | None = None) -> Key:
+    """The scenario key ``table.name`` as an input of the analysis (one number; for a per-axis
+    key, each item's range), its lower bound replaced by ``low`` (included) when given."""
+    from gtm_adaptive.scenario import schema
+
+    key = next(k for k in schema()[table] if k.name == name)
+    return dataclasses.replace(
+        key, name="", kind="float", default=REQUIRED, length=None,
+        doc=f"the {what}, as {table}.{name} of a scenario",
+        lo=key.lo if low is None else low, lo_open=key.lo_open if low is None else False)
+
+
+def _ranges() -> dict[str, Key]:
+    gamma = _of_key("adaptive gain Gamma", "adaptation", "gamma", low=0.0)
+    alpha0 = _input("window mean alpha0 of beta'beta", "", 1e-6, 1e4)
     return {
-        "omega_n": Range.of_key("natural frequency of the PI error dynamics", "controller",
-                                "pi_omega_n_rad_s"),
-        "zeta": Range.of_key("damping ratio of the PI error dynamics", "controller",
-                             "pi_zeta"),
-        "kp": Range.of_key("proportional gain k_p", "controller", "kp"),
-        "ki": Range.of_key("integral gain k_i", "controller", "ki"),
-        "q": Range.of_key("Lyapunov weight q, Q = q I", "controller", "lyapunov_q"),
-        "target_pm_deg": Range.of_key("target phase margin", "tuner", "target_pm_deg"),
+        "omega_n": _of_key("natural frequency of the PI error dynamics", "controller",
+                           "pi_omega_n_rad_s"),
+        "zeta": _of_key("damping ratio of the PI error dynamics", "controller", "pi_zeta"),
+        "kp": _of_key("proportional gain k_p", "controller", "kp"),
+        "ki": _of_key("integral gain k_i", "controller", "ki"),
+        "q": _of_key("Lyapunov weight q, Q = q I", "controller", "lyapunov_q"),
+        "target_pm_deg": _of_key("target phase margin", "tuner", "target_pm_deg"),
         "gamma": gamma,
         "alpha0": alpha0,
-        "gamma_alpha0": Range("product Gamma*alpha0", "1/s", 0.0, gamma.high * alpha0.high),
-        "omega_c": Range.of_key("filter bandwidth omega_c of the l1 law", "adaptation.l1",
-                                "omega_c_rad_s", low=0.0),
-        "abs_epb": Range("window mean of |e'Pb| of the emod law", "rad/s", 0.0, 10.0),
+        "gamma_alpha0": _input("product Gamma*alpha0", "1/s", 0.0, gamma.hi * alpha0.hi),
+        "omega_c": _of_key("filter bandwidth omega_c of the l1 law", "adaptation.l1",
+                           "omega_c_rad_s", low=0.0),
+        "abs_epb": _input("window mean of |e'Pb| of the emod law", "rad/s", 0.0, 10.0),
     }
 
 
-#: Allowed inputs: the PI design, gains, Lyapunov weight, Gamma and target margin as a scenario
-#: allows them (Gamma also 0, the Fig 4 limit); alpha0 from the tuner's floor for a vanished
-#: excitation (1e-6) to far above any basis of this aircraft; Gamma*alpha0 up to the product of
-#: the two; L1's omega_c as its scenario key allows it (also 0, the PI loop); e-modification's
-#: window mean of |e'Pb| up to 10 (an error of tens of rad/s). Within them eqs 29-32 and the laws'
-#: loops stay finite; beyond them (e.g. alpha0 = 1e300) they overflow.
+#: Allowed inputs (:class:`~gtm_adaptive.parameters.Key`, the one declaration of a parameter):
+#: the PI design, gains, Lyapunov weight, Gamma and target margin as a scenario allows them
+#: (Gamma also 0, the Fig 4 limit); alpha0 from the tuner's floor for a vanished excitation
+#: (1e-6) to far above any basis of this aircraft; Gamma*alpha0 up to the product of the two;
+#: L1's omega_c as its scenario key allows it (also 0, the PI loop); e-modification's window mean
+#: of |e'Pb| up to 10 (an error of tens of rad/s). Within them eqs 29-32 and the laws' loops stay
+#: finite; beyond them (e.g. alpha0 = 1e300) they overflow.
 RANGES = _ranges()
 
 
 def check(name: str, value: float | None, label: str | None = None) -> float | None:
-    """Check ``value`` against ``RANGES[name]`` (None passes); ``label`` names it in the error."""
+    """Check ``value`` against ``RANGES[name]`` (None passes); ``label`` names it in the error.
+
+    Raises
+    ------
+    UserError
+        ``<label>: <value> is out of range; allowed: <range> (<unit>) (<what it is>)``.
+    """
     if value is None:
         return None
-    return RANGES[name].check(value, label or name)
+    key = RANGES[name]
+    return float(key.check(value, label or name,
+                           lambda path, message: UserError(f"{path}: {message} ({key.doc})")))
 
 
 @dataclass(frozen=True)

@@ -21,19 +21,19 @@ file's contents before validation, so they pass the same checks.
 The package, one job a module:
 
 ========================  ==========================================================
-``schema``                how keys and tables are declared; table classes built from them
-``tables``                the schema itself: every table, its keys, derived values, checks
+``tables``                the schema: every table as a dataclass of keys
+                          (:mod:`gtm_adaptive.parameters`), derived values, checks
 ``validate``              parsed data to a :class:`Scenario`, with one-line messages
 ``overrides``             ``--set`` strings
 ``loading``               files and text: size, nesting, TOML, then the two above
 ``nesting``               how deep a document may nest, checked without recursion
-``writer``                plain data to TOML text (:func:`to_toml`)
 ``docs``                  the key tables of ``scenarios/README.md``, from the schema
 ========================  ==========================================================
 """
 
 from __future__ import annotations
 
+from gtm_adaptive.parameters import Key, Settings, Table, deg_to_rad
 from gtm_adaptive.scenario.loading import (
     MAX_FILE_BYTES,
     default_scenario_path,
@@ -41,7 +41,6 @@ from gtm_adaptive.scenario.loading import (
     parse_scenario,
     shipped_scenarios,
 )
-from gtm_adaptive.scenario.schema import Key, Settings, Table, deg_to_rad
 from gtm_adaptive.scenario.tables import (
     AXES,
     DEFAULT_SCENARIO,
@@ -59,7 +58,7 @@ from gtm_adaptive.scenario.tables import (
     Tuner,
     schema,
 )
-from gtm_adaptive.scenario.writer import to_toml
+from gtm_adaptive.tomltext import to_toml
 
 __all__: list[str] = [
     "AXES",

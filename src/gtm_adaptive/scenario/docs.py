@@ -16,9 +16,9 @@ import difflib
 import sys
 from collections.abc import Sequence
 
-from gtm_adaptive.scenario.schema import FILE_STEM, REQUIRED, UNSET, Derived, Key, Registry
+from gtm_adaptive.parameters import FILE_STEM, REQUIRED, UNSET, Derived, Key, Registry
 from gtm_adaptive.scenario.tables import COMMAND_ELEMENT, TABLES, TOP
-from gtm_adaptive.scenario.writer import toml_value
+from gtm_adaptive.tomltext import toml_value
 
 #: The generated blocks: name -> (opening marker, closing marker).
 MARKERS = {
@@ -100,12 +100,18 @@ def _law_sections(table) -> list[str]:
 def generated_blocks() -> dict[str, str]:
     """The text of each generated block, registries read now."""
     keys = ["### Top level", "", key_table(TOP.keys)]
+
+    def add(table) -> None:
+        keys.extend(["", f"### `[{table.name}]`", "", key_table(table.keys)])
+        if table.nested is not None:
+            keys.extend(["", *_law_sections(table)])
+        for _, cls in table.subtables:
+            add(cls.__table__)
+
     for table in TABLES:
         if table.name == "commands":
             continue  # written by hand after these tables, its element keys generated below
-        keys += ["", f"### `[{table.name}]`", "", key_table(table.keys)]
-        if table.nested is not None:
-            keys += ["", *_law_sections(table)]
+        add(table)
     return {"keys": "\n".join(keys),
             "command element keys": key_table(COMMAND_ELEMENT.keys)}
 

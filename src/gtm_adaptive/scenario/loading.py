@@ -20,7 +20,7 @@ from gtm_adaptive.scenario import nesting
 from gtm_adaptive.scenario.overrides import apply_override
 from gtm_adaptive.scenario.tables import DEFAULT_SCENARIO, Scenario, max_nesting
 from gtm_adaptive.scenario.validate import Context, build, refuse_deep
-from gtm_adaptive.scenario.writer import display_text
+from gtm_adaptive.tomltext import display_text
 
 #: Largest scenario file read (the shipped ones are about 2 kB).
 MAX_FILE_BYTES = 1 << 20

@@ -20,7 +20,7 @@ from gtm_adaptive.errors import ScenarioError
 from gtm_adaptive.scenario import nesting
 from gtm_adaptive.scenario.tables import max_nesting
 from gtm_adaptive.scenario.validate import Context, build, refuse_deep
-from gtm_adaptive.scenario.writer import display_text
+from gtm_adaptive.tomltext import display_text
 
 _SEGMENT = re.compile(r"([A-Za-z0-9_-]+)((?:\[[0-9]{1,9}\])*)")
 _BARE_TEXT_START = re.compile(r"""^\s*[\[{"']""")

@@ -9,39 +9,26 @@ that names the file (and the override, if one set the value), the full key
 
 from __future__ import annotations
 
-import difflib
-import math
-import unicodedata
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from gtm_adaptive.errors import ScenarioError
-from gtm_adaptive.scenario import nesting
-from gtm_adaptive.scenario.schema import (
+from gtm_adaptive.parameters import (
     FILE_STEM,
-    NAME_MAX_BYTES,
     REQUIRED,
     Derived,
     Key,
     Settings,
     Table,
-)
-from gtm_adaptive.scenario.tables import (
-    TABLE_CLASSES,
-    TABLES,
-    TOP,
-    Scenario,
     default_value,
-    max_nesting,
+    name_problem,
+    show,
+    suggest,
 )
-from gtm_adaptive.scenario.writer import (
-    display_key,
-    display_text,
-    display_value,
-    number_text,
-    toml_string,
-)
+from gtm_adaptive.scenario import nesting
+from gtm_adaptive.scenario.tables import TOP, Scenario, max_nesting
+from gtm_adaptive.tomltext import display_key, display_text, display_value
 
 
 class Context:
@@ -91,10 +78,7 @@ class Context:
             node = node[part]
         return True
 
-    @staticmethod
-    def show(text: str) -> str:
-        """A string value for a message: quoted, one line, cut short."""
-        return toml_string(text if len(text) <= 60 else text[:57] + "...")
+    show = staticmethod(show)
 
 
 def join(prefix: str, key: str | int) -> str:
@@ -103,17 +87,6 @@ def join(prefix: str, key: str | int) -> str:
         return f"{prefix}[{key}]"
     k = display_key(key)
     return f"{prefix}.{k}" if prefix else k
-
-
-def _unit(key: Key) -> str:
-    return f" ({key.unit})" if key.unit else ""
-
-
-def _suggest(word: str, allowed: Sequence[str]) -> str:
-    if len(word) > 100:
-        return ""
-    close = difflib.get_close_matches(word, list(allowed), n=1, cutoff=0.6)
-    return f"; did you mean {toml_string(close[0])}?" if close else ""
 
 
 def check_keys(table: Mapping[str, Any], allowed: Sequence[str], prefix: str, ctx: Context,
@@ -125,7 +98,7 @@ def check_keys(table: Mapping[str, Any], allowed: Sequence[str], prefix: str, ct
             listing = ", ".join(allowed) if allowed else "(none)"
             extra = f"; and the tables of {', '.join(tables)}" if tables else ""
             raise ctx.error(join(prefix, k), f"{problem}; allowed keys in {what}: {listing}"
-                            f"{extra}{_suggest(k, [*allowed, *tables])}")
+                            f"{extra}{suggest(k, [*allowed, *tables])}")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -133,125 +106,11 @@ def check_keys(table: Mapping[str, Any], allowed: Sequence[str], prefix: str, ct
 # ---------------------------------------------------------------------------------------------
 
 
-def _number(key: Key, value: Any, path: str, ctx: Context, integer: bool) -> float | int:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or (
-        integer and not isinstance(value, int)
-    ):
-        wanted = "an integer" if integer else "a number"
-        raise ctx.error(path, f"must be {wanted}, got {display_value(value)}; allowed: "
-                        f"{key.range_text()}{_unit(key)}")
-    if integer:
-        v: float | int = value
-    else:
-        try:
-            v = float(value)
-        except OverflowError:  # an integer beyond the float range
-            v = math.inf if value > 0 else -math.inf
-    if isinstance(v, float) and math.isnan(v):
-        raise ctx.error(path, f"must be a number, got nan; allowed: {key.range_text()}"
-                        f"{_unit(key)}")
-    finite_or_bound = not isinstance(v, float) or math.isfinite(v) or v in (key.lo, key.hi)
-    if not (finite_or_bound and key.in_range(v)):
-        unit = f" {key.unit}" if key.unit else ""
-        shown = number_text(value if isinstance(value, int) else v)
-        raise ctx.error(path, f"{shown}{unit} is out of range; allowed: {key.range_text()}"
-                        f"{_unit(key)}")
-    return v
-
-
-def _string(key: Key, value: Any, path: str, ctx: Context) -> str:
-    if not isinstance(value, str):
-        allowed = f"; allowed: {key.range_text()}" if key.kind != "str" else ""
-        raise ctx.error(path, f"must be a string, got {display_value(value)}{allowed}")
-    if any("\ud800" <= c <= "\udfff" for c in value):
-        raise ctx.error(path, "is not valid Unicode text (it holds a lone surrogate); allowed: "
-                        "text that UTF-8 can encode")
-    if key.kind == "choice":
-        allowed_values = key.allowed
-        if value not in allowed_values:
-            raise ctx.error(path, f"{ctx.show(value)} is not allowed; allowed: "
-                            f"{key.range_text()}{_suggest(value, allowed_values)}")
-    elif key.kind == "name":
-        problem = name_problem(value)
-        if problem:
-            raise ctx.error(path, f"{ctx.show(value)} {problem}; allowed: {key.range_text()} "
-                            "(the name is part of the log's file name)")
-    elif key.kind == "path" and "\x00" in value:
-        raise ctx.error(path, f"{ctx.show(value)} holds a NUL character; allowed: "
-                        f"{key.range_text()}")
-    return value
-
-
-def name_problem(name: str) -> str:
-    """What makes ``name`` unfit to be a file name ("" if nothing)."""
-    if not name:
-        return "is empty"
-    if "/" in name or "\\" in name:
-        return "holds a path separator"
-    if ".." in name:
-        return 'holds ".."'
-    if name == ".":
-        return 'is "."'
-    bad = next((c for c in name if unicodedata.category(c) in ("Cc", "Cs")), None)
-    if bad is not None:
-        return f"holds the control character U+{ord(bad):04X}"
-    size = len(name.encode("utf-8"))
-    if size > NAME_MAX_BYTES:
-        return f"is {size} bytes long in UTF-8"
-    return ""
-
-
 def check_value(key: Key, value: Any, path: str, ctx: Context) -> Any:
-    """The checked (and converted) value of one key; raises ScenarioError."""
-    kind = key.kind
-    if kind == "float":
-        return _number(key, value, path, ctx, integer=False)
-    if kind == "int":
-        return _number(key, value, path, ctx, integer=True)
-    if kind == "bool":
-        if not isinstance(value, bool):
-            raise ctx.error(path, f"must be a boolean (true or false), got "
-                            f"{display_value(value)}")
-        return value
-    if kind in ("str", "name", "path", "choice"):
-        return _string(key, value, path, ctx)
-    if kind == "floats":
-        if not isinstance(value, list) or (key.length is not None and len(value) != key.length):
-            raise ctx.error(path, f"must be {key.type_text()}, got {display_value(value)}; "
-                            f"allowed for each: {key.range_text()}{_unit(key)}")
-        return tuple(_number(key, v, join(path, i), ctx, integer=False)
-                     for i, v in enumerate(value))
-    if kind == "choices":
-        return _choices(key, value, path, ctx)
-    if kind == "elements":
-        return _elements(key, value, path, ctx)
-    raise AssertionError(kind)  # pragma: no cover
-
-
-def _choices(key: Key, value: Any, path: str, ctx: Context) -> tuple[str, ...]:
-    if not isinstance(value, list):
-        raise ctx.error(path, f"must be {key.type_text()}, got {display_value(value)}; allowed "
-                        f"items: {key.range_text()}")
-    allowed = key.allowed
-    seen: list[str] = []
-    for i, v in enumerate(value):
-        if not isinstance(v, str) or v not in allowed:
-            raise ctx.error(join(path, i), f"{display_value(v)} is not allowed; allowed: "
-                            f"{key.range_text()}")
-        if v in seen:
-            raise ctx.error(join(path, i), f"{ctx.show(v)} is repeated; each at most once")
-        seen.append(v)
-    if len(seen) < key.min_items:
-        raise ctx.error(path, f"is empty; allowed: one or more of "
-                        f"{', '.join(toml_string(c) for c in allowed)}")
-    return tuple(seen)
-
-
-def _elements(key: Key, value: Any, path: str, ctx: Context) -> tuple:
-    if not isinstance(value, (list, tuple)) or not all(isinstance(i, Mapping) for i in value):
-        raise ctx.error(path, f"must be an array of tables ([[{path}]] entries, or [] for "
-                        f"none), got {display_value(value)}")
-    return tuple(element(key.element, item, join(path, i), ctx) for i, item in enumerate(value))
+    """The checked (and converted) value of one key (:meth:`Key.check` with the scenario's
+    messages); an array of tables is built element by element."""
+    return key.check(value, path, ctx.error,
+                     element=lambda cls, item, p: element(cls.__table__, item, p, ctx))
 
 
 def element(table: Table, item: Mapping[str, Any], path: str, ctx: Context) -> Any:
@@ -270,7 +129,7 @@ def element(table: Table, item: Mapping[str, Any], path: str, ctx: Context) -> A
     values = section(Table(table.name, table.title, tuple(k for k in table.keys
                                                           if k.name in used)), item, path, ctx)
     values.update({k.name: None for k in table.keys if k.name not in used})
-    return TABLE_CLASSES[table.name](**values)
+    return table.cls(**values)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -290,13 +149,18 @@ def table_of(raw: Mapping[str, Any], name: str, ctx: Context, prefix: str = "") 
 def section(table: Table, raw: Mapping[str, Any], prefix: str, ctx: Context) -> dict[str, Any]:
     """Check the keys of one table and fill in its defaults (None for unset optional keys).
 
-    Sub-tables read from a registry (``[adaptation.<law>]``) are checked too; their values are
+    Its declared nested tables (``[atmosphere.turbulence]``) are built as their classes; the
+    sub-tables read from a registry (``[adaptation.<law>]``) are checked too, and their values
     returned under ``table.nested_field`` as a :class:`Settings` of :class:`Settings`.
     """
     subs = table.nested_tables()
     sub_names = [s.name.rsplit(".", 1)[-1] for s in subs]
+    declared = [n for n, _ in table.subtables]
     what = f"[{prefix}]" if prefix else "the top level"
-    check_keys(raw, table.key_names, prefix, ctx, what, tables=sub_names)
+    if prefix:
+        check_keys(raw, table.key_names, prefix, ctx, what, tables=[*declared, *sub_names])
+    else:  # the top level lists its tables among its keys
+        check_keys(raw, [*table.key_names, *declared], prefix, ctx, what, tables=sub_names)
     values: dict[str, Any] = {}
     derived: list[Key] = []
     for key in table.keys:
@@ -315,6 +179,9 @@ def section(table: Table, raw: Mapping[str, Any], prefix: str, ctx: Context) -> 
             values[key.name] = default_value(key, values)
     for key in derived:
         values[key.name] = default_value(key, values)
+    for name, cls in table.subtables:
+        values[name] = cls(**section(cls.__table__, table_of(raw, name, ctx, prefix),
+                                     join(prefix, name), ctx))
     if table.nested_field:
         settings = {}
         for sub, name in zip(subs, sub_names):
@@ -344,15 +211,9 @@ def build(raw: Mapping[str, Any], ctx: Context, text: str = "",
     """
     refuse_deep(raw, ctx)
     ctx.raw = raw
-    top_names = TOP.key_names
-    check_keys(raw, [*top_names, *(t.name for t in TABLES)], "", ctx, "the top level")
-    values = section(TOP, {k: v for k, v in raw.items() if k in top_names}, "", ctx)
-    for table in TABLES:
-        cls = TABLE_CLASSES[table.name]
-        values[table.name] = cls(**section(table, table_of(raw, table.name, ctx), table.name,
-                                           ctx))
-    scenario = Scenario(**values, source=ctx.source, source_text=text, overrides=overrides)
-    for table in (TOP, *TABLES):
+    scenario = Scenario(**section(TOP, raw, "", ctx), source=ctx.source, source_text=text,
+                        overrides=overrides)
+    for table in TOP.walk():
         for check in table.checks:
             check(scenario, ctx)
     return scenario

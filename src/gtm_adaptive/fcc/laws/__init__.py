@@ -9,7 +9,7 @@ from here (table ``[adaptation.<name>]``), so a new law is one module and one en
 ``TITLE``
     One line for listings and reports.
 ``PARAMETERS``
-    Its scenario keys, a tuple of :class:`Parameter` (possibly empty).
+    Its scenario keys, a tuple of :class:`gtm_adaptive.parameters.Key` (possibly empty).
 
 and the law itself: ``LAW``, an :class:`~gtm_adaptive.fcc.laws.base.AdaptiveLaw` of the MRAC
 family (flown in :class:`~gtm_adaptive.fcc.computer.FlightControlComputer`), or, for an FCC of
@@ -31,8 +31,6 @@ from __future__ import annotations
 import importlib
 from types import ModuleType
 
-from gtm_adaptive.fcc.laws.base import Parameter
-
 #: Registered laws: name -> module. The first is the default (today's MRAC).
 LAWS: dict[str, str] = {
     "mrac": "gtm_adaptive.fcc.laws.mrac",
@@ -44,7 +42,7 @@ LAWS: dict[str, str] = {
 }
 DEFAULT_LAW = "mrac"
 
-__all__ = ["DEFAULT_LAW", "LAWS", "Parameter", "axis_analysis", "law_module", "law_names"]
+__all__ = ["DEFAULT_LAW", "LAWS", "axis_analysis", "law_module", "law_names"]
 
 
 def law_names() -> tuple[str, ...]:

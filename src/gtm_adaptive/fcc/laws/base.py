@@ -1,5 +1,8 @@
-"""What every adaptive law module shares: the declaration of its scenario keys, the weights and
-update of the MRAC family, and the BLSA analysis of one axis against the adaptive gain."""
+"""What every adaptive law module shares: the check of its settings, the weights and update of
+the MRAC family, and the BLSA analysis of one axis against the adaptive gain.
+
+A law declares its scenario keys (``PARAMETERS``, the table ``[adaptation.<law>]``) as
+:class:`gtm_adaptive.parameters.Key`, the one declaration type of every parameter."""
 
 from __future__ import annotations
 
@@ -7,64 +10,19 @@ import math
 from dataclasses import dataclass
 
 from gtm_adaptive.errors import ScenarioError
+from gtm_adaptive.parameters import resolve
 
 
-@dataclass(frozen=True)
-class Parameter:
-    """One scenario key of a law, in the law's table ``[adaptation.<law>]``.
-
-    Attributes
-    ----------
-    name : str
-        The key (``nu``, ``omega_c_rad_s``); the unit is part of the name where there is one.
-    default : float
-        Its value when the scenario does not give it.
-    doc : str
-        What it means, with its equation and source.
-    unit : str
-        Its unit, for the documentation ("" for none).
-    lo, hi : float or None
-        Range (None: unbounded on that side); ``lo_open`` / ``hi_open`` make a bound strict.
-    """
-
-    name: str
-    default: float
-    doc: str
-    unit: str = ""
-    lo: float | None = None
-    hi: float | None = None
-    lo_open: bool = False
-    hi_open: bool = False
-
-    def allowed(self) -> str:
-        """The range as text (``0 <= x``, ``0 < x <= 1``, ``any number``)."""
-        lo = "" if self.lo is None else f"{self.lo:g} {'<' if self.lo_open else '<='} "
-        hi = "" if self.hi is None else f" {'<' if self.hi_open else '<='} {self.hi:g}"
-        return f"{lo}{self.name}{hi}" if lo or hi else f"{self.name}: any finite number"
-
-    def check(self, value, law: str) -> float:
-        """``value`` as a float, or :class:`~gtm_adaptive.errors.ScenarioError` naming the key
-        ``adaptation.<law>.<name>`` and its range."""
-        key = f"adaptation.{law}.{self.name}"
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
-            raise ScenarioError(f"{key} must be a number, got {value!r}; allowed: "
-                                f"{self.allowed()}") from None
-        bad = math.isnan(v) or (self.lo is not None and (v < self.lo or (self.lo_open
-                                                                          and v == self.lo)))
-        bad = bad or (self.hi is not None and (v > self.hi or (self.hi_open and v == self.hi)))
-        if not bad and math.isinf(v) and (self.hi is None or self.hi != math.inf):
-            bad = True
-        if bad:
-            raise ScenarioError(f"{key} = {value!r} is out of range; allowed: {self.allowed()}"
-                                + (f" ({self.unit})" if self.unit else ""))
-        return v
+def setting_error(path: str, message: str) -> ScenarioError:
+    """The error of a law's setting ``path`` (``adaptation.sigma.sigma``): the
+    :data:`~gtm_adaptive.parameters.Fail` of the laws' settings."""
+    return ScenarioError(f"{path}: {message}")
 
 
-def resolve_settings(law: str, parameters, settings) -> dict[str, float]:
+def resolve_settings(law: str, parameters, settings) -> dict:
     """A law's settings with every key filled in: the given values, checked, and the defaults of
-    :data:`PARAMETERS` for the keys not given (an empty mapping gives all the defaults).
+    its ``PARAMETERS`` (:class:`~gtm_adaptive.parameters.Key`) for the keys not given (an empty
+    mapping gives all the defaults).
 
     Raises
     ------
@@ -72,14 +30,7 @@ def resolve_settings(law: str, parameters, settings) -> dict[str, float]:
         For a key the law does not declare, or a value outside its range (naming
         ``adaptation.<law>.<key>``).
     """
-    settings = dict(settings or {})
-    names = [p.name for p in parameters]
-    unknown = sorted(set(settings) - set(names))
-    if unknown:
-        raise ScenarioError(
-            f"adaptation.{law}: unknown key(s) {', '.join(unknown)}; the {law} law takes "
-            + (", ".join(names) if names else "no keys"))
-    return {p.name: p.check(settings.get(p.name, p.default), law) for p in parameters}
+    return resolve(parameters, settings, f"adaptation.{law}", setting_error, f"the {law} law")
 
 
 @dataclass(frozen=True)

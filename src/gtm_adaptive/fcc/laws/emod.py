@@ -46,16 +46,16 @@ from gtm_adaptive.fcc.laws.base import (
     AdaptiveLaw,
     AxisAnalysis,
     LinearEquivalent,
-    Parameter,
     clip_array,
     clipped,
     columns,
 )
+from gtm_adaptive.parameters import Key
 
 NAME = "emod"
 TITLE = "e-modification (Narendra and Annaswamy)"
 PARAMETERS = (
-    Parameter("mu", 1.0, "Leakage mu of dW/dt = -Gamma (beta e'Pb + mu |e'Pb| W) "
+    Key("mu", "float", 1.0, "Leakage mu of dW/dt = -Gamma (beta e'Pb + mu |e'Pb| W) "
               "(Narendra and Annaswamy); its BLSA leakage pole is mu Gamma times the window "
               "mean of |e'Pb|.", "", 0.0, 100.0),
 )

@@ -79,25 +79,26 @@ import numpy as np
 
 from gtm_adaptive.fcc.controller import OUTPUT_SIZE
 from gtm_adaptive.fcc.inversion import DynamicInversion
-from gtm_adaptive.fcc.laws.base import AxisAnalysis, Parameter, resolve_settings
+from gtm_adaptive.fcc.laws.base import AxisAnalysis, resolve_settings
 from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
 from gtm_adaptive.fcc.tuner import make_tuners
+from gtm_adaptive.parameters import Key
 
 NAME = "l1"
 TITLE = "L1 adaptive control, piecewise constant (Cao and Hovakimyan)"
 PARAMETERS = (
-    Parameter("omega_c_rad_s", 20.0, "Bandwidth omega_c of the filter C(s) = omega_c / (s + "
+    Key("omega_c_rad_s", "float", 20.0, "Bandwidth omega_c of the filter C(s) = omega_c / (s + "
               "omega_c) of u_ad: the fixed value (adaptation.mode = fixed) or the first tuner "
               "window's (tuned; the tuner then sets it, between tuner.gamma_min and "
               "tuner.gamma_max).", "rad/s", 0.0, 1.0e4, lo_open=True),
-    Parameter("sample_time_s", 0.0, "Period T_s of the piecewise-constant adaptation law "
+    Key("sample_time_s", "float", 0.0, "Period T_s of the piecewise-constant adaptation law "
               "sigma_hat = -Phi(T_s)^-1 e^(A_s T_s) x_tilde, rounded to whole FCC steps; 0: every "
               "FCC step.", "s", 0.0, 1.0),
-    Parameter("predictor_pole_rad_s", 10.0, "a_s of the state predictor's error dynamics "
+    Key("predictor_pole_rad_s", "float", 10.0, "a_s of the state predictor's error dynamics "
               "A_s = -a_s.", "rad/s", 0.0, 1.0e4, lo_open=True),
-    Parameter("target_tdm_s", 0.0, "Time-delay margin of the loop L0(s) that the metrics tuner "
+    Key("target_tdm_s", "float", 0.0, "Time-delay margin of the loop L0(s) that the metrics tuner "
               "holds with omega_c; 0: the time-delay margin of eq 30's G* at "
               "tuner.target_pm_deg (0.167 s at 45 deg).", "s", 0.0, 10.0),
 )

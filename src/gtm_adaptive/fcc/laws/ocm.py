@@ -48,16 +48,16 @@ from gtm_adaptive.fcc.laws.base import (
     AdaptiveLaw,
     AxisAnalysis,
     LinearEquivalent,
-    Parameter,
     clip_array,
     clipped,
     columns,
 )
+from gtm_adaptive.parameters import Key
 
 NAME = "ocm"
 TITLE = "optimal control modification (Nguyen, Krishnakumar and Boskovic)"
 PARAMETERS = (
-    Parameter("nu", 0.1, "Modification weight nu of dW/dt = -Gamma beta (e'Pb - nu u_ad "
+    Key("nu", "float", 0.1, "Modification weight nu of dW/dt = -Gamma beta (e'Pb - nu u_ad "
               "b'P A_c^-1 b) (Nguyen 2008); 0 is MRAC. Its BLSA leakage pole is "
               "nu Gamma alpha0 |b'P A_c^-1 b|.", "", 0.0, 100.0),
 )

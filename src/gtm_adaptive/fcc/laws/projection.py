@@ -47,20 +47,20 @@ import numpy as np
 
 from gtm_adaptive.fcc.laws.base import (
     AdaptiveLaw,
-    Parameter,
     clip_array,
     clipped,
     columns,
 )
 from gtm_adaptive.fcc.laws.mrac import MRACAnalysis
+from gtm_adaptive.parameters import Key
 
 NAME = "projection"
 TITLE = "MRAC with the smooth projection operator (Lavretsky and Wise)"
 PARAMETERS = (
-    Parameter("bound", 2.0, "Bound W_max on the norm of each axis' weight vector W_j "
+    Key("bound", "float", 2.0, "Bound W_max on the norm of each axis' weight vector W_j "
               "(rad/s^2 per unit of beta): the projection keeps |W_j| <= W_max.", "", 0.0, 1.0e6,
               lo_open=True),
-    Parameter("epsilon", 0.1, "Tolerance epsilon of the projection: the update is MRAC's "
+    Key("epsilon", "float", 0.1, "Tolerance epsilon of the projection: the update is MRAC's "
               "inside |W_j| = W_max / sqrt(1 + epsilon) and is scaled down over the band from "
               "there to W_max.", "", 0.0, 1.0, lo_open=True),
 )

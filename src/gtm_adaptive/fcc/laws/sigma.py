@@ -47,16 +47,16 @@ import numpy as np
 from gtm_adaptive.fcc.laws.base import (
     AdaptiveLaw,
     LinearEquivalent,
-    Parameter,
     clip_array,
     clipped,
     columns,
 )
+from gtm_adaptive.parameters import Key
 
 NAME = "sigma"
 TITLE = "sigma-modification (Ioannou and Kokotovic)"
 PARAMETERS = (
-    Parameter("sigma", 1.0e-3, "Leakage sigma of dW/dt = -Gamma (beta e'Pb + sigma W) "
+    Key("sigma", "float", 1.0e-3, "Leakage sigma of dW/dt = -Gamma (beta e'Pb + sigma W) "
               "(Ioannou); its BLSA leakage pole is sigma Gamma.", "", 0.0, 10.0),
 )
 

@@ -89,7 +89,8 @@ def test_shipped_scenarios_say_what_they_are():
     assert mdc.tuner.target_pm_deg == 45.0 and mdc.tuner.window_s == 0.65
     assert mdc.tuner.axes == ("q",)
     for n in REQUIRED_SHIPPED:
-        first = (scenarios_dir() / n).read_text().splitlines()[0]
+        directive, first = (scenarios_dir() / n).read_text().splitlines()[:2]
+        assert directive == "#:schema ./scenario.schema.json"  # for TOML language servers
         assert first.startswith("# "), f"{n} lacks its comment header"
 
 

@@ -20,7 +20,7 @@ from gtm_adaptive.errors import UserError
 
 # Subcommand modules, in the order ``--help`` lists them.
 COMMANDS = ("fly", "trim", "linearize", "margins", "replay", "delay_margin", "reproduce",
-            "campaign", "campaign_report")
+            "campaign", "campaign_report", "schema")
 
 
 def build_parser() -> argparse.ArgumentParser:

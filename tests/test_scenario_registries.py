@@ -36,8 +36,12 @@ def register_law(monkeypatch, name: str, parameters: tuple, title: str = "a test
     module.NAME = name
     module.TITLE = title
     module.PARAMETERS = parameters
+    module.LAW = type("Law", (), {})  # never flown here
     monkeypatch.setitem(sys.modules, module.__name__, module)
-    monkeypatch.setitem(laws.LAWS, name, module.__name__)
+    # the registry forgets the law when the test ends
+    monkeypatch.setattr(laws.LAWS, "_added", dict(laws.LAWS._added))
+    monkeypatch.setattr(laws.LAWS, "_loaded", dict(laws.LAWS._loaded))
+    laws.register_law(module.__name__)
 
 
 OCM = (
@@ -48,7 +52,7 @@ OCM = (
 
 @pytest.fixture
 def ocm(monkeypatch):
-    register_law(monkeypatch, "ocm", OCM, "optimal control modification")
+    register_law(monkeypatch, "tocm", OCM, "optimal control modification")
 
 
 # --- the defaults come from the registries -----------------------------------------------------
@@ -105,50 +109,50 @@ def test_a_registered_law_is_selectable_and_its_keys_default(ocm):
     sc = parse_scenario(FIXED)
     assert sc.adaptation.law == "mrac"
     # every registered law's keys are accepted and defaulted, whichever law is selected
-    assert sc.adaptation.law_settings("ocm") == {"nu": 0.1, "omega_c_deg_s": 30.0}
-    assert sc.resolved()["adaptation"]["ocm"] == {"nu": 0.1, "omega_c_deg_s": 30.0}
-    sc = parse_scenario('[adaptation]\nmode = "fixed"\nlaw = "ocm"\n[adaptation.ocm]\nnu = 0.5\n')
+    assert sc.adaptation.law_settings("tocm") == {"nu": 0.1, "omega_c_deg_s": 30.0}
+    assert sc.resolved()["adaptation"]["tocm"] == {"nu": 0.1, "omega_c_deg_s": 30.0}
+    sc = parse_scenario('[adaptation]\nmode = "fixed"\nlaw = "tocm"\n[adaptation.tocm]\nnu = 0.5\n')
     settings = sc.adaptation.law_settings()
     assert settings == {"nu": 0.5, "omega_c_deg_s": 30.0} and settings["nu"] == 0.5
     assert settings.nu == 0.5
     assert settings.omega_c_rad_s == pytest.approx(math.radians(30.0))  # the radian twin
-    with pytest.raises(KeyError, match="ocm"):
+    with pytest.raises(KeyError, match="tocm"):
         sc.adaptation.law_settings("l2")
 
 
 def test_a_laws_keys_are_set_from_the_command_line(ocm):
-    sc = parse_scenario(FIXED, overrides=["adaptation.law=ocm", "adaptation.ocm.nu=0.5"])
-    assert sc.adaptation.law == "ocm" and sc.adaptation.law_settings()["nu"] == 0.5
-    refused(FIXED, "adaptation.ocm.nu", "override --set adaptation.ocm.nu=20",
-            "0 <= x <= 10", overrides=["adaptation.ocm.nu=20"])
+    sc = parse_scenario(FIXED, overrides=["adaptation.law=tocm", "adaptation.tocm.nu=0.5"])
+    assert sc.adaptation.law == "tocm" and sc.adaptation.law_settings()["nu"] == 0.5
+    refused(FIXED, "adaptation.tocm.nu", "override --set adaptation.tocm.nu=20",
+            "0 <= x <= 10", overrides=["adaptation.tocm.nu=20"])
 
 
 @pytest.mark.parametrize("text, fragments", [
-    ("[adaptation.ocm]\nnu = -1\n", ("adaptation.ocm.nu", "-1 is out of range", "0 <= x <= 10")),
-    ("[adaptation.ocm]\nnu = inf\n", ("adaptation.ocm.nu", "inf is out of range")),
-    ("[adaptation.ocm]\nomega_c_deg_s = 0\n", ("adaptation.ocm.omega_c_deg_s",
+    ("[adaptation.tocm]\nnu = -1\n", ("adaptation.tocm.nu", "-1 is out of range", "0 <= x <= 10")),
+    ("[adaptation.tocm]\nnu = inf\n", ("adaptation.tocm.nu", "inf is out of range")),
+    ("[adaptation.tocm]\nomega_c_deg_s = 0\n", ("adaptation.tocm.omega_c_deg_s",
                                                 "0 < x <= 1000 (deg/s)")),
-    ('[adaptation.ocm]\nnu = "big"\n', ("adaptation.ocm.nu", "must be a number")),
-    ("[adaptation.ocm]\nnuu = 1\n", ("adaptation.ocm.nuu", "unknown key",
-                                     "allowed keys in [adaptation.ocm]: nu, omega_c_deg_s",
+    ('[adaptation.tocm]\nnu = "big"\n', ("adaptation.tocm.nu", "must be a number")),
+    ("[adaptation.tocm]\nnuu = 1\n", ("adaptation.tocm.nuu", "unknown key",
+                                     "allowed keys in [adaptation.tocm]: nu, omega_c_deg_s",
                                      'did you mean "nu"')),
-    ("adaptation.ocm = 1\n", ("adaptation.ocm", "must be a table")),
+    ("adaptation.tocm = 1\n", ("adaptation.tocm", "must be a table")),
     ("[adaptation.l2]\nx = 1\n", ("adaptation.l2", "unknown key",
-                                   "the tables of mrac, sigma, emod, projection, ocm, l1")),
+                                   "the tables of mrac, sigma, emod, projection, ocm, l1, tocm")),
 ])
 def test_a_laws_keys_are_checked(ocm, text, fragments):
     refused(FIXED + text, "bad.toml", *fragments)
 
 
 def test_a_laws_table_round_trips_and_is_documented(ocm):
-    sc = parse_scenario('[adaptation]\nmode = "fixed"\nlaw = "ocm"\n[adaptation.ocm]\nnu = 2\n')
+    sc = parse_scenario('[adaptation]\nmode = "fixed"\nlaw = "tocm"\n[adaptation.tocm]\nnu = 2\n')
     text = sc.to_toml()
-    assert "[adaptation.ocm]\nnu = 2.0\nomega_c_deg_s = 30.0\n" in text
+    assert "[adaptation.tocm]\nnu = 2.0\nomega_c_deg_s = 30.0\n" in text
     assert parse_scenario(text) == sc
     assert parse_scenario(to_toml(sc.resolved())).resolved() == sc.resolved()
-    assert [k.name for k in schema()["adaptation.ocm"]] == ["nu", "omega_c_deg_s"]
+    assert [k.name for k in schema()["adaptation.tocm"]] == ["nu", "omega_c_deg_s"]
     block = docs.generated_blocks()["keys"]
-    assert "#### `[adaptation.ocm]`: optimal control modification" in block
+    assert "#### `[adaptation.tocm]`: optimal control modification" in block
     assert "| `nu` | Modification weight nu. | – | `0.1` | 0 ≤ x ≤ 10 |" in block
     # the shipped README lists today's registry only, so it now needs regenerating
     readme = (scenarios_dir() / "README.md").read_text()

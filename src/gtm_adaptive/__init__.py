@@ -47,6 +47,7 @@ _API = {
     "delay_margin_search": "gtm_adaptive.delay_margin",
     "LoopConstants": "gtm_adaptive.fcc.loop",
     "law_names": "gtm_adaptive.fcc.laws",
+    "register_law": "gtm_adaptive.fcc.laws",
     "case_names": "gtm_adaptive.plant.damage",
 }
 
@@ -71,6 +72,7 @@ __all__ = [
     "load_scenario",
     "parse_scenario",
     "read_flight",
+    "register_law",
     "summarize",
 ]
 

@@ -16,7 +16,7 @@ import difflib
 import sys
 from collections.abc import Sequence
 
-from gtm_adaptive.parameters import FILE_STEM, REQUIRED, UNSET, Derived, Key, Registry
+from gtm_adaptive.parameters import FILE_STEM, REQUIRED, UNSET, Derived, Key, Registered
 from gtm_adaptive.scenario.tables import COMMAND_ELEMENT, TABLES, TOP
 from gtm_adaptive.tomltext import toml_value
 
@@ -63,7 +63,7 @@ def default_text(key: Key) -> str:
         return repr(d)
     if isinstance(d, Derived):
         return d.text
-    if isinstance(key.choices, Registry) and key.kind == "choice":
+    if isinstance(key.choices, Registered) and key.kind == "choice":
         d = key.default_value
     return f"`{toml_value(d)}`"
 

@@ -33,7 +33,7 @@ from gtm_adaptive.parameters import (
     UNSET,
     Derived,
     Key,
-    Registry,
+    Registered,
     Settings,
     Table,
     TableObject,
@@ -87,8 +87,8 @@ def _default_law() -> str:
     return laws.DEFAULT_LAW
 
 
-DAMAGE_CASES = Registry(_case_names, _default_case, "the damage cases of gtm_adaptive.plant.damage")
-LAWS = Registry(_law_names, _default_law, "the adaptive laws of gtm_adaptive.fcc.laws")
+DAMAGE_CASES = Registered(_case_names, _default_case, "the damage cases of gtm_adaptive.plant.damage")
+LAWS = Registered(_law_names, _default_law, "the adaptive laws of gtm_adaptive.fcc.laws")
 
 
 def law_tables() -> tuple[Table, ...]:

@@ -111,3 +111,127 @@ class FlightData:
 
     def times(self) -> np.ndarray:
         return self.t[: self.n]
+
+    def to_arrow(self, topic: str):
+        """One channel as a ``pyarrow.Table`` (:func:`to_arrow`)."""
+        return to_arrow(self, topic)
+
+    def to_pandas(self, topic: str):
+        """One channel as a ``pandas.DataFrame`` indexed by simulation time (:func:`to_pandas`)."""
+        return to_pandas(self, topic)
+
+    def to_polars(self, topic: str):
+        """One channel as a ``polars.DataFrame`` (:func:`to_polars`)."""
+        return to_polars(self, topic)
+
+
+# -- the channels as tables (Arrow, pandas, polars) ----------------------------------------------
+
+#: Unit of a field, from the suffix its name carries (the first that matches).
+_UNITS = (("_rad_s2", "rad/s^2"), ("_rad_s", "rad/s"), ("_rad", "rad"), ("_deg_s", "deg/s"),
+          ("_deg", "deg"), ("_fps", "ft/s"), ("_ft", "ft"), ("_norm", "1"), ("_s", "s"),
+          ("_mps", "m/s"))
+
+TIME_COLUMN = "t_s"
+
+
+def field_unit(name: str) -> str:
+    """The unit a field name carries (``q_rad_s`` -> ``rad/s``; ``""`` for none: ``mach``)."""
+    for suffix, unit in _UNITS:
+        if name.endswith(suffix):
+            return unit
+    return ""
+
+
+def _step_spec(topic: str) -> ChannelSpec | None:
+    return next((c for c in STEP_CHANNELS if c.topic == topic), None)
+
+
+def _arrow():
+    try:
+        import pyarrow
+    except ImportError as exc:  # pragma: no cover - pyarrow is a dependency
+        raise ImportError("flight tables need pyarrow (a dependency of gtm-adaptive)") from exc
+    return pyarrow
+
+
+def _table(columns: dict, units: dict, description: str, topic: str):
+    pa = _arrow()
+    fields = [pa.field(name, pa.array(values).type if not isinstance(values, np.ndarray)
+                       else pa.from_numpy_dtype(values.dtype),
+                       metadata={"unit": units.get(name, ""), "description": description})
+              for name, values in columns.items()]
+    schema = pa.schema(fields, metadata={"topic": topic, "description": description})
+    return pa.Table.from_arrays([pa.array(v) for v in columns.values()], schema=schema)
+
+
+def channel_topics(data: FlightData) -> tuple[str, ...]:
+    """The topics :func:`to_arrow` takes for ``data``: the step channels, each tuned axis'
+    windows (``/tuner/<axis>``) and ``/events``."""
+    return (tuple(c.topic for c in STEP_CHANNELS)
+            + tuple(f"/tuner/{axis}" for axis in data.windows) + ("/events",))
+
+
+def to_arrow(data: FlightData, topic: str):
+    """One channel of a flight as a ``pyarrow.Table``: a row per step (per window for
+    ``/tuner/<axis>``, per event for ``/events``), the simulation time first (``t_s``), each
+    field's unit and description in its Arrow field metadata.
+
+    The values are the flight's own (float64, bit for bit); an event's detail is its JSON text.
+
+    Raises
+    ------
+    KeyError
+        For a topic the flight does not have (the message lists :func:`channel_topics`).
+    """
+    spec = _step_spec(topic)
+    if spec is not None:
+        rows = data.arrays[topic][: data.n]
+        columns = {TIME_COLUMN: data.t[: data.n].copy()}
+        columns.update({name: rows[:, i].copy() for i, name in enumerate(spec.fields)})
+        units = {TIME_COLUMN: "s", **{f: field_unit(f) for f in spec.fields}}
+        return _table(columns, units, spec.description, topic)
+    if topic.startswith("/tuner/") and topic[len("/tuner/"):] in data.windows:
+        axis = topic[len("/tuner/"):]
+        windows = data.windows[axis]
+        # the logged fields; a flight in memory also has the next gain and the window's index
+        extra = [n for n in ("gamma_next", "index") if windows and all(n in r for _, r in windows)]
+        columns = {TIME_COLUMN: np.array([t for t, _ in windows], dtype=float)}
+        for name in (*TUNER_FIELDS, *extra):
+            kind = np.int64 if name == "index" else float
+            columns[name] = np.array([rec[name] for _, rec in windows], dtype=kind)
+        units = {TIME_COLUMN: "s", "tdm_est_s": "s", "wg_rad_s": "rad/s", "pm_est_deg": "deg"}
+        return _table(columns, units, tuner_spec(axis).description, topic)
+    if topic == "/events":
+        import json
+
+        columns = {TIME_COLUMN: np.array([t for t, _, _ in data.events], dtype=float),
+                   "kind": [k for _, k, _ in data.events],
+                   "detail": [json.dumps(d, sort_keys=True) for _, _, d in data.events]}
+        return _table(columns, {TIME_COLUMN: "s"}, "Flight events: damage, saturation, "
+                      "departure, the end of the flight (detail as JSON)", topic)
+    raise KeyError(f"the flight has no channel {topic!r}; it has "
+                   f"{', '.join(channel_topics(data))}")
+
+
+def to_pandas(data: FlightData, topic: str):
+    """:func:`to_arrow` as a ``pandas.DataFrame`` indexed by the simulation time ``t_s``
+    (pandas is optional: ``pip install 'gtm-adaptive[analysis]'``)."""
+    try:
+        import pandas  # noqa: F401
+    except ImportError:
+        raise ImportError("to_pandas needs pandas: pip install 'gtm-adaptive[analysis]' (or "
+                          "pandas)") from None
+    frame = to_arrow(data, topic).to_pandas()
+    return frame.set_index(TIME_COLUMN)
+
+
+def to_polars(data: FlightData, topic: str):
+    """:func:`to_arrow` as a ``polars.DataFrame`` (polars is optional: ``pip install
+    'gtm-adaptive[analysis]'``)."""
+    try:
+        import polars
+    except ImportError:
+        raise ImportError("to_polars needs polars: pip install 'gtm-adaptive[analysis]' (or "
+                          "polars)") from None
+    return polars.from_arrow(to_arrow(data, topic))

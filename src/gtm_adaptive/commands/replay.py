@@ -3,7 +3,9 @@
 Prints the recorded flight's summary (the same as ``fly``); ``--rerun`` / ``--save FILE.rrd``
 stream it into Rerun with the live layout; ``--refly`` runs the recorded scenario's FCC again on
 the recorded sensor data and compares its commands with the recorded ones (exit 0 when they are
-identical, 1 otherwise).
+identical, 1 otherwise); ``--export parquet|csv`` writes every channel as a table (one file a
+channel, the simulation time first, units in the Parquet field metadata) for pandas, polars,
+DuckDB or a spreadsheet.
 
 A log that is cut short or damaged is read as far as it can be, with a warning that says what was
 lost (``truncated`` is then true); a file that is not a flight log, or does not follow its format,
@@ -12,6 +14,7 @@ is refused (exit 2).
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -36,7 +39,55 @@ def add_parser(sub) -> None:
                    help="address the viewer's server listens on (--rerun; default 127.0.0.1)")
     p.add_argument("--refly", action="store_true",
                    help="re-run the FCC on the recorded sensors and compare its commands")
+    p.add_argument("--export", metavar="FORMAT", choices=EXPORT_FORMATS,
+                   help="write every channel as a table into DIR (--export-dir): parquet or csv, "
+                        "one file per channel (aircraft, fcc, adaptive, tuner_<axis>, events), "
+                        "simulation time t_s first")
+    p.add_argument("--export-dir", metavar="DIR", default=None,
+                   help="folder of --export (default: the log's name without .mcap); created, and "
+                        "a file already there is refused unless --force")
     p.set_defaults(func=run)
+
+
+#: What ``--export`` writes.
+EXPORT_FORMATS = ("parquet", "csv")
+
+
+def export_tables(recording, folder: Path, fmt: str, *, force: bool = False) -> list[Path]:
+    """Write each channel of ``recording`` as a table file into ``folder``; returns the files.
+
+    Raises
+    ------
+    UserError
+        For a file that exists (unless ``force``) or a folder that cannot be made.
+    """
+    import pyarrow.csv
+    import pyarrow.parquet
+
+    from gtm_adaptive.errors import UserError
+    from gtm_adaptive.flightdata import channel_topics
+
+    if folder.exists() and not folder.is_dir():
+        raise UserError(f"--export-dir {folder}: exists and is not a folder")
+    folder.mkdir(parents=True, exist_ok=True)
+    todo = [(topic, folder / f"{topic.strip('/').replace('/', '_')}.{fmt}")
+            for topic in channel_topics(recording.data)]
+    taken = [str(path) for _, path in todo if path.exists()]
+    if taken and not force:
+        raise UserError(f"--export: {', '.join(taken)} exist(s); pass --force to replace, or "
+                        "choose another --export-dir")
+    for topic, path in todo:
+        table = recording.to_arrow(topic)
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        try:
+            if fmt == "parquet":
+                pyarrow.parquet.write_table(table, tmp)
+            else:
+                pyarrow.csv.write_csv(table, tmp)
+            os.replace(tmp, path)
+        finally:
+            tmp.unlink(missing_ok=True)
+    return [path for _, path in todo]
 
 
 def recorded_scenario(recording):
@@ -102,6 +153,10 @@ def _run(args) -> int:
             log_recording(rec, sink)
         finally:
             sink.close(None)
+    if args.export:
+        folder = Path(args.export_dir) if args.export_dir else rec.path.with_suffix("")
+        summary["export"] = [str(p) for p in export_tables(rec, folder, args.export,
+                                                           force=args.force)]
     if args.json:
         print_json(summary)
     else:
@@ -116,6 +171,9 @@ def _run(args) -> int:
                       f"{r['first_diff_step']} (t = {r['first_diff_t_s']:.4f} s)")
         if args.save:
             print(f"rerun recording: {args.save}")
+        if args.export:
+            print(f"exported {len(summary['export'])} tables ({args.export}) to "
+                  f"{Path(summary['export'][0]).parent}")
     return code
 
 

@@ -134,6 +134,20 @@ class Recording:
     def versions(self) -> dict[str, str]:
         return self.metadata.get("versions", {})
 
+    def to_arrow(self, topic: str):
+        """One channel of the flight as a ``pyarrow.Table``
+        (:func:`gtm_adaptive.flightdata.to_arrow`)."""
+        return self.data.to_arrow(topic)
+
+    def to_pandas(self, topic: str):
+        """One channel as a ``pandas.DataFrame`` indexed by simulation time ``t_s``:
+        ``read_flight(path).to_pandas("/aircraft")``."""
+        return self.data.to_pandas(topic)
+
+    def to_polars(self, topic: str):
+        """One channel as a ``polars.DataFrame``."""
+        return self.data.to_polars(topic)
+
 
 # -- reading the records ---------------------------------------------------------------------
 

@@ -18,15 +18,20 @@ from gtm_adaptive.plant import FlightCondition, linearize
 from gtm_adaptive.plant.aircraft import JSBSimAircraft
 from gtm_adaptive.plant.damage import Damage
 from gtm_adaptive.plant.linear import LinearRatePlant
+from gtm_adaptive.plant.linear_full import LinearFullPlant
+from gtm_adaptive.plant.linear_model import linearize_full
 from gtm_adaptive.plant.sensors import Measurement
 
 #: What a flight can fly: the JSBSim aircraft, or the linear rate model (eq 18) with the
 #: undamaged dynamics (the ideal plant of eq 30, the damage as its moment step only) or with the
-#: damaged dynamics from the damage on (the paper's own setting).
-PLANTS = ("jsbsim", "linear-nominal", "linear-damaged")
+#: damaged dynamics from the damage on (the paper's own setting), or the full linear model of
+#: the rigid aircraft (all ten states, :mod:`gtm_adaptive.plant.linear_full`), damaged from the
+#: damage on.
+PLANTS = ("jsbsim", "linear-nominal", "linear-damaged", "linear-full")
 
 __all__ = ["PLANTS", "damage_of", "damaged_model", "fcc_parameters", "flight_condition",
-           "make_controller", "make_delay", "make_plant", "nominal_model", "rate_model"]
+           "full_model", "make_controller", "make_delay", "make_plant", "nominal_model",
+           "rate_model"]
 
 
 def fcc_parameters(scenario) -> FCCParameters:
@@ -71,6 +76,18 @@ def rate_model(condition: FlightCondition, damage: Damage | None = None):
     return _MODELS[key]
 
 
+_FULL_MODELS: dict = {}
+
+
+def full_model(condition: FlightCondition, damage: Damage | None = None):
+    """The full linear model of the aircraft trimmed at ``condition`` with ``damage`` (cached
+    like :func:`rate_model`)."""
+    key = (condition, damage)
+    if key not in _FULL_MODELS:
+        _FULL_MODELS[key] = linearize_full(condition, damage=damage)
+    return _FULL_MODELS[key]
+
+
 def nominal_model(scenario):
     """The undamaged aircraft's linear rate model at the scenario's trim: the inversion's model
     (A1*, A2*, B* of eq 19)."""
@@ -101,6 +118,15 @@ def make_plant(scenario, name: str = "jsbsim"):
         return JSBSimAircraft(dt=dt, condition=flight_condition(scenario),
                               properties=scenario.aircraft.jsbsim_properties(), damage=damage,
                               damage_time_s=scenario.damage.time_s, measurement=measurement)
+    if name == "linear-full":
+        condition = flight_condition(scenario)
+        return LinearFullPlant(full_model(condition), dt,
+                               scenario.aircraft.actuator_bandwidth_rad_s,
+                               damaged=(full_model(condition, damage)
+                                        if damage is not None else None),
+                               damage_time_s=scenario.damage.time_s,
+                               severity=damage.severity if damage is not None else 0.0,
+                               measurement=measurement)
     return LinearRatePlant(nominal_model(scenario), dt,
                            scenario.aircraft.actuator_bandwidth_rad_s,
                            damaged=damaged_model(scenario) if damage is not None else None,

@@ -14,6 +14,8 @@ dynamics, which the dynamic inversion cancels exactly (the ideal plant of the BL
 eq 30), and the damage only as its moment step (a matched constant uncertainty);
 ``--plant linear-damaged`` against the damaged linear model from the damage time (the paper's
 own setting). Both hold alpha, beta, phi at trim and have no actuator rate limits.
+``--plant linear-full`` flies the full linear model of the rigid aircraft (``linearize --full``:
+speed, alpha, pitch, sideslip, bank, heading, rates, altitude), damaged from the damage time.
 
 Exit code: 0 a delay was bracketed, 1 the flight is unstable already without added delay, 2 bad
 input, 130 interrupted.
@@ -41,6 +43,8 @@ PLANT_TEXT = {
     "linear-nominal": "linear rate model with the undamaged dynamics, which the inversion cancels "
                       "exactly (the ideal plant of eq 30), and the damage as its moment step",
     "linear-damaged": "linear rate model, damaged from the damage time",
+    "linear-full": "full linear model of the rigid aircraft (all ten states), damaged from the "
+                   "damage time",
 }
 DEFAULT_RESOLUTION_S = 0.005
 DEFAULT_MAX_DELAY_S = 0.5
@@ -63,9 +67,10 @@ def add_parser(sub) -> None:
                    help=f"largest delay tried (default {DEFAULT_MAX_DELAY_S:g} s, at most "
                         f"{MAX_DELAY_LIMIT_S:g} s)")
     p.add_argument("--plant", choices=PLANTS, default="jsbsim",
-                   help="what the probes fly: the JSBSim aircraft (default) or the linear rate "
-                        "model, with the undamaged dynamics (exactly inverted; the damage as a "
-                        "moment step) or the damaged ones")
+                   help="what the probes fly: the JSBSim aircraft (default), the linear rate "
+                        "model with the undamaged dynamics (exactly inverted; the damage as a "
+                        "moment step) or the damaged ones, or the full linear model of the "
+                        "rigid aircraft")
     p.add_argument("--workers", type=int, default=None, metavar="N",
                    help=f"flights in parallel (default and largest: the cores this process may "
                         f"use, {default_workers()}); the result does not depend on it")

@@ -56,8 +56,18 @@ def add_parser(sub) -> None:
                    metavar="FACTOR", help="pace the flight at FACTOR x real time (default 1, "
                    f"from {REALTIME_RANGE[0]:g} to {REALTIME_RANGE[1]:g}) instead of as fast as "
                    "possible, to watch it live")
+    p.add_argument("--plant", choices=_plants(), default="jsbsim",
+                   help="what flies: the JSBSim aircraft (default), the linear rate model with "
+                        "the undamaged or the damaged dynamics, or the full linear model of the "
+                        "rigid aircraft (linear-full)")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
+
+
+def _plants() -> tuple[str, ...]:
+    from gtm_adaptive.assembly import PLANTS
+
+    return PLANTS
 
 
 def default_log_path(scenario, now: _dt.datetime | None = None) -> Path:
@@ -173,7 +183,7 @@ def _run(args) -> int:
     interrupted = False
     try:
         try:
-            flight = Flight(scenario, sinks=sinks)
+            flight = Flight(scenario, sinks=sinks, plant=getattr(args, "plant", "jsbsim"))
             progress = Progress(f"flying {scenario.name}", enabled=not args.quiet)
             if args.realtime is not None:
                 progress = Pacer(progress, flight.n_steps, scenario.duration_s, args.realtime)

@@ -49,6 +49,9 @@ _API = {
     "law_names": "gtm_adaptive.fcc.laws",
     "register_law": "gtm_adaptive.fcc.laws",
     "case_names": "gtm_adaptive.plant.damage",
+    "FullModel": "gtm_adaptive.plant.linear_model",
+    "linearize_full": "gtm_adaptive.plant.linear_model",
+    "analyse_modes": "gtm_adaptive.modes",
 }
 
 __all__ = [
@@ -60,15 +63,18 @@ __all__ = [
     "Flight",
     "FlightData",
     "FlightStatus",
+    "FullModel",
     "LoopConstants",
     "McapSink",
     "Scenario",
     "__version__",
+    "analyse_modes",
     "case_names",
     "default_scenario_path",
     "delay_margin_search",
     "judge",
     "law_names",
+    "linearize_full",
     "load_scenario",
     "parse_scenario",
     "read_flight",
@@ -81,7 +87,8 @@ def __getattr__(name: str):
     if name not in _API:
         raise AttributeError(f"module 'gtm_adaptive' has no attribute {name!r}")
     module = importlib.import_module(_API[name])
-    value = getattr(module, "search" if name == "delay_margin_search" else name)
+    value = getattr(module, {"delay_margin_search": "search",
+                             "analyse_modes": "analyse"}.get(name, name))
     globals()[name] = value
     return value
 

@@ -19,8 +19,8 @@ from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
 
 # Subcommand modules, in the order ``--help`` lists them.
-COMMANDS = ("fly", "trim", "linearize", "margins", "replay", "delay_margin", "reproduce",
-            "campaign", "campaign_report", "schema")
+COMMANDS = ("fly", "trim", "linearize", "modes", "margins", "replay", "delay_margin",
+            "reproduce", "campaign", "campaign_report", "schema")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -51,6 +51,24 @@ def output_folder(folder, flag: str):
     return out
 
 
+def new_file(text: str, flag: str, suffix: str, force: bool = False):
+    """The path of an output file the user named: ``suffix`` (``".png"``), refused when it
+    exists (unless ``force``, for a regular file) or its folder does not."""
+    from pathlib import Path
+
+    from gtm_adaptive.errors import UserError
+
+    path = Path(text)
+    if path.suffix.lower() != suffix:
+        raise UserError(f"{flag} {text}: allowed: a {suffix} file name")
+    if path.exists() and not (force and path.is_file()):
+        raise UserError(f"{flag} {text}: already exists; pass --force to replace it, or "
+                        "choose another name")
+    if not path.parent.exists():
+        raise UserError(f"{flag} {text}: the folder {path.parent} does not exist")
+    return path
+
+
 NON_FINITE_KEY = "non_finite"
 """Key of :func:`print_json`'s object that lists the values JSON cannot hold."""
 

@@ -217,6 +217,10 @@ class Trim(TableObject):
         "mach.", "", 0.2, 0.9)
     kcas: float | None = number(UNSET, "Trim calibrated airspeed, instead of mach.", "kt", 100.0,
                                 400.0)
+    flight_phase: str = choice("cruise", ("cruise", "approach"),
+                               "Flight phase of the condition, for the handling-quality levels "
+                               "of `gtm-adaptive modes`: MIL-F-8785C Category B (cruise) or C "
+                               "(approach).")
 
 
 # ---------------------------------------------------------------------------------------------

@@ -18,6 +18,12 @@ as the command that measures one scenario:
   as the three-axis analysis takes it), 0 without adaptation. Laws of another structure (L1)
   have no ``Gamma alpha0``: their cases measure ``fly`` and ``delay_margin``.
 
+- ``modes``: the modes and handling-quality levels of the case's aircraft at its trim (its
+  damage case when ``damage.enabled``, in its ``trim.flight_phase``), the point of
+  ``gtm-adaptive modes SCENARIO --case CASE --json`` as
+  :meth:`gtm_adaptive.modes.CaseModes.measure` condenses it (``modes.dutch_roll.zeta``,
+  ``modes.levels.spiral_time_to_double``, ``modes.derivatives.N_beta``).
+
 A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
 ``fly.rms_error_dps.q``, ``delay_margin.bracket_s[1]``, ``margins.mimo_damaged.tdm_s``), and the
 case's own: ``case.id``, ``case.index``, ``case.status`` (``ok`` or ``failed``; a departure is a
@@ -39,8 +45,8 @@ import traceback
 
 from gtm_adaptive.campaign.spec import flatten
 
-__all__ = ["estimate_s", "measure_delay_margin", "measure_fly", "measure_margins", "run_batch",
-           "run_case"]
+__all__ = ["estimate_s", "measure_delay_margin", "measure_fly", "measure_margins",
+           "measure_modes", "run_batch", "run_case"]
 
 
 def _finite_or_none(value):
@@ -156,6 +162,13 @@ def measure_margins(scenario, axis: str | None = None) -> dict:
     return {"axis": axis, **rows[0]}
 
 
+def measure_modes(scenario) -> dict:
+    """The modes and levels of the case's aircraft at its trim (see the module text)."""
+    from gtm_adaptive.modes import of_scenario
+
+    return of_scenario(scenario).measure()
+
+
 @functools.lru_cache(maxsize=1)
 def _version_columns() -> dict:
     from gtm_adaptive.flightlog.format import versions
@@ -185,6 +198,8 @@ def run_case(payload: dict) -> dict:
                 out = measure_delay_margin(sc, **opts)
             elif name == "margins":
                 out = measure_margins(sc, **opts)
+            elif name == "modes":
+                out = measure_modes(sc)
             else:
                 raise ValueError(f"unknown measure {name!r}")
             row.update(flatten(out, name))
@@ -210,6 +225,7 @@ def run_batch(payloads: list[dict]) -> list[dict]:
 STEP_S = 6.0e-5
 FLIGHT_SETUP_S = 0.03
 MARGINS_S = 0.5
+MODES_S = 0.5
 
 
 def estimate_s(scenario, measures: dict) -> float:
@@ -227,4 +243,6 @@ def estimate_s(scenario, measures: dict) -> float:
             total += (2 + 2 * rounds) * flight
         elif name == "margins":
             total += MARGINS_S
+        elif name == "modes":
+            total += MODES_S
     return total

@@ -32,6 +32,7 @@ DEFAULT_METRICS = {
     "delay_margin": ("delay_margin.tolerated_delay_s",),
     "fly": ("fly.rms_error_dps.q", "fly.rms_error_dps.p"),
     "margins": ("margins.mimo_damaged.tdm_s",),
+    "modes": ("modes.dutch_roll.zeta", "modes.short_period.zeta"),
 }
 LABELS = {
     "delay_margin.tolerated_delay_s": "tolerated delay (s)",
@@ -44,6 +45,9 @@ LABELS = {
     "margins.tdm_offnominal_s": "TDM, off-nominal eq 29 (s)",
     "margins.pm_offnominal_deg": "PM, off-nominal eq 29 (deg)",
     "margins.tdm_s": "TDM, G* eq 30 (s)",
+    "modes.dutch_roll.zeta": "Dutch-roll damping ratio",
+    "modes.short_period.zeta": "short-period damping ratio",
+    "modes.worst_level": "worst handling-quality level",
 }
 MAX_TABLE_ROWS = 200
 
@@ -102,7 +106,7 @@ def metrics_of(spec: dict, rows: list[dict]) -> list[str]:
                                     f"of the table; allowed: {', '.join(numeric)}")
         return list(chosen)
     out = []
-    for measure in ("delay_margin", "fly", "margins"):
+    for measure in ("delay_margin", "fly", "margins", "modes"):
         if measure in spec.get("measures", []):
             out.extend(m for m in DEFAULT_METRICS[measure] if m in names)
     return out
@@ -427,8 +431,8 @@ def write_report(out_dir: str | Path) -> Path:
           (f"`{RESULTS}` has one row per case: `case.*` (id, status, error, attempts, wall time, "
           "worker, the `--set` overrides that fly it alone), the swept keys and every other "
           "scenario key that differs from the base, the measures (`fly.*`, `delay_margin.*`, "
-          "`margins.*`: the JSON paths of `fly --json`, `delay-margin --json`, `margins "
-          "--json`) and `version.*`."), "",
+          "`margins.*`, `modes.*`: the JSON paths of `fly --json`, `delay-margin --json`, "
+          "`margins --json`, `modes --json`) and `version.*`."), "",
           "```python",
           "import duckdb",
           f"duckdb.sql(\"SELECT * FROM '{RESULTS}'\").df()        # or:",

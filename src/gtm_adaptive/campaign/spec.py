@@ -63,9 +63,10 @@ from gtm_adaptive.scenario import Scenario, parse_scenario, schema, to_toml
 from gtm_adaptive.scenario.overrides import path_parts
 
 #: What a case can measure: the flight's summary (as ``fly --json``), the tolerated delay (the
-#: ``delay-margin`` search) and the BLSA margins at the case's adaptive gain (as ``margins
-#: --gamma-alpha0 --off-nominal --mimo``).
-MEASURES = ("fly", "delay_margin", "margins")
+#: ``delay-margin`` search), the BLSA margins at the case's adaptive gain (as ``margins
+#: --gamma-alpha0 --off-nominal --mimo``) and the aircraft's modes and their levels (as
+#: ``modes --json``).
+MEASURES = ("fly", "delay_margin", "margins", "modes")
 COMBINE = ("grid", "random", "latin_hypercube")
 #: The delay-margin search's defaults, those of ``gtm-adaptive delay-margin``.
 DEFAULT_RESOLUTION_S = 0.005

@@ -263,5 +263,5 @@ def of_scenario(scenario) -> CaseModes:
     condition = FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas)
     case = d.case if d.enabled else UNDAMAGED
     return analyse(condition, case, severity=d.severity if d.enabled else 1.0,
-                   flight_phase=getattr(tr, "flight_phase", "cruise"))
+                   flight_phase=tr.flight_phase)
 

@@ -15,6 +15,7 @@ from gtm_adaptive.reproduce.studies import (
     differences,
     laws,
     margin_origin,
+    modes,
     paper_figures,
     tuned_axes,
     window,
@@ -30,4 +31,5 @@ STUDIES = (
     laws.STUDY,
     differences.STUDY,
     damage_cases.STUDY,
+    modes.STUDY,
 )

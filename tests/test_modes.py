@@ -102,10 +102,10 @@ def test_lateral_levels_of_tables_vi_viii_ix():
 
 
 def test_the_scenario_names_the_flight_phases_the_levels_know():
-    from gtm_adaptive.scenario.tables import TRIM
+    from gtm_adaptive.scenario.tables import Trim
 
-    key = next(k for k in TRIM.keys if k.name == "flight_phase")
-    assert tuple(key.choices) == tuple(handling.FLIGHT_PHASES)
+    key = next(k for k in Trim.__table__.keys if k.name == "flight_phase")
+    assert tuple(key.allowed) == tuple(handling.FLIGHT_PHASES)
     assert handling.category_of("cruise") == "B" and handling.category_of("approach") == "C"
 
 

@@ -48,8 +48,8 @@ class ModesStudy:
         Rate (Hz) -> the fit check's rows (:func:`gtm_adaptive.modes.doublet.fit_check`);
         empty in the quick run.
     departures : dict
-        Case -> the controllers' outcomes of the pitch-doublet flights of the damage-case
-        study (when it ran).
+        Case -> controller label -> (outcome, departure reason) of the pitch-doublet flights of
+        the damage-case study (when it ran).
     compare_case : str or None
         The case whose doublets are drawn (full run).
     """
@@ -84,8 +84,13 @@ def run(ex: Experiments, done: Results) -> ModesStudy:
     result = ModesStudy(condition, tr.flight_phase, cases)
     dc = done.get("damage_cases")
     if dc is not None:
+        from gtm_adaptive.reproduce.studies.damage_cases import CONTROLLERS
+
+        labels = {c.key: c.label for c in CONTROLLERS}
         for c in dc.cases:
-            result.departures[c.case] = {k: f.outcome for k, f in c.doublet.items()}
+            result.departures[c.case] = {
+                labels.get(k, k): (f.outcome, f.reason if f.status == "departed" else "")
+                for k, f in c.doublet.items()}
     if not ex.options.quick:
         result.fits[120.0] = fit_check(condition, None, dt=1.0 / 120.0)
         result.fits[FINE_RATE_HZ] = fit_check(
@@ -203,9 +208,11 @@ def _explain(c: CaseModes, ref: CaseModes | None, departures: dict) -> str:
             "with the fin")
         out = departures.get(c.case)
         if out:
+            every = all(o.startswith("departed") for o, _ in out.values())
             parts.append("the report's flights of this case: " + "; ".join(
-                f"{k}: {v}" for k, v in out.items()) + " — under every controller, as the "
-                "divergence says: no surface the FCC has left stops it")
+                f"{k} {o}" + (f" ({why})" if why else "") for k, (o, why) in out.items())
+                + (": every controller departs, none with a surface that acts on yaw"
+                   if every else ""))
     elif ref is not None and c.case != UNDAMAGED:
         moved = _moved(c, ref)
         if moved:

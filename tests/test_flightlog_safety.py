@@ -564,3 +564,38 @@ def test_flightlog_imports_run_one_way_and_touch_no_private_member() -> None:
     sink = (FLIGHTLOG / "sink.py").read_text()
     for private in ("._pos", "._freed", "._writer", "._step_ids", "._start", "._write_rows"):
         assert f"proc{private}" not in sink and f"log{private}" not in sink
+
+
+def test_a_small_file_cannot_make_the_reader_hold_much_more_than_it(tmp_path: Path,
+                                                                    monkeypatch) -> None:
+    """A 144 KB crafted log of 8 chunks of 290 MB zeros (valid CRCs) held 2.67 GB before it was
+    refused: the limit was per chunk. All chunks together may decompress to MAX_EXPANSION times
+    the file's size (or MIN_DECOMPRESSED_BYTES): here 8 MiB, against chunks of 4 MiB each."""
+    import tracemalloc
+
+    from gtm_adaptive.flightlog import reader
+
+    monkeypatch.setattr(reader, "MIN_DECOMPRESSED_BYTES", 8 << 20)
+    path = craft_log(tmp_path / "bomb.mcap", topics=["/junk"],
+                     extra=[("/junk", bytes(4 << 20)) for _ in range(8)])
+    assert path.stat().st_size < 64 << 10
+    tracemalloc.start()
+    try:
+        try:
+            rec = read_flight(path)
+        except FlightLogError as exc:
+            warnings, message = [], str(exc)
+        else:
+            warnings, message = rec.warnings, ""
+            assert rec.truncated
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 24 << 20, peak  # the 8 MiB allowed, and the copies of what was read
+    assert message or any("more than 32 times its size" in w for w in warnings), warnings
+    # a real log reads whole: its chunks expand about 4 to 5 times
+    monkeypatch.undo()
+    data = small_flight()
+    fly_into(tmp_path / "real.mcap", data)
+    rec = read_flight(tmp_path / "real.mcap")
+    assert not rec.truncated and rec.data.n == data.n

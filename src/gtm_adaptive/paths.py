@@ -4,6 +4,10 @@ Data files: a wheel carries ``aircraft/`` and ``scenarios/`` inside the package 
 ``gtm_adaptive/_data``; an editable install or a plain checkout uses the folders at the top of
 the repository.
 
+Input files (scenarios, campaign files, flight logs, a campaign folder's own files) are opened by
+:func:`open_regular` and read by :func:`read_regular`: a regular file only (a device, a pipe, a
+folder is refused without being read or waited on), of a bounded size.
+
 Output files (flight logs, Rerun recordings): :func:`check_writable` refuses, before any work, a
 path that cannot be written; :func:`claim_file` takes the file when the work starts, atomically,
 so that no two writers share a file and no file is overwritten unless that was asked for;
@@ -87,6 +91,111 @@ def _reason(exc: BaseException) -> str:
                f"{NAME_MAX_BYTES} bytes a name)"
     return (exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)) or \
         type(exc).__name__
+
+
+def file_kind(mode: int) -> str:
+    """What a file that is not a regular file is, for a message ("a pipe")."""
+    for test, name in ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"),
+                       (stat.S_ISBLK, "a block device"), (stat.S_ISFIFO, "a pipe"),
+                       (stat.S_ISSOCK, "a socket"), (stat.S_ISLNK, "a symbolic link")):
+        if test(mode):
+            return name
+    return "not a regular file"
+
+
+def open_regular(path: str | os.PathLike, what: str, error: type[Exception], *,
+                 allowed: str = "a regular file", missing: str = "", shown_as: str | None = None,
+                 nofollow: bool = False, dir_fd: int | None = None) -> tuple[int, int]:
+    """Open an input file for reading: a regular file only, never waited on.
+
+    The file is opened non-blocking (opening a pipe must not wait for a writer) and checked on
+    its descriptor, so what is read is what was checked.
+
+    Parameters
+    ----------
+    path : path
+        The file (relative to ``dir_fd`` when given).
+    what : str
+        What it is, for messages ("scenario file").
+    error : exception class
+        Raised with a message naming the file, why, and ``allowed``.
+    allowed : str
+        What is allowed, for the messages that refuse a kind of file.
+    missing : str
+        Appended to the message of a file that does not exist.
+    shown_as : str, optional
+        The path as messages show it (default :func:`shown`).
+    nofollow : bool
+        Refuse a symbolic link (the last component) instead of following it.
+    dir_fd : int, optional
+        A folder's descriptor that ``path`` is relative to.
+
+    Returns
+    -------
+    (int, int)
+        The descriptor (the caller closes it) and the file's size in bytes.
+    """
+    where = shown(path) if shown_as is None else shown_as
+    flags = (os.O_RDONLY | os.O_CLOEXEC | getattr(os, "O_NONBLOCK", 0)
+             | getattr(os, "O_NOCTTY", 0) | (getattr(os, "O_NOFOLLOW", 0) if nofollow else 0))
+    try:
+        fd = os.open(path, flags, dir_fd=dir_fd)
+    except FileNotFoundError:
+        raise error(f"{what} {where} does not exist{missing}") from None
+    except ValueError:  # a NUL in the path
+        raise error(f"{what} {where} cannot be read: the path holds a NUL character") from None
+    except OSError as exc:
+        if nofollow and exc.errno == errno.ELOOP:
+            raise error(f"{what} {where} is a symbolic link; allowed: {allowed}") from None
+        raise error(f"{what} {where} cannot be read: {_reason(exc)}") from None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            raise error(f"{what} {where} is {file_kind(info.st_mode)}; allowed: {allowed}")
+        os.set_blocking(fd, True)
+    except BaseException as exc:
+        os.close(fd)
+        if isinstance(exc, OSError):
+            raise error(f"{what} {where} cannot be read: {_reason(exc)}") from None
+        raise
+    return fd, info.st_size
+
+
+def read_regular(path: str | os.PathLike, what: str, error: type[Exception], *,
+                 max_bytes: int, missing: str = "", shown_as: str | None = None,
+                 nofollow: bool = False, dir_fd: int | None = None) -> bytes:
+    """The bytes of an input file: a regular file (:func:`open_regular`) of at most
+    ``max_bytes``; one that is larger, or grows beyond it while it is read, is refused."""
+    where = shown(path) if shown_as is None else shown_as
+    cap = f"at most {max_bytes} bytes" + (f" ({max_bytes >> 20} MiB)"
+                                          if max_bytes >= 1 << 20 and not max_bytes % (1 << 20)
+                                          else "")
+    fd, size = open_regular(path, what, error, allowed=f"a regular file of {cap}",
+                            missing=missing, shown_as=where, nofollow=nofollow, dir_fd=dir_fd)
+    with os.fdopen(fd, "rb") as fh:
+        if size > max_bytes:
+            raise error(f"{what} {where} is {size} bytes; allowed: {cap}")
+        try:
+            data = fh.read(max_bytes + 1)
+        except OSError as exc:
+            raise error(f"{what} {where} cannot be read: {_reason(exc)}") from None
+    if len(data) > max_bytes:
+        raise error(f"{what} {where} grew beyond {cap} while it was read")
+    return data
+
+
+def read_text(path: str | os.PathLike, what: str, error: type[Exception], *, max_bytes: int,
+              missing: str = "", shown_as: str | None = None, nofollow: bool = False,
+              dir_fd: int | None = None) -> str:
+    """The UTF-8 text of an input file (:func:`read_regular`); text that is not UTF-8 is
+    refused."""
+    data = read_regular(path, what, error, max_bytes=max_bytes, missing=missing,
+                        shown_as=shown_as, nofollow=nofollow, dir_fd=dir_fd)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        where = shown(path) if shown_as is None else shown_as
+        raise error(f"{what} {where} is not UTF-8 text: {exc}") from None
 
 
 def check_writable(path: Path, what: str, error: type[Exception], *,

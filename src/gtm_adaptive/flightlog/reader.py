@@ -13,8 +13,10 @@ What the reader promises:
 - A file that is not a flight log of this package, or whose content does not follow its
   format (metadata that is not JSON, messages that are not objects of numbers, events
   without a kind, ...), is refused with :class:`~gtm_adaptive.flightlog.format.FlightLogError`
-  naming the file and what is wrong. It never fails with another exception, and it never reads
-  more than the file holds.
+  naming the file and what is wrong. It never fails with another exception, it never reads
+  more than the file holds, and all its chunks together decompress to at most
+  :data:`MAX_EXPANSION` times the file's size (a chunk beyond that is skipped, as a damaged
+  one is).
 - Steps written twice (by the writer of earlier versions, when a SIGTERM came at the wrong
   moment) are kept once.
 """
@@ -25,7 +27,6 @@ import itertools
 import json
 import math
 import os
-import stat
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -46,6 +47,7 @@ from mcap.records import (
 )
 from mcap.stream_reader import StreamReader, breakup_chunk
 
+from gtm_adaptive import paths
 from gtm_adaptive.flightdata import AXES, STEP_CHANNELS, TUNER_FIELDS, FlightData
 from gtm_adaptive.flightlog.format import (
     EVENTS_TOPIC,
@@ -73,6 +75,11 @@ except ImportError:  # pragma: no cover - depends on the environment
 
 MAX_CHUNK_BYTES = 512 * 1024 * 1024
 """Largest uncompressed chunk the reader accepts (the writer's chunks are far smaller)."""
+MAX_EXPANSION = 32
+"""The chunks of a file may decompress to at most this many times the file's size in all (the
+writer's zstd chunks expand about 4 to 5 times), or :data:`MIN_DECOMPRESSED_BYTES`, whichever
+is larger: a small crafted file cannot make the reader hold gigabytes."""
+MIN_DECOMPRESSED_BYTES = 32 * 1024 * 1024
 
 _FOOTER_SIZE = 1 + 8 + 8 + 8 + 4
 _STEP_TOPICS = tuple(spec.topic for spec in STEP_CHANNELS)
@@ -171,6 +178,9 @@ class _Bounded:
 class _Scan:
     """What a pass over the records found."""
 
+    budget: int = 0  # bytes the chunks may still decompress to
+    over_budget: list[int] = field(default_factory=list)  # sizes of the chunks skipped for it
+
     header: Header | None = None
     channels: dict[int, Channel] = field(default_factory=dict)
     messages: dict[int, list[tuple[int, int, bytes]]] = field(default_factory=dict)
@@ -218,7 +228,7 @@ def _take(scan: _Scan, rec: object) -> None:
 
 
 def _scan(fh, size: int, path: Path) -> _Scan:
-    scan = _Scan()
+    scan = _Scan(budget=max(MIN_DECOMPRESSED_BYTES, MAX_EXPANSION * size))
     reader = StreamReader(_Bounded(fh, size), validate_crcs=True, emit_chunks=True,
                           record_size_limit=size)
     records = reader.records
@@ -236,6 +246,10 @@ def _scan(fh, size: int, path: Path) -> _Scan:
                         f"{PROFILE!r})")
                 continue
             if isinstance(rec, Chunk):
+                if rec.uncompressed_size > scan.budget:
+                    scan.over_budget.append(rec.uncompressed_size)
+                    continue
+                scan.budget -= rec.uncompressed_size
                 try:
                     chunk = _chunk_records(rec)
                 except Exception as exc:  # noqa: BLE001 - a damaged chunk is skipped
@@ -261,6 +275,12 @@ def _scan(fh, size: int, path: Path) -> _Scan:
                                "up to there")
     if scan.header is None:
         raise FlightLogError(f"{path} is not a readable MCAP file (no header)")
+    if scan.over_budget:
+        n = len(scan.over_budget)
+        scan.damage.append(f"{n} chunk{'s' if n > 1 else ''} ({sum(scan.over_budget)} bytes "
+                           f"uncompressed) {'were' if n > 1 else 'was'} skipped: the file's "
+                           f"chunks would decompress to more than {MAX_EXPANSION} times its size "
+                           f"({size} bytes)")
     if not scan.footer:
         scan.ended = True
     return scan
@@ -311,30 +331,24 @@ def _summary(fh, size: int) -> _Scan | None:
 
 # -- checking the content --------------------------------------------------------------------
 
-def _check_file(path: Path) -> int:
-    """The file's size; refuses what is not a readable regular file."""
+def _open_log(path: Path) -> tuple[object, int]:
+    """The open file and its size; refuses what is not a readable regular file, as every input
+    file is refused (:func:`gtm_adaptive.paths.open_regular`), and what is not MCAP."""
+    fd, size = paths.open_regular(path, "flight log", FlightLogError,
+                                  allowed="a regular file, an MCAP flight log",
+                                  shown_as=paths.shown(path))
+    fh = os.fdopen(fd, "rb")
     try:
-        info = os.stat(path)
-    except FileNotFoundError:
-        raise FlightLogError(f"flight log {path} does not exist") from None
-    except (OSError, ValueError) as exc:
-        reason = "the path contains a NUL character" if isinstance(exc, ValueError) else \
-            (exc.strerror or str(exc))
-        raise FlightLogError(f"cannot read flight log {path!r}: {reason}") from None
-    if stat.S_ISDIR(info.st_mode):
-        raise FlightLogError(f"flight log {path} is a directory, not an MCAP file")
-    if not stat.S_ISREG(info.st_mode):
-        raise FlightLogError(f"flight log {path} is not a regular file (a device, a pipe or a "
-                             "socket)")
-    try:
-        with open(path, "rb") as fh:
-            head = fh.read(len(MAGIC))
+        head = fh.read(len(MAGIC))
     except OSError as exc:
+        fh.close()
         raise FlightLogError(f"cannot read flight log {path}: {exc.strerror or exc}") from None
     if head != MAGIC:
+        fh.close()
         raise FlightLogError(f"{path} is not an MCAP file (it does not start with the MCAP "
                              "magic bytes)")
-    return info.st_size
+    fh.seek(0)
+    return fh, size
 
 
 def _bad(path: Path, what: str) -> FlightLogError:
@@ -472,10 +486,10 @@ def read_flight(path: str | Path) -> Recording:
         the flight log's format.
     """
     path = Path(path)
-    size = _check_file(path)
+    fh, size = _open_log(path)
     warnings: list[str] = []
     try:
-        with open(path, "rb") as fh:
+        with fh:
             scan = _scan(fh, size, path)
             summary = _summary(fh, size) if (scan.damage or not scan.footer) else None
     except OSError as exc:

@@ -8,12 +8,11 @@ parses it (see :mod:`gtm_adaptive.scenario.nesting`), applies the overrides
 
 from __future__ import annotations
 
-import os
-import stat
 import tomllib
 from collections.abc import Sequence
 from pathlib import Path
 
+from gtm_adaptive import paths
 from gtm_adaptive.errors import ScenarioError
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.scenario import nesting
@@ -39,17 +38,9 @@ def shipped_scenarios() -> list[str]:
         return []
 
 
-def _file_kind(mode: int) -> str:
-    for test, name in ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"),
-                       (stat.S_ISBLK, "a block device"), (stat.S_ISFIFO, "a pipe"),
-                       (stat.S_ISSOCK, "a socket")):
-        if test(mode):
-            return name
-    return "not a regular file"
-
-
 def read_scenario_file(path: str | Path) -> str:
-    """The text of a scenario file: a regular file of at most :data:`MAX_FILE_BYTES`, UTF-8.
+    """The text of a scenario file: a regular file of at most :data:`MAX_FILE_BYTES`, UTF-8
+    (read by :func:`gtm_adaptive.paths.read_text`, as every input file is).
 
     Raises
     ------
@@ -57,43 +48,11 @@ def read_scenario_file(path: str | Path) -> str:
         The file is missing, not a regular file (a device, a pipe, a directory), too large,
         unreadable or not UTF-8 text; the message names it and what is allowed.
     """
-    p = Path(path)
-    shown = display_text(repr(str(p)))
-    cap = f"at most {MAX_FILE_BYTES} bytes (1 MiB)"
-    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
-    try:
-        fd = os.open(p, flags)  # non-blocking: opening a pipe must not wait for a writer
-    except FileNotFoundError:
-        raise ScenarioError(
-            f"scenario file {shown} does not exist; shipped scenarios are in "
-            f"{scenarios_dir()}: {', '.join(shipped_scenarios())}"
-        ) from None
-    except ValueError:  # a NUL in the path
-        raise ScenarioError(f"scenario file {shown} cannot be read: the path holds a NUL "
-                            "character") from None
-    except OSError as exc:
-        raise ScenarioError(f"scenario file {shown} cannot be read: "
-                            f"{exc.strerror or exc}") from None
-    try:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):
-            os.close(fd)
-            raise ScenarioError(f"scenario file {shown} is {_file_kind(st.st_mode)}; allowed: "
-                                f"a regular file of {cap}")
-        if st.st_size > MAX_FILE_BYTES:
-            os.close(fd)
-            raise ScenarioError(f"scenario file {shown} is {st.st_size} bytes; allowed: {cap}")
-        with os.fdopen(fd, "rb") as fh:
-            data = fh.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise ScenarioError(f"scenario file {shown} cannot be read: "
-                            f"{exc.strerror or exc}") from None
-    if len(data) > MAX_FILE_BYTES:
-        raise ScenarioError(f"scenario file {shown} grew beyond {cap} while it was read")
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise ScenarioError(f"scenario file {shown} is not UTF-8 text: {exc}") from None
+    return paths.read_text(
+        path, "scenario file", ScenarioError, max_bytes=MAX_FILE_BYTES,
+        shown_as=display_text(repr(str(path))),
+        missing=f"; shipped scenarios are in {scenarios_dir()}: "
+                f"{', '.join(shipped_scenarios())}")
 
 
 def load_scenario(path: str | Path, overrides: Sequence[str] = ()) -> Scenario:

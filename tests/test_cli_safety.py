@@ -328,3 +328,38 @@ def test_the_log_path_builder_is_safe_whatever_the_name(tmp_path, name):
     assert len(os.fsencode(path.name)) <= NAME_MAX_BYTES
     path.touch()  # the file system takes it
     assert path.exists()
+
+
+# -- a closed terminal, and worker processes that outlive their parent -----------------------
+
+@pytest.mark.slow
+def test_a_closed_terminal_ends_the_flight_as_sigterm_does(tmp_path):
+    """SIGHUP (the terminal closed) ended fly with 129 and a log without its status. The flight
+    runs on a pseudo-terminal of its own; closing it sends SIGHUP to the flight and its log's
+    writer, as a terminal that goes away does, and every write to it fails from then on."""
+    import fcntl
+    import pty
+    import termios
+
+    log = tmp_path / "hup.mcap"
+    master, slave = pty.openpty()
+    # the terminal becomes the new session's own (this process starts no thread of its own)
+    proc = subprocess.Popen(
+        [str(BIN / "gtm-adaptive"), "fly", DAMAGED, "--realtime", "4", "--mcap", str(log)],
+        stdin=slave, stdout=slave, stderr=slave, start_new_session=True,
+        preexec_fn=lambda: fcntl.ioctl(0, termios.TIOCSCTTY, 0))  # noqa: PLW1509
+    os.close(slave)
+    try:
+        _wait(lambda: log.exists() or proc.poll() is not None)
+        time.sleep(1.0)
+        assert proc.poll() is None, "the flight ended before the terminal closed"
+        os.close(master)
+        assert proc.wait(60) == 130
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(10)
+    rec = read_flight(log)
+    assert not rec.truncated and rec.warnings == []
+    assert rec.status["status"] == "interrupted" and rec.data.n == rec.status["steps"]
+

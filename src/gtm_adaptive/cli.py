@@ -43,14 +43,20 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _interrupt(signum, frame):
+    if signum == getattr(signal, "SIGHUP", None):
+        from gtm_adaptive.signals import detach_terminal
+
+        detach_terminal()  # the terminal is gone: the rest of the output goes nowhere
     raise KeyboardInterrupt(f"signal {signum}")
 
 
 def main(argv: list[str] | None = None) -> int:
-    # SIGTERM ends any command as Ctrl-C does, from the first moment (the commands that fly
-    # install the same handler around their flights).
+    # SIGTERM and SIGHUP (a closed terminal) end any command as Ctrl-C does, from the first
+    # moment (the commands that fly install the same handler around their flights).
     if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, _interrupt)
+        for sig in (signal.SIGTERM, getattr(signal, "SIGHUP", None)):
+            if sig is not None:
+                signal.signal(sig, _interrupt)
     try:
         return _main(argv)
     except KeyboardInterrupt:

@@ -1,7 +1,8 @@
-"""Holding Ctrl-C and SIGTERM over a block that must not be cut in two.
+"""Holding Ctrl-C, SIGTERM and SIGHUP over a block that must not be cut in two.
 
-A flight, a log and a campaign are interrupted by SIGINT (Ctrl-C) and SIGTERM, which Python
-turns into ``KeyboardInterrupt`` wherever the main thread happens to be. A few blocks must
+A flight, a log and a campaign are interrupted by SIGINT (Ctrl-C), SIGTERM and SIGHUP (the
+terminal closed), which the command line turns into ``KeyboardInterrupt`` wherever the main
+thread happens to be. A few blocks must
 finish whole once begun: handing a batch of rows to the log's writer, taking or closing a file,
 recording a finished campaign case and its row. :func:`held_signals` holds the two signals over
 such a block; one that arrives meanwhile takes effect as the block ends.
@@ -10,6 +11,8 @@ such a block; one that arrives meanwhile takes effect as the block ends.
 from __future__ import annotations
 
 import contextlib
+import errno
+import os
 import signal
 import threading
 
@@ -18,16 +21,18 @@ try:  # the signal module's own functions, without its enum wrappers (about 3 us
 except ImportError:  # pragma: no cover - not CPython
     _sig = signal
 
-__all__ = ["HELD_SIGNALS", "held_signals"]
+__all__ = ["HELD_SIGNALS", "detach_terminal", "held_signals"]
 
-HELD_SIGNALS = (int(signal.SIGINT), int(signal.SIGTERM))
-"""The signals that interrupt a flight or a campaign (Ctrl-C, SIGTERM)."""
+HELD_SIGNALS = tuple(int(s) for s in (signal.SIGINT, signal.SIGTERM,
+                                      getattr(signal, "SIGHUP", None)) if s is not None)
+"""The signals that interrupt a flight or a campaign (Ctrl-C, SIGTERM, SIGHUP); the log's
+writer process ignores them, and finishes the log on the flight's word."""
 
 
 @contextlib.contextmanager
 def held_signals():
-    """Hold SIGINT and SIGTERM for the block: a signal that arrives meanwhile takes effect (its
-    handler runs, e.g. raising ``KeyboardInterrupt``) when the block ends.
+    """Hold SIGINT, SIGTERM and SIGHUP for the block: a signal that arrives meanwhile takes
+    effect (its handler runs, e.g. raising ``KeyboardInterrupt``) when the block ends.
 
     Used where a step must not be cut in two: starting the writer (which inherits the blocked
     mask, so it cannot be stopped by them before it ignores them), handing over a batch or a
@@ -58,3 +63,35 @@ def held_signals():
                 handler(signum, frame)
             elif handler == signal.SIG_DFL:
                 signal.raise_signal(signum)
+
+
+def detach_terminal() -> None:
+    """After a SIGHUP (the terminal closed): point the standard streams that are a terminal at
+    ``/dev/null``, so that what the command still writes as it ends (its summary, the word
+    "interrupted") fails nowhere and the exit code stays the command's. Called from a signal
+    handler: it only duplicates descriptors."""
+    try:
+        null = os.open(os.devnull, os.O_RDWR)
+    except OSError:  # pragma: no cover - no /dev/null
+        return
+    try:
+        for fd in (0, 1, 2):
+            if _terminal(fd):
+                try:
+                    os.dup2(null, fd)
+                except OSError:
+                    pass
+    finally:
+        os.close(null)
+
+
+def _terminal(fd: int) -> bool:
+    """Whether ``fd`` is a terminal, or one that hung up (every write to it fails with EIO,
+    and it no longer says it is a terminal)."""
+    try:
+        if os.isatty(fd):
+            return True
+        os.write(fd, b"")
+    except OSError as exc:
+        return exc.errno == errno.EIO
+    return False

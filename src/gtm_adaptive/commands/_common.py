@@ -183,14 +183,25 @@ class Progress:
 
 
 def _raise_interrupt(signum, frame):
+    if signum == getattr(signal, "SIGHUP", None):
+        from gtm_adaptive.signals import detach_terminal
+
+        detach_terminal()  # the terminal is gone: what is still written goes nowhere
     raise KeyboardInterrupt(f"signal {signum}")
+
+
+#: The signals that end a command as Ctrl-C does: SIGTERM, and SIGHUP (the terminal closed).
+INTERRUPT_SIGNALS = tuple(s for s in (signal.SIGTERM, getattr(signal, "SIGHUP", None))
+                          if s is not None)
 
 
 @contextlib.contextmanager
 def sigterm_as_interrupt():
-    """SIGTERM ends a flight like Ctrl-C does: the flight finalises its log, then stops."""
-    old = signal.signal(signal.SIGTERM, _raise_interrupt)
+    """SIGTERM and SIGHUP end a flight like Ctrl-C does: the flight finalises its log, then
+    stops."""
+    old = {s: signal.signal(s, _raise_interrupt) for s in INTERRUPT_SIGNALS}
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, old)
+        for s, handler in old.items():
+            signal.signal(s, handler)

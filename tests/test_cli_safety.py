@@ -363,3 +363,21 @@ def test_a_closed_terminal_ends_the_flight_as_sigterm_does(tmp_path):
     assert not rec.truncated and rec.warnings == []
     assert rec.status["status"] == "interrupted" and rec.data.n == rec.status["steps"]
 
+
+def test_pool_workers_end_with_their_parent_however_it_ends(tmp_path):
+    """The delay-margin search's workers end with the command: killed with it (kill -9)."""
+    script = ("import sys, time\n"
+              "from gtm_adaptive.processes import start_pool\n"
+              "pool = start_pool(2)\n"
+              "futures = [pool.submit(time.sleep, 120) for _ in range(2)]\n"
+              "time.sleep(0.5)\n"
+              "print(' '.join(str(p) for p in pool._processes), flush=True)\n"
+              "time.sleep(120)\n")
+    proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    workers = proc.stdout.readline().split()
+    assert len(workers) == 2 and all(Path(f"/proc/{w}").exists() for w in workers)
+    proc.kill()
+    proc.wait(10)
+    _wait(lambda: not any(Path(f"/proc/{w}").exists()
+                          and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]
+                          for w in workers), 20)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -178,3 +179,92 @@ def test_a_group_interrupt_ends_the_search_with_one_message(tmp_path):
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, (out, err)
     assert "Traceback" not in err and err.count("interrupted") == 1, err
+
+
+def test_workers_are_bounded_even_with_oversubscribe(capsys):
+    """``--workers 100000 --oversubscribe`` forked until the load average reached 3,922 on two
+    cores: at most OVERSUBSCRIBE times the cores, for delay-margin and campaign alike."""
+    from gtm_adaptive.delay_margin import OVERSUBSCRIBE, default_workers
+
+    most = OVERSUBSCRIBE * default_workers()
+    assert main(["delay-margin", str(ADJUSTED), "--no-keep", "--workers", "100000",
+                 "--oversubscribe"]) == 2
+    err = capsys.readouterr().err
+    assert f"up to {most}" in err and "Traceback" not in err
+    campaign = scenarios_dir() / "campaigns" / "damage_severity.toml"
+    assert main(["campaign", str(campaign), "--dry-run", "--workers", "100000",
+                 "--oversubscribe"]) == 2
+    assert f"up to {most}" in capsys.readouterr().err
+
+
+def fake_probe(scenario_toml, delay_s, source, log_path=None, plant="jsbsim"):
+    """A probe without a flight: stable below 0.2 s; its log, if asked, a few bytes."""
+    from gtm_adaptive.delay_margin import Probe
+
+    if log_path:
+        with open(log_path, "wb") as fh:
+            fh.write(f"flight at {delay_s}".encode())
+    return Probe(delay_s, delay_s < 0.2, "completed", "", 0.0, 1.0, 0.1)
+
+
+def test_the_search_runs_no_more_workers_than_a_round_flies(monkeypatch):
+    from concurrent.futures import ThreadPoolExecutor
+
+    from gtm_adaptive import delay_margin
+
+    asked = []
+
+    def pool(workers):
+        asked.append(workers)
+        return ThreadPoolExecutor(workers)
+
+    monkeypatch.setattr(delay_margin, "probe", fake_probe)
+    monkeypatch.setattr(delay_margin, "start_pool", pool)
+    result = search(load_scenario(ADJUSTED), resolution_s=0.05, workers=8)
+    assert asked == [delay_margin.PARALLEL_PROBES] and result.bracket_s[1] is not None
+
+
+def test_a_second_search_never_replaces_the_first_ones_logs(tmp_path, monkeypatch):
+    """The bracket's logs were written to fixed names, replaced by every run."""
+    from gtm_adaptive import delay_margin
+
+    monkeypatch.setattr(delay_margin, "probe", fake_probe)
+    sc = load_scenario(ADJUSTED)
+    first = search(sc, resolution_s=0.05, workers=1, keep_dir=tmp_path).logs
+    kept = {p: Path(p).read_bytes() for p in first.values()}
+    second = search(sc, resolution_s=0.05, workers=1, keep_dir=tmp_path).logs
+    assert set(first) == set(second) == {"stable", "unstable"}
+    assert not set(first.values()) & set(second.values())  # new names, even in one second
+    assert {p: Path(p).read_bytes() for p in first.values()} == kept
+    assert len(list(tmp_path.iterdir())) == 4
+    name = second["stable"].rsplit("/", 1)[1]
+    assert name.startswith(f"{sc.name}-delay-stable-") and name.endswith(".mcap")
+
+
+@pytest.mark.slow
+def test_a_hangup_ends_the_search_and_its_workers_at_once(tmp_path):
+    """After a SIGHUP the pool's workers went on flying, holding the command's pipes open."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "gtm_adaptive", "delay-margin", str(ADJUSTED), "--no-keep",
+         "--quiet", "--workers", "2", "--set", "duration_s=300", "--resolution-s", "0.001"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
+    children: list[str] = []
+    deadline = time.monotonic() + 60
+    while len(children) < 2 and time.monotonic() < deadline:
+        time.sleep(0.2)
+        children = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True,
+                                  text=True, check=False).stdout.split()
+    assert len(children) >= 2, "the pool did not start"
+    time.sleep(1.0)  # flying
+    proc.send_signal(signal.SIGHUP)  # the command alone, as a closed terminal's shell may
+    _, err = proc.communicate(timeout=30)  # the pipes close: no worker holds them
+    assert proc.returncode == 130 and "interrupted" in err and "Traceback" not in err, err
+    alive = [c for c in children if os.path.exists(f"/proc/{c}")
+             and "State:\tZ" not in Path(f"/proc/{c}/status").read_text()]
+    assert not alive

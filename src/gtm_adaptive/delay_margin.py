@@ -17,21 +17,28 @@ Probes fly the JSBSim aircraft or the linear rate model (``plant``: a name of
 
 from __future__ import annotations
 
+import datetime
 import math
 import os
-import signal
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from gtm_adaptive import paths
 from gtm_adaptive.assembly import PLANTS
+from gtm_adaptive.flightlog import FlightLogError
 from gtm_adaptive.outcome import CRITERION, judge, median_tdm_estimate
+from gtm_adaptive.processes import kill_pool, start_pool
 
 #: Interior probes per bisection round (the bracket is split into ``CUTS + 1`` parts).
 CUTS = 2
+#: The most probes a round flies at once (the first round flies no delay and the largest):
+#: more worker processes than that would only wait.
+PARALLEL_PROBES = max(2, CUTS)
+#: ``--oversubscribe`` allows at most this many worker processes per core.
+OVERSUBSCRIBE = 4
 
-__all__ = ["CUTS", "PLANTS", "DelayMarginResult", "Probe", "default_workers", "probe",
-           "search"]
+__all__ = ["CUTS", "OVERSUBSCRIBE", "PARALLEL_PROBES", "PLANTS", "DelayMarginResult", "Probe",
+           "default_workers", "log_path", "probe", "search"]
 
 
 @dataclass(frozen=True)
@@ -76,9 +83,14 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _worker_init() -> None:
-    """Pool workers leave Ctrl-C to the parent, which stops the pool and reports once."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+def log_path(folder: str | Path, scenario_name: str, label: str, delay_s: float,
+             now: datetime.datetime | None = None) -> Path:
+    """Where a bracket flight's log goes: ``<name>-delay-<label>-<delay>s-<YYYYmmdd-HHMMSS>.mcap``
+    in ``folder`` (its own name each run: a log is never overwritten; two searches in one
+    second take ``-2``, ``-3``, ... as the file is created)."""
+    stamp = (now or datetime.datetime.now()).strftime("%Y%m%d-%H%M%S")
+    stem = paths.safe_file_stem(f"{scenario_name}-delay-{label}-{delay_s:.4f}s-{stamp}")
+    return Path(folder) / f"{stem}.mcap"
 
 
 def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None,
@@ -115,8 +127,9 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
     max_delay_s : float
         Largest delay tried; a flight stable there reports it as a lower bound.
     workers : int, optional
-        Probes flown at the same time (default: :func:`default_workers`); the result does not
-        depend on it. ``workers=1`` flies every probe in this process.
+        Probes flown at the same time (default: :func:`default_workers`; at most
+        :data:`PARALLEL_PROBES`, what a round flies); the result does not depend on it.
+        ``workers=1`` flies every probe in this process.
     keep_dir : path, optional
         Folder for the MCAP logs of the last stable and first unstable flights.
     progress : callable, optional
@@ -131,7 +144,7 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
     source = f"{scenario.source_name or scenario.name} (delay-margin probe)"
     step_res = max(1, math.ceil(resolution_s / dt - 1e-9))
     hi_steps = math.floor(max_delay_s / dt + 1e-9)
-    workers = max(1, workers or default_workers())
+    workers = min(max(1, workers or default_workers()), PARALLEL_PROBES)
     probes: dict[int, Probe] = {}
 
     def run(steps_list: list[int], pool) -> None:
@@ -144,8 +157,7 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
 
     rounds = 2 + max(1, math.ceil(math.log(max(hi_steps, 2) / step_res, CUTS + 1)))
     done = 0
-    pool = (ProcessPoolExecutor(max_workers=workers, initializer=_worker_init)
-            if workers > 1 else None)
+    pool = start_pool(workers) if workers > 1 else None
     try:
         run([0, hi_steps], pool)
         done += 1
@@ -171,7 +183,7 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
                 progress(min(done, rounds - 1), rounds)
     except BaseException:
         if pool is not None:
-            pool.shutdown(wait=False, cancel_futures=True)
+            kill_pool(pool)  # its flights end now, not when they would have finished
         raise
     else:
         if pool is not None:
@@ -185,11 +197,21 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
     if keep_dir is not None:
         keep = Path(keep_dir)
         keep.mkdir(parents=True, exist_ok=True)
+        now = datetime.datetime.now()
         for label, k in (("stable", lo), ("unstable", hi)):
             if k is not None:
-                path = keep / f"{scenario.name}-delay-{label}-{k * dt:.4f}s.mcap"
-                probe(text, k * dt, source, str(path), plant)
-                result.logs[label] = str(path)
+                # the name is taken now, exclusively (the next free one if it exists): the
+                # flight then writes over this empty file of its own, never over another log
+                claim = paths.claim_file(log_path(keep, scenario.name, label, k * dt, now),
+                                         f"the {label} flight's log", FlightLogError,
+                                         if_exists="rename")
+                claim.close()
+                try:
+                    probe(text, k * dt, source, str(claim.path), plant)
+                except BaseException:
+                    claim.remove()
+                    raise
+                result.logs[label] = str(claim.path)
     if progress:
         progress(rounds, rounds)
     return result

@@ -35,7 +35,7 @@ from gtm_adaptive.commands._common import (
     print_json,
     sigterm_as_interrupt,
 )
-from gtm_adaptive.delay_margin import PLANTS, default_workers
+from gtm_adaptive.delay_margin import OVERSUBSCRIBE, PARALLEL_PROBES, PLANTS, default_workers
 from gtm_adaptive.errors import UserError
 
 PLANT_TEXT = {
@@ -73,9 +73,11 @@ def add_parser(sub) -> None:
                         "rigid aircraft")
     p.add_argument("--workers", type=int, default=None, metavar="N",
                    help=f"flights in parallel (default and largest: the cores this process may "
-                        f"use, {default_workers()}); the result does not depend on it")
+                        f"use, {default_workers()}; a round flies at most {PARALLEL_PROBES}, so "
+                        "no more run); the result does not depend on it")
     p.add_argument("--oversubscribe", action="store_true",
-                   help="allow --workers above the number of cores")
+                   help=f"allow --workers above the number of cores (up to {OVERSUBSCRIBE} "
+                        "times them)")
     keep = p.add_mutually_exclusive_group()
     keep.add_argument("--keep", metavar="DIR",
                       help="folder for the MCAP logs of the last stable and first unstable "
@@ -103,15 +105,21 @@ def check_arguments(resolution_s: float, max_delay_s: float, workers: int | None
 
 
 def check_workers(workers: int | None, oversubscribe: bool = False) -> None:
-    """``--workers``: at least 1, and at most the cores unless ``--oversubscribe``."""
+    """``--workers``: at least 1, at most the cores, or :data:`OVERSUBSCRIBE` times them with
+    ``--oversubscribe``."""
     if workers is None:
         return
     cores = default_workers()
+    most = OVERSUBSCRIBE * cores
     if workers < 1:
         raise UserError(f"--workers {workers}: allowed: an integer from 1 to {cores}")
     if workers > cores and not oversubscribe:
         raise UserError(f"--workers {workers}: this machine lets the process use {cores} cores; "
-                        f"allowed: 1 to {cores} (add --oversubscribe to run more)")
+                        f"allowed: 1 to {cores} (add --oversubscribe to run up to {most})")
+    if workers > most:
+        raise UserError(f"--workers {workers}: allowed: 1 to {cores}, or with --oversubscribe "
+                        f"up to {most} ({OVERSUBSCRIBE} times the {cores} cores this process "
+                        "may use)")
 
 
 def keep_folder(args, scenario) -> Path | None:

@@ -230,3 +230,69 @@ def test_shipped_campaigns_validate(capsys):
     for f in files:
         assert main(["campaign", str(f), "--out", "unused", "--dry-run", "--json"]) == 0, f
         assert json.loads(capsys.readouterr().out)["cases"]
+
+
+# ---------------------------------------------------------------------------------------------
+# every refusal a message, and bounded work, whatever the file
+
+
+@pytest.mark.parametrize("text, needle", [
+    ('[[axes]]\nkey = "damage.severity"\nvalues = ' + "[" * 2000 + "]" * 2000,
+     "line 4: arrays and inline tables nest deeper than 8"),
+    ("x = " + "{a = " * 2000 + "1" + "}" * 2000, "nest deeper than 8"),
+    ("a" + ".a" * 500 + " = 1", "has more than 4 parts"),
+    ('[[axes]]\nkey = "damage.severity"\nstart = -1e308\nstop = 1e308\nstep = 1.0',
+     "axes[0].step: gives more values from -1e+308 to 1e+308 by 1.0; allowed: at most 100000"),
+    ('[[axes]]\nkey = "damage.severity"\nstart = 0.0\nstop = 1.0\nstep = 1e-9',
+     "axes[0].step: gives 1e+09 values"),
+    (('[[axes]]\nkey = "damage.severity"\nstart = 0.0\nstop = 1.0\ncount = 1000\n[[axes]]\n'
+      'key = "sensors.seed"\nstart = 0\nstop = 999\nstep = 1'),
+     "the grid has 1000000 cases; allowed: at most 100000"),
+    (('combine = "random"\nn = 1000000000\n[[axes]]\nkey = "damage.severity"\nstart = 0.0\n'
+      'stop = 1.0'), "n: the draw has 1000000000 cases"),
+    ('name = "a\\u001b[2Jred"', "name: \"a\\u001b[2Jred\" holds the control character U+001B"),
+    ('description = "x"\nscenario = "a\\u0000b"', "the path holds a NUL character"),
+])
+def test_hostile_campaign_files_are_refused_with_one_line(tmp_path, capsys, text, needle):
+    path = tmp_path / "bad.toml"
+    path.write_text(f'scenario = "{BASE}"\n{text}\n' if "scenario =" not in text else text)
+    assert main(["campaign", str(path), "--dry-run"]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and err.count("\n") == 1 and needle in err, err
+
+
+def test_a_campaign_files_stem_with_a_control_character_needs_a_name(tmp_path, capsys):
+    path = tmp_path / "c\x1b[31m.toml"
+    path.write_text(f'scenario = "{BASE}"\n')
+    assert main(["campaign", str(path), "--dry-run"]) == 2
+    err = capsys.readouterr().err
+    assert "the default name, the file's stem" in err and "U+001B" in err and "\x1b" not in err
+    path.write_text(f'name = "plain"\nscenario = "{BASE}"\n')
+    assert main(["campaign", str(path), "--dry-run"]) == 0
+    assert "campaign plain:" in capsys.readouterr().out
+
+
+def test_special_files_are_refused_as_campaigns_and_as_their_scenario(tmp_path, capsys):
+    import os
+    import threading
+
+    fifo = tmp_path / "pipe.toml"
+    os.mkfifo(fifo)
+    for special, kind in (("/dev/zero", "a character device"), ("/dev/null",
+                          "a character device"), (str(fifo), "a pipe"), (str(tmp_path),
+                                                                        "a directory")):
+        holder = tmp_path / "c.toml"
+        holder.write_text(f"scenario = {json.dumps(special)}\n")
+        for target, what in ((special, "campaign file"), (str(holder), "scenario file")):
+            outcome: list = []
+            t = threading.Thread(target=lambda o=outcome, f=target: o.append(
+                main(["campaign", f, "--dry-run"])), daemon=True)
+            t.start()
+            t.join(30)  # a pipe is never waited on, /dev/zero never read
+            assert outcome == [2], (target, "blocked" if t.is_alive() else outcome)
+            err = capsys.readouterr().err
+            assert f"{what} " in err and f"is {kind}; allowed: a regular file" in err, err
+    # a NUL in the campaign's own path, through the API (a command line cannot hold one)
+    assert main(["campaign", "c\x00.toml", "--dry-run"]) == 2
+    assert "the path holds a NUL character" in capsys.readouterr().err
+

@@ -52,15 +52,19 @@ import itertools
 import json
 import math
 import tomllib
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from gtm_adaptive import paths
 from gtm_adaptive.errors import ScenarioError, UserError
-from gtm_adaptive.scenario import Scenario, parse_scenario, schema, to_toml
+from gtm_adaptive.scenario import Scenario, nesting, parse_scenario, schema, to_toml
+from gtm_adaptive.scenario.loading import read_scenario_file
 from gtm_adaptive.scenario.overrides import path_parts
+from gtm_adaptive.tomltext import display_text
 
 #: What a case can measure: the flight's summary (as ``fly --json``), the tolerated delay (the
 #: ``delay-margin`` search), the BLSA margins at the case's adaptive gain (as ``margins
@@ -72,8 +76,18 @@ COMBINE = ("grid", "random", "latin_hypercube")
 DEFAULT_RESOLUTION_S = 0.005
 DEFAULT_MAX_DELAY_S = 0.5
 MAX_DELAY_LIMIT_S = 1.0
-#: The most cases a campaign may have (a guard against a grid that multiplies out by mistake).
-MAX_CASES = 1_000_000
+#: The most cases a campaign may have: a guard against a grid that multiplies out by mistake, and
+#: what a run can hold: each case is validated (about 10 to 30 ms on one core here) and kept as its
+#: scenario (about 18 KiB) before the first flight. ``--dry-run`` lists the cases as they are
+#: validated, so a large campaign prints at once and holds none of them.
+MAX_CASES = 100_000
+#: The largest campaign file read (the shipped ones are about 1 kB).
+MAX_FILE_BYTES = 1 << 20
+#: How deep a campaign file's arrays and inline tables may nest (a list-valued axis written
+#: inline, ``axes = [{key = "tuner.axes", values = [["p", "q"]]}]``, takes 3), and the most
+#: parts of a dotted key or table header; deeper text is refused before it is parsed.
+MAX_NESTING = 8
+MAX_KEY_PARTS = 4
 
 _TOP_KEYS = ("name", "description", "scenario", "measure", "set", "combine", "n", "seed",
              "keep_logs", "axes", "delay_margin", "margins", "report")
@@ -86,7 +100,11 @@ __all__ = ["COMBINE", "MEASURES", "Axis", "Campaign", "CampaignError", "Case", "
 
 
 class CampaignError(UserError):
-    """A campaign file that does not validate, or a case of it whose scenario does not."""
+    """A campaign file that does not validate, or a case of it whose scenario does not (the
+    message is one line, whatever the values it quotes)."""
+
+    def __init__(self, message: str = "") -> None:
+        super().__init__(str(message).replace("\r", "\\r").replace("\n", "\\n"))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -94,8 +112,18 @@ class CampaignError(UserError):
 
 
 def toml_value(value: Any) -> str:
-    """A value as the TOML text of an override (``0.5``, ``"fixed"``, ``[1.0, 2.0]``)."""
-    return to_toml({"v": value}).strip()[len("v = "):]
+    """A value as the TOML text of an override (``0.5``, ``"fixed"``, ``[1.0, 2.0]``); a value
+    that TOML writes only as a table (an object, a list of objects) as one line of JSON."""
+    text = to_toml({"v": value}).strip()
+    if text.startswith("v = ") and "\n" not in text:
+        return text[len("v = "):]
+    return json.dumps(value, default=str)
+
+
+def _got(value: Any, limit: int = 80) -> str:
+    """A value as a message shows it: :func:`toml_value`, cut to ``limit`` characters."""
+    text = toml_value(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 def value_at(data: Any, key: str) -> Any:
@@ -221,12 +249,26 @@ class Campaign:
     # -- cases ---------------------------------------------------------------------------------
     def assignments(self) -> list[dict]:
         """Each case's axis values, in campaign order (before validation and de-duplication)."""
+        return list(self.iter_assignments())
+
+    def count(self) -> int:
+        """How many assignments the campaign makes (cases before de-duplication)."""
+        if not self.axes:
+            return 1
+        if self.combine == "grid":
+            return math.prod(len(a.values) for a in self.axes)
+        return int(self.n)
+
+    def iter_assignments(self) -> Iterator[dict]:
+        """:meth:`assignments` one at a time (a grid is never held whole)."""
         keys = [a.key for a in self.axes]
         if not self.axes:
-            return [{}]
+            yield {}
+            return
         if self.combine == "grid":
-            return [dict(zip(keys, combo)) for combo in
-                    itertools.product(*(a.values for a in self.axes))]
+            for combo in itertools.product(*(a.values for a in self.axes)):
+                yield dict(zip(keys, combo))
+            return
         rng = np.random.default_rng(self.seed)
         columns = []
         for axis in self.axes:
@@ -235,7 +277,8 @@ class Campaign:
             else:
                 u = (rng.permutation(self.n) + rng.random(self.n)) / self.n
             columns.append(axis.draw(u))
-        return [dict(zip(keys, row)) for row in zip(*columns)]
+        for row in zip(*columns):
+            yield dict(zip(keys, row))
 
     def measure_spec(self) -> dict:
         """The measures with their options: part of every case's digest."""
@@ -245,8 +288,13 @@ class Campaign:
         """The base scenario as its file gives it (without the campaign's ``set``)."""
         return parse_scenario(self.scenario_text, source=str(self.scenario_path))
 
-    def cases(self) -> list[Case]:
+    def cases(self, progress=None) -> list[Case]:
         """Every case, validated; cases with the same digest are one case (the first kept).
+
+        Parameters
+        ----------
+        progress : callable, optional
+            ``progress(done, total)`` as the assignments are validated.
 
         Raises
         ------
@@ -254,16 +302,24 @@ class Campaign:
             A case whose scenario or measure options do not validate; the message names the
             campaign, the case and the scenario key.
         """
+        if self._cases is None:
+            self._cases = list(self.iter_cases(progress))
+        return self._cases
+
+    def iter_cases(self, progress=None) -> Iterator[Case]:
+        """:meth:`cases` one at a time, each validated as it comes and none kept (a dry run
+        lists a large campaign at once, in little memory)."""
         if self._cases is not None:
-            return self._cases
+            yield from self._cases
+            return
         spec = self.measure_spec()
-        out: list[Case] = []
         seen: set[str] = set()
-        assignments = self.assignments()
-        for i, values in enumerate(assignments):
+        total = self.count()
+        index = 0
+        for i, values in enumerate(self.iter_assignments()):
             overrides = (*self.overrides,
                          *(f"{k}={toml_value(v)}" for k, v in values.items()))
-            where = (f"{self.source}: case {i + 1} of {len(assignments)}"
+            where = (f"{paths.shown(self.source)}: case {i + 1} of {total}"
                      + (f" ({', '.join(f'{k}={toml_value(v)}' for k, v in values.items())})"
                         if values else ""))
             try:
@@ -272,13 +328,14 @@ class Campaign:
             except ScenarioError as exc:
                 raise CampaignError(f"{where}: {exc}") from None
             self._check_case_options(sc, where)
+            if progress is not None:
+                progress(i + 1, total)
             digest = case_digest(sc, spec)
             if digest in seen:
                 continue
             seen.add(digest)
-            out.append(Case(len(out), digest, values, overrides, sc))
-        self._cases = out
-        return out
+            yield Case(index, digest, values, overrides, sc)
+            index += 1
 
     def _check_case_options(self, sc: Scenario, where: str) -> None:
         dm = self.options.get("delay_margin")
@@ -337,19 +394,18 @@ def case_digest(scenario: Scenario, measure_spec: dict) -> str:
 def load_campaign(path: str | Path) -> Campaign:
     """Read and check a campaign file (its cases are checked by :meth:`Campaign.cases`).
 
+    The file, like its base scenario, is read as every input file is
+    (:func:`gtm_adaptive.paths.read_text`): a regular file of at most :data:`MAX_FILE_BYTES`.
+
     Raises
     ------
     CampaignError
-        The file is missing or unreadable, is not TOML, or a key or value is not allowed; the
-        message names the file and the key.
+        The file is missing or unreadable, is not a regular file, is not TOML, or a key or
+        value is not allowed; the message names the file and the key.
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise CampaignError(f"campaign file {str(p)!r} does not exist") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CampaignError(f"campaign file {str(p)!r} cannot be read: {exc}") from None
+    text = paths.read_text(p, "campaign file", CampaignError, max_bytes=MAX_FILE_BYTES,
+                           shown_as=repr(str(p)))
     return parse_campaign(text, source=str(p), base_dir=p.resolve().parent)
 
 
@@ -377,7 +433,7 @@ class _Checker:
         if v is None:
             return None
         if not isinstance(v, str):
-            raise self.error(prefix + key, f"must be a string, got {toml_value(v)}")
+            raise self.error(prefix + key, f"must be a string, got {_got(v)}")
         if choices is not None and v not in choices:
             raise self.error(prefix + key, f"{json.dumps(v)} is not allowed; allowed: "
                              f"{', '.join(json.dumps(c) for c in choices)}{_suggest(v, choices)}")
@@ -391,7 +447,7 @@ class _Checker:
         ok = isinstance(v, int) if integer else _is_number(v)
         if isinstance(v, bool) or not ok or (isinstance(v, float) and not math.isfinite(v)):
             raise self.error(prefix + key, f"must be {'an integer' if integer else 'a number'}"
-                             f", got {toml_value(v)}")
+                             f", got {_got(v)}")
         if (lo is not None and (v <= lo if lo_open else v < lo)) or (hi is not None and v > hi):
             rng = (f"{'>' if lo_open else '>='} {lo:g}" if hi is None
                    else f"{lo:g} {'<' if lo_open else '<='} x <= {hi:g}")
@@ -402,7 +458,7 @@ class _Checker:
     def boolean(self, table: dict, key: str, default: bool) -> bool:
         v = table.get(key, default)
         if not isinstance(v, bool):
-            raise self.error(key, f"must be true or false, got {toml_value(v)}")
+            raise self.error(key, f"must be true or false, got {_got(v)}")
         return v
 
     def strings(self, table: dict, key: str, default, choices=None,
@@ -412,7 +468,7 @@ class _Checker:
         if isinstance(v, str) and choices is not None:
             v = [v]
         if not isinstance(v, list) or not all(isinstance(s, str) for s in v):
-            raise self.error(key, f"must be a list of strings, got {toml_value(v)}")
+            raise self.error(key, f"must be a list of strings, got {_got(v)}")
         for i, s in enumerate(v):
             if choices is not None and s not in choices:
                 raise self.error(f"{key}[{i}]", f"{json.dumps(s)} is not allowed; allowed: "
@@ -439,7 +495,7 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
     prefix = f"axes[{i}]."
     if not isinstance(raw, dict):
         raise ck.error(f"axes[{i}]", "must be a table ([[axes]] with key and values, or key, "
-                       f"start, stop and step or count), got {toml_value(raw)}")
+                       f"start, stop and step or count), got {_got(raw)}")
     ck.keys(raw, _AXIS_KEYS, prefix, "an axis")
     key = ck.string(raw, "key", prefix)
     if not key:
@@ -465,7 +521,7 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
             values = list(entry.allowed)  # the registry's names, read now
         if not isinstance(values, list) or not values:
             raise ck.error(prefix + "values", f"must be a non-empty list (or \"all\"), got "
-                           f"{toml_value(values)}")
+                           f"{_got(values)}")
         for j, v in enumerate(values):
             if isinstance(v, dict) or (isinstance(v, list) and any(isinstance(x, (dict, list))
                                                                    for x in v)):
@@ -492,9 +548,12 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
         if scale == "log":
             raise ck.error(prefix + "step", "a log scale takes count, not step")
         step = ck.number(raw, "step", prefix, None, lo=0, lo_open=True)
+        span = (float(stop) - float(start)) / float(step)  # inf for a range beyond a double
+        if not span + 1 <= MAX_CASES:
+            many = f"{span + 1:.3g}" if math.isfinite(span) else "more"
+            raise ck.error(prefix + "step", f"gives {many} values from {start!r} to {stop!r} "
+                           f"by {step!r}; allowed: at most {MAX_CASES}")
         m = math.floor((stop - start) / step + 1e-9) + 1
-        if m > MAX_CASES:
-            raise ck.error(prefix + "step", f"gives {m} values; allowed: at most {MAX_CASES}")
         integer = all(isinstance(x, int) for x in (start, step))
         values = tuple(start + j * step if integer else _clean(start + j * step)
                        for j in range(m))
@@ -523,18 +582,40 @@ def parse_campaign(text: str, *, source: str = "<string>",
     CampaignError
         Not TOML, an unknown key, a wrong type or value, a missing or unreadable base scenario.
     """
-    ck = _Checker(source)
+    shown = paths.shown(source)  # a file name with control characters is quoted
+    ck = _Checker(shown)
+    if len(text) > MAX_FILE_BYTES:
+        raise CampaignError(f"{shown}: the text is {len(text)} characters; allowed: at most "
+                            f"{MAX_FILE_BYTES}")
+    deep = nesting.overflow(text, MAX_NESTING, MAX_KEY_PARTS)
+    if deep is not None:
+        line, what = deep
+        raise CampaignError(
+            f"{shown}: line {line}: " + (
+                f"arrays and inline tables nest deeper than {MAX_NESTING}; allowed: at most "
+                f"{MAX_NESTING}" if what == "brackets" else
+                f"a dotted key or table header has more than {MAX_KEY_PARTS} parts; allowed: at "
+                f"most {MAX_KEY_PARTS} (a campaign nests at most as [[axes]] or "
+                "[delay_margin])"))
     try:
         raw = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise CampaignError(f"{source}: not valid TOML: {exc}") from None
+    except (tomllib.TOMLDecodeError, ValueError, RecursionError) as exc:
+        raise CampaignError(f"{shown}: not valid TOML: {display_text(str(exc))}") from None
     ck.keys(raw, _TOP_KEYS, "", "a campaign")
     for table in ("delay_margin", "margins", "report"):
         if table in raw:
             if not isinstance(raw[table], dict):
-                raise ck.error(table, f"must be a table ([{table}]), got {toml_value(raw[table])}")
+                raise ck.error(table, f"must be a table ([{table}]), got {_got(raw[table])}")
             ck.keys(raw[table], _OPTION_KEYS[table], f"{table}.", f"[{table}]")
-    name = ck.string(raw, "name") or (Path(source).stem if source != "<string>" else "campaign")
+    name = ck.string(raw, "name")
+    stem = Path(source).stem if source != "<string>" else "campaign"
+    bad = next((c for c in (stem if name is None else name) if not c.isprintable()), None)
+    if bad is not None:  # as a scenario's name: it reaches the terminal and the report
+        what = f"{display_text(name)}" if name is not None else \
+            f"the default name, the file's stem {display_text(stem)},"
+        raise ck.error("name", f"{what} holds the control character U+{ord(bad):04X}; allowed: "
+                       "printable text" + ("" if name is not None else "; give a name"))
+    name = name or stem
     description = ck.string(raw, "description") or ""
     scen = ck.string(raw, "scenario")
     if not scen:
@@ -544,13 +625,13 @@ def parse_campaign(text: str, *, source: str = "<string>",
     if not scenario_path.is_absolute():
         scenario_path = Path(base_dir or ".") / scenario_path
     try:
-        scenario_text = scenario_path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ck.error("scenario", f"{scen!r} does not exist (looked for {scenario_path})") \
-            from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ck.error("scenario", f"{scen!r} cannot be read: {exc}") from None
-    scenario_path = scenario_path.resolve()
+        scenario_text = read_scenario_file(scenario_path)  # as fly reads it
+    except ScenarioError as exc:
+        raise ck.error("scenario", str(exc)) from None
+    try:
+        scenario_path = scenario_path.resolve()
+    except (OSError, RuntimeError) as exc:  # a loop of links
+        raise ck.error("scenario", f"{display_text(scen)} cannot be resolved: {exc}") from None
 
     measures = ck.strings(raw, "measure", ["fly"], MEASURES)
     if not measures:
@@ -586,7 +667,9 @@ def parse_campaign(text: str, *, source: str = "<string>",
                            "most once")
     total = math.prod(len(a.values) for a in axes) if combine == "grid" else n
     if total > MAX_CASES:
-        raise ck.error("axes", f"the grid has {total} cases; allowed: at most {MAX_CASES}")
+        raise ck.error("axes" if combine == "grid" else "n",
+                       f"the {'grid' if combine == 'grid' else 'draw'} has {total} cases; "
+                       f"allowed: at most {MAX_CASES}")
 
     options: dict[str, dict] = {}
     dm = raw.get("delay_margin", {})

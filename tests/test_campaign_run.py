@@ -203,7 +203,7 @@ values = ["tuned", "fixed"]
     killed = tmp_path / "killed"
     proc = subprocess.Popen(
         [str(VENV_BIN / "gtm-adaptive"), "campaign", str(path), "--out", str(killed),
-         "--workers", "1", "--batch-size", "1", "--dashboard-address", ":0", "--quiet"],
+         "--workers", "1", "--batch-size", "1", "--dashboard-address", "127.0.0.1:0", "--quiet"],
         start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         deadline = time.monotonic() + 120
@@ -223,7 +223,7 @@ values = ["tuned", "fixed"]
 
     assert main(["campaign", str(path), "--out", str(killed)]) == 2  # refused without --resume
     assert main(["campaign", str(path), "--out", str(killed), "--resume", "--workers", "2",
-                 "--dashboard-address", ":0", "--quiet", "--no-report"]) == 0
+                 "--dashboard-address", "127.0.0.1:0", "--quiet", "--no-report"]) == 0
     runs = json.loads((killed / "runs.json").read_text())
     assert runs[-1]["skipped"] == parts_before and runs[-1]["submitted"] == 16 - parts_before
     resumed = rows_of(killed)
@@ -279,7 +279,8 @@ def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
     out = tmp_path / "out"
     proc = subprocess.Popen(
         [str(VENV_BIN / "gtm-adaptive"), "campaign", str(path), "--out", str(out),
-         "--workers", "2", "--batch-size", "1", "--dashboard-address", ":0", "--no-report"],
+         "--workers", "2", "--batch-size", "1", "--dashboard-address", "127.0.0.1:0",
+         "--no-report"],
         start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 120

@@ -35,6 +35,7 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from gtm_adaptive import paths
 from gtm_adaptive.campaign import logs, measures, table
 from gtm_adaptive.campaign.spec import Campaign, CampaignError, Case, toml_value, value_at
 from gtm_adaptive.errors import UserError
@@ -121,9 +122,110 @@ def _worker_check() -> dict:
     return {"gtm_adaptive": __version__}
 
 
+#: Where a local cluster serves its dashboard: this machine only, as its scheduler and workers.
+DASHBOARD_ADDRESS = "127.0.0.1:8787"
+#: The largest handshake a Dask scheduler's first message may be (it is a few hundred bytes).
+MAX_HANDSHAKE_BYTES = 1 << 16
+
+
+def scheduler_address(text: str, flag: str = "--scheduler") -> tuple[str, str, int]:
+    """``(tcp://HOST:PORT, HOST, PORT)`` of a scheduler address given as ``tcp://HOST:PORT`` or
+    ``HOST:PORT`` (an IPv6 host in brackets).
+
+    Raises
+    ------
+    UserError
+        Anything else (another scheme, no port, a port out of range), naming what is allowed.
+    """
+    allowed = ("allowed: tcp://HOST:PORT, the address that `dask scheduler` prints (e.g. "
+               "tcp://192.168.1.5:8786)")
+    raw = text.strip()
+    shown = paths.shown(text) if raw and raw == text else repr(text)
+    scheme, sep, rest = raw.partition("://")
+    if not sep:
+        scheme, rest = "tcp", raw
+    if scheme.lower() != "tcp":
+        raise UserError(f"{flag} {shown}: the {paths.shown(scheme)}:// protocol is not supported "
+                        f"(a campaign connects over TCP); {allowed}")
+    host, colon, port_text = rest.rpartition(":")
+    if host.startswith("[") and host.endswith("]"):
+        host = host[1:-1]
+    if not colon or not host or not port_text.isdigit() or any(
+            c in host for c in "/[]@ ") or not 0 < int(port_text) < 65536:
+        raise UserError(f"{flag} {shown}: is not an address of a Dask scheduler; {allowed}")
+    port = int(port_text)
+    shown_host = f"[{host}]" if ":" in host else host
+    return f"tcp://{shown_host}:{port}", host, port
+
+
+def probe_scheduler(host: str, port: int, timeout_s: float, flag: str = "--scheduler") -> None:
+    """Check, within ``timeout_s``, that a Dask scheduler listens at ``host:port``: one sends its
+    handshake as soon as a connection is made (a length-prefixed msgpack message). What comes
+    back is checked before anything is sized by it: its length must be that of a handshake, and
+    it must decode to one. Nothing is sent.
+
+    Raises
+    ------
+    UserError
+        Nothing listens, nothing answers in time, or the answer is not Dask's.
+    """
+    import socket
+    import struct
+
+    where = f"{flag} tcp://{host}:{port}" if ":" not in host else f"{flag} tcp://[{host}]:{port}"
+    deadline = time.monotonic() + timeout_s
+
+    def recv_exactly(sock, n: int) -> bytes:
+        data = b""
+        while len(data) < n:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise TimeoutError
+            sock.settimeout(left)
+            chunk = sock.recv(n - len(data))
+            if not chunk:
+                raise EOFError
+            data += chunk
+        return data
+
+    try:
+        sock = socket.create_connection((host, port), timeout=timeout_s)
+    except (OSError, ValueError, UnicodeError) as exc:
+        reason = "timed out" if isinstance(exc, TimeoutError) else paths._reason(exc)
+        raise UserError(f"{where}: cannot connect to the Dask scheduler ({reason}); allowed: "
+                        "the tcp://HOST:PORT address that `dask scheduler` prints") from None
+    try:
+        with sock:
+            head = recv_exactly(sock, 8)
+            (size,) = struct.unpack("<Q", head)
+            if not 16 <= size <= MAX_HANDSHAKE_BYTES:
+                raise ValueError(f"it began with {head!r}")
+            body = recv_exactly(sock, size)
+            (frames,) = struct.unpack_from("<Q", body)
+            if not 1 <= frames <= (size - 8) // 8:
+                raise ValueError("its frame count does not fit its length")
+            from distributed.protocol import loads
+            from distributed.protocol.utils import unpack_frames
+
+            message = loads(unpack_frames(body))
+            if not isinstance(message, dict) or "python" not in message:
+                raise ValueError("its first message is not a Dask handshake")
+    except TimeoutError:
+        raise UserError(f"{where}: nothing answered within {timeout_s:g} s as a Dask scheduler "
+                        "does at once; it is not a Dask scheduler, or not reachable") from None
+    except EOFError:
+        raise UserError(f"{where}: the server closed the connection without the handshake a "
+                        "Dask scheduler sends; it is not a Dask scheduler") from None
+    except OSError as exc:
+        raise UserError(f"{where}: the connection failed ({paths._reason(exc)})") from None
+    except Exception as exc:  # noqa: BLE001 - anything else came back
+        raise UserError(f"{where}: the server answered, but not with Dask's protocol "
+                        f"({paths.shown(str(exc))[:100]}); it is not a Dask scheduler") from None
+
+
 @contextlib.contextmanager
 def open_client(scheduler: str | None = None, workers: int | None = None,
-                dashboard_address: str | None = ":8787"):
+                dashboard_address: str | None = DASHBOARD_ADDRESS):
     """A Dask client: on a new local cluster, or on the scheduler at ``scheduler``.
 
     Parameters
@@ -133,7 +235,8 @@ def open_client(scheduler: str | None = None, workers: int | None = None,
     workers : int, optional
         Worker processes of the local cluster (default: the cores this process may use).
     dashboard_address : str or None
-        Where the local cluster serves its dashboard (``":0"``: any free port; None: none).
+        Where the local cluster serves its dashboard (default :data:`DASHBOARD_ADDRESS`, this
+        machine only; ``"127.0.0.1:0"``: any free port; None: none).
 
     Raises
     ------
@@ -169,9 +272,11 @@ def _quiet_distributed():
 @contextlib.contextmanager
 def _open_client(Client, LocalCluster, dask, scheduler, workers, dashboard_address):
     if scheduler:
+        scheduler, host, port = scheduler_address(scheduler)
+        probe_scheduler(host, port, CONNECT_TIMEOUT_S)
         try:
             client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
-        except (OSError, TimeoutError) as exc:
+        except (OSError, TimeoutError, ValueError, TypeError) as exc:
             raise UserError(f"--scheduler {scheduler}: cannot connect to the Dask scheduler: "
                             f"{exc}; allowed: the tcp://HOST:PORT address that `dask "
                             "scheduler` prints") from None

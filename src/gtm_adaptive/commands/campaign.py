@@ -32,6 +32,10 @@ from gtm_adaptive.commands._common import output_folder, print_json, sigterm_as_
 from gtm_adaptive.commands.delay_margin import check_workers
 from gtm_adaptive.errors import UserError
 
+#: As ``gtm_adaptive.campaign.engine.DASHBOARD_ADDRESS`` (not imported here: the parser is built
+#: without importing Dask).
+DASHBOARD_ADDRESS = "127.0.0.1:8787"
+
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
@@ -58,9 +62,10 @@ def add_parser(sub) -> None:
                    help="allow --workers above the number of cores")
     p.add_argument("--batch-size", type=int, default=None, metavar="N",
                    help="cases per task (default: sized so a task takes about a second)")
-    p.add_argument("--dashboard-address", default=":8787", metavar="[HOST]:PORT",
-                   help="where the local cluster serves the Dask dashboard (default :8787; "
-                        ":0 for any free port)")
+    p.add_argument("--dashboard-address", default=DASHBOARD_ADDRESS, metavar="[HOST]:PORT",
+                   help=f"where the local cluster serves the Dask dashboard (default "
+                        f"{DASHBOARD_ADDRESS}, this machine only; 127.0.0.1:0 for any free port, "
+                        ":8787 for every interface)")
     p.add_argument("--dry-run", action="store_true",
                    help="validate the campaign and list its cases; run nothing")
     p.add_argument("--no-report", action="store_true", help="do not write DIR/report.md")
@@ -140,8 +145,11 @@ def run(args) -> int:
         campaign.keep_logs = True
     if args.batch_size is not None and args.batch_size < 1:
         raise UserError(f"--batch-size {args.batch_size}: allowed: an integer >= 1")
-    scheduler = args.scheduler or (os.environ.get("DASK_SCHEDULER_ADDRESS") or None
-                                   if args.workers is None else None)
+    scheduler = args.scheduler if args.scheduler is not None else (
+        os.environ.get("DASK_SCHEDULER_ADDRESS") or None if args.workers is None else None)
+    if scheduler is not None:
+        flag = "--scheduler" if args.scheduler is not None else "DASK_SCHEDULER_ADDRESS"
+        scheduler = engine.scheduler_address(scheduler, flag)[0]  # refused before anything
     if args.oversubscribe and scheduler:
         raise UserError("--oversubscribe is for the local cluster's --workers; an existing "
                         "cluster has the workers it has")

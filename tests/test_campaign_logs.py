@@ -4,6 +4,7 @@ only."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 from pathlib import Path
@@ -13,6 +14,7 @@ from campaign_support import rows_of
 from regression_digests import payload_digest
 
 from gtm_adaptive.campaign import engine, logs
+from gtm_adaptive.campaign.measures import run_batch
 from gtm_adaptive.campaign.spec import load_campaign
 from gtm_adaptive.cli import main
 from gtm_adaptive.flightlog import read_flight
@@ -106,7 +108,7 @@ def test_resume_keeps_the_logs_of_done_cases_and_writes_fresh_ones(tmp_path, cli
     partial.write_bytes(b"\x89MCAP0\r\n half a log")
     (out / "logs" / name).write_bytes(b"\x89MCAP0\r\n a log without its row")
     assert main(["campaign", str(tmp_path / "c.toml"), "--out", str(out), "--resume",
-                 "--keep-logs", "--workers", "2", "--dashboard-address", ":0", "--quiet",
+                 "--keep-logs", "--workers", "2", "--dashboard-address", "127.0.0.1:0", "--quiet",
                  "--no-report"]) == 0
     capsys.readouterr()
     runs = json.loads((out / "runs.json").read_text())
@@ -128,8 +130,15 @@ def test_an_unwritable_logs_folder_gives_failed_rows_with_the_reason(tmp_path, c
                           ["duration_s=3.0"])
     out = tmp_path / "out"
     out.mkdir()
-    (out / "logs").write_text("not a folder")  # the logs folder cannot be made
-    result = engine.run(load_campaign(path), out, client)
+
+    def no_logs_folder(payloads):  # as on a worker where DIR/logs cannot be made
+        folder = Path(payloads[0]["log"]["folder"])
+        with contextlib.suppress(OSError):
+            folder.rmdir()
+            folder.write_text("not a folder")
+        return run_batch(payloads)
+
+    result = engine.run(load_campaign(path), out, client, task=no_logs_folder)
     assert result.failed == 2 and result.ok == 0 and not result.interrupted
     for r in rows_of(out):
         assert r["case.status"] == "failed"

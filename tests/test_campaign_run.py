@@ -368,3 +368,38 @@ def test_unreachable_scheduler_is_refused(tmp_path, capsys, monkeypatch):
                  "tcp://127.0.0.1:9", "--quiet"]) == 2
     err = capsys.readouterr().err
     assert "--scheduler tcp://127.0.0.1:9" in err and "Traceback" not in err
+
+
+def test_a_full_disk_stops_the_run_with_a_message_and_a_resume_finishes(tmp_path, client,
+                                                                       monkeypatch, capsys):
+    """A full disk while writing the table was a traceback (OSError 28), and one while writing
+    a part was reported as a lost scheduler; the parts written are kept either way."""
+    import errno
+
+    import pyarrow.parquet as pq
+
+    from gtm_adaptive.campaign import table
+
+    path = write_campaign(tmp_path / "c.toml", '[[axes]]\nkey = "damage.severity"\n'
+                          'values = [0.0, 0.5, 1.0]\n', ["duration_s=3.0"])
+    out = tmp_path / "out"
+    out.mkdir()
+    real = pq.write_table
+    written = []
+
+    def fills_up(table_, where, *args, **kwargs):
+        if len(written) >= 1:  # the first part fits, nothing after it
+            raise OSError(errno.ENOSPC, "No space left on device")
+        written.append(1)
+        return real(table_, where, *args, **kwargs)
+
+    monkeypatch.setattr(table.pq, "write_table", fills_up)
+    result = engine.run(load_campaign(path), out, client, batch_size=1)
+    assert "No space left on device" in result.error and "kept" in result.error
+    assert not result.lost and result.ok == 1
+    assert len(list((out / "parts").glob("part-*.parquet"))) == 1
+    assert not list(out.rglob("*.tmp"))
+    monkeypatch.undo()
+    result = engine.run(load_campaign(path), out, client, resume=True)
+    assert result.skipped == 1 and result.ok == 2 and not result.error
+    assert [r["damage.severity"] for r in rows_of(out)] == [0.0, 0.5, 1.0]

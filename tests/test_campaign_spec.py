@@ -296,3 +296,19 @@ def test_special_files_are_refused_as_campaigns_and_as_their_scenario(tmp_path, 
     assert main(["campaign", "c\x00.toml", "--dry-run"]) == 2
     assert "the path holds a NUL character" in capsys.readouterr().err
 
+
+def test_the_dry_run_lists_each_case_as_it_is_validated(tmp_path, capsys):
+    # the fourth case does not validate: the three before it are listed first, so a large
+    # campaign prints at once and keeps no case
+    path = tmp_path / "c.toml"
+    path.write_text(f'scenario = "{BASE}"\n[[axes]]\nkey = "damage.time_s"\n'
+                    'values = [1.0, 2.0, 3.0, 99.0]\n')
+    assert main(["campaign", str(path), "--dry-run"]) == 2
+    captured = capsys.readouterr()
+    assert captured.out.count("damage.time_s=") == 3 and "case 4 of 4" in captured.err
+    path.write_text(f'scenario = "{BASE}"\n[[axes]]\nkey = "damage.time_s"\n'
+                    'values = [1.0, 2.0, 3.0]\n')
+    assert main(["campaign", str(path), "--dry-run", "--json"]) == 0
+    listed = json.loads(capsys.readouterr().out)  # streamed, and one JSON document
+    assert [c["values"]["damage.time_s"] for c in listed["cases"]] == [1.0, 2.0, 3.0]
+    assert listed["estimate_s"] > 0 and listed["name"] == "c"

@@ -31,12 +31,15 @@ import itertools
 import json
 import logging
 import math
+import os
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from gtm_adaptive import paths
+from gtm_adaptive.campaign import folder as campaign_folder
 from gtm_adaptive.campaign import logs, measures, table
+from gtm_adaptive.campaign.folder import Folder, as_folder
 from gtm_adaptive.campaign.spec import Campaign, CampaignError, Case, toml_value, value_at
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.signals import held_signals
@@ -82,6 +85,7 @@ class RunResult:
     gap_s: float = 0.0      # sum over workers of the time between one case's end and the next
     interrupted: bool = False
     lost: str = ""          # why the cluster was lost, if it was
+    error: str = ""         # why a part or the table could not be written (a full disk)
     results: str | None = None
 
     @property
@@ -394,23 +398,70 @@ def _is_worker_death(exc: BaseException) -> bool:
     return isinstance(exc, KilledWorker)
 
 
-def _write_json(path: Path, obj) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(obj, indent=1, default=str) + "\n", encoding="utf-8")
-    tmp.replace(path)
+def _write_json(out: Folder, name: str, obj) -> None:
+    out.write_text(name, json.dumps(obj, indent=1, default=str) + "\n")
 
 
-def prepare(campaign: Campaign, out_dir: str | Path, resume: bool) -> tuple[list[Case], set]:
-    """Check the folder, write the campaign into it; the cases and the ids already done (with
-    ``keep_logs``: whose ``ok`` row names its log)."""
-    out = Path(out_dir)
+def _example(spec_cases: list, missing: set[str]) -> str:
+    for c in spec_cases:
+        if isinstance(c, dict) and c.get("id") in missing:
+            values = c.get("values")
+            if isinstance(values, dict) and values:
+                text = ", ".join(f"{k}={json.dumps(v)}" for k, v in values.items())
+                return f" (e.g. its case {c.get('index')}: {paths.shown(text)[:120]})"
+            return f" (e.g. its case {c.get('index')})"
+    return ""
+
+
+def check_folder(campaign: Campaign, out_dir, resume: bool, cases: list[Case]) -> Folder:
+    """Refuse a folder the campaign may not write into (see :mod:`.folder`): someone else's, one
+    holding a link of a campaign file's name, another campaign's, or this campaign's results
+    without ``resume``. Returns the folder."""
+    out = as_folder(out_dir)
+    state = out.inspect()
+    if state.kind == "foreign":
+        out.refuse_foreign(state)
+    out.refuse_problems(state)
+    if state.kind != "campaign":
+        return out
+    try:
+        spec = campaign_folder.read_campaign_json(out)
+        name, recorded = spec.get("name") or "", [c["id"] for c in spec.get("cases", [])]
+    except CampaignError:  # marked, but its campaign.json is gone or damaged: its rows say
+        spec, name = {}, (state.marker or {}).get("campaign", "")
+        recorded = sorted(table.all_ids(out))
+    ids = {c.id for c in cases}
+    missing = {i for i in recorded if i not in ids}
+    what = f"the campaign {json.dumps(name)}" if isinstance(name, str) and name else \
+        "another campaign"
+    if missing:
+        raise CampaignError(
+            f"--out {out.shown()}: holds {what} ({len(recorded)} cases), which is not the "
+            f"campaign of {paths.shown(campaign.source)}: {len(missing)} of its cases are not "
+            f"cases of this file{_example(spec.get('cases', []), missing)}; "
+            + ("--resume continues a campaign only with a file that has every one of its "
+               "cases (an edited campaign may add cases); " if resume else "")
+            + "choose another folder")
+    if not resume:
+        measured = table.all_ids(out)
+        if measured:
+            done = len(table.done_ids(out) & ids)
+            raise CampaignError(f"--out {out.shown()}: holds the results of this campaign "
+                                f"({done} of its {len(cases)} cases done); add --resume to "
+                                "continue it, or choose another folder")
+    return out
+
+
+def prepare(campaign: Campaign, out_dir, resume: bool) -> tuple[list[Case], set]:
+    """Check the folder (:func:`check_folder`), mark it as the campaign's and write the
+    campaign into it; the cases and the ids already done (with ``keep_logs``: whose ``ok`` row
+    names its log)."""
     cases = campaign.cases()
+    out = check_folder(campaign, out_dir, resume, cases)
     done = set(logs.done_logs(out)) if campaign.keep_logs else table.done_ids(out)
-    if not resume and any((out / table.PARTS).glob("part-*.parquet")):
-        raise CampaignError(f"--out {out}: holds the results of a campaign ({len(done)} cases "
-                            "done); add --resume to continue it, or choose another folder")
-    (out / "campaign.toml").write_text(campaign.text, encoding="utf-8")
-    _write_json(out / "campaign.json", {
+    out.mark(campaign.name)
+    out.write_text("campaign.toml", campaign.text)
+    _write_json(out, campaign_folder.CAMPAIGN_JSON, {
         **campaign.to_dict(),
         "scenario_columns": campaign.scenario_columns(cases),
         "cases": [{"index": c.index, "id": c.id, "values": c.values,
@@ -448,7 +499,7 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
     from distributed import as_completed
 
     task = task or measures.run_batch
-    out = Path(out_dir)
+    out = as_folder(out_dir)
     started = time.time()
     cases, done = prepare(campaign, out, resume)
     order = {c.id: c.index for c in cases}
@@ -461,7 +512,8 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
     log_folder = None
     log_names: dict[str, str] = {}
     if campaign.keep_logs:
-        log_folder = out.resolve() / logs.LOGS
+        out.subfolder(logs.LOGS)  # made here, and never a link
+        log_folder = Path(out.path).resolve() / logs.LOGS
         logs.remove_partials(out)  # no case is running into the folder (it is held)
         taken = set(logs.done_logs(out).values())
         log_names = {c.id: logs.log_name(c.index, c.id, taken) for c in todo}
@@ -540,6 +592,8 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
                          result.total)
     except KeyboardInterrupt:
         result.interrupted = True
+    except table.TableWriteError as exc:  # a full disk: the parts written are kept
+        result.error = str(exc)
     except OSError as exc:  # the connection to an existing scheduler broke
         result.lost = f"{type(exc).__name__}: {exc}"
     finally:
@@ -551,18 +605,38 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
         if pending:
             with contextlib.suppress(Exception):
                 client.cancel(list(pending))
-        path = table.write_results(out, order)
-        result.results = str(path) if path else None
-        _append_run(out, started, result)
+        try:
+            path = table.write_results(out, order)
+            result.results = str(path) if path else None
+        except table.TableWriteError as exc:
+            result.error = result.error or str(exc)
+        try:
+            _append_run(out, started, result)
+        except CampaignError as exc:
+            out.note(f"the run was not recorded in runs.json: {exc}")
     return result
 
 
-def _append_run(out: Path, started: float, result: RunResult) -> None:
-    path = out / "runs.json"
-    try:
-        runs = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        runs = []
+def _append_run(out: Folder, started: float, result: RunResult) -> None:
+    runs: list | None = []
+    why = "not a list"
+    if out.kind_of("runs.json") is not None:
+        try:
+            runs = json.loads(out.read_bytes("runs.json", campaign_folder.MAX_JSON_BYTES))
+        except (CampaignError, ValueError, RecursionError) as exc:
+            runs, why = None, str(exc)[:120]
+        if not isinstance(runs, list):  # kept aside, not lost: it is the folder's history
+            aside = f"runs-unreadable-{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.json"
+            try:
+                with out._dir() as fd:
+                    os.replace("runs.json", aside, src_dir_fd=fd, dst_dir_fd=fd)
+            except OSError as exc:
+                out.note(f"{out.shown('runs.json')} could not be read ({why}) nor kept aside "
+                         f"({exc.strerror or exc}); this run is not added to it")
+                return
+            out.note(f"{out.shown('runs.json')} could not be read ({why}); kept as "
+                     f"{out.shown(aside)}, and a new one begun")
+            runs = []
     runs.append({"started": time.strftime("%Y-%m-%dT%H:%M:%S", time.localtime(started)),
                  "finished": time.strftime("%Y-%m-%dT%H:%M:%S"), **result.as_dict()})
-    _write_json(path, runs)
+    _write_json(out, "runs.json", runs)

@@ -36,6 +36,7 @@ from collections.abc import Collection
 from pathlib import Path
 
 from gtm_adaptive import paths
+from gtm_adaptive.campaign import folder as campaign_folder
 from gtm_adaptive.campaign import table
 from gtm_adaptive.flightlog import FlightLogError, McapSink
 
@@ -72,31 +73,29 @@ def log_name(index: int, case_id: str, taken: Collection[str] = ()) -> str:
     return name
 
 
-def done_logs(out_dir: str | Path) -> dict[str, str]:
+def done_logs(out_dir) -> dict[str, str]:
     """``case.id -> fly.log`` of the ``ok`` rows of a campaign folder that name a log."""
     parts = table.read_parts(out_dir)
     if parts is None or "fly.log" not in parts.column_names:
         return {}
     rows = zip(parts.column("case.id").to_pylist(), parts.column("case.status").to_pylist(),
                parts.column("fly.log").to_pylist())
-    return {cid: log for cid, status, log in rows if status == "ok" and log}
+    return {cid: log for cid, status, log in rows
+            if status == "ok" and isinstance(log, str) and log}
 
 
-def remove_partials(out_dir: str | Path) -> int:
+def remove_partials(out_dir) -> int:
     """Remove the partial logs of cases that did not finish from ``DIR/logs`` (on this file
-    system); never a case's log. Returns how many were removed."""
-    folder = Path(out_dir) / LOGS
+    system, never through a link); never a case's log. Returns how many were removed."""
+    out = campaign_folder.as_folder(out_dir)
     removed = 0
     try:
-        found = list(folder.glob(f".case-*.mcap.*{PARTIAL}"))
-    except OSError:
+        names = out.list_names(LOGS)
+    except (OSError, campaign_folder.CampaignError):
         return 0
-    for p in found:
-        try:
-            p.unlink()
-            removed += 1
-        except OSError:
-            pass
+    for name in names:
+        if name.startswith(".case-") and ".mcap." in name and name.endswith(PARTIAL):
+            removed += out.unlink(name, LOGS)
     return removed
 
 
@@ -122,6 +121,14 @@ class CaseLog:
 
     def __init__(self, folder: str | Path, name: str, background: bool = BACKGROUND) -> None:
         self.path = Path(folder) / name
+        try:
+            linked = os.path.islink(folder)
+        except (OSError, ValueError):  # pragma: no cover - check_writable says why
+            linked = False
+        if linked:  # the campaign folder holds no links: nothing is written outside it
+            raise FlightLogError(f"cannot write {WHAT} {paths.shown(self.path)}: its folder "
+                                 f"{paths.shown(folder)} is a symbolic link; a campaign folder "
+                                 "holds no links")
         paths.check_writable(self.path, WHAT, FlightLogError)
         self.partial = self.path.with_name(
             f".{name}.{os.getpid()}-{uuid.uuid4().hex[:8]}{PARTIAL}")

@@ -23,8 +23,14 @@ import json
 import math
 from pathlib import Path
 
+from gtm_adaptive.campaign.folder import (
+    MAX_JSON_BYTES,
+    RESULTS,
+    Folder,
+    as_folder,
+    read_campaign_json,
+)
 from gtm_adaptive.campaign.spec import CampaignError
-from gtm_adaptive.campaign.table import RESULTS
 
 FIGURE = "figure.png"
 #: The columns drawn by default, per measure.
@@ -58,39 +64,56 @@ def _num(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
-def load(out_dir: str | Path) -> tuple[dict, list[dict], list[dict]]:
+def load(out_dir) -> tuple[dict, list[dict], list[dict]]:
     """The campaign (``campaign.json``), the table's rows and the runs of a campaign folder.
 
-    ``results.parquet`` is gathered again from the parts first.
+    ``results.parquet`` is gathered again from the parts first (what cannot be read is skipped
+    and named in the folder's notes).
 
     Raises
     ------
     CampaignError
-        The folder holds no campaign or no table.
+        The folder holds no campaign, a ``campaign.json`` of another shape, or no table.
     """
-    import pyarrow.parquet as pq
+    from gtm_adaptive.campaign.table import gather, write_results
 
-    out = Path(out_dir)
-    try:
-        spec = json.loads((out / "campaign.json").read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CampaignError(f"{out}: no campaign.json; allowed: the --out folder of "
-                            "`gtm-adaptive campaign`") from None
-    except (OSError, ValueError) as exc:
-        raise CampaignError(f"{out}/campaign.json cannot be read: {exc}") from None
-    from gtm_adaptive.campaign.table import write_results
-
+    out = as_folder(out_dir)
+    spec = read_campaign_json(out)
     # the parts are what was measured: gather them again (a run killed with -9 left no table)
-    order = {c["id"]: c["index"] for c in spec.get("cases", [])}
-    path = write_results(out, order) or out / RESULTS
-    if not path.is_file():
-        raise CampaignError(f"{out}: no finished case yet (no {RESULTS} and no parts)")
-    rows = pq.read_table(path).to_pylist()
+    order = {c["id"]: c["index"] for c in spec.get("cases", [])} or None
+    write_results(out, order)
+    table = gather(out, order)  # what was just written (or the table alone, its parts gone)
+    if table is None or table.num_rows == 0:
+        raise CampaignError(f"{out.shown()}: no finished case yet (no readable {RESULTS} and "
+                            "no parts)")
+    rows = [{k: _plain(v) for k, v in r.items()} for r in table.to_pylist()]
+    return spec, rows, _runs(out)
+
+
+def _plain(v):
+    """A table value as the report handles it: numbers, text, booleans, None, and lists or
+    objects of those; anything else (bytes, dates a crafted part may hold) as text."""
+    if v is None or isinstance(v, (bool, int, float, str)):
+        return v
+    if isinstance(v, list):
+        return [_plain(x) for x in v]
+    if isinstance(v, dict):
+        return {str(k): _plain(x) for k, x in v.items()}
+    return str(v)
+
+
+def _runs(out: Folder) -> list[dict]:
+    """The runs of ``runs.json`` that have the shape a campaign writes (others are left out)."""
     try:
-        runs = json.loads((out / "runs.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        runs = []
-    return spec, rows, runs
+        runs = json.loads(out.read_bytes("runs.json", MAX_JSON_BYTES))
+    except (CampaignError, ValueError, RecursionError):
+        return []
+    if not isinstance(runs, list):
+        return []
+    numbers = ("submitted", "tasks", "workers", "elapsed_s")
+    return [r for r in runs if isinstance(r, dict)
+            and all(_num(r.get(k)) for k in numbers)
+            and (r.get("scheduling_cost") is None or _num(r["scheduling_cost"]))]
 
 
 def metrics_of(spec: dict, rows: list[dict]) -> list[str]:
@@ -179,8 +202,9 @@ def _label(metric: str) -> str:
     return LABELS.get(metric, metric)
 
 
-def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
-    """Draw the campaign's figure into ``path``; returns the layout's kind."""
+def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
+    """Draw the campaign's figure into ``path`` (a file name or a binary file); returns the
+    layout's kind."""
     import numpy as np
 
     from gtm_adaptive.plots import pyplot
@@ -323,8 +347,10 @@ def draw(path: Path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                    frameon=False, bbox_to_anchor=(0.5, top + 0.05 / height))
         top -= (0.22 * rows_needed + 0.05) / height
     fig.tight_layout(rect=(0, 0, 1, top))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    try:
+        fig.savefig(path, dpi=110, format="png")
+    finally:
+        plt.close(fig)
     return kind
 
 
@@ -336,19 +362,32 @@ def _stats(values: list[float]) -> str:
     return f"{med:.4g} [{vs[0]:.4g}, {vs[-1]:.4g}]"
 
 
-def write_report(out_dir: str | Path) -> Path:
+def write_report(out_dir) -> Path:
     """Write ``DIR/report.md`` and ``DIR/figure.png`` from the folder's table; returns the path.
+
+    Both are written as every file of the folder is (:mod:`gtm_adaptive.campaign.folder`):
+    whole, never through a link; a folder or a link of either name is refused.
 
     Raises
     ------
     CampaignError
         The folder holds no campaign or table, or ``[report] metrics`` names a column the table
-        does not have.
+        does not have, or a file cannot be written.
     """
-    out = Path(out_dir)
+    out = as_folder(out_dir)
     spec, rows, runs = load(out)
     metrics = metrics_of(spec, rows)
-    kind = draw(out / FIGURE, spec, rows, metrics) if rows and metrics else None
+    kind = None
+    if rows and metrics:
+        kinds = []
+        try:
+            out.write_bytes(FIGURE, lambda f: kinds.append(draw(f, spec, rows, metrics)))
+            kind = kinds[0]
+        except CampaignError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - a table of values no figure can take
+            out.note(f"the figure was not drawn: the table holds values it cannot show "
+                     f"({type(exc).__name__}: {str(exc)[:120]})")
     axes = spec.get("axes", [])
     n_failed = sum(_failed(r) for r in rows)
     n_dep = sum(_departed(r) and not _failed(r) for r in rows)
@@ -438,6 +477,4 @@ def write_report(out_dir: str | Path) -> Path:
           f"duckdb.sql(\"SELECT * FROM '{RESULTS}'\").df()        # or:",
           f"import pandas; pandas.read_parquet(\"{RESULTS}\")",
           "```", ""]
-    path = out / "report.md"
-    path.write_text("\n".join(L), encoding="utf-8")
-    return path
+    return out.write_text("report.md", "\n".join(L))

@@ -1,7 +1,9 @@
 """The campaign's Parquet table: written in parts as cases finish, gathered into one file.
 
-Layout of a campaign's output folder::
+Layout of a campaign's output folder (:mod:`gtm_adaptive.campaign.folder` says whose it is and
+how every file in it is written: never through a link, always whole)::
 
+    DIR/.gtm-adaptive-campaign   the marker: the folder is this campaign's
     DIR/campaign.toml        the campaign file as given
     DIR/campaign.json        the campaign as data, with its cases (index, id, overrides)
     DIR/parts/part-*.parquet one file per finished task, written as it finishes
@@ -13,72 +15,35 @@ Layout of a campaign's output folder::
 
 A part is written to a temporary name and renamed into place, so a part is either whole or
 absent: a crash, Ctrl-C or a lost scheduler loses no case whose part was written, and at most
-the cases of the tasks still running. :func:`gather` reads every part (columns missing in a part
-are null; an integer column meeting a float one becomes float) and keeps each case once: its
-latest ``ok`` row, else its latest row.
+the cases of the tasks still running. :func:`gather` reads the table gathered before, then
+every part (columns missing in a part are null; an integer column meeting a float one becomes
+float) and keeps each case once: its latest ``ok`` row, else its latest row. Reading the table
+too keeps the cases of a folder whose parts were deleted to save space. A part that cannot be
+read, lacks the ``case.id`` or ``case.status`` column, or has a column of a type the others
+cannot take (``case.id`` of integers) is skipped, and named in the folder's notes.
 """
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
 import time
 import uuid
-from collections.abc import Iterator
 from pathlib import Path
-
-try:
-    import fcntl
-except ImportError:  # pragma: no cover - not POSIX: folders are not guarded
-    fcntl = None
 
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from gtm_adaptive.campaign.folder import LOCK, PARTS, RESULTS, Folder, as_folder
+from gtm_adaptive.campaign.folder import hold as hold_folder
 from gtm_adaptive.campaign.spec import CampaignError
 
-PARTS = "parts"
-RESULTS = "results.parquet"
-LOCK = ".campaign.lock"
-
-__all__ = ["LOCK", "PARTS", "RESULTS", "PartWriter", "done_ids", "gather", "hold_folder",
-           "read_parts", "rows_table", "write_results"]
+__all__ = ["LOCK", "PARTS", "RESULTS", "PartWriter", "TableWriteError", "done_ids", "gather",
+           "hold_folder", "read_parts", "rows_table", "write_results"]
 
 
-@contextlib.contextmanager
-def hold_folder(out_dir: str | Path) -> Iterator[None]:
-    """Hold the campaign folder ``out_dir`` for this process while the block runs.
-
-    Two campaigns running into one folder at once would mix their parts and overwrite each
-    other's table. The hold is an exclusive ``flock`` on ``DIR/.campaign.lock``, which the
-    operating system releases when the process ends however it ends, so a campaign killed
-    midway leaves no stale hold for ``--resume`` to clear.
-
-    Raises
-    ------
-    CampaignError
-        Another process holds the folder (named in the message, with its process id).
-    """
-    if fcntl is None:  # pragma: no cover - not POSIX
-        yield
-        return
-    folder = Path(out_dir)
-    fd = os.open(folder / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
-    try:
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            pid = os.pread(fd, 32, 0).decode("ascii", "replace").strip()
-            who = f" (process {pid})" if pid else ""
-            raise CampaignError(f"--out {out_dir}: another campaign is running into this "
-                                f"folder{who}; wait for it to end, or choose another folder"
-                                ) from None
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
-        yield
-    finally:
-        os.close(fd)
+class TableWriteError(CampaignError):
+    """A part or the table cannot be written (a full disk): what was written is kept."""
 
 
 def _column(values: list) -> pa.Array:
@@ -101,42 +66,93 @@ def rows_table(rows: list[dict], first: list[str] = ()) -> pa.Table:
 class PartWriter:
     """Writes each batch of finished rows as one part file, atomically."""
 
-    def __init__(self, out_dir: str | Path) -> None:
-        self.folder = Path(out_dir) / PARTS
-        self.folder.mkdir(parents=True, exist_ok=True)
+    def __init__(self, out_dir: str | Path | Folder) -> None:
+        self.out = as_folder(out_dir)
+        self.folder = self.out.subfolder(PARTS)
         # unique to this writer (two runs of one process in one second must not share names)
         # and in the order the writers were made
         self.stem = f"part-{time.time_ns():020d}-{os.getpid()}-{uuid.uuid4().hex[:8]}"
         self.count = 0
 
     def write(self, rows: list[dict], first: list[str] = ()) -> Path:
+        """Write the rows as the next part.
+
+        Raises
+        ------
+        TableWriteError
+            The part cannot be written (a full disk): the parts written before are kept.
+        """
         table = rows_table(rows, first)
-        path = self.folder / f"{self.stem}-{self.count:06d}.parquet"
-        tmp = path.with_suffix(".parquet.tmp")
-        pq.write_table(table, tmp)
-        with open(tmp, "rb") as f:
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
+        name = f"{self.stem}-{self.count:06d}.parquet"
+        try:
+            path = self.out.write_bytes(name, lambda f: pq.write_table(table, f), sub=PARTS,
+                                        fsync=True)
+        except CampaignError as exc:
+            raise TableWriteError(f"{exc}; the {self.count} parts this run wrote before it, and "
+                                  "those of earlier runs, are kept") from None
         self.count += 1
         return path
 
 
-def read_parts(out_dir: str | Path) -> pa.Table | None:
-    """Every part of a campaign folder as one table (None when there is none)."""
-    folder = Path(out_dir) / PARTS
-    files = sorted(folder.glob("part-*.parquet")) if folder.is_dir() else []
-    tables = []
-    for f in files:
-        try:
-            tables.append(pq.read_table(f))
-        except (OSError, pa.ArrowInvalid):  # pragma: no cover - a part is written atomically
+#: The columns every part has, with the type they must have.
+KEY_COLUMNS = {"case.id": pa.string(), "case.status": pa.string()}
+
+
+def _read_one(out: Folder, name: str, sub: str | None) -> pa.Table | None:
+    where = out.shown(*(p for p in (sub, name) if p))
+    try:
+        fd = out.open_read(name, sub, what="part" if sub else "table")
+    except CampaignError as exc:
+        out.note(f"skipped {exc}")
+        return None
+    try:
+        with os.fdopen(fd, "rb") as f:
+            table = pq.read_table(f)
+    except Exception as exc:  # noqa: BLE001 - any damage: the part is skipped and named
+        out.note(f"skipped {where}: it is not a readable Parquet table "
+                 f"({type(exc).__name__}: {str(exc)[:120]})")
+        return None
+    for col, kind in KEY_COLUMNS.items():
+        if col not in table.column_names:
+            out.note(f"skipped {where}: it has no {col} column")
+            return None
+        got = table.schema.field(col).type
+        if got != kind and not (pa.types.is_large_string(got) or pa.types.is_null(got)):
+            out.note(f"skipped {where}: its {col} column holds {got}, not text")
+            return None
+    return table
+
+
+def read_parts(out_dir: str | Path | Folder, *, table: bool = True) -> pa.Table | None:
+    """The table gathered before (``results.parquet``, with ``table``) and every part of a
+    campaign folder, as one table, oldest first (None when there is none); what cannot be read
+    or merged is skipped and named in the folder's notes."""
+    out = as_folder(out_dir)
+    sources: list[tuple[str, str | None]] = []
+    if table and out.kind_of(RESULTS) is not None:
+        sources.append((RESULTS, None))
+    sources += [(n, PARTS) for n in sorted(out.list_names(PARTS))
+                if n.startswith("part-") and n.endswith(".parquet")]
+    tables, schema = [], None
+    for name, sub in sources:
+        t = _read_one(out, name, sub)
+        if t is None:
             continue
+        try:
+            merged = t.schema if schema is None else pa.unify_schemas(
+                [schema, t.schema], promote_options="permissive")
+        except (pa.ArrowInvalid, pa.ArrowTypeError) as exc:
+            out.note(f"skipped {out.shown(*(p for p in (sub, name) if p))}: its columns do not "
+                     f"match the other parts' ({str(exc)[:120]})")
+            continue
+        schema = merged
+        tables.append(t)
     if not tables:
         return None
     return pa.concat_tables(tables, promote_options="permissive")
 
 
-def done_ids(out_dir: str | Path) -> set[str]:
+def done_ids(out_dir: str | Path | Folder) -> set[str]:
     """The ids of the cases a campaign folder holds an ``ok`` row for."""
     table = read_parts(out_dir)
     if table is None:
@@ -146,8 +162,14 @@ def done_ids(out_dir: str | Path) -> set[str]:
     return {i for i, s in zip(ids, status) if s == "ok"}
 
 
-def gather(out_dir: str | Path, order: dict[str, int] | None = None) -> pa.Table | None:
-    """Each case once, from the parts: its latest ``ok`` row, else its latest row.
+def all_ids(out_dir: str | Path | Folder) -> set[str]:
+    """The ids of every case a campaign folder holds a row for (any status)."""
+    table = read_parts(out_dir)
+    return set() if table is None else set(table.column("case.id").to_pylist())
+
+
+def gather(out_dir: str | Path | Folder, order: dict[str, int] | None = None) -> pa.Table | None:
+    """Each case once, from the table and the parts: its latest ``ok`` row, else its latest row.
 
     Parameters
     ----------
@@ -164,7 +186,7 @@ def gather(out_dir: str | Path, order: dict[str, int] | None = None) -> pa.Table
     status = table.column("case.status").to_pylist()
     best: dict[str, int] = {}
     for i, (cid, st) in enumerate(zip(ids, status)):
-        if order is not None and cid not in order:
+        if cid is None or (order is not None and cid not in order):
             continue
         prev = best.get(cid)
         if prev is None or st == "ok" or status[prev] != "ok":
@@ -172,20 +194,32 @@ def gather(out_dir: str | Path, order: dict[str, int] | None = None) -> pa.Table
     keep = sorted(best.values(), key=lambda i: (order[ids[i]] if order else i))
     out = table.take(pa.array(keep, type=pa.int64()))
     if order is not None:
+        index = pa.array([order[c] for c in out.column("case.id").to_pylist()], type=pa.int64())
         col = out.schema.get_field_index("case.index")
-        out = out.set_column(col, "case.index",
-                             pa.array([order[c] for c in out.column("case.id").to_pylist()],
-                                      type=pa.int64()))
+        out = (out.set_column(col, "case.index", index) if col >= 0
+               else out.add_column(0, "case.index", index))
     return out
 
 
-def write_results(out_dir: str | Path, order: dict[str, int] | None = None) -> Path | None:
-    """Gather the parts into ``DIR/results.parquet`` (atomically); None when there is no part."""
-    table = gather(out_dir, order)
+def write_results(out_dir: str | Path | Folder, order: dict[str, int] | None = None
+                  ) -> Path | None:
+    """Gather the parts into ``DIR/results.parquet`` (atomically); None when there is no part.
+
+    Raises
+    ------
+    TableWriteError
+        The table cannot be written (a full disk): the message says that the parts are kept
+        and that gathering them again (``--resume``, ``campaign-report``) finishes the table.
+    """
+    out = as_folder(out_dir)
+    table = gather(out, order)
     if table is None:
         return None
-    path = Path(out_dir) / RESULTS
-    tmp = path.with_suffix(".parquet.tmp")
-    pq.write_table(table, tmp)
-    os.replace(tmp, path)
-    return path
+    try:
+        return out.write_bytes(RESULTS, lambda f: pq.write_table(table, f))
+    except CampaignError as exc:
+        raise TableWriteError(
+            f"{exc}; every finished case is kept in {out.shown(PARTS)} (and the table written "
+            f"before, if any): once the cause is fixed, `gtm-adaptive campaign FILE --out "
+            f"{out.shown()} --resume` or `gtm-adaptive campaign-report {out.shown()}` gathers "
+            "them") from None

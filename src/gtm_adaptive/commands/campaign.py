@@ -28,8 +28,14 @@ import os
 import sys
 import time
 
-from gtm_adaptive.commands._common import output_folder, print_json, sigterm_as_interrupt
+from gtm_adaptive.commands._common import (
+    Progress,
+    output_folder,
+    print_json,
+    sigterm_as_interrupt,
+)
 from gtm_adaptive.commands.delay_margin import check_workers
+from gtm_adaptive.delay_margin import OVERSUBSCRIBE, default_workers
 from gtm_adaptive.errors import UserError
 
 #: As ``gtm_adaptive.campaign.engine.DASHBOARD_ADDRESS`` (not imported here: the parser is built
@@ -59,7 +65,8 @@ def add_parser(sub) -> None:
                        help="run on an existing Dask cluster, e.g. tcp://HOST:8786 (default: "
                             "$DASK_SCHEDULER_ADDRESS if set, else a local cluster)")
     p.add_argument("--oversubscribe", action="store_true",
-                   help="allow --workers above the number of cores")
+                   help=f"allow --workers above the number of cores (up to {OVERSUBSCRIBE} times "
+                        "them)")
     p.add_argument("--batch-size", type=int, default=None, metavar="N",
                    help="cases per task (default: sized so a task takes about a second)")
     p.add_argument("--dashboard-address", default=DASHBOARD_ADDRESS, metavar="[HOST]:PORT",
@@ -132,8 +139,13 @@ def _duration(s: float) -> str:
     return f"{int(s // 3600)} h {int(s % 3600 // 60):02d} min"
 
 
+def _note(message: str) -> None:
+    print(f"gtm-adaptive campaign: {message}", file=sys.stderr, flush=True)
+
+
 def run(args) -> int:
     from gtm_adaptive.campaign import engine, table
+    from gtm_adaptive.campaign.folder import Folder
     from gtm_adaptive.campaign.spec import load_campaign
 
     campaign = load_campaign(args.campaign)
@@ -154,17 +166,24 @@ def run(args) -> int:
         raise UserError("--oversubscribe is for the local cluster's --workers; an existing "
                         "cluster has the workers it has")
     check_workers(args.workers, args.oversubscribe)
-    cases = campaign.cases()
     if args.dry_run:
-        return _dry_run(campaign, cases, args)
+        return _dry_run(campaign, args)
     if not args.out:
         raise UserError("--out DIR is required: the folder for the campaign's table and report")
-    out = output_folder(args.out, "--out")
+    progress = Progress("validating the cases", enabled=not args.quiet)
+    try:
+        cases = campaign.cases(progress)
+    finally:
+        progress.close()
+    out = Folder(output_folder(args.out, "--out"), note=_note)
     with table.hold_folder(out):  # one campaign at a time into a folder
-        engine.prepare(campaign, out, args.resume)  # refuses a used folder before a cluster
+        _, done = engine.prepare(campaign, out, args.resume)  # refuses a folder not its own
+        todo = sum(c.id not in done for c in cases)
+        # no more worker processes than there are cases to run
+        workers = None if scheduler else max(1, min(args.workers or default_workers(), todo))
         progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)
-        with sigterm_as_interrupt(), engine.open_client(scheduler, args.workers,
-                                args.dashboard_address or None) as client:
+        with sigterm_as_interrupt(), engine.open_client(scheduler, workers,
+                                                        args.dashboard_address or None) as client:
             link = engine.dashboard_link(client)
             if not args.quiet:
                 where = f"scheduler {scheduler}" if scheduler else "a local cluster"
@@ -178,7 +197,7 @@ def run(args) -> int:
             finally:
                 progress.close()
         report = None
-        if not args.no_report and result.results:
+        if not args.no_report and result.results and not result.error:
             from gtm_adaptive.campaign.report import write_report
 
             report = str(write_report(out))
@@ -187,6 +206,9 @@ def run(args) -> int:
         print_json(d)
     else:
         print(_summary_text(campaign.name, d))
+    if result.error:
+        print(f"gtm-adaptive campaign: error: {result.error}", file=sys.stderr)
+        return 2
     if result.interrupted:
         print(f"gtm-adaptive campaign: interrupted; the finished cases are kept in {out} "
               "(--resume continues)", file=sys.stderr)
@@ -220,20 +242,35 @@ def _summary_text(name: str, d: dict) -> str:
     return "\n".join(lines)
 
 
-def _dry_run(campaign, cases, args) -> int:
+def _dry_run(campaign, args) -> int:
+    """List the cases as they are validated: a large campaign prints at once, and no case is
+    kept (the total estimate comes last)."""
+    import json
+
     from gtm_adaptive.campaign.measures import estimate_s
+    from gtm_adaptive.commands._common import json_safe
 
     spec = campaign.measure_spec()
-    cost = sum(estimate_s(c.scenario, spec) for c in cases)
+    cost = 0.0
+    n = 0
     if args.json:
-        print_json({"name": campaign.name, "measures": list(campaign.measures),
-                    "cases": [{"index": c.index, "id": c.id, "values": c.values,
-                               "overrides": list(c.overrides)} for c in cases],
-                    "estimate_s": cost})
+        head = json.dumps({"name": campaign.name, "measures": list(campaign.measures)})
+        sys.stdout.write(head[:-1] + ', "cases": [')
+        for c in campaign.iter_cases():
+            item = json_safe({"index": c.index, "id": c.id, "values": c.values,
+                              "overrides": list(c.overrides)})[0]
+            sys.stdout.write(("," if n else "") + "\n  " + json.dumps(item, allow_nan=False))
+            cost += estimate_s(c.scenario, spec)
+            n += 1
+        sys.stdout.write(f"\n], \"estimate_s\": {json.dumps(cost)}}}\n")
+        sys.stdout.flush()
         return 0
-    print(f"campaign {campaign.name}: {len(cases)} valid cases of "
-          f"{campaign.scenario_path.name}, measuring {', '.join(campaign.measures)} "
-          f"(about {_duration(cost)} of flying on one core)")
-    for c in cases:
+    print(f"campaign {campaign.name}: cases of {campaign.scenario_path.name}, measuring "
+          f"{', '.join(campaign.measures)}, validated as they are listed:", flush=True)
+    for c in campaign.iter_cases():
         print(f"  {c.index:5d}  {c.id}  {c.label or '(the base scenario)'}")
+        cost += estimate_s(c.scenario, spec)
+        n += 1
+    print(f"campaign {campaign.name}: {n} valid cases (about {_duration(cost)} of flying on one "
+          "core)")
     return 0

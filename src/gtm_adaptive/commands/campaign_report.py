@@ -4,7 +4,8 @@ Reads ``DIR/campaign.json`` and the table (gathered again from ``DIR/parts/`` in
 ``DIR/results.parquet``, so a run killed without finishing is reported too) and writes
 ``DIR/report.md`` and ``DIR/figure.png``: for one swept numeric axis a line per series (a
 controller, a law), for two a heat map, otherwise the spread; failed and departed cases are
-marked.
+marked. It holds the folder as a campaign does: it is refused while a campaign runs into DIR,
+and waits for another report. A part it cannot read is skipped, and named.
 """
 
 from __future__ import annotations
@@ -21,13 +22,20 @@ def add_parser(sub) -> None:
 
 
 def run(args) -> int:
-    from pathlib import Path
+    import sys
 
+    from gtm_adaptive.campaign.folder import Folder, hold
     from gtm_adaptive.campaign.report import write_report
     from gtm_adaptive.errors import UserError
 
-    if not Path(args.out).is_dir():
-        raise UserError(f"DIR {args.out}: is not a folder; allowed: the --out folder of "
+    def note(message: str) -> None:
+        print(f"gtm-adaptive campaign-report: {message}", file=sys.stderr, flush=True)
+
+    out = Folder(args.out, note=note)
+    if not out.exists():
+        raise UserError(f"DIR {out.shown()}: is not a folder; allowed: the --out folder of "
                         "`gtm-adaptive campaign`")
-    print(write_report(args.out))
+    # under the folder's hold: never while a campaign writes into it, one report at a time
+    with hold(out, command="campaign-report", flag="DIR", existing=True):
+        print(write_report(out))
     return 0

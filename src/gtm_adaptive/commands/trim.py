@@ -24,6 +24,10 @@ def add_condition_arguments(p: argparse.ArgumentParser) -> None:
     speed = p.add_mutually_exclusive_group()
     speed.add_argument("--mach", type=float, help="Mach number (default 0.6)")
     speed.add_argument("--kcas", type=float, metavar="KT", help="calibrated airspeed, kt")
+    p.add_argument("--bank-deg", type=float, metavar="DEG",
+                   help="bank of a steady coordinated turn, deg (> 0 right; default 0)")
+    p.add_argument("--gamma-deg", type=float, metavar="DEG",
+                   help="flight-path angle, deg (> 0 climbing; default 0)")
     damage = p.add_mutually_exclusive_group()
     damage.add_argument("--damage", metavar="CASE", choices=case_names(),
                         help="trim the aircraft with this damage case: "
@@ -40,7 +44,7 @@ def condition_from_args(args: argparse.Namespace):
     """The :class:`~gtm_adaptive.plant.FlightCondition` the arguments ask for."""
     from gtm_adaptive.plant import FlightCondition
 
-    altitude, mach, kcas = 15000.0, 0.6, None
+    altitude, mach, kcas, bank, gamma = 15000.0, 0.6, None, 0.0, 0.0
     if args.overrides and not args.scenario:
         raise UserError("--set changes a scenario: give the SCENARIO file too, or set the "
                         "condition with --altitude-ft and --mach/--kcas")
@@ -49,13 +53,19 @@ def condition_from_args(args: argparse.Namespace):
 
         tr = load_scenario(args.scenario, overrides=args.overrides).trim
         altitude, mach, kcas = tr.altitude_ft, tr.mach, tr.kcas
+        bank, gamma = getattr(tr, "bank_deg", 0.0), getattr(tr, "gamma_deg", 0.0)
     if args.altitude_ft is not None:
         altitude = args.altitude_ft
     if args.mach is not None:
         mach, kcas = args.mach, None
     if args.kcas is not None:
         mach, kcas = None, args.kcas
-    return FlightCondition(altitude_ft=altitude, mach=mach, kcas=kcas)
+    if args.bank_deg is not None:
+        bank = args.bank_deg
+    if args.gamma_deg is not None:
+        gamma = args.gamma_deg
+    return FlightCondition(altitude_ft=altitude, mach=mach, kcas=kcas, bank_deg=bank,
+                           gamma_deg=gamma)
 
 
 def damage_from_args(args: argparse.Namespace):
@@ -97,6 +107,10 @@ ROWS = (
     ("beta_deg", "sideslip", "deg", "{:.3f}"),
     ("theta_deg", "pitch attitude", "deg", "{:.3f}"),
     ("phi_deg", "bank", "deg", "{:.3f}"),
+    ("gamma_deg", "flight-path angle", "deg", "{:.3f}"),
+    ("p_deg_s", "roll rate", "deg/s", "{:.4f}"),
+    ("q_deg_s", "pitch rate", "deg/s", "{:.4f}"),
+    ("r_deg_s", "yaw rate", "deg/s", "{:.4f}"),
     ("CL", "lift coefficient", "", "{:.4f}"),
     ("throttle", "throttle", "norm", "{:.4f}"),
     ("stabilizer_deg", "stabilizer (TE down +)", "deg", "{:.3f}"),

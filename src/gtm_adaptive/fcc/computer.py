@@ -8,7 +8,12 @@ Per step, with the rate command ``omega_c`` and the sensed ``omega``, ``sigma``:
     omega_dot_d = omega_m_dot + u_e - u_ad                     (eq 22)
     delta       = B*^-1 (omega_dot_d - A1* omega - A2* sigma)  (inversion, eq 23; with trim offsets)
 
-then the states advance over the step: the reference model (exact for a held command), the PI
+with every rate a deviation from the trim rates ``omega* = model.omega_trim`` (zero in straight
+flight, those of the turn in a turning trim): ``omega`` above is the sensed rate minus ``omega*``,
+so the reference model follows ``omega_c`` as a change of rate from the trim (the command the
+aircraft flies is ``omega_c + omega*``), the inversion works on ``omega - omega*`` and the basis
+takes the rates as deviations; the logged command and reference are ``omega_c + omega*`` and
+``omega_m + omega*``. Then the states advance over the step: the reference model (exact for a held command), the PI
 integral (Euler, held on saturated axes), the weights (the adaptive law of ``adaptation.law``,
 :mod:`gtm_adaptive.fcc.laws`; MRAC's eq 10 by default) and the metrics tuner, which at the end of
 each window sets the adaptive gain of its axis for the next window.
@@ -38,7 +43,7 @@ from gtm_adaptive.fcc.controller import (
     OUT_FCC,
     OUTPUT_SIZE,
 )
-from gtm_adaptive.fcc.inversion import DynamicInversion
+from gtm_adaptive.fcc.inversion import DynamicInversion, trim_rates
 from gtm_adaptive.fcc.laws import law_module
 from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
@@ -110,7 +115,7 @@ class FlightControlComputer:
     params : FCCParameters
     model : RateModel-like
         The nominal linear model with attributes ``A1``, ``A2``, ``B``, ``sigma_trim``,
-        ``delta_trim_rad``.
+        ``delta_trim_rad`` and ``omega_trim`` (taken as zero if it has none).
     delta_max : array_like, shape (3,)
         Command limits (rad).
 
@@ -135,8 +140,9 @@ class FlightControlComputer:
         dt = params.dt
         self.ref = ReferenceModel(params.reference_bandwidth, dt)
         self.pi = PIController(params.kp, params.ki, dt)
+        self.omega_trim = trim_rates(model)
         self.inversion = DynamicInversion(model.A1, model.A2, model.B, model.sigma_trim,
-                                          model.delta_trim_rad, delta_max)
+                                          model.delta_trim_rad, delta_max, self.omega_trim)
         self.basis = make_basis(params.basis, params.basis_scale, model.sigma_trim,
                                 params.basis_state_scale)
         self.loops = loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
@@ -223,7 +229,12 @@ class FlightControlComputer:
         """
         ref, pi, inv, law, basis = self.ref, self.pi, self.inversion, self.law, self.basis
         cp, cq, cr = omega_c
+        # rates as deviations from the trim's (exact in straight flight: x - 0.0 == x)
+        tp, tq, tr = self.omega_trim
         p, q, r = omega
+        p = p - tp
+        q = q - tq
+        r = r - tr
         al, be, ph, th = sigma
         # -- outputs of the current step ---------------------------------------------------------
         # tracking error omega_e = omega_m - omega
@@ -290,8 +301,8 @@ class FlightControlComputer:
         gamma = law.gamma
         gp, gq, gr = gamma
         norms = law.norms
-        self.out = out = (cp, cq, cr, mp, mq, mr, ep, eq, er, uep, ueq, uer, uap, uaq, uar,
-                          dp, dq, dr, gp, gq, gr, *norms, beta_sq)
+        self.out = out = (cp + tp, cq + tq, cr + tr, mp + tp, mq + tq, mr + tr, ep, eq, er,
+                          uep, ueq, uer, uap, uaq, uar, dp, dq, dr, gp, gq, gr, *norms, beta_sq)
         # -- states over the step (the adaptive law uses this step's z before it advances) ------
         if self.adaptive:
             law.weights, law.norms = self._update(w, basis.values, (ep, eq, er), (zp, zq, zr),

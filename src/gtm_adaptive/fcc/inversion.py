@@ -5,7 +5,8 @@ the surface command that yields the desired acceleration ``omega_dot_d`` is::
 
     delta = delta_trim + B*^-1 (omega_dot_d - A1* (omega - omega_trim) - A2* (sigma - sigma_trim))
 
-``omega_trim`` is zero (straight and level trim). Surfaces saturate at ``delta_max``.
+``omega_trim`` is zero in straight flight and the turn's rates in a turning trim. Surfaces
+saturate at ``delta_max``.
 
 The matrices are held as rows of plain floats and every product is summed left to right in
 IEEE double precision (no fused multiply-add), so the result is the same on every machine.
@@ -14,6 +15,15 @@ IEEE double precision (no fused multiply-add), so the result is the same on ever
 from __future__ import annotations
 
 import numpy as np
+
+
+def trim_rates(model) -> tuple[float, float, float]:
+    """The trim rates ``omega*`` (rad/s) of a nominal model: its ``omega_trim``, or zeros."""
+    rates = getattr(model, "omega_trim", None)
+    if rates is None:
+        return (0.0, 0.0, 0.0)
+    p, q, r = (float(v) for v in np.asarray(rates, dtype=float).reshape(3))
+    return (p, q, r)
 
 
 def _rows(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
@@ -37,12 +47,14 @@ class DynamicInversion:
         Surface commands at the trim (rad).
     delta_max : ndarray, shape (3,)
         Command limits (rad); the output is clipped to ``[-delta_max, delta_max]``.
+    omega_trim : ndarray, shape (3,), optional
+        Body rates at the trim (rad/s); default zero.
 
     Attributes
     ----------
     a1_rows, a2_rows, b_inv_rows : tuple of tuples of float
         Parameters: A1*, A2* and B*^-1 by rows.
-    sigma_trim_t, delta_trim_t, delta_max_t : tuple of float
+    sigma_trim_t, delta_trim_t, delta_max_t, omega_trim_t : tuple of float
         Parameters: the trim and the limits.
     out : tuple of 3 float
         Output: the (clipped) command; ``delta`` is it as an array.
@@ -50,7 +62,7 @@ class DynamicInversion:
         Output: which axes hit their limit this step; ``saturated`` is it as an array.
     """
 
-    def __init__(self, a1, a2, b, sigma_trim, delta_trim, delta_max) -> None:
+    def __init__(self, a1, a2, b, sigma_trim, delta_trim, delta_max, omega_trim=None) -> None:
         a1 = np.array(a1, dtype=float)
         a2 = np.array(a2, dtype=float)
         b = np.array(b, dtype=float)
@@ -67,6 +79,8 @@ class DynamicInversion:
         self.sigma_trim_t = tuple(np.array(sigma_trim, dtype=float).tolist())
         self.delta_trim_t = tuple(np.array(delta_trim, dtype=float).tolist())
         self.delta_max_t = tuple(np.array(delta_max, dtype=float).tolist())
+        self.omega_trim_t = ((0.0, 0.0, 0.0) if omega_trim is None
+                             else tuple(np.array(omega_trim, dtype=float).reshape(3).tolist()))
         self.out = self.delta_trim_t
         self.sat = (False, False, False)
 
@@ -92,7 +106,7 @@ class DynamicInversion:
 
     def output(self, omega_dot_d, omega, sigma) -> tuple[float, float, float]:
         """The clipped command for the desired acceleration ``omega_dot_d``."""
-        omega = [float(x) for x in omega]
+        omega = [float(x) - t for x, t in zip(omega, self.omega_trim_t)]
         dsig = [float(s) - t for s, t in zip(sigma, self.sigma_trim_t)]
         x = [float(d) - (_dot(a1, omega) + _dot(a2, dsig))
              for d, a1, a2 in zip(omega_dot_d, self.a1_rows, self.a2_rows)]

@@ -21,8 +21,9 @@ equivalent (eq 27), the sample-and-hold, the actuators and the added delay.
 Each step is exact for a command held over the step (zero-order hold): the augmented system is
 discretised once with a matrix exponential.
 
-As a plant (:class:`gtm_adaptive.plant.base.Plant`) it gives the aircraft log row of each step:
-the rates from its state; alpha, beta, bank, pitch, speed, altitude and throttle held at the
+The state's rates are deviations from the trim's (``omega_trim``, zero in straight flight, those
+of the turn in a turning trim), as eq 19's are. As a plant (:class:`gtm_adaptive.plant.base.Plant`)
+it gives the aircraft log row of each step: the rates, trim rates added; alpha, beta, bank, pitch, speed, altitude and throttle held at the
 nominal trim; the surfaces from its three actuators, mapped as the aircraft mixes them for the
 ailerons (left = delta_a, right = -delta_a; it has no roll spoilers, logged as 0) and the
 stabilizer at its trim; ``damage_norm`` the severity from the damage on.
@@ -91,7 +92,7 @@ class LinearRatePlant:
     Attributes
     ----------
     omega : tuple of 3 float
-        Output: the body rates p, q, r (rad/s) at the current step.
+        Output: the body rates p, q, r (rad/s) at the current step (trim rates included).
     sigma : tuple of 4 float
         Output: the held trim state [alpha, beta, phi, throttle].
     delta_max : ndarray, shape (3,)
@@ -117,6 +118,9 @@ class LinearRatePlant:
         self.sigma = tuple(float(v) for v in sigma0)
         self.delta_max = np.asarray(nominal.command_scale_rad, dtype=float)
         self.delta_trim = np.asarray(nominal.delta_trim_rad, dtype=float)
+        rates = getattr(nominal, "omega_trim", None)
+        self.omega_trim = (None if rates is None or not np.any(rates)
+                           else [float(v) for v in np.asarray(rates, dtype=float)])
         self._nominal = _discretise(nominal, sigma0, actuator_bandwidth_rad_s, dt)
         self._damaged = None
         if damaged is not None:
@@ -131,10 +135,10 @@ class LinearRatePlant:
         self.reset()
 
     def reset(self) -> Measured:
-        """Trimmed: zero rates, actuators at the nominal trim; the measurement at t = 0."""
+        """Trimmed: the trim rates, actuators at the nominal trim; the measurement at t = 0."""
         self.k = 0
         self.x = np.concatenate((np.zeros(3), self.delta_trim))
-        self.omega = (0.0, 0.0, 0.0)
+        self.omega = tuple(self.omega_trim) if self.omega_trim else (0.0, 0.0, 0.0)
         self._measure = self.measurement.measure
         return self._measure(self._row())
 
@@ -146,14 +150,17 @@ class LinearRatePlant:
         phi, gam, c = self._damaged if damaged else self._nominal
         self.x = phi @ self.x + gam @ d + c
         self.k += 1
-        self.omega = (float(self.x[0]), float(self.x[1]), float(self.x[2]))
-        return self._measure(self._row())
+        row = self._row()
+        self.omega = (row[0], row[1], row[2])
+        return self._measure(row)
 
     def _row(self) -> list[float]:
         """The aircraft log row of the current state."""
         row = list(self._template)
         x = self.x.tolist()
         row[0:3] = x[0:3]
+        if self.omega_trim is not None:
+            row[0:3] = [v + t for v, t in zip(x[0:3], self.omega_trim)]
         row[_AILERON_LEFT] = x[3]
         row[_AILERON_RIGHT] = -x[3]
         row[_ELEVATOR] = x[4]

@@ -67,6 +67,9 @@ AERORP_IN = np.array([1100.0, 0.0, 0.0])
 ALTITUDE_RANGE_FT = (0.0, 50000.0)
 MACH_RANGE = (0.1, 0.9)
 KCAS_RANGE = (60.0, 450.0)
+# Bank and flight-path angle of a manoeuvring trim (JSBSim's turn trim takes |bank| < 89.4 deg).
+BANK_RANGE_DEG = (-80.0, 80.0)
+GAMMA_RANGE_DEG = (-20.0, 20.0)
 
 
 @contextmanager
@@ -133,7 +136,8 @@ def load_fdm(dt: float = 1.0 / 120.0) -> jsbsim.FGFDMExec:
 
 @dataclass(frozen=True)
 class FlightCondition:
-    """A steady, wings-level flight condition to trim at.
+    """A steady flight condition to trim at: straight and level unless a bank or a flight-path
+    angle is given.
 
     Parameters
     ----------
@@ -143,11 +147,18 @@ class FlightCondition:
         Mach number in [0.1, 0.9]; give exactly one of ``mach`` and ``kcas``.
     kcas : float or None
         Calibrated airspeed, kt, in [60, 450].
+    bank_deg : float
+        Bank angle of a steady coordinated turn, deg, in [-80, 80] (> 0 right wing down,
+        turning right); 0: no turn.
+    gamma_deg : float
+        Flight-path angle, deg, in [-20, 20] (> 0 climbing); 0: level.
     """
 
     altitude_ft: float = 15000.0
     mach: float | None = 0.6
     kcas: float | None = None
+    bank_deg: float = 0.0
+    gamma_deg: float = 0.0
 
     def __post_init__(self) -> None:
         _check_range("altitude_ft", self.altitude_ft, ALTITUDE_RANGE_FT, "ft")
@@ -160,11 +171,24 @@ class FlightCondition:
             _check_range("mach", self.mach, MACH_RANGE, "")
         else:
             _check_range("kcas", self.kcas, KCAS_RANGE, "kt")
+        _check_range("bank_deg", self.bank_deg, BANK_RANGE_DEG, "deg")
+        _check_range("gamma_deg", self.gamma_deg, GAMMA_RANGE_DEG, "deg")
+
+    @property
+    def manoeuvring(self) -> bool:
+        """Whether the trim is a turn or a climb/descent (not straight and level)."""
+        return self.bank_deg != 0.0 or self.gamma_deg != 0.0
 
     def describe(self) -> str:
-        """A short text such as ``15,000 ft, Mach 0.60``."""
+        """A short text such as ``15,000 ft, Mach 0.60`` (``, 45 deg bank, 3 deg climb``)."""
         speed = f"Mach {self.mach:.2f}" if self.mach is not None else f"{self.kcas:.0f} KCAS"
-        return f"{self.altitude_ft:,.0f} ft, {speed}"
+        text = f"{self.altitude_ft:,.0f} ft, {speed}"
+        if self.bank_deg != 0.0:
+            text += f", {self.bank_deg:g} deg bank"
+        if self.gamma_deg != 0.0:
+            text += (f", {self.gamma_deg:g} deg climb" if self.gamma_deg > 0
+                     else f", {-self.gamma_deg:g} deg descent")
+        return text
 
 
 def _check_range(name: str, value: object, bounds: tuple[float, float], unit: str) -> None:
@@ -199,7 +223,11 @@ def set_damage(fdm: jsbsim.FGFDMExec, *, trigger_time_s: float | None,
 
 def set_condition(fdm: jsbsim.FGFDMExec, condition: FlightCondition, *,
                   alpha_deg: float = 4.0) -> None:
-    """Write a wings-level initial condition and initialize the model (engines running).
+    """Write the initial condition and initialize the model (engines running).
+
+    The bank is written before the flight-path angle: JSBSim's initial condition keeps the body
+    velocities when the bank changes (so the flight path would tilt with it) and keeps the bank
+    when the flight path changes.
 
     Parameters
     ----------
@@ -208,7 +236,7 @@ def set_condition(fdm: jsbsim.FGFDMExec, condition: FlightCondition, *,
     condition : FlightCondition
         Altitude and speed.
     alpha_deg : float
-        Initial angle of attack, deg (the trim's first guess); the flight path is level.
+        Initial angle of attack, deg (the trim's first guess).
     """
     fdm["ic/h-sl-ft"] = condition.altitude_ft
     if condition.mach is not None:
@@ -220,6 +248,9 @@ def set_condition(fdm: jsbsim.FGFDMExec, condition: FlightCondition, *,
     fdm["ic/gamma-deg"] = 0.0
     fdm["ic/phi-deg"] = 0.0
     fdm["ic/psi-true-deg"] = 0.0
+    if condition.manoeuvring:
+        fdm["ic/phi-deg"] = condition.bank_deg
+        fdm["ic/gamma-deg"] = condition.gamma_deg
     for axis in ("p", "q", "r"):
         fdm[f"ic/{axis}-rad_sec"] = 0.0
     fdm["propulsion/set-running"] = -1

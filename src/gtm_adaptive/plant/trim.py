@@ -1,10 +1,15 @@
-"""Trim of the GTM-like twin-jet with JSBSim's own trim routine.
+"""Trim of the GTM-like twin-jet with JSBSim's own trim routine (``FGTrim``).
 
-JSBSim's full trim balances the six body accelerations with angle of attack, throttle, pitch
-trim, sideslip/heading, bank, aileron and rudder. Its pitch control is the pitch-trim command,
-which in this aircraft drives the horizontal stabilizer alone: with the elevator command held
-at zero, the stabilizer carries the whole pitching moment and the elevator is exactly zero at
-trim, leaving the elevator's full travel to the flight-control computer.
+JSBSim's full trim (mode 1) balances the six body accelerations with angle of attack, throttle,
+pitch trim, bank, aileron and rudder, at the flight-path angle of the initial condition (level,
+or a steady climb or descent). Its turn trim (mode 5, for a condition with a bank) holds the
+bank and balances the side force with the sideslip instead; before each axis it sets the body
+rates of a steady coordinated turn, ``psi_dot = g tan(phi) / V_t``,
+``[p, q, r] = psi_dot [-sin(theta), cos(theta) sin(phi), cos(theta) cos(phi)]``, so the trimmed
+aircraft turns at those rates (:attr:`TrimResult.p_deg_s`, ...). Its pitch control is the
+pitch-trim command, which in this aircraft drives the horizontal stabilizer alone: with the
+elevator command held at zero, the stabilizer carries the whole pitching moment and the elevator
+is exactly zero at trim, leaving the elevator's full travel to the flight-control computer.
 """
 
 from __future__ import annotations
@@ -19,8 +24,10 @@ from gtm_adaptive.plant import model
 from gtm_adaptive.plant.damage import NEVER_S, TRIGGER_TIME, Damage, arm
 
 FT_TO_M = 0.3048
-TRIM_FULL = 1  # JSBSim trim mode: all six accelerations
+TRIM_FULL = int(jsbsim.TrimMode.FULL)  # FGTrim's tFull (1): all six accelerations
+TRIM_TURN = int(jsbsim.TrimMode.TURN)  # FGTrim's tTurn (5): a steady turn at the initial bank
 ACCEL_TOLERANCE_SI = 1.0e-3  # m/s^2 and rad/s^2
+ANGLE_TOLERANCE_DEG = 0.01  # bank and flight path of a manoeuvring trim against the condition
 
 
 @dataclass(frozen=True)
@@ -30,7 +37,8 @@ class TrimResult:
     Angles in degrees, surfaces in degrees of their own deflection (``aileron_deg`` is the
     right-aileron-equivalent roll command, > 0 rolling right), throttle in norm (0..1), the
     residual accelerations in ft/s^2 (``udot``, ``vdot``, ``wdot``) and rad/s^2 (``pdot``,
-    ``qdot``, ``rdot``).
+    ``qdot``, ``rdot``). ``gamma_deg`` is the flight-path angle and ``p_deg_s``, ``q_deg_s``,
+    ``r_deg_s`` the body rates of the trim (zero unless it is a turn).
     """
 
     alpha_deg: float
@@ -58,6 +66,10 @@ class TrimResult:
     pdot: float
     qdot: float
     rdot: float
+    gamma_deg: float = 0.0
+    p_deg_s: float = 0.0
+    q_deg_s: float = 0.0
+    r_deg_s: float = 0.0
 
     def as_dict(self) -> dict[str, float | bool]:
         """The result as a plain dictionary (JSON-ready)."""
@@ -94,7 +106,18 @@ def _explain(condition: model.FlightCondition, damage: Damage | None, messages: 
     return text
 
 
-def read_trim(fdm: jsbsim.FGFDMExec, *, damage: Damage | None) -> TrimResult:
+def trim_rates_rad_s(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition) -> tuple[
+        float, float, float]:
+    """The body rates ``(p, q, r)`` (rad/s) of a trimmed aircraft: those of its turn, or exactly
+    zero when the condition has no bank (a straight trim, where JSBSim's trim sets no rates)."""
+    if condition.bank_deg == 0.0:
+        return (0.0, 0.0, 0.0)
+    return (fdm["velocities/p-rad_sec"], fdm["velocities/q-rad_sec"],
+            fdm["velocities/r-rad_sec"])
+
+
+def read_trim(fdm: jsbsim.FGFDMExec, *, damage: Damage | None,
+              condition: model.FlightCondition | None = None) -> TrimResult:
     """Collect the trim quantities of the model's current state.
 
     Parameters
@@ -103,12 +126,16 @@ def read_trim(fdm: jsbsim.FGFDMExec, *, damage: Damage | None) -> TrimResult:
         The aircraft, just trimmed.
     damage : Damage or None
         The damage applied (recorded in the result).
+    condition : FlightCondition, optional
+        The condition trimmed at (its bank says whether the trim has body rates); default:
+        straight flight.
 
     Returns
     -------
     TrimResult
     """
     deg = math.degrees
+    rates = trim_rates_rad_s(fdm, condition or model.FlightCondition())
     scales = model.command_scales_rad(fdm)
     qbar = fdm["aero/qbar-psf"]
     weight = fdm["inertia/weight-lbs"]
@@ -140,15 +167,20 @@ def read_trim(fdm: jsbsim.FGFDMExec, *, damage: Damage | None) -> TrimResult:
         pdot=fdm["accelerations/pdot-rad_sec2"],
         qdot=fdm["accelerations/qdot-rad_sec2"],
         rdot=fdm["accelerations/rdot-rad_sec2"],
+        gamma_deg=fdm["flight-path/gamma-deg"],
+        p_deg_s=deg(rates[0]),
+        q_deg_s=deg(rates[1]),
+        r_deg_s=deg(rates[2]),
     )
 
 
 def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
          damage: Damage | None = None) -> TrimResult:
-    """Trim the aircraft in steady level flight at a flight condition.
+    """Trim the aircraft in steady flight at a flight condition.
 
-    The model is initialized at the condition (engines running, wings level, level flight
-    path) and trimmed with JSBSim's full trim. With ``damage`` the case is applied from the
+    The model is initialized at the condition (engines running; wings level and a level flight
+    path unless the condition has a bank or a flight-path angle) and trimmed with JSBSim's full
+    trim, or its turn trim when the condition has a bank. With ``damage`` the case is applied from the
     start (armed with a trigger time in the past) and the trim finds the aileron, rudder, bank
     and sideslip that balance the damaged aircraft. Without it the undamaged aircraft is trimmed
     and a damage armed beforehand (:func:`gtm_adaptive.plant.damage.arm`) stays armed for the
@@ -159,7 +191,7 @@ def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
     fdm : jsbsim.FGFDMExec
         A model from :func:`gtm_adaptive.plant.load_fdm`; its state is overwritten.
     condition : FlightCondition
-        Altitude and speed.
+        Altitude, speed, and the bank and flight-path angle of a manoeuvring trim.
     damage : Damage, optional
         Trim the aircraft with this damage case at its severity.
 
@@ -190,7 +222,7 @@ def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
 
     with model.quiet() as messages:
         try:
-            fdm.do_trim(TRIM_FULL)
+            fdm.do_trim(TRIM_TURN if condition.bank_deg != 0.0 else TRIM_FULL)
             failed = None
         except jsbsim.TrimFailureError as exc:
             failed = str(exc) or "JSBSim's trim did not converge"
@@ -198,7 +230,7 @@ def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
         if damage is None:
             fdm[TRIGGER_TIME] = scheduled
         raise TrimError(_explain(condition, damage, messages, failed))
-    result = read_trim(fdm, damage=damage)
+    result = read_trim(fdm, damage=damage, condition=condition)
     if damage is None:
         fdm[TRIGGER_TIME] = scheduled  # an armed damage stays armed for the flight
     if abs(fdm[model.PITCH_TRIM_CMD]) >= 0.999:
@@ -207,6 +239,15 @@ def trim(fdm: jsbsim.FGFDMExec, condition: model.FlightCondition, *,
     if result.throttle >= 0.999 or result.throttle <= 1e-3:
         raise TrimError(_explain(condition, damage, [],
                                  f"the throttle is at its limit ({result.throttle:.3f})"))
+    # a turn holds its bank; a straight trim leaves the bank to the trim (a damaged aircraft
+    # flies straight with a wing down)
+    if condition.manoeuvring and (
+            (condition.bank_deg != 0.0
+             and abs(result.phi_deg - condition.bank_deg) > ANGLE_TOLERANCE_DEG)
+            or abs(result.gamma_deg - condition.gamma_deg) > ANGLE_TOLERANCE_DEG):
+        raise TrimError(_explain(
+            condition, damage, [], f"the trim reached {result.phi_deg:.3f} deg of bank and "
+            f"{result.gamma_deg:.3f} deg of flight path, not the condition's"))
     if result.max_residual_si() > ACCEL_TOLERANCE_SI:
         raise TrimError(_explain(
             condition, damage, [],

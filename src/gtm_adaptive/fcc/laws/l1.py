@@ -78,7 +78,7 @@ import math
 import numpy as np
 
 from gtm_adaptive.fcc.controller import OUTPUT_SIZE
-from gtm_adaptive.fcc.inversion import DynamicInversion
+from gtm_adaptive.fcc.inversion import DynamicInversion, trim_rates
 from gtm_adaptive.fcc.laws.base import AxisAnalysis, resolve_settings
 from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
@@ -155,6 +155,8 @@ class L1Controller:
         self.inversion = DynamicInversion(model.A1, model.A2, model.B, model.sigma_trim,
                                           model.delta_trim_rad, delta_max)
         self.b_rows = tuple(tuple(r) for r in np.asarray(model.B, dtype=float).tolist())
+        # rates as deviations from the trim's, as in FlightControlComputer
+        self.omega_trim = trim_rates(model)
         self.loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
         self.adaptive = params.adaptation != "off"
         a = -s["predictor_pole_rad_s"]
@@ -199,7 +201,8 @@ class L1Controller:
         """This step's output (:mod:`gtm_adaptive.fcc.controller` layout) from the rate command,
         the sensed rates and ``sigma``; advances the states over the step."""
         ref, pi, inv = self.ref, self.pi, self.inversion
-        omega = tuple(float(x) for x in omega)
+        tp, tq, tr = self.omega_trim
+        omega = (float(omega[0]) - tp, float(omega[1]) - tq, float(omega[2]) - tr)
         cmd = tuple(float(x) for x in omega_c)
         m = ref.m
         e = tuple(mj - wj for mj, wj in zip(m, omega))
@@ -218,7 +221,8 @@ class L1Controller:
             self.sigma_hat = tuple(g * x for x in x_tilde)
         sh = self.sigma_hat
         gains = tuple(self.omega_c)
-        self.out = out = (*cmd, *m, *e, *u_e, *uad, *delta, *gains,
+        self.out = out = (cmd[0] + tp, cmd[1] + tq, cmd[2] + tr, m[0] + tp, m[1] + tq,
+                          m[2] + tr, *e, *u_e, *uad, *delta, *gains,
                           abs(sh[0]), abs(sh[1]), abs(sh[2]), xt_sq)
         # -- states over the step ----------------------------------------------------------------
         if self.adaptive:

@@ -296,6 +296,7 @@
   </propulsion>
 
   <system file="damage"/>
+  <system file="sensors"/>
 
   <!--
     Flight control system: commands (norm) -> mixing -> actuators (first-order lag, rate limit;

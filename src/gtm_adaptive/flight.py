@@ -10,8 +10,10 @@ Per step ``k`` at time ``t_k``::
 The plant is the JSBSim aircraft (its sensors, actuators and FDM), the linear rate model, or a
 recorded flight (:mod:`gtm_adaptive.plant`); the FCC is the scenario's
 (:mod:`gtm_adaptive.assembly` builds both). Row ``k`` of the flight data holds the state at
-``t_k``, the FCC's signals and the command the plant received at ``t_k``. Sinks (MCAP, Rerun)
-receive finished rows in batches.
+``t_k``, the FCC's signals and the command the plant received at ``t_k``; a flight whose FCC
+reads something else than the truth (instruments, noise) also logs what it read
+(``/measured``), and a plant with channels of its own (the disturbance) logs their rows.
+Sinks (MCAP, Rerun) receive finished rows in batches.
 
 The shape follows gymnasium: :meth:`Flight.reset` puts the aircraft at the trim, :meth:`Flight.step`
 advances one step and returns the status, :meth:`Flight.run` flies to the end.
@@ -30,7 +32,7 @@ import numpy as np
 
 from gtm_adaptive import assembly
 from gtm_adaptive.fcc.controller import OUT_ADAPTIVE, OUT_COMMAND, OUT_FCC
-from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
+from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, MEASURED, FlightData
 from gtm_adaptive.outcome import FlightStatus, Limits
 
 DELAYED = slice(FCC.index("delta_a_rad"), FCC.index("delta_r_rad") + 1)
@@ -91,10 +93,13 @@ class Flight:
         self.batch = max(1, round(BATCH_S * sc.rate_hz))
         self.limits = Limits.from_scenario(sc.limits)
         self.params = assembly.fcc_parameters(sc)
-        self.data = FlightData(self.n_steps + 1)
         self.status = FlightStatus()
         if isinstance(self.plant, str):
             self.plant = assembly.make_plant(sc, self.plant)
+        self._measured = not getattr(self.plant, "measures_truth", True)
+        self._plant_channels = tuple(getattr(self.plant, "channels", ()))
+        self.channels = ((MEASURED,) if self._measured else ()) + self._plant_channels
+        self.data = FlightData(self.n_steps + 1, self.channels)
         self.model = assembly.nominal_model(sc)
         t = np.arange(self.n_steps + 1) * self.dt
         self.commands = np.ascontiguousarray(sc.commands.rate_command_array(t))
@@ -115,7 +120,7 @@ class Flight:
     def reset(self) -> FlightData:
         """Trim the plant (the damage armed), reset the FCC; returns the (empty) flight data."""
         sc = self.scenario
-        self.data = FlightData(self.n_steps + 1)
+        self.data = FlightData(self.n_steps + 1, self.channels)
         self.status = FlightStatus()
         self._meas = self.plant.reset()
         self._plant_step = self.plant.step
@@ -129,6 +134,8 @@ class Flight:
                       self.data.arrays[ADAPTIVE.topic])
         self._stores = tuple(RowStore(a) for a in self._rows)
         self._puts = tuple((st.array, st.pack, st.row_bytes) for st in self._stores)
+        self._more = tuple((s.array, s.pack, s.row_bytes) for s in (
+            RowStore(self.data.arrays[c.topic]) for c in self.channels))
         tuned = tuple(axis for axis, _, _ in self.fcc.tuners)
         for sink in self.sinks:
             sink.open(self.data, scenario_resolved=sc.resolved(), scenario_name=sc.name,
@@ -148,6 +155,8 @@ class Flight:
         data.t[k] = t
         values, omega, sigma = self._meas
         ac_put(ac, k * ac_bytes, *values)
+        if self._more:
+            self._log_more(k, omega, sigma)
         out = fcc.compute(self._command_rows[k], omega, sigma)
         delta = self.delay.push(out[OUT_COMMAND])
         fc_put(fc, k * fc_bytes, *out[OUT_FCC], *delta)
@@ -199,6 +208,16 @@ class Flight:
         return self.status
 
     # -- internals -----------------------------------------------------------------------------
+    def _log_more(self, k: int, omega, sigma) -> None:
+        """The step's rows of the flight's further channels: the measurement the FCC read, and
+        the plant's own channels (in :attr:`channels` order)."""
+        more = iter(self._more)
+        if self._measured:
+            array, put, nbytes = next(more)
+            put(array, k * nbytes, *omega, *sigma)
+        for (array, put, nbytes), row in zip(more, self.plant.rows):
+            put(array, k * nbytes, *row)
+
     def _events(self, t: float, values) -> None:
         """Damage and saturation start/end events of the step (aircraft row ``values``)."""
         if not self._damaged and values[DAMAGE] > 0.0:

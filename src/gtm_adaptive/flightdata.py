@@ -78,7 +78,32 @@ def tuner_spec(axis: str) -> ChannelSpec:
     )
 
 
+MEASURED = ChannelSpec(
+    "/measured",
+    ("p_rad_s", "q_rad_s", "r_rad_s", "alpha_rad", "beta_rad", "phi_rad", "throttle_norm"),
+    "What the flight-control computer read: omega and sigma as its instruments (and any added "
+    "noise) gave them; /aircraft holds the truth. Logged when they differ from the truth",
+)
+
+ATMOSPHERE = ChannelSpec(
+    "/atmosphere",
+    ("wind_north_fps", "wind_east_fps", "wind_down_fps",
+     "gust_north_fps", "gust_east_fps", "gust_down_fps",
+     "turb_north_fps", "turb_east_fps", "turb_down_fps",
+     "p_turb_rad_s", "q_turb_rad_s", "r_turb_rad_s"),
+    "The air the aircraft flew in (JSBSim's FGWinds): steady wind and its ramp, the 1 - cos "
+    "gust and the turbulence velocities (local north-east-down axes, ft/s), and the turbulence "
+    "rates (body axes). Logged when the air is not still",
+)
+
 STEP_CHANNELS = (AIRCRAFT, FCC, ADAPTIVE)
+"""The channels every flight logs."""
+
+OPTIONAL_CHANNELS = (MEASURED, ATMOSPHERE)
+"""Step channels a flight logs when it has them (:attr:`FlightData.channels`)."""
+
+CHANNELS = STEP_CHANNELS + OPTIONAL_CHANNELS
+"""Every step channel a log can hold, in the order a flight's channels take."""
 
 
 @dataclass
@@ -89,9 +114,13 @@ class FlightData:
     ----------
     capacity : int
         Number of steps the arrays can hold (a flight's ``duration_s * rate_hz`` plus one).
+    channels : tuple of ChannelSpec
+        The flight's step channels: :data:`STEP_CHANNELS` and any of :data:`OPTIONAL_CHANNELS`
+        (put in the order of :data:`CHANNELS`). Sinks log exactly these.
     """
 
     capacity: int
+    channels: tuple[ChannelSpec, ...] = STEP_CHANNELS
     t: np.ndarray = field(init=False)
     arrays: dict[str, np.ndarray] = field(init=False)
     windows: dict[str, list[tuple[float, dict]]] = field(init=False)  # axis -> [(t_end, record)]
@@ -99,11 +128,20 @@ class FlightData:
     n: int = field(init=False, default=0)  # number of complete rows
 
     def __post_init__(self) -> None:
+        wanted = set(self.channels) | set(STEP_CHANNELS)
+        unknown = wanted - set(CHANNELS)
+        if unknown:
+            raise ValueError(f"unknown step channels: {', '.join(c.topic for c in unknown)}")
+        self.channels = tuple(c for c in CHANNELS if c in wanted)
         self.t = np.full(self.capacity, np.nan)
         self.arrays = {c.topic: np.full((self.capacity, len(c.fields)), np.nan)
-                       for c in STEP_CHANNELS}
+                       for c in self.channels}
         self.windows = {}
         self.events = []
+
+    def has(self, spec: ChannelSpec) -> bool:
+        """Whether the flight logs channel ``spec``."""
+        return spec.topic in self.arrays
 
     def column(self, spec: ChannelSpec, name: str) -> np.ndarray:
         """One field of a step channel over the complete rows (a view)."""

@@ -3,8 +3,9 @@
 The flight-control computer of the recorded scenario (rebuilt from the resolved scenario in the
 log, with the nominal model linearised anew) flies the closed loop of
 :class:`gtm_adaptive.flight.Flight` against a :class:`~gtm_adaptive.plant.recorded.RecordedPlant`:
-each step it sees the recorded aircraft row (and the scenario's noise, from its seed), and its
-surface commands are compared with the recorded ones. An unchanged build gives a largest
+each step it sees the recorded aircraft row (and the scenario's noise, from its seed; or the
+recorded measurements, when the log holds them), and its surface commands are compared with the
+recorded ones. An unchanged build gives a largest
 difference of exactly 0: the FCC is deterministic and the log keeps every float exactly.
 """
 
@@ -14,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gtm_adaptive.flightdata import AIRCRAFT, FCC
+from gtm_adaptive.flightdata import AIRCRAFT, FCC, MEASURED
 from gtm_adaptive.plant.recorded import RecordedPlant
 from gtm_adaptive.plant.sensors import Measurement
 
@@ -58,8 +59,10 @@ def refly(scenario, data, delta_max=None) -> ReflyResult:
     n = data.n
     if n == 0:
         return ReflyResult(0, 0.0, None, None)
+    measured = data.arrays[MEASURED.topic][:n] if data.has(MEASURED) else None
     plant = RecordedPlant(data.arrays[AIRCRAFT.topic][:n], delta_max,
-                          Measurement.of_scenario(scenario.sensors, n))
+                          Measurement() if measured is not None
+                          else Measurement.of_scenario(scenario.sensors, n), measured)
     flight = Flight(scenario, plant=plant)
     flight.reset()
     for _ in range(n):

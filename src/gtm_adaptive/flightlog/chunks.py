@@ -47,7 +47,7 @@ from mcap.records import (
     SummaryOffset,
 )
 
-from gtm_adaptive.flightdata import STEP_CHANNELS, tuner_spec
+from gtm_adaptive.flightdata import CHANNELS, STEP_CHANNELS, tuner_spec
 from gtm_adaptive.flightlog.encoding import (
     RowEncoder,
     StepEncoder,
@@ -376,7 +376,8 @@ class LogWriter:
         return self._writer is not None
 
     def start(self, *, scenario: Mapping[str, str], tuned_axes: Sequence[str],
-              scenario_text: str, scenario_filename: str, create_time_ns: int) -> None:
+              scenario_text: str, scenario_filename: str, create_time_ns: int,
+              topics: Sequence[str] | None = None) -> None:
         """Write the start of the file: header, schemas, channels, metadata and the scenario
         attachment.
 
@@ -391,14 +392,19 @@ class LogWriter:
             The attachment.
         create_time_ns : int
             The attachment's creation time.
+        topics : sequence of str, optional
+            The flight's step channels (:attr:`~gtm_adaptive.flightdata.FlightData.channels`,
+            by topic); default :data:`~gtm_adaptive.flightdata.STEP_CHANNELS`.
         """
+        wanted = set(topics) if topics is not None else {c.topic for c in STEP_CHANNELS}
+        channels = [spec for spec in CHANNELS if spec.topic in wanted]
         w = ChunkedWriter(self._stream, chunk_size=CHUNK_SIZE_CAP)
         w.start(profile=PROFILE, library=LIBRARY)
         self._writer = w
-        for spec in STEP_CHANNELS:
+        for spec in channels:
             sid = w.register_schema(spec.topic, "jsonschema", json_schema(spec))
             self._step_ids.append(w.register_channel(spec.topic, "json", sid))
-        self._steps = StepEncoder(use_orjson=self._use_orjson)
+        self._steps = StepEncoder(use_orjson=self._use_orjson, channels=channels)
         for axis in tuned_axes:
             spec = tuner_spec(axis)
             sid = w.register_schema(spec.topic, "jsonschema", json_schema(spec))
@@ -408,7 +414,7 @@ class LogWriter:
         self._event_id = w.register_channel(EVENTS_TOPIC, "json", sid)
         w.add_metadata(SCENARIO_RECORD, dict(scenario))
         w.add_metadata(VERSIONS_RECORD, versions())
-        w.add_metadata(CHANNELS_RECORD, channels_metadata(tuned_axes))
+        w.add_metadata(CHANNELS_RECORD, channels_metadata(tuned_axes, channels))
         w.add_attachment(create_time=create_time_ns, log_time=0,
                          name=Path(scenario_filename).name or "scenario.toml",
                          media_type=SCENARIO_MEDIA_TYPE, data=scenario_text.encode())

@@ -14,7 +14,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS
+from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, ChannelSpec
 from gtm_adaptive.flightlog.format import json_bytes
 
 try:  # optional accelerator: formats a whole batch of doubles in C
@@ -74,12 +74,15 @@ class RowEncoder:
 
 
 class StepEncoder:
-    """The messages of the step channels (:data:`~gtm_adaptive.flightdata.STEP_CHANNELS`).
+    """The messages of the step channels (:data:`~gtm_adaptive.flightdata.STEP_CHANNELS`, or
+    a flight's own).
 
     Parameters
     ----------
     use_orjson : bool, optional
         As for :class:`RowEncoder`.
+    channels : sequence of ChannelSpec, optional
+        The channels, in message order (default :data:`~gtm_adaptive.flightdata.STEP_CHANNELS`).
 
     Notes
     -----
@@ -87,9 +90,10 @@ class StepEncoder:
     and slotted into one template of the whole batch.
     """
 
-    def __init__(self, *, use_orjson: bool | None = None) -> None:
-        self.encoders = [RowEncoder(spec.fields, use_orjson=use_orjson) for spec in STEP_CHANNELS]
-        self.topics = [spec.topic for spec in STEP_CHANNELS]
+    def __init__(self, *, use_orjson: bool | None = None,
+                 channels: Sequence[ChannelSpec] = STEP_CHANNELS) -> None:
+        self.encoders = [RowEncoder(spec.fields, use_orjson=use_orjson) for spec in channels]
+        self.topics = [spec.topic for spec in channels]
         self._template = (b"\n".join(enc.template for enc in self.encoders)
                           if all(enc.use_orjson for enc in self.encoders) else None)
         self._batch_templates: dict[int, bytes] = {}

@@ -301,9 +301,11 @@ def versions() -> dict[str, str]:
     }
 
 
-def channels_metadata(tuned_axes: Sequence[str]) -> dict[str, str]:
-    """The ``channels`` metadata record: per topic, its fields, units and description (JSON)."""
-    specs = [*STEP_CHANNELS, *(tuner_spec(a) for a in tuned_axes)]
+def channels_metadata(tuned_axes: Sequence[str],
+                      channels: Sequence[ChannelSpec] = STEP_CHANNELS) -> dict[str, str]:
+    """The ``channels`` metadata record: per topic, its fields, units and description (JSON);
+    ``channels`` are the flight's step channels."""
+    specs = [*channels, *(tuner_spec(a) for a in tuned_axes)]
     out = {
         s.topic: json.dumps({"description": s.description, "fields": list(s.fields),
                              "units": {f: unit_of(f) for f in s.fields}})

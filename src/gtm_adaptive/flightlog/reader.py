@@ -48,7 +48,7 @@ from mcap.records import (
 from mcap.stream_reader import StreamReader, breakup_chunk
 
 from gtm_adaptive import paths
-from gtm_adaptive.flightdata import AXES, STEP_CHANNELS, TUNER_FIELDS, FlightData
+from gtm_adaptive.flightdata import AXES, CHANNELS, STEP_CHANNELS, TUNER_FIELDS, FlightData
 from gtm_adaptive.flightlog.format import (
     EVENTS_TOPIC,
     FLIGHT_RECORD,
@@ -82,7 +82,7 @@ is larger: a small crafted file cannot make the reader hold gigabytes."""
 MIN_DECOMPRESSED_BYTES = 32 * 1024 * 1024
 
 _FOOTER_SIZE = 1 + 8 + 8 + 8 + 4
-_STEP_TOPICS = tuple(spec.topic for spec in STEP_CHANNELS)
+_STEP_TOPICS = tuple(spec.topic for spec in CHANNELS)
 _NUMBER_TYPES = {float, int, type(None)}
 
 __all__ = ["FlightLogError", "Recording", "read_flight"]
@@ -529,11 +529,14 @@ def read_flight(path: str | Path) -> Recording:
         warnings.append(f"{path}: {n_lost} messages on channels that are not defined "
                         f"({unknown[:5]}) were left out")
 
-    # step channels: rows by sequence, cut to the steps every channel has from step 0 on
+    # step channels (every flight's, and the optional ones the log has): rows by sequence, cut
+    # to the steps every channel has from step 0 on
+    present = tuple(spec for spec in CHANNELS
+                    if spec in STEP_CHANNELS or spec.topic in by_topic)
     seqs_vals = {}
     read_counts = {}
     repeated = 0
-    for spec in STEP_CHANNELS:
+    for spec in present:
         cid = by_topic.get(spec.topic)
         msgs = scan.messages.get(cid, []) if cid is not None else []
         read_counts[spec.topic] = len(msgs)
@@ -558,10 +561,10 @@ def read_flight(path: str | Path) -> Recording:
                                                                   or seqs[n] != n) else ""))
         warnings.append(f"{path}: the step channels do not all hold the same steps from step 0 "
                         f"on ({'; '.join(gaps)}); kept the {n} steps common to all")
-    data = FlightData(capacity=n)
+    data = FlightData(capacity=n, channels=present)
     data.n = n
     first = True
-    for spec in STEP_CHANNELS:
+    for spec in present:
         _, vals = seqs_vals[spec.topic]
         if first:
             data.t[:] = vals[:n, 0]
@@ -621,7 +624,7 @@ def read_flight(path: str | Path) -> Recording:
     expected = status.get("steps") if status is not None else None
     stats = scan.statistics
     if stats is not None:
-        for topic in _STEP_TOPICS:
+        for topic in (spec.topic for spec in present):
             cid = by_topic.get(topic)
             claimed = stats.channel_message_counts.get(cid, 0) if cid is not None else 0
             if claimed > read_counts[topic]:
@@ -629,8 +632,8 @@ def read_flight(path: str | Path) -> Recording:
                                 f"{topic}; {read_counts[topic]} could be read")
                 truncated = True
         if expected is None:
-            claimed = [stats.channel_message_counts.get(by_topic.get(t), 0) - repeated
-                       for t in _STEP_TOPICS]
+            claimed = [stats.channel_message_counts.get(by_topic.get(spec.topic), 0) - repeated
+                       for spec in present]
             expected = max(claimed) if claimed else None
     if expected is not None and n < expected:
         warnings.append(f"{path}: read {n} steps of the {expected} the log says it holds; "

@@ -156,7 +156,8 @@ class McapSink:
                     scenario_filename=scenario_filename, tuned_axes=tuned_axes,
                     target_pm_deg=target_pm_deg),
                 "tuned_axes": tuple(tuned_axes), "scenario_text": str(scenario_text),
-                "scenario_filename": str(scenario_filename), "create_time_ns": time.time_ns()}
+                "scenario_filename": str(scenario_filename), "create_time_ns": time.time_ns(),
+                "topics": tuple(spec.topic for spec in data.channels)}
         with held_signals():
             claim = paths.claim_file(self.path, WHAT, FlightLogError, if_exists=self.if_exists,
                                      hint=self._hint)

@@ -7,8 +7,10 @@ for byte the one the flight's own process would have written.
 
 Parent and writer share
 -----------------------
-- A ring of :data:`RING_ROWS` rows in shared memory (an anonymous memory file mapped by both):
-  ``t`` and the rows of every step channel of :mod:`gtm_adaptive.flightdata`. A flush copies its
+- A ring of :data:`RING_ROWS` rows of the step channels every flight logs in shared memory (an
+  anonymous memory file mapped by both): ``t`` and the rows of the flight's step channels
+  (:attr:`~gtm_adaptive.flightdata.FlightData.channels`), laid out when the log opens; a
+  flight with more channels has as many fewer rows in the same memory. A flush copies its
   rows into the ring (a few kilobytes per batch) and sends their place; the writer encodes them
   from the ring and hands the place back. When the ring is full (a slow disk), the flush waits:
   the writer is never more than the ring behind, and memory does not grow.
@@ -55,7 +57,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from gtm_adaptive.flightdata import STEP_CHANNELS, FlightData
+from gtm_adaptive.flightdata import CHANNELS, STEP_CHANNELS, FlightData
 from gtm_adaptive.flightlog.chunks import LogWriter
 from gtm_adaptive.flightlog.format import FlightLogError
 from gtm_adaptive.signals import HELD_SIGNALS, held_signals
@@ -82,8 +84,7 @@ PARENT_CHECK_S = 1.0
 _THREAD_POOLS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 _BOOT = ("import json, sys; sys.path[:] = json.loads(sys.argv[1]); "
          "from gtm_adaptive.flightlog.writer_process import main; main()")
-_WIDTHS = tuple(len(spec.fields) for spec in STEP_CHANNELS)
-_ROW_BYTES = 8 * (1 + sum(_WIDTHS))
+_ROW_BYTES = 8 * (1 + sum(len(spec.fields) for spec in STEP_CHANNELS))  # of the memory's size
 _FD_TAG = b"F"
 
 
@@ -102,18 +103,33 @@ class Ring:
     fd : int
         A file of at least ``rows * row bytes`` bytes (the anonymous memory file).
     rows : int
-        Number of rows.
+        Number of rows of the step channels every flight logs the memory holds.
+
+    Attributes
+    ----------
+    rows : int
+        Rows of the current layout (:meth:`layout`; first that of every flight's channels).
     """
 
     def __init__(self, fd: int, rows: int) -> None:
+        self._size = rows * _ROW_BYTES
+        self._map = mmap.mmap(fd, self._size)
+        self.layout([spec.topic for spec in STEP_CHANNELS])
+
+    def layout(self, topics) -> None:
+        """Lay the memory out for the step channels ``topics`` (the rows shrink as they
+        widen); both sides lay it out alike before any row is handed over."""
+        wanted = set(topics)
+        specs = [spec for spec in CHANNELS if spec.topic in wanted]
+        width = 1 + sum(len(spec.fields) for spec in specs)
+        rows = self._size // (8 * width)
         self.rows = rows
-        self._map = mmap.mmap(fd, rows * _ROW_BYTES)
         arrays = {}
         offset = 8 * rows
-        for spec, width in zip(STEP_CHANNELS, _WIDTHS):
-            arrays[spec.topic] = np.ndarray((rows, width), dtype=np.float64, buffer=self._map,
-                                            offset=offset)
-            offset += 8 * rows * width
+        for spec in specs:
+            arrays[spec.topic] = np.ndarray((rows, len(spec.fields)), dtype=np.float64,
+                                            buffer=self._map, offset=offset)
+            offset += 8 * rows * len(spec.fields)
         self.view = RingRows(np.ndarray((rows,), dtype=np.float64, buffer=self._map), arrays)
 
     @staticmethod
@@ -129,11 +145,13 @@ class Ring:
         return fd
 
     def put(self, slot: int, data: FlightData, start: int, stop: int) -> None:
-        """Copy rows ``[start, stop)`` of ``data`` to slots ``[slot, slot + stop - start)``."""
+        """Copy rows ``[start, stop)`` of ``data`` (its channels) to slots
+        ``[slot, slot + stop - start)``."""
         end = slot + stop - start
         self.view.t[slot:end] = data.t[start:stop]
-        for topic, ring in self.view.arrays.items():
-            ring[slot:end] = data.arrays[topic][start:stop]
+        rings = self.view.arrays
+        for topic, rows in data.arrays.items():
+            rings[topic][slot:end] = rows[start:stop]
 
     def close(self) -> None:
         self.view = None
@@ -262,6 +280,7 @@ class WriterProcess:
         the log. Returns False when the writer is gone (the file was not handed over)."""
         self.path = path
         self.drain()
+        self.ring.layout(args.get("topics", [spec.topic for spec in STEP_CHANNELS]))
         if self._broken or not self.post(("open", args)):
             return False
         try:
@@ -447,6 +466,7 @@ class _Writer:
                     _, slot, start, m, _ = msg
                     self.log.rows(self.ring.view, slot, slot + m, start)
                 elif op == "open":
+                    self.ring.layout(msg[1].get("topics", [s.topic for s in STEP_CHANNELS]))
                     self.log = LogWriter(self.stream, use_orjson=self.use_orjson)
                     self.log.start(**msg[1])
                 elif op == "window":

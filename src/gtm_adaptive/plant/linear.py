@@ -113,6 +113,8 @@ class LinearRatePlant:
         self.trim = getattr(nominal, "trim", None)
         self.severity = float(severity)
         self.measurement = measurement or Measurement()
+        self.measures_truth = not self.measurement.noisy
+        self.channels, self.rows = (), []
         self._template = _row_template(nominal, self.trim)
         sigma0 = nominal.sigma_trim
         self.sigma = tuple(float(v) for v in sigma0)

@@ -3,7 +3,11 @@
 The sensors read JSBSim's property tree (held nodes, no look-up per step) into the aircraft log
 row (the truth) and give the FCC its measurements: ``omega = [p, q, r]`` (rad/s) and
 ``sigma = [alpha, beta, phi, throttle]`` (rad, rad, rad, norm), with optional seeded Gaussian
-noise (off by default).
+noise (off by default). With the aircraft's instruments on (``measured``, see
+:mod:`~gtm_adaptive.plant.instruments`) a second block of properties, their measurements, is
+read each step and the FCC's omega and sigma come from it; the truth row is logged as before.
+A third block, ``logged``, is read into :attr:`Sensors.rows` for channels of their own (the
+disturbance of :mod:`~gtm_adaptive.plant.atmosphere`).
 """
 
 from __future__ import annotations
@@ -74,11 +78,17 @@ class Measurement:
         Standard deviations of the rate and angle noise.
     capacity : int
         Number of steps the noise is drawn for up front.
+
+    Attributes
+    ----------
+    noisy : bool
+        Whether noise is added (the measurement is then not the truth).
     """
 
     def __init__(self, *, noise: bool = False, seed: int = 0, rate_noise_rad_s: float = 0.0,
                  angle_noise_rad: float = 0.0, capacity: int = 0) -> None:
         self._sigma_index = list(SIGMA_INDEX)
+        self.noisy = bool(noise)
         self._noise = None
         if noise:
             self._noise = sensor_noise(seed, capacity, rate_noise_rad_s, angle_noise_rad).tolist()
@@ -123,10 +133,21 @@ class Sensors:
     damage_property : str, optional
         The property read as ``damage_norm``: the state property of the damage case flown
         (default: that of :data:`~gtm_adaptive.plant.damage.DEFAULT_CASE`, the wing tip).
+    measured : sequence of 6 str, optional
+        The properties the FCC reads for p, q, r, alpha, beta, phi instead of the truth's (the
+        aircraft's instruments); default: the truth.
+    logged : sequence of (properties, convert), optional
+        Further blocks read each step: ``convert(values)`` of each block's values goes into
+        :attr:`rows`, in order.
+
+    Attributes
+    ----------
+    rows : list of list of float
+        The rows of the ``logged`` blocks at the current step.
     """
 
     def __init__(self, fdm, measurement: Measurement | None = None, *,
-                 damage_property: str | None = None) -> None:
+                 damage_property: str | None = None, measured=None, logged=()) -> None:
         manager = fdm.get_property_manager()
         props = dict(PROPERTIES)
         if damage_property is not None:
@@ -137,9 +158,39 @@ class Sensors:
             raise RuntimeError(f"aircraft lacks sensed properties: {', '.join(missing)}")
         self._getters = [n.get_double_value for n in self._nodes]
         self._measure = (measurement or Measurement()).measure
+        self._measured = None
+        if measured is not None:
+            index = (0, 1, 2, *SIGMA_INDEX[:3])
+            self._measured = list(zip(index, self._held(manager, measured)))
+        self._logged = [(self._held(manager, props), convert) for props, convert in logged]
+        self.rows: list[list[float]] = [[] for _ in self._logged]
+        if self._measured is not None or self._logged:
+            self.sample = self._sample_more
+
+    @staticmethod
+    def _held(manager, properties) -> list:
+        nodes = [manager.get_node(prop, False) for prop in properties]
+        missing = [p for p, n in zip(properties, nodes) if n is None]
+        if missing:
+            raise RuntimeError(f"aircraft lacks sensed properties: {', '.join(missing)}")
+        return [n.get_double_value for n in nodes]
 
     def sample(self) -> tuple[list[float], tuple[float, float, float],
                               tuple[float, float, float, float]]:
         """Read the aircraft state of the current step: ``(values, omega, sigma)`` as
         :meth:`Measurement.measure` returns them."""
         return self._measure([get() for get in self._getters])
+
+    def _sample_more(self) -> tuple[list[float], tuple[float, float, float],
+                                    tuple[float, float, float, float]]:
+        """:meth:`sample` with the instruments' block and the logged blocks."""
+        v = [get() for get in self._getters]
+        for i, (getters, convert) in enumerate(self._logged):
+            self.rows[i] = convert([get() for get in getters])
+        if self._measured is None:
+            return self._measure(v)
+        m = list(v)
+        for i, get in self._measured:
+            m[i] = get()
+        _, omega, sigma = self._measure(m)
+        return v, omega, sigma

@@ -119,7 +119,9 @@ def test_defaults_fill_everything():
         section = resolved
         for part in table.split(".") if table else ():
             section = section.get(part, {})  # a law table without keys is left out
-        missing = [k.name for k in keys if k.name not in section and k.name not in ("kcas",)]
+        optional = ("kcas", "ramp_start_s", "ramp_duration_s", "ramp_to_speed_kt",
+                    "ramp_to_from_deg")  # not set unless given (a ramp's only with its start)
+        missing = [k.name for k in keys if k.name not in section and k.name not in optional]
         assert not missing, (table, missing)
 
 
@@ -332,6 +334,17 @@ OUT_OF_RANGE = [
     ("[tuner]\naxes = ['q', 'x']\n", "tuner.axes[1]", '"p", "q", "r"'),
     ("[tuner]\naxes = ['q', 'q']\n", "tuner.axes[1]", "repeated"),
     ("[tuner]\naxes = []\n", "tuner.axes", "one or more"),
+    ("[trim]\nbank_deg = 85\n", "trim.bank_deg", "-80 <= x <= 80"),
+    ('[atmosphere.turbulence]\nmodel = "kolmogorov"\n', "atmosphere.turbulence.model",
+     '"none", "dryden", "tustin"'),
+    ('[atmosphere.turbulence]\nseverity = "strong"\n', "atmosphere.turbulence.severity",
+     '"light", "moderate", "severe", or an integer 1 <= x <= 7'),
+    ("[atmosphere.turbulence]\nseverity = 8\n", "atmosphere.turbulence.severity",
+     "or an integer 1 <= x <= 7"),
+    ("[atmosphere.wind]\nspeed_kt = -5\n", "atmosphere.wind.speed_kt", "0 <= x <= 200"),
+    ("[[atmosphere.gusts]]\nstart_s = 1\nmagnitude_fps = 10\nrise_s = -1\n",
+     "atmosphere.gusts[0].rise_s", "0 <= x <= 600"),
+    ('[sensors]\nmodel = "t2"\n', "sensors.model", '"ideal", "gtm_t2"'),
     ("[sensors]\nrate_noise_rad_s = -1e-3\n", "sensors.rate_noise_rad_s", "0 <= x <= 1"),
     ("[sensors]\nseed = -1\n", "sensors.seed", "0 <= x"),
     ("[limits]\nmax_bank_deg = 200\n", "limits.max_bank_deg", "0 < x <= 180"),

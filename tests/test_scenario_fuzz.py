@@ -118,6 +118,9 @@ def in_range(key, draw) -> object:
         return draw(st.booleans())
     if key.kind == "choice":
         return draw(st.sampled_from(key.allowed))
+    if key.kind == "level":
+        return draw(st.one_of(st.sampled_from(key.allowed),
+                              st.integers(int(key.lo), int(key.hi))))
     if key.kind == "choices":
         return draw(st.lists(st.sampled_from(key.allowed), min_size=1, unique=True))
     if key.kind == "name":
@@ -161,6 +164,13 @@ def valid_documents(draw) -> dict:
     tuner["gamma_min"], tuner["gamma_max"] = (low, high) if low < high else (1.0, 1e5)
     if limits.get("min_altitude_ft", 500.0) >= doc["trim"].get("altitude_ft", 15000.0):
         limits["min_altitude_ft"] = 0.0
+    # a manoeuvring trim is checked by trimming it (tests/test_disturbed_scenario.py), which a
+    # random condition may not reach; the instruments' errors are the gtm_t2 model's keys
+    doc["trim"].pop("bank_deg", None)
+    doc["trim"].pop("gamma_deg", None)
+    if any(k.endswith(("_noise_deg", "_noise_deg_s", "_bias_deg", "_bias_deg_s"))
+           for k in doc["sensors"]):
+        doc["sensors"]["model"] = "gtm_t2"
     return doc
 
 

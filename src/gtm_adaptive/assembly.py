@@ -12,10 +12,13 @@ condition and the damage (case and severity).
 from __future__ import annotations
 
 from gtm_adaptive.delay import TransportDelay
+from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
 from gtm_adaptive.fcc.laws import law_module
 from gtm_adaptive.plant import FlightCondition, linearize
+from gtm_adaptive.plant import atmosphere as air
 from gtm_adaptive.plant.aircraft import JSBSimAircraft
+from gtm_adaptive.plant.instruments import Instruments
 from gtm_adaptive.plant.damage import Damage
 from gtm_adaptive.plant.linear import LinearRatePlant
 from gtm_adaptive.plant.linear_full import LinearFullPlant
@@ -29,9 +32,9 @@ from gtm_adaptive.plant.sensors import Measurement
 #: damage on.
 PLANTS = ("jsbsim", "linear-nominal", "linear-damaged", "linear-full")
 
-__all__ = ["PLANTS", "damage_of", "damaged_model", "fcc_parameters", "flight_condition",
-           "full_model", "make_controller", "make_delay", "make_plant", "nominal_model",
-           "rate_model"]
+__all__ = ["PLANTS", "atmosphere_of", "damage_of", "damaged_model", "fcc_parameters",
+           "flight_condition", "full_model", "instruments_of", "make_controller", "make_delay",
+           "make_plant", "nominal_model", "rate_model"]
 
 
 def fcc_parameters(scenario) -> FCCParameters:
@@ -54,9 +57,35 @@ def fcc_parameters(scenario) -> FCCParameters:
 
 
 def flight_condition(scenario) -> FlightCondition:
-    """The scenario's trim condition."""
+    """The scenario's trim condition (with its bank and flight-path angle)."""
     tr = scenario.trim
-    return FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas)
+    return FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas,
+                           bank_deg=tr.bank_deg, gamma_deg=tr.gamma_deg)
+
+
+def atmosphere_of(scenario) -> air.Atmosphere:
+    """The air of the scenario's ``[atmosphere]`` (still air when nothing is set)."""
+    a = scenario.atmosphere
+    t, w = a.turbulence, a.wind
+    return air.Atmosphere(
+        turbulence=air.Turbulence(t.model, t.index if t.model != "none" else 0, t.w20_kt,
+                                  t.seed),
+        gusts=tuple(air.Gust(g.start_s, g.rise_s, g.steady_s, g.decay_s, g.magnitude_fps,
+                             g.frame, (g.x, g.y, g.z)) for g in a.gusts),
+        wind=air.Wind(w.from_deg, w.speed_kt, w.ramp_start_s,
+                      w.ramp_duration_s if w.ramp_duration_s is not None else 0.0,
+                      w.ramp_to_speed_kt if w.ramp_to_speed_kt is not None else w.speed_kt,
+                      w.ramp_to_from_deg if w.ramp_to_from_deg is not None else w.from_deg))
+
+
+def instruments_of(scenario) -> Instruments | None:
+    """The aircraft's instruments the scenario's FCC reads (None for ``sensors.model =
+    "ideal"``: the truth)."""
+    s = scenario.sensors
+    if s.model == "ideal":
+        return None
+    noise, bias = s.instrument_figures()
+    return Instruments.from_degrees(noise, bias, s.seed)
 
 
 def damage_of(scenario) -> Damage | None:
@@ -108,6 +137,8 @@ def make_plant(scenario, name: str = "jsbsim"):
     ------
     ValueError
         For a name not in :data:`PLANTS`.
+    UserError
+        For a linear plant and a scenario with an atmosphere or instruments, which it cannot fly.
     """
     if name not in PLANTS:
         raise ValueError(f"plant = {name!r}; allowed: {', '.join(PLANTS)}")
@@ -117,7 +148,14 @@ def make_plant(scenario, name: str = "jsbsim"):
     if name == "jsbsim":
         return JSBSimAircraft(dt=dt, condition=flight_condition(scenario),
                               properties=scenario.aircraft.jsbsim_properties(), damage=damage,
-                              damage_time_s=scenario.damage.time_s, measurement=measurement)
+                              damage_time_s=scenario.damage.time_s, measurement=measurement,
+                              atmosphere=atmosphere_of(scenario),
+                              instruments=instruments_of(scenario))
+    if not scenario.atmosphere.still or scenario.sensors.model != "ideal":
+        raise UserError(f"plant {name}: the linear models fly neither the atmosphere nor "
+                        "the aircraft's instruments; allowed: the jsbsim plant, or "
+                        "atmosphere.turbulence.model = \"none\", no atmosphere.gusts or wind "
+                        "and sensors.model = \"ideal\"")
     if name == "linear-full":
         condition = flight_condition(scenario)
         return LinearFullPlant(full_model(condition), dt,

@@ -47,6 +47,7 @@ from gtm_adaptive.parameters.keys import (
     elements,
     flag,
     integer,
+    level,
     name_problem,
     number,
     numbers,
@@ -61,8 +62,8 @@ from gtm_adaptive.parameters.tables import Settings, Table, TableObject, subtabl
 __all__ = [
     "FILE_STEM", "KINDS", "NAME_MAX_BYTES", "REQUIRED", "UNSET", "Derived", "Fail", "Key",
     "Registered", "Settings", "Table", "TableObject", "choice", "choices", "default_value",
-    "deg_to_rad", "elements", "flag", "integer", "json_schema", "key_schema", "name_problem",
-    "number", "numbers", "radian_name", "resolve", "show", "subtable", "suggest", "table",
-    "table_schema", "text",
+    "deg_to_rad", "elements", "flag", "integer", "json_schema", "key_schema", "level",
+    "name_problem", "number", "numbers", "radian_name", "resolve", "show", "subtable", "suggest",
+    "table", "table_schema", "text",
 ]
 

@@ -67,6 +67,9 @@ def key_schema(key: Key) -> dict[str, Any]:
         out = {"type": "string", "pattern": "^[^\\u0000]*$"}
     elif kind == "choice":
         out = {"type": "string", "enum": list(key.allowed)}
+    elif kind == "level":
+        out = {"oneOf": [{"type": "string", "enum": list(key.allowed)},
+                         _json_number(key, "integer")]}
     elif kind == "floats":
         out = {"type": "array", "items": _json_number(key, "number")}
         if key.length is not None:

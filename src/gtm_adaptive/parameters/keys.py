@@ -15,8 +15,8 @@ _DEG = math.pi / 180.0
 __all__ = [
     "FILE_STEM", "KINDS", "NAME_MAX_BYTES", "REQUIRED", "UNSET", "Derived", "Fail", "Key",
     "Registered", "choice", "choices", "default_value", "deg_to_rad", "elements", "flag",
-    "integer", "name_problem", "number", "numbers", "radian_name", "resolve", "show", "suggest",
-    "text",
+    "integer", "level", "name_problem", "number", "numbers", "radian_name", "resolve", "show",
+    "suggest", "text",
 ]
 
 
@@ -102,6 +102,7 @@ KINDS: dict[str, str] = {
     "name": "str",  # a file name: no separators, "..", control characters; bounded length
     "path": "str",  # a folder: any text without NUL
     "choice": "str",  # one of ``choices``
+    "level": "str | int",  # one of ``choices``, or an integer in [lo, hi] (a level or its index)
     "floats": "tuple[float, ...]",  # a list of ``length`` numbers (any length if None)
     "choices": "tuple[str, ...]",  # distinct strings from ``choices``, at least ``min_items``
     "elements": "tuple",  # an array of tables of ``element`` (e.g. [[commands.q]])
@@ -217,6 +218,9 @@ class Key:
         """What values are allowed (``0 < x <= 3600``, ``one of "off", "fixed"``)."""
         if self.kind in ("choice", "choices"):
             return "one of " + ", ".join(f'"{c}"' for c in self.allowed)
+        if self.kind == "level":
+            return ("one of " + ", ".join(f'"{c}"' for c in self.allowed)
+                    + f", or an integer {number_text(self.lo)} <= x <= {number_text(self.hi)}")
         if self.kind == "name":
             return (f"a file name of 1 to {NAME_MAX_BYTES} bytes (UTF-8) without \"/\", \"\\\", "
                     "\"..\" or control characters")
@@ -244,6 +248,7 @@ class Key:
             "name": "a string",
             "path": "a string",
             "choice": "a string",
+            "level": "a string or an integer",
             "floats": (f"a list of {self.length} numbers [p, q, r]" if self.length == 3
                        else f"a list of {self.length} numbers" if self.length
                        else "a list of numbers"),
@@ -293,6 +298,17 @@ class Key:
             return value
         if kind in ("str", "name", "path", "choice"):
             return self._string(value, path, fail)
+        if kind == "level":
+            if isinstance(value, int) and not isinstance(value, bool):
+                if not self.in_range(value):
+                    raise fail(path, f"{value} is out of range; allowed: {self.range_text()}")
+                return value
+            if not isinstance(value, str) or value not in self.allowed:
+                raise fail(path, f"{display_value(value)} is not allowed; allowed: "
+                                 f"{self.range_text()}"
+                                 + (suggest(value, self.allowed) if isinstance(value, str)
+                                    else ""))
+            return value
         if kind == "floats":
             if not isinstance(value, (list, tuple)) or (
                     self.length is not None and len(value) != self.length):
@@ -431,6 +447,13 @@ def choice(default: Any, allowed: tuple[str, ...] | Registered, doc: str, *,
            name: str = "") -> Any:
     """One string of ``allowed`` (a tuple, or a :class:`Registered` read when needed)."""
     return Key(name, "choice", default, doc, choices=allowed)
+
+
+def level(default: Any, allowed: tuple[str, ...], lo: int, hi: int, doc: str, *,
+          name: str = "") -> Any:
+    """A named level of ``allowed`` or an integer index in ``[lo, hi]`` (a turbulence severity
+    by name or by its row of a table)."""
+    return Key(name, "level", default, doc, lo=lo, hi=hi, choices=allowed)
 
 
 def choices(default: Any, allowed: tuple[str, ...] | Registered, doc: str, *, min_items: int = 0,

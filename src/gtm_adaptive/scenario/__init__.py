@@ -28,6 +28,7 @@ The package, one job a module:
 ``loading``               files and text: size, nesting, TOML, then the two above
 ``nesting``               how deep a document may nest, checked without recursion
 ``docs``                  the key tables of ``scenarios/README.md``, from the schema
+``seeds``                 every random draw of a scenario seeded from one integer
 ========================  ==========================================================
 """
 
@@ -41,11 +42,13 @@ from gtm_adaptive.scenario.loading import (
     parse_scenario,
     shipped_scenarios,
 )
+from gtm_adaptive.scenario.seeds import SEED_KEYS, seed_overrides
 from gtm_adaptive.scenario.tables import (
     AXES,
     DEFAULT_SCENARIO,
     Adaptation,
     Aircraft,
+    Atmosphere,
     CommandElement,
     Commands,
     Controller,
@@ -64,8 +67,10 @@ __all__: list[str] = [
     "AXES",
     "DEFAULT_SCENARIO",
     "MAX_FILE_BYTES",
+    "SEED_KEYS",
     "Adaptation",
     "Aircraft",
+    "Atmosphere",
     "CommandElement",
     "Commands",
     "Controller",
@@ -84,6 +89,7 @@ __all__: list[str] = [
     "load_scenario",
     "parse_scenario",
     "schema",
+    "seed_overrides",
     "shipped_scenarios",
     "to_toml",
 ]

@@ -44,6 +44,10 @@ def allowed_text(key: Key) -> str:
         return "a string"
     if key.kind in ("name", "path", "choice"):
         return key.range_text()
+    if key.kind == "level":
+        return _math(key.range_text())
+    if key.kind == "elements":
+        return f"an array of tables, [[{key.element.__table__.name}]] (keys below)"
     if key.kind == "int":
         return "integer, " + _math(key.range_text())
     if key.kind == "floats":
@@ -103,6 +107,11 @@ def generated_blocks() -> dict[str, str]:
 
     def add(table) -> None:
         keys.extend(["", f"### `[{table.name}]`", "", key_table(table.keys)])
+        for key in table.keys:  # an array of tables of its own ([[atmosphere.gusts]])
+            if key.kind == "elements":
+                element = key.element.__table__
+                keys.extend(["", f"#### `[[{element.name}]]`: {element.title}", "",
+                             key_table(element.keys)])
         if table.nested is not None:
             keys.extend(["", *_law_sections(table)])
         for _, cls in table.subtables:

@@ -42,6 +42,7 @@ from gtm_adaptive.parameters import (
     elements,
     flag,
     integer,
+    level,
     number,
     numbers,
     subtable,
@@ -205,8 +206,47 @@ def _check_one_speed(sc, ctx) -> None:
                         "one of them (mach 0.2..0.9 or kcas 100..400 kt)")
 
 
-@table("trim", "the flight condition the aircraft is trimmed at; one of mach and kcas is set.",
-       checks=(_check_one_speed,))
+def _check_bank_limit(sc, ctx) -> None:
+    bank, limit = sc.trim.bank_deg, sc.limits.max_bank_deg
+    if abs(bank) >= limit:
+        raise ctx.error("trim.bank_deg", f"{number_text(bank)} deg is not inside the departure "
+                        f"bound limits.max_bank_deg = {number_text(limit)} deg; allowed: "
+                        "|trim.bank_deg| < limits.max_bank_deg")
+
+
+_TRIMS: dict = {}
+
+
+def _check_manoeuvre(sc, ctx) -> None:
+    """A manoeuvring trim (a bank or a flight-path angle) must be one the aircraft can hold:
+    JSBSim trims it now (once per condition and process) and a trim it cannot reach is refused
+    here, with JSBSim's reason, before any flight."""
+    tr = sc.trim
+    if tr.bank_deg == 0.0 and tr.gamma_deg == 0.0:
+        return
+    from gtm_adaptive.errors import TrimError
+    from gtm_adaptive.plant import FlightCondition, load_fdm, trim
+
+    condition = FlightCondition(altitude_ft=tr.altitude_ft, mach=tr.mach, kcas=tr.kcas,
+                                bank_deg=tr.bank_deg, gamma_deg=tr.gamma_deg)
+    if condition not in _TRIMS:
+        try:
+            trim(load_fdm(), condition)
+            _TRIMS[condition] = ""
+        except TrimError as exc:
+            _TRIMS[condition] = str(exc)
+    reason = _TRIMS[condition]
+    if reason:
+        key = "trim.bank_deg" if tr.bank_deg != 0.0 else "trim.gamma_deg"
+        raise ctx.error(key, f"{number_text(getattr(tr, key.split('.')[1]))} deg cannot be "
+                        f"trimmed: {reason}; allowed: a bank and flight path the aircraft can "
+                        "hold at this altitude and speed (a smaller trim.bank_deg or "
+                        "trim.gamma_deg, or another speed)")
+
+
+@table("trim", "the flight condition the aircraft is trimmed at; one of mach and kcas is set. "
+       "A bank, a flight-path angle or both make it a steady turn, climb or climbing turn "
+       "(JSBSim's FGTrim).", checks=(_check_one_speed, _check_bank_limit, _check_manoeuvre))
 class Trim(TableObject):
     altitude_ft: float = number(15000.0, "Trim altitude (pressure altitude above sea level).",
                                 "ft", 1000.0, 45000.0)
@@ -221,6 +261,12 @@ class Trim(TableObject):
                                "Flight phase of the condition, for the handling-quality levels "
                                "of `gtm-adaptive modes`: MIL-F-8785C Category B (cruise) or C "
                                "(approach).")
+    bank_deg: float = number(0.0, "Bank of a steady coordinated turn (> 0 right wing down, "
+                             "turning right), trimmed by JSBSim's turn trim; 0: no turn. The "
+                             "trim's body rates are the FCC's trim rates: its rate commands are "
+                             "changes from them.", "deg", -80.0, 80.0)
+    gamma_deg: float = number(0.0, "Flight-path angle (> 0 climbing); 0: level. With bank_deg, "
+                              "a climbing or descending turn.", "deg", -20.0, 20.0)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -247,6 +293,161 @@ class Damage(TableObject):
     case: str = choice(None, DAMAGE_CASES, "Which damage: a case the aircraft carries "
                        "(registered in `gtm_adaptive.plant.damage`); `left_wingtip` is the loss "
                        "of 25 % of the left wing (span) with its aileron.")
+
+
+# ---------------------------------------------------------------------------------------------
+# [atmosphere]
+# ---------------------------------------------------------------------------------------------
+
+TURBULENCE_MODELS = ("none", "dryden", "tustin")
+SEVERITIES = ("light", "moderate", "severe")
+
+
+def _w20_default(values) -> float:
+    from gtm_adaptive.plant.atmosphere import default_w20_kt
+
+    return default_w20_kt(values["severity"])
+
+
+@table("atmosphere.turbulence", "JSBSim's Dryden turbulence (FGWinds, MIL-F-8785C), from the "
+       "trim on.")
+class Turbulence(TableObject):
+    model: str = choice("none", TURBULENCE_MODELS,
+                        "none: still air; dryden: FGWinds' milspec model (turb-type 3, "
+                        "MIL-HDBK-1797A's difference equations of the Dryden filters); tustin: "
+                        "its Tustin transforms of the same filters (turb-type 4). Both take the "
+                        "scale lengths and intensities of MIL-F-8785C for the altitude.")
+    severity: str | int = level("moderate", SEVERITIES, 1, 7,
+                                "The level: MIL-F-8785C's probability of exceedance, by name "
+                                "(light 1e-2, moderate 1e-3, severe 1e-5: rows 3, 4 and 6 of "
+                                "its figure 7, as FGWinds defines them) or by its row 1..7 "
+                                "(2e-1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6). At 15,000 ft light, "
+                                "moderate and severe give sigma_u = sigma_v = sigma_w = 4.6, 8.0 "
+                                "and 22.1 ft/s.")
+    w20_kt: float = number(Derived("15, 30 or 45 kt for light, moderate or severe (MIL-F-8785C "
+                                   "3.7.3); for a row, linear in it through 0 at 0 and those",
+                                   _w20_default),
+                           "The wind at 20 ft, which sets the intensity below 1,000 ft "
+                           "(sigma_w = 0.1 W20; interpolated to the table's up to 2,000 ft).",
+                           "kt", 0.0, 100.0)
+    seed: int = integer(0, "Seed of the turbulence's noise (JSBSim's atmosphere/randomseed): the "
+                        "same seed flies the same air.", "", 0, 2**31 - 1)
+
+    @property
+    def index(self) -> int:
+        """The probability-of-exceedance row (3, 4, 6 for light, moderate, severe)."""
+        from gtm_adaptive.plant.atmosphere import severity_index
+
+        return severity_index(self.severity)
+
+
+@table("atmosphere.wind", "a steady wind, and a ramp of it in time (a shear met in flight).")
+class Wind(TableObject):
+    from_deg: float = number(0.0, "Direction the wind blows from (true; 270: from the west).",
+                             "deg", 0.0, 360.0)
+    speed_kt: float = number(0.0, "Wind speed. The aircraft is trimmed in it (its air-relative "
+                             "state is that of still air): a steady wind changes only its "
+                             "ground track.", "kt", 0.0, 200.0)
+    ramp_start_s: float | None = number(UNSET, "Start of a ramp of the wind to ramp_to_speed_kt "
+                                        "from ramp_to_from_deg (the velocity changes linearly); "
+                                        "not set: no ramp.", "s", 0.0, MAX_DURATION_S)
+    ramp_duration_s: float | None = number(
+        Derived("`5.0` with a ramp", lambda v: None if v["ramp_start_s"] is None else 5.0),
+        "Length of the ramp (0: a step); only with ramp_start_s.", "s", 0.0, MAX_DURATION_S)
+    ramp_to_speed_kt: float | None = number(
+        Derived("speed_kt, with a ramp",
+                lambda v: None if v["ramp_start_s"] is None else v["speed_kt"]),
+        "Wind speed at the end of the ramp; only with ramp_start_s.", "kt", 0.0, 200.0)
+    ramp_to_from_deg: float | None = number(
+        Derived("from_deg, with a ramp",
+                lambda v: None if v["ramp_start_s"] is None else v["from_deg"]),
+        "Wind direction (from) at the end of the ramp; only with ramp_start_s.", "deg", 0.0,
+        360.0)
+
+
+@table("atmosphere.gusts", "one 1 - cos gust (FGWinds' cosine gust): it rises as 1 - cos over "
+       "rise_s, holds, and decays over decay_s.")
+class Gust(TableObject):
+    start_s: float = number(REQUIRED, "Start of the gust; before the end of the flight and after "
+                            "the end of the gust before (JSBSim runs one gust at a time).", "s",
+                            0.0, MAX_DURATION_S)
+    rise_s: float = number(0.5, "Rise time (1 - cos).", "s", 0.0, 600.0)
+    steady_s: float = number(1.0, "Time at full magnitude.", "s", 0.0, 600.0)
+    decay_s: float = number(0.5, "Decay time (1 - cos).", "s", 0.0, 600.0)
+    magnitude_fps: float = number(REQUIRED, "Gust velocity (the air's, along the direction).",
+                                  "ft/s", -200.0, 200.0)
+    frame: str = choice("body", ("body", "wind", "local"),
+                        "Axes of the direction: the aircraft's body or wind axes at the gust's "
+                        "start, or local north-east-down.")
+    x: float = number(0.0, "Direction, first component (body x forward, wind x along the "
+                      "airspeed, or north); the direction is normalised.", "", -1.0, 1.0)
+    y: float = number(0.0, "Direction, second component (right, or east).", "", -1.0, 1.0)
+    z: float = number(1.0, "Direction, third component (down). The default, a body-z gust, is an "
+                      "up/down gust: the air moving down (magnitude > 0) lowers alpha.", "",
+                      -1.0, 1.0)
+
+    @property
+    def end_s(self) -> float:
+        return self.start_s + self.rise_s + self.steady_s + self.decay_s
+
+
+def _check_turbulence(sc, ctx) -> None:
+    t = sc.atmosphere.turbulence
+    if t.model != "none" and t.index == 0:  # pragma: no cover - the range starts at 1
+        raise ctx.error("atmosphere.turbulence.severity", "0 is no turbulence")
+
+
+def _check_gusts(sc, ctx) -> None:
+    previous = None
+    for i, g in enumerate(sc.atmosphere.gusts):
+        where = f"atmosphere.gusts[{i}]"
+        if g.end_s <= g.start_s:
+            raise ctx.error(f"{where}.rise_s", f"the gust ends as it starts ({number_text(g.start_s)}"
+                            " s): rise_s + steady_s + decay_s is 0; allowed: a total above 0 s")
+        if g.start_s >= sc.duration_s:
+            raise ctx.error(f"{where}.start_s", f"{number_text(g.start_s)} s is not before the end "
+                            f"of the flight; allowed: start_s < duration_s = "
+                            f"{number_text(sc.duration_s)} s")
+        if g.x == 0.0 and g.y == 0.0 and g.z == 0.0:
+            raise ctx.error(f"{where}.z", "the direction (x, y, z) is zero; allowed: a direction "
+                            "with a non-zero component")
+        if previous is not None and g.start_s < previous.end_s:
+            raise ctx.error(f"{where}.start_s", f"{number_text(g.start_s)} s is before the end of "
+                            f"atmosphere.gusts[{i - 1}] ({number_text(previous.end_s)} s); JSBSim "
+                            "runs one 1 - cos gust at a time; allowed: gusts in time order, each "
+                            f"starting at or after the end of the one before (start_s >= "
+                            f"{number_text(previous.end_s)})")
+        previous = g
+
+
+def _check_wind(sc, ctx) -> None:
+    w = sc.atmosphere.wind
+    if w.ramp_start_s is None:
+        for key in ("ramp_duration_s", "ramp_to_speed_kt", "ramp_to_from_deg"):
+            if ctx.given(f"atmosphere.wind.{key}"):
+                raise ctx.error(f"atmosphere.wind.{key}", "is given without "
+                                "atmosphere.wind.ramp_start_s; allowed: with a ramp start")
+    elif w.ramp_start_s >= sc.duration_s:
+        raise ctx.error("atmosphere.wind.ramp_start_s", f"{number_text(w.ramp_start_s)} s is not "
+                        f"before the end of the flight; allowed: ramp_start_s < duration_s = "
+                        f"{number_text(sc.duration_s)} s")
+
+
+@table("atmosphere", "the air the aircraft flies in, JSBSim's own models: turbulence, 1 - cos "
+       "gusts and wind (all off by default: still air). They start after the trim.",
+       checks=(_check_turbulence, _check_gusts, _check_wind))
+class Atmosphere(TableObject):
+    gusts: tuple = elements(Gust, (), "The 1 - cos gusts, in time order ([[atmosphere.gusts]] "
+                            "entries; element keys below).")
+    turbulence: Turbulence = subtable(Turbulence)
+    wind: Wind = subtable(Wind)
+
+    @property
+    def still(self) -> bool:
+        """No turbulence, gust or wind."""
+        w = self.wind
+        return (self.turbulence.model == "none" and not self.gusts and w.speed_kt == 0.0
+                and w.ramp_start_s is None)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -532,14 +733,77 @@ class Tuner(TableObject):
 # ---------------------------------------------------------------------------------------------
 
 
-@table("sensors", "measurement noise.")
+def _instrument(signal: str, what: str, unit: str, lo: float, hi: float) -> Any:
+    """An error figure of one instrument: its default the ``sensors.model``'s figure."""
+    def default(values, signal=signal, what=what):
+        from gtm_adaptive.plant.instruments import GTM_T2
+
+        return GTM_T2[what][signal] if values["model"] == "gtm_t2" else 0.0
+
+    from gtm_adaptive.plant.instruments import GTM_T2
+
+    figure = GTM_T2[what][signal]
+    name = {"noise": "white-noise standard deviation", "bias": "bias"}[what]
+    return number(Derived(f"`{number_text(figure)}` with gtm_t2, `0` with ideal", default),
+                  f"The {name} of the measured {SIGNAL_NAMES[signal]} (model gtm_t2; the "
+                  "default is GTM DesignSim's T2 figure).", unit, lo, hi)
+
+
+SIGNAL_NAMES = {"p": "roll rate", "q": "pitch rate", "r": "yaw rate", "alpha": "angle of attack",
+                "beta": "sideslip", "phi": "bank"}
+#: The keys of the instruments' errors, by (what, signal).
+INSTRUMENT_KEYS = {(what, s): f"{s}_{what}_{'deg_s' if s in AXES else 'deg'}"
+                   for what in ("noise", "bias") for s in SIGNAL_NAMES}
+
+
+def _check_instruments(sc, ctx) -> None:
+    if sc.sensors.model != "ideal":
+        return
+    for key in INSTRUMENT_KEYS.values():
+        if ctx.given(f"sensors.{key}") and getattr(sc.sensors, key) != 0.0:
+            raise ctx.error(f"sensors.{key}", "is an error of the aircraft's instruments, which "
+                            "sensors.model = \"ideal\" does not fly (the FCC reads the truth); "
+                            "allowed: with sensors.model = \"gtm_t2\", or 0")
+
+
+@table("sensors", "what the FCC measures: the aircraft's instruments (built in JSBSim) and any "
+       "noise added to them.", checks=(_check_instruments,))
 class Sensors(TableObject):
-    noise: bool = flag(False, "Add seeded white noise to the measurements.")
-    seed: int = integer(0, "Seed of the noise generator.", "", 0, 2**63 - 1)
-    rate_noise_rad_s: float = number(1.0e-4, "Standard deviation of the body-rate noise.",
+    model: str = choice("ideal", ("ideal", "gtm_t2"),
+                        "ideal: the FCC reads the truth (the state after each step); gtm_t2: it "
+                        "reads the aircraft's instruments, built in its JSBSim model "
+                        "(Systems/sensors.xml): p, q, r and bank from an inertial unit, alpha "
+                        "and beta from air-data vanes, each the truth plus seeded white noise "
+                        "and a bias, GTM DesignSim's figures from T2 flight data by default "
+                        "(each replaceable by the keys below). The measured alpha and beta are "
+                        "of the step before (JSBSim computes them after its flight-control "
+                        "system, where the instruments run).")
+    seed: int = integer(0, "Seed of every noise of the measurements: each instrument's own "
+                        "stream is drawn from it (numpy SeedSequence), and the added noise's "
+                        "generator is seeded with it.", "", 0, 2**63 - 1)
+    p_noise_deg_s: float = _instrument("p", "noise", "deg/s", 0.0, 10.0)
+    q_noise_deg_s: float = _instrument("q", "noise", "deg/s", 0.0, 10.0)
+    r_noise_deg_s: float = _instrument("r", "noise", "deg/s", 0.0, 10.0)
+    alpha_noise_deg: float = _instrument("alpha", "noise", "deg", 0.0, 5.0)
+    beta_noise_deg: float = _instrument("beta", "noise", "deg", 0.0, 5.0)
+    phi_noise_deg: float = _instrument("phi", "noise", "deg", 0.0, 5.0)
+    p_bias_deg_s: float = _instrument("p", "bias", "deg/s", -10.0, 10.0)
+    q_bias_deg_s: float = _instrument("q", "bias", "deg/s", -10.0, 10.0)
+    r_bias_deg_s: float = _instrument("r", "bias", "deg/s", -10.0, 10.0)
+    alpha_bias_deg: float = _instrument("alpha", "bias", "deg", -5.0, 5.0)
+    beta_bias_deg: float = _instrument("beta", "bias", "deg", -5.0, 5.0)
+    phi_bias_deg: float = _instrument("phi", "bias", "deg", -5.0, 5.0)
+    noise: bool = flag(False, "Add seeded white noise to what the FCC reads (after the "
+                       "instruments, if any), on every plant, the linear rate model too.")
+    rate_noise_rad_s: float = number(1.0e-4, "Standard deviation of the added body-rate noise.",
                                      "rad/s", 0.0, 1.0)
-    angle_noise_rad: float = number(1.0e-4, "Standard deviation of the angle (alpha, beta, bank) "
-                                    "noise.", "rad", 0.0, 1.0)
+    angle_noise_rad: float = number(1.0e-4, "Standard deviation of the added angle (alpha, "
+                                    "beta, bank) noise.", "rad", 0.0, 1.0)
+
+    def instrument_figures(self) -> tuple[dict[str, float], dict[str, float]]:
+        """The instruments' noise and bias by signal, deg and deg/s (as the keys give them)."""
+        return ({s: getattr(self, INSTRUMENT_KEYS["noise", s]) for s in SIGNAL_NAMES},
+                {s: getattr(self, INSTRUMENT_KEYS["bias", s]) for s in SIGNAL_NAMES})
 
 
 def _check_min_altitude(sc, ctx) -> None:
@@ -619,6 +883,7 @@ class Scenario(TableObject):
     aircraft: Aircraft = subtable(Aircraft)
     trim: Trim = subtable(Trim)
     damage: Damage = subtable(Damage)
+    atmosphere: Atmosphere = subtable(Atmosphere)
     commands: Commands = subtable(Commands)
     controller: Controller = subtable(Controller)
     adaptation: Adaptation = subtable(Adaptation)
@@ -674,9 +939,11 @@ TOP: Table = Scenario.__table__
 TABLES: tuple[Table, ...] = tuple(cls.__table__ for _, cls in TOP.subtables)
 #: The table of one command element (``[[commands.<axis>]]``).
 COMMAND_ELEMENT: Table = CommandElement.__table__
+#: The table of one gust (``[[atmosphere.gusts]]``).
+GUST_ELEMENT: Table = Gust.__table__
 #: The class of each declared table, by table name.
 TABLE_CLASSES: dict[str, type] = {t.name: t.cls for t in (*TOP.walk(registries=False),
-                                                        COMMAND_ELEMENT)}
+                                                        COMMAND_ELEMENT, GUST_ELEMENT)}
 
 
 def schema() -> dict[str, tuple[Key, ...]]:

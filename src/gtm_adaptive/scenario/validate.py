@@ -114,10 +114,14 @@ def check_value(key: Key, value: Any, path: str, ctx: Context) -> Any:
 
 
 def element(table: Table, item: Mapping[str, Any], path: str, ctx: Context) -> Any:
-    """One element of an array of tables (a command element), built as its table's class.
+    """One element of an array of tables (a command element, a gust), built as its table's class.
 
-    The table's first key (``kind``) picks the variant, which says which keys it uses.
+    In a table with variants (a command element) the first key (``kind``) picks the variant,
+    which says which keys it uses; a table without variants takes all its keys.
     """
+    if not table.variants:
+        check_keys(item, table.key_names, path, ctx, f"an element of [[{table.name}]]")
+        return table.cls(**section(table, item, path, ctx))
     check_keys(item, table.key_names, path, ctx, "a command element")
     kind_key = table.keys[0]
     if kind_key.name not in item:

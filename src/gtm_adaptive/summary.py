@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from gtm_adaptive import stats
-from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
+from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, MEASURED, FlightData
 
 SURFACES = ("aileron_left_rad", "aileron_right_rad", "spoiler_left_rad", "spoiler_right_rad",
             "elevator_rad", "stabilizer_rad", "rudder_rad")
@@ -46,7 +46,10 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
         ``max_error_dps`` (per axis p, q, r), ``max_uad`` (rad/s², per axis), ``max_surface_deg``,
         ``saturated_s`` (per axis), ``gamma_final`` (per axis), and for tuned axes
         ``pm_estimate_deg`` / ``tdm_estimate_s`` (min, median, max over the windows after the
-        first); with ``scenario``, ``flown`` (:func:`flown`).
+        first); with ``scenario``, ``flown`` (:func:`flown`). A flight whose FCC read something
+        else than the truth (its instruments, added noise: the ``/measured`` channel) also has
+        ``rms_true_error_dps``, the RMS of the reference less the true rate (the tracking error
+        of ``rms_error_dps`` is the FCC's own, against what it measured).
     """
     n = data.n
     t = data.times()
@@ -68,6 +71,11 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
         g = data.column(ADAPTIVE, f"gamma_{a}")
         gam[a] = float(g[-1]) if n else 0.0
     out.update(rms_error_dps=rms, max_error_dps=mx, max_uad=uad, gamma_final=gam)
+    if data.has(MEASURED):
+        out["rms_true_error_dps"] = {
+            a: deg(stats.rms(data.column(FCC, f"ref_{a}_rad_s")
+                             - data.column(AIRCRAFT, f"{a}_rad_s"))) if n else 0.0
+            for a in AXES}
     out["max_surface_deg"] = {
         s.removesuffix("_rad"): deg(float(np.max(np.abs(data.column(AIRCRAFT, s))))) if n else 0.0
         for s in SURFACES

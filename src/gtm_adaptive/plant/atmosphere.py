@@ -75,6 +75,75 @@ READ = (*WIND,
         "atmosphere/p-turb-rad_sec", "atmosphere/q-turb-rad_sec", "atmosphere/r-turb-rad_sec")
 
 
+#: MIL-F-8785C's figure 7 (``FGWinds``' ``POE_Table``): the turbulence intensity sigma (ft/s)
+#: of the medium/high-altitude model, by probability-of-exceedance row (1..7), at
+#: :data:`POE_ALTITUDES_FT` (linear between them, as ``FGTable`` reads it).
+POE_ALTITUDES_FT = (500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0,
+                    55000.0, 65000.0, 75000.0, 80000.0)
+POE_SIGMA_FPS = {
+    1: (3.2, 2.2, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    2: (4.2, 3.6, 3.3, 1.6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    3: (6.6, 6.9, 7.4, 6.7, 4.6, 2.7, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0),
+    4: (8.6, 9.6, 10.6, 10.1, 8.0, 6.6, 5.0, 4.2, 2.7, 0.0, 0.0, 0.0),
+    5: (11.8, 13.0, 16.0, 15.1, 11.6, 9.7, 8.1, 8.2, 7.9, 4.9, 3.2, 2.1),
+    6: (15.6, 17.6, 23.0, 23.6, 22.1, 20.0, 16.0, 15.1, 12.1, 7.9, 6.2, 5.1),
+    7: (18.7, 21.5, 28.4, 30.2, 30.7, 31.0, 25.2, 23.1, 17.5, 10.7, 8.4, 7.2),
+}
+
+
+def mil_turbulence(altitude_ft: float, index: int, w20_kt: float) -> dict[str, float]:
+    """MIL-F-8785C's Dryden intensities and scale lengths at an altitude, as ``FGWinds`` takes
+    them: the reference the tests and ``tools/turbulence_statistics.py`` check JSBSim's
+    turbulence against.
+
+    Below 1,000 ft the low-altitude model (``sigma_w = 0.1 W20``, ``sigma_u = sigma_v =
+    sigma_w / (0.177 + 0.000823 h)**0.4``, ``L_w = h``, ``L_u = h / (0.177 + 0.000823 h)**1.2``,
+    MIL-F-8785C figures 10 and 11); above 2,000 ft ``sigma_u = sigma_v = sigma_w`` from figure 7
+    and ``L = 1750 ft``; interpolated between.
+
+    Returns
+    -------
+    dict
+        ``sigma_u``, ``sigma_v``, ``sigma_w`` (ft/s) and ``L_u``, ``L_w`` (ft); ``v`` takes
+        ``L_u`` (as ``FGWinds`` does).
+    """
+    h = max(float(altitude_ft), 10.0)
+    w20 = w20_kt * KT_TO_FPS
+    table = float(np.interp(h, POE_ALTITUDES_FT, POE_SIGMA_FPS[int(index)]))
+    if h <= 1000.0:
+        f = 0.177 + 0.000823 * h
+        sw = 0.1 * w20
+        su, lu, lw = sw / f ** 0.4, h / f ** 1.2, h
+    elif h <= 2000.0:
+        lu = lw = 1000.0 + (h - 1000.0) / 1000.0 * 750.0
+        su = sw = 0.1 * w20 + (h - 1000.0) / 1000.0 * (table - 0.1 * w20)
+    else:
+        lu = lw = 1750.0
+        su = sw = table
+    return {"sigma_u": su, "sigma_v": su, "sigma_w": sw, "L_u": lu, "L_w": lw}
+
+
+def sigma_record_uncertainty(model: str, component: str, scale_length_ft: float,
+                             airspeed_fps: float, record_s: float) -> float:
+    """Relative standard deviation of a sigma measured over a record of ``record_s``.
+
+    For a stationary Gaussian signal of autocorrelation rho, the sample variance over a record
+    T has ``Var(s^2) / sigma^4 = (2 / T) I``, ``I`` the integral of rho^2 over all lags, so the
+    sample sigma's relative standard deviation is ``sqrt(I / (2 T))``. With ``T_L = L / V``:
+    ``u`` is first order in both models (``I = T_L``); ``v`` and ``w`` are first order with
+    ``T_L / 2`` in the milspec model (``I = T_L / 2``) and the Dryden second-order filter in the
+    Tustin one (``rho = (1 - t / (2 T_L)) exp(-t / T_L)``, ``I = 5 T_L / 8``).
+    """
+    tl = scale_length_ft / airspeed_fps
+    if component == "u":
+        integral = tl
+    elif model == "tustin":
+        integral = 5.0 * tl / 8.0
+    else:
+        integral = tl / 2.0
+    return math.sqrt(integral / (2.0 * record_s))
+
+
 def severity_index(severity: str | int) -> int:
     """The probability-of-exceedance index of a level name or of an index itself."""
     if isinstance(severity, str):

@@ -3,7 +3,8 @@
 Entity paths (all time plots under ``/plots``; every time plot also holds a ``damage`` marker,
 a vertical red line at the damage time spanning the plot's data):
 
-- ``/plots/rate/<axis>``  rate command, reference and actual, deg/s
+- ``/plots/rate/<axis>``  rate command, reference and actual (and measured, when the FCC read
+  something else than the truth), deg/s
 - ``/plots/error``        tracking errors omega_m - omega per axis, deg/s
 - ``/plots/uad``          adaptive signal u_ad per axis, deg/s^2
 - ``/plots/surfaces``     surface deflections, deg
@@ -12,6 +13,9 @@ a vertical red line at the damage time spanning the plot's data):
 - ``/plots/alpha0/<axis>`` tuner window alpha0 per tuned axis
 - ``/plots/pm/<axis>``    phase-margin estimate per tuned axis, deg, and ``/plots/pm/target``
 - ``/plots/tdm/<axis>``   time-delay-margin estimate per tuned axis, s
+- ``/plots/air/velocity`` the air's velocity: turbulence, 1 - cos gust and wind (north, east,
+  down), ft/s; ``/plots/air/rates`` the turbulence rates p, q, r, deg/s (flights not in still
+  air)
 - ``/world/aircraft``     attitude (quaternion per step) of a box-and-arrows aircraft body
 - ``/events``             text log of the flight events
 """
@@ -33,13 +37,15 @@ GAMMA_PLOT = "/plots/gamma"
 ALPHA0_PLOT = "/plots/alpha0"
 PM_PLOT = "/plots/pm"
 TDM_PLOT = "/plots/tdm"
+AIR_VELOCITY_PLOT = "/plots/air/velocity"
+AIR_RATES_PLOT = "/plots/air/rates"
 WORLD = "/world"
 AIRCRAFT = "/world/aircraft"
 EVENTS = "/events"
 SCENARIO_DOC = "/scenario"
 
 TIME_PLOTS = (*RATE_PLOTS.values(), ERROR_PLOT, UAD_PLOT, SURFACE_PLOT, ATTITUDE_PLOT,
-              GAMMA_PLOT, ALPHA0_PLOT, PM_PLOT, TDM_PLOT)
+              GAMMA_PLOT, ALPHA0_PLOT, PM_PLOT, TDM_PLOT, AIR_VELOCITY_PLOT, AIR_RATES_PLOT)
 """Every time plot; each gets a damage marker entity ``<plot>/damage``."""
 
 AXIS_NAMES = {"p": "roll rate p", "q": "pitch rate q", "r": "yaw rate r"}
@@ -50,8 +56,13 @@ def _plot(origin: str, name: str) -> rrb.TimeSeriesView:
                               plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.LeftTop))
 
 
-def flight_blueprint() -> rrb.Blueprint:
-    """The viewer layout: tracking on the left, adaptation in the middle, margins and 3D right."""
+def flight_blueprint(air: bool = False) -> rrb.Blueprint:
+    """The viewer layout: tracking on the left, adaptation in the middle, margins and 3D right;
+    with ``air`` (a flight not in still air) the disturbance is a tab beside the attitude."""
+    air_tab = [rrb.Vertical(
+        _plot(AIR_VELOCITY_PLOT, "air velocity: turbulence, gust, wind (ft/s, north-east-down)"),
+        _plot(AIR_RATES_PLOT, "turbulence rates (deg/s)"),
+        name="air")] if air else []
     tracking = rrb.Vertical(
         *(_plot(RATE_PLOTS[a], f"{AXIS_NAMES[a]}: command, reference, actual (deg/s)")
           for a in AXES),
@@ -71,6 +82,7 @@ def flight_blueprint() -> rrb.Blueprint:
         rrb.Spatial3DView(origin=WORLD, name="attitude"),
         rrb.Tabs(
             _plot(ATTITUDE_PLOT, "alpha, beta, phi, theta (deg)"),
+            *air_tab,
             rrb.TextLogView(origin=EVENTS, name="events"),
             rrb.TextDocumentView(origin=SCENARIO_DOC, name="scenario"),
         ),

@@ -43,7 +43,16 @@ import numpy as np
 
 from gtm_adaptive import paths
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, TUNER_FIELDS, FlightData
+from gtm_adaptive.flightdata import (
+    ADAPTIVE,
+    AIRCRAFT,
+    ATMOSPHERE,
+    AXES,
+    FCC,
+    MEASURED,
+    TUNER_FIELDS,
+    FlightData,
+)
 from gtm_adaptive.viewer import blueprint as bp
 
 ANALYTICS_OPT_IN_ENV = "GTM_ADAPTIVE_RERUN_ANALYTICS"
@@ -134,17 +143,29 @@ def _series(data: FlightData, rows: slice) -> dict[str, np.ndarray]:
     fc = data.arrays[FCC.topic][rows]
     ad = data.arrays[ADAPTIVE.topic][rows]
     ia, ifc, iad = AIRCRAFT.index, FCC.index, ADAPTIVE.index
+    measured = data.arrays[MEASURED.topic][rows] if data.has(MEASURED) else None
     out = {}
     for a in AXES:
-        out[bp.RATE_PLOTS[a]] = np.column_stack(
-            (fc[:, ifc(f"cmd_{a}_rad_s")], fc[:, ifc(f"ref_{a}_rad_s")],
-             ac[:, ia(f"{a}_rad_s")])) * DEG
+        cols = [fc[:, ifc(f"cmd_{a}_rad_s")], fc[:, ifc(f"ref_{a}_rad_s")],
+                ac[:, ia(f"{a}_rad_s")]]
+        if measured is not None:
+            cols.append(measured[:, MEASURED.index(f"{a}_rad_s")])
+        out[bp.RATE_PLOTS[a]] = np.column_stack(cols) * DEG
     out[bp.ERROR_PLOT] = fc[:, [ifc(f"err_{a}_rad_s") for a in AXES]] * DEG
     out[bp.UAD_PLOT] = fc[:, [ifc(f"uad_{a}_rad_s2") for a in AXES]] * DEG
     out[bp.SURFACE_PLOT] = ac[:, [ia(f) for f in SURFACE_FIELDS]] * DEG
     out[bp.ATTITUDE_PLOT] = ac[:, [ia(f) for f in ATTITUDE_FIELDS]] * DEG
     out[bp.GAMMA_PLOT] = ad[:, [iad(f"gamma_{a}") for a in AXES]]
+    if data.has(ATMOSPHERE):
+        air = data.arrays[ATMOSPHERE.topic][rows]
+        out[bp.AIR_VELOCITY_PLOT] = air[:, [ATMOSPHERE.index(f) for f in AIR_VELOCITY_FIELDS]]
+        out[bp.AIR_RATES_PLOT] = air[:, [ATMOSPHERE.index(f"{a}_turb_rad_s")
+                                         for a in AXES]] * DEG
     return out
+
+
+AIR_VELOCITY_FIELDS = tuple(f"{what}_{d}_fps" for what in ("turb", "gust", "wind")
+                            for d in ("north", "east", "down"))
 
 
 SURFACE_FIELDS = ("aileron_left_rad", "aileron_right_rad", "spoiler_left_rad",
@@ -162,7 +183,15 @@ SERIES_STYLE = {
     bp.ATTITUDE_PLOT: (["alpha", "beta", "phi", "theta"],
                        [(230, 80, 80), (80, 180, 80), (80, 120, 230), (200, 150, 40)]),
     bp.GAMMA_PLOT: ([f"Gamma {a}" for a in AXES], [AXIS_COLOURS[a] for a in AXES]),
+    bp.AIR_VELOCITY_PLOT: ([f"{what} {d}" for what in ("turbulence", "gust", "wind")
+                            for d in ("N", "E", "D")],
+                           [(230, 80, 80), (80, 180, 80), (80, 120, 230),
+                            (240, 150, 150), (150, 220, 150), (150, 170, 240),
+                            (150, 60, 60), (60, 120, 60), (60, 80, 150)]),
+    bp.AIR_RATES_PLOT: ([f"turbulence {a}" for a in AXES], [AXIS_COLOURS[a] for a in AXES]),
 }
+MEASURED_STYLE = (["command", "reference", "actual", "measured"],
+                  [GREY, BLUE, ORANGE, (170, 170, 60)])
 
 
 class RerunSink:
@@ -338,8 +367,10 @@ class RerunSink:
         self._tuned = tuple(tuned_axes)
         self._target_pm = target_pm_deg
         rec.send_recording_name(f"gtm-adaptive: {scenario_name}")
-        rec.send_blueprint(bp.flight_blueprint())
+        rec.send_blueprint(bp.flight_blueprint(air=data.has(ATMOSPHERE)))
         for entity, (names, colours) in SERIES_STYLE.items():
+            if entity in bp.RATE_PLOTS.values() and data.has(MEASURED):
+                names, colours = MEASURED_STYLE
             rec.log(entity, rr.SeriesLines(names=names, colors=colours), static=True)
         for axis in tuned_axes:
             c = [AXIS_COLOURS.get(axis, GREY)]

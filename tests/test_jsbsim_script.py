@@ -112,3 +112,46 @@ def test_left_stabilizer_loss_pitches_down_hard(flights):
     assert at(c, "velocities/q-rad_sec", 3.0) < -3.0
     assert at(c, "attitude/theta-rad", 12.0) < -15.0
     assert at(c, "aero/alpha-rad", 4.0) < 0.0
+
+
+# --- the turbulent damaged flight (tools/scenario_script.py) ----------------------------------
+
+
+def _scenario_script_tool():
+    import importlib.util
+
+    root = Path(__file__).resolve().parents[1]
+    sys.path.insert(0, str(root / "tools"))
+    spec = importlib.util.spec_from_file_location("scenario_script",
+                                                  root / "tools" / "scenario_script.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_turbulence_script_is_what_its_tool_writes():
+    assert _scenario_script_tool().main(["--check"]) == 0, "run python tools/scenario_script.py"
+
+
+def test_the_turbulent_damaged_flight_flies_in_plain_jsbsim(tmp_path):
+    """The script of scenarios/turbulence_moderate.toml: trimmed in still air, then turbulence
+    from the trim on, the T2 instruments measuring, the wing tip lost at 2 s."""
+    from gtm_adaptive.plant.instruments import GTM_T2
+
+    script = SCRIPTS / "turbulence_moderate.xml"
+    proc = subprocess.run(
+        [*runner(), f"--root={jsbsim_root()}", f"--script={script}", f"--outputpath={tmp_path}",
+         "--nohighlight"], check=False, cwd=tmp_path, capture_output=True, text=True,
+        timeout=120)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "Trim successful" in proc.stdout
+    with open(tmp_path / "turbulence_moderate.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    c = {k.strip().removeprefix("/fdm/jsbsim/"): np.array([float(r[k]) for r in rows])
+         for k in rows[0]}
+    t = c["Time"]
+    assert t[-1] == pytest.approx(40.0, abs=0.05)
+    assert c["atmosphere/turb-down-fps"][0] == 0.0 and np.std(c["atmosphere/turb-down-fps"]) > 2
+    assert np.all(c["damage/state"][t < 1.99] == 0.0) and np.all(c["damage/state"][t > 2.1] == 1)
+    err = np.degrees(c["sensors/q-rad_sec"] - c["velocities/q-rad_sec"])[t > 0.1]
+    assert float(np.std(err)) == pytest.approx(GTM_T2["noise"]["q"], rel=0.15)

@@ -181,8 +181,8 @@ def field_unit(name: str) -> str:
     return ""
 
 
-def _step_spec(topic: str) -> ChannelSpec | None:
-    return next((c for c in STEP_CHANNELS if c.topic == topic), None)
+def _step_spec(data: FlightData, topic: str) -> ChannelSpec | None:
+    return next((c for c in data.channels if c.topic == topic), None)
 
 
 def _arrow():
@@ -204,9 +204,9 @@ def _table(columns: dict, units: dict, description: str, topic: str):
 
 
 def channel_topics(data: FlightData) -> tuple[str, ...]:
-    """The topics :func:`to_arrow` takes for ``data``: the step channels, each tuned axis'
+    """The topics :func:`to_arrow` takes for ``data``: its step channels, each tuned axis'
     windows (``/tuner/<axis>``) and ``/events``."""
-    return (tuple(c.topic for c in STEP_CHANNELS)
+    return (tuple(c.topic for c in data.channels)
             + tuple(f"/tuner/{axis}" for axis in data.windows) + ("/events",))
 
 
@@ -222,7 +222,7 @@ def to_arrow(data: FlightData, topic: str):
     KeyError
         For a topic the flight does not have (the message lists :func:`channel_topics`).
     """
-    spec = _step_spec(topic)
+    spec = _step_spec(data, topic)
     if spec is not None:
         rows = data.arrays[topic][: data.n]
         columns = {TIME_COLUMN: data.t[: data.n].copy()}

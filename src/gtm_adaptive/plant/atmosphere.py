@@ -281,6 +281,15 @@ class Atmosphere:
         return out
 
 
+def local_to_body(phi: float, theta: float, psi: float) -> np.ndarray:
+    """The rotation from local north-east-down to body axes of Euler angles (rad)."""
+    cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta),
+                              math.cos(psi), math.sin(psi))
+    return np.array([[ct * cp, ct * sp, -st],
+                     [sf * st * cp - cf * sp, sf * st * sp + cf * cp, sf * ct],
+                     [cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct]])
+
+
 def put_in_wind(fdm, north_fps: float, east_fps: float) -> None:
     """Put a trimmed aircraft in a steady wind, its air-relative state kept.
 
@@ -293,7 +302,8 @@ def put_in_wind(fdm, north_fps: float, east_fps: float) -> None:
         return
     from gtm_adaptive.plant.model import quiet
 
-    tl2b = np.asarray(fdm.get_propagate().get_Tl2b())
+    tl2b = local_to_body(fdm["attitude/phi-rad"], fdm["attitude/theta-rad"],
+                         fdm["attitude/psi-rad"])
     air_body = [fdm["velocities/u-aero-fps"], fdm["velocities/v-aero-fps"],
                 fdm["velocities/w-aero-fps"]]
     ground_body = np.asarray(air_body) + tl2b @ np.array([north_fps, east_fps, 0.0])

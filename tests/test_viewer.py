@@ -270,3 +270,34 @@ def test_a_recording_is_taken_only_when_the_flight_starts(tmp_path: Path) -> Non
     res = subprocess.run([rerun_cli(), "rrd", "verify", str(sink.path)], capture_output=True,
                          text=True, timeout=120, check=False)
     assert res.returncode == 0, res.stdout + res.stderr
+
+
+def test_a_disturbed_flight_shows_the_air_and_the_measured_rates(tmp_path: Path) -> None:
+    """A flight in turbulence on the instruments: the air's plots and the measured rate (a
+    fourth series of each rate plot) go out, and the layout has the air's tab."""
+    from gtm_adaptive.flight import Flight
+    from gtm_adaptive.scenario import load_scenario
+
+    path = tmp_path / "air.rrd"
+    sink = RerunSink("save", path)
+    flight = Flight(load_scenario("scenarios/turbulence_moderate.toml", ["duration_s=3"]),
+                    sinks=[sink])
+    flight.run()
+    res = subprocess.run([rerun_cli(), "rrd", "verify", str(path)], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert res.returncode == 0, res.stdout + res.stderr
+    printed = subprocess.run([rerun_cli(), "rrd", "print", str(path)], capture_output=True,
+                             text=True, timeout=120, check=False).stdout
+    for entity in (bp.AIR_VELOCITY_PLOT, bp.AIR_RATES_PLOT, bp.RATE_PLOTS["q"]):
+        assert entity in printed, entity
+    assert sink._extent[bp.AIR_VELOCITY_PLOT][1] > 0.0  # the turbulence is in it
+
+    def names(node) -> list[str]:
+        out = [getattr(node, "name", None)]
+        for child in getattr(node, "contents", None) or ():
+            if not isinstance(child, str):
+                out += names(child)
+        return out
+
+    assert "air" in names(bp.flight_blueprint(air=True).root_container)
+    assert "air" not in names(bp.flight_blueprint().root_container)

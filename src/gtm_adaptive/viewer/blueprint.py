@@ -58,7 +58,8 @@ def _plot(origin: str, name: str) -> rrb.TimeSeriesView:
 
 def flight_blueprint(air: bool = False) -> rrb.Blueprint:
     """The viewer layout: tracking on the left, adaptation in the middle, margins and 3D right;
-    with ``air`` (a flight not in still air) the disturbance is a tab beside the attitude."""
+    with ``air`` (a flight not in still air) the disturbance is a tab beside the attitude, the
+    one shown."""
     air_tab = [rrb.Vertical(
         _plot(AIR_VELOCITY_PLOT, "air velocity: turbulence, gust, wind (ft/s, north-east-down)"),
         _plot(AIR_RATES_PLOT, "turbulence rates (deg/s)"),
@@ -85,6 +86,7 @@ def flight_blueprint(air: bool = False) -> rrb.Blueprint:
             *air_tab,
             rrb.TextLogView(origin=EVENTS, name="events"),
             rrb.TextDocumentView(origin=SCENARIO_DOC, name="scenario"),
+            active_tab=1 if air else None,  # the air tab, second
         ),
         row_shares=[1, 1, 1.4, 1],
         name="Margins and attitude",

@@ -71,11 +71,11 @@ def test_every_law_flies_the_turbulent_scenario(law):
 
 
 REFUSED = [
-    ('[[atmosphere.gusts]]\nstart_s = 1\nmagnitude_fps = 10\nrise_s = 0\nsteady_s = 0\n'
-     'decay_s = 0\n', "atmosphere.gusts[0].rise_s", "ends as it starts"),
-    ('[[atmosphere.gusts]]\nstart_s = 1\nmagnitude_fps = 10\n[[atmosphere.gusts]]\nstart_s = 2\n'
-     'magnitude_fps = 10\n', "atmosphere.gusts[1].start_s", "before the end of "
-     "atmosphere.gusts[0] (3 s)", "start_s >= 3"),
+    (('[[atmosphere.gusts]]\nstart_s = 1\nmagnitude_fps = 10\nrise_s = 0\nsteady_s = 0\n'
+      'decay_s = 0\n'), "atmosphere.gusts[0].rise_s", "ends as it starts"),
+    (('[[atmosphere.gusts]]\nstart_s = 1\nmagnitude_fps = 10\n[[atmosphere.gusts]]\n'
+      'start_s = 2\nmagnitude_fps = 10\n'), "atmosphere.gusts[1].start_s",
+     "before the end of atmosphere.gusts[0] (3 s)", "start_s >= 3"),
     ('duration_s = 10\n[[atmosphere.gusts]]\nstart_s = 12\nmagnitude_fps = 10\n',
      "atmosphere.gusts[0].start_s", "not before the end of the flight"),
     ('[[atmosphere.gusts]]\nstart_s = 1\nmagnitude_fps = 10\nz = 0\n', "atmosphere.gusts[0].z",

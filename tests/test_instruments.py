@@ -10,8 +10,8 @@ import pytest
 from gtm_adaptive.flight import Flight
 from gtm_adaptive.flightdata import AIRCRAFT, MEASURED
 from gtm_adaptive.plant import FlightCondition, load_fdm, trim
-from gtm_adaptive.plant.instruments import GTM_T2, MEASURED as MEASURED_PROPS
-from gtm_adaptive.plant.instruments import SIGNALS, Instruments, signal_seeds
+from gtm_adaptive.plant.instruments import GTM_T2, SIGNALS, Instruments, signal_seeds
+from gtm_adaptive.plant.instruments import MEASURED as MEASURED_PROPS
 from gtm_adaptive.refly import refly
 from gtm_adaptive.scenario import load_scenario
 

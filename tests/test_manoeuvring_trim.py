@@ -111,3 +111,16 @@ def test_a_model_without_trim_rates_flies_as_one_with_zero_rates(turn):
         omega, sigma = (0.01 * k, -0.002, 0.003), tuple(turn.sigma_trim.tolist())
         assert a.compute((0.0, 0.02, 0.0), omega, sigma) == b.compute((0.0, 0.02, 0.0), omega,
                                                                        sigma)
+
+
+def test_the_linear_plant_flies_about_the_trim_rates(turn):
+    """The linear rate model's state is the deviation from the trim rates; the rows it logs
+    are the rates themselves."""
+    from gtm_adaptive.plant.linear import LinearRatePlant
+
+    plant = LinearRatePlant(turn, 1.0 / 120.0, 100.0)
+    values, omega, _ = plant.reset()
+    assert omega == tuple(turn.omega_trim.tolist()) and values[:3] == list(omega)
+    for _ in range(50):  # at the trim command it stays at the trim rates
+        values, omega, _ = plant.step(turn.delta_trim_rad)
+    np.testing.assert_allclose(omega, turn.omega_trim, atol=1e-9)

@@ -67,7 +67,7 @@ def script(scenario_path: Path) -> str:
     """The script of a scenario file."""
     from gtm_adaptive import assembly
     from gtm_adaptive.plant import atmosphere as air
-    from gtm_adaptive.plant.damage import SEVERITY_CMD, TRIGGER_TIME, CASE_CMD
+    from gtm_adaptive.plant.damage import CASE_CMD, SEVERITY_CMD, TRIGGER_TIME
     from gtm_adaptive.scenario import load_scenario
 
     sc = load_scenario(scenario_path)
@@ -126,15 +126,15 @@ def script(scenario_path: Path) -> str:
                   *_sets(turbulence), "    </event>"]
     for i, g in enumerate(atmosphere.gusts):
         lines += [f'    <event name="1 - cos gust {i}">',
-                  f"      <condition> simulation/sim-time-sec ge {_value(g.start_s - dt / 2)} "
-                  "</condition>", *_sets(g.properties()), "    </event>"]
+                  (f"      <condition> simulation/sim-time-sec ge {_value(g.start_s - dt / 2)} "
+                   "</condition>"), *_sets(g.properties()), "    </event>"]
     w = atmosphere.wind
     if w.ramp_start_s is not None:
         north, east = air.wind_ned_fps(w.ramp_to_from_deg, w.ramp_to_speed_kt)
         tc = max(w.ramp_duration_s, dt)
         lines += ['    <event name="Wind ramp">',
-                  f"      <condition> simulation/sim-time-sec ge {_value(w.ramp_start_s)} "
-                  "</condition>",
+                  (f"      <condition> simulation/sim-time-sec ge {_value(w.ramp_start_s)} "
+                   "</condition>"),
                   *(f'      <set name="{p}" value="{_value(v)}" action="FG_RAMP" '
                     f'tc="{_value(tc)}"/>' for p, v in zip(air.WIND[:2], (north, east))),
                   "    </event>"]

@@ -18,8 +18,8 @@ from gtm_adaptive.fcc.laws import law_module
 from gtm_adaptive.plant import FlightCondition, linearize
 from gtm_adaptive.plant import atmosphere as air
 from gtm_adaptive.plant.aircraft import JSBSimAircraft
-from gtm_adaptive.plant.instruments import Instruments
 from gtm_adaptive.plant.damage import Damage
+from gtm_adaptive.plant.instruments import Instruments
 from gtm_adaptive.plant.linear import LinearRatePlant
 from gtm_adaptive.plant.linear_full import LinearFullPlant
 from gtm_adaptive.plant.linear_model import linearize_full

@@ -53,7 +53,7 @@ def condition_from_args(args: argparse.Namespace):
 
         tr = load_scenario(args.scenario, overrides=args.overrides).trim
         altitude, mach, kcas = tr.altitude_ft, tr.mach, tr.kcas
-        bank, gamma = getattr(tr, "bank_deg", 0.0), getattr(tr, "gamma_deg", 0.0)
+        bank, gamma = tr.bank_deg, tr.gamma_deg
     if args.altitude_ft is not None:
         altitude = args.altitude_ft
     if args.mach is not None:

@@ -113,8 +113,9 @@ def test_bad_disturbed_input_is_refused_naming_the_key(case):
 
 def test_a_linear_plant_refuses_what_it_cannot_fly():
     sc = load_scenario(TURBULENT)
-    with pytest.raises(UserError, match="linear rate model flies neither"):
-        assembly.make_plant(sc, "linear-nominal")
+    for plant in ("linear-nominal", "linear-damaged", "linear-full"):
+        with pytest.raises(UserError, match="linear models fly neither"):
+            assembly.make_plant(sc, plant)
 
 
 def test_the_cli_refuses_an_unreachable_turn_before_the_flight(tmp_path, capsys):

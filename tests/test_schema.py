@@ -79,14 +79,22 @@ def test_the_schema_and_the_loader_refuse_the_same_values(table, key):
     """Just beyond each key's upper bound both refuse; at the bound both accept the value
     (cross-key checks aside, which only the loader makes)."""
     beyond = key.hi + (1 if key.kind == "int" else max(1e-9, abs(key.hi) * 1e-6))
-    doc = {key.name: beyond} if not table else {table: {key.name: beyond}}
+    doc = _document(table, key.name, beyond)
     assert list(VALIDATOR.iter_errors(doc))
     with pytest.raises(ScenarioError, match=r"is out of range"):
         parse_scenario(tomllib_dump(doc))
     at = key.hi if not key.hi_open else None
     if at is not None:
-        doc = {key.name: at} if not table else {table: {key.name: at}}
+        doc = _document(table, key.name, at)
         assert not list(VALIDATOR.iter_errors(doc))
+
+
+def _document(table: str, name: str, value) -> dict:
+    """A document setting ``name`` in ``table`` (dotted for a nested table) to ``value``."""
+    doc = {name: value}
+    for part in reversed(table.split(".") if table else []):
+        doc = {part: doc}
+    return doc
 
 
 def tomllib_dump(doc: dict) -> str:

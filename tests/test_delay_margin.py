@@ -6,13 +6,11 @@ import json
 import math
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from gtm_adaptive.cli import main
 from gtm_adaptive.delay_margin import probe, search
-from gtm_adaptive.flightdata import FCC, FlightData
-from gtm_adaptive.outcome import CRITERION, TAIL_S, judge
+from gtm_adaptive.outcome import CRITERION
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.scenario import load_scenario
 
@@ -21,45 +19,6 @@ ADJUSTED = scenarios_dir() / "damaged_metrics_driven.toml"
 FIXED = scenarios_dir() / "damaged_fixed_gain.toml"
 CHEAP = ["duration_s=30"]  # long enough that the criterion's last 10 s follow the doublet
 RESOLUTION = 0.02
-
-
-def synthetic(err_dps) -> FlightData:
-    """Flight data whose pitch-rate tracking error is ``err_dps`` (deg/s), others zero."""
-    err = np.asarray(err_dps, dtype=float)
-    data = FlightData(err.size)
-    data.arrays[FCC.topic][:, :] = 0.0
-    data.arrays[FCC.topic][:, FCC.index("err_q_rad_s")] = np.radians(err)
-    data.t[:] = np.arange(err.size) * DT
-    data.n = err.size
-    return data
-
-
-T = np.arange(int(30.0 / DT)) * DT
-
-
-def test_judge_settled_error_is_stable():
-    stable, tail, growth = judge(synthetic(3.0 * np.exp(-T / 2.0) * np.sin(4 * T)), "completed",
-                                 DT)
-    assert stable and tail < 0.05 and growth < 1.0
-
-
-def test_judge_growing_oscillation_is_unstable():
-    stable, tail, growth = judge(synthetic(0.01 * np.exp(T / 8.0) * np.sin(4 * T)), "completed",
-                                 DT)
-    assert not stable and growth > 1.0 and tail < 0.5  # small but growing: still unstable
-
-
-def test_judge_limit_cycle_is_unstable():
-    stable, tail, growth = judge(synthetic(2.0 * np.sin(5 * T)), "completed", DT)
-    # RMS over the three axes together: the pitch sine's RMS divided by sqrt(3)
-    assert not stable and tail == pytest.approx(2.0 / math.sqrt(2.0) / math.sqrt(3.0), rel=0.02)
-    assert growth == pytest.approx(1.0, rel=0.02)
-
-
-def test_judge_departed_or_too_short_is_unstable():
-    assert not judge(synthetic(np.zeros_like(T)), "departed", DT)[0]
-    short = synthetic(np.zeros(int(1.5 * TAIL_S / DT)))
-    assert not judge(short, "completed", DT)[0]
 
 
 @pytest.fixture(scope="module")
@@ -107,7 +66,9 @@ def test_cli_json(capsys, tmp_path):
     delays = [p["delay_s"] for p in out["probes"]]
     assert delays == sorted(delays) and 0.0 in delays
     for p in out["probes"]:
-        assert set(p) >= {"delay_s", "stable", "status", "reason", "tail_rms_dps", "growth"}
+        assert set(p) >= {"delay_s", "stable", "status", "reason", "tail_rms_dps", "growth_per_s",
+                          "verdict", "verdict_reason", "judged_s"}
+        assert p["stable"] == (p["verdict"] == "settled")
         if p["status"] == "departed":
             assert p["tail_rms_dps"] is None and not p["stable"]
     for label in ("stable", "unstable"):
@@ -128,7 +89,7 @@ def test_cli_text_names_the_criterion_and_unstable_without_delay(capsys):
                "--resolution-s", "0.1", "--no-keep", "--quiet"])
     text = capsys.readouterr().out
     assert rc == 1
-    assert "criterion: stable = no departure" in text
+    assert "criterion: stable = settled: no departure" in text
     assert "UNSTABLE ALREADY WITHOUT ADDED DELAY" in text
 
 

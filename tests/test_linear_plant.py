@@ -79,7 +79,7 @@ def test_fcc_on_the_ideal_plant_tracks_the_reference_model():
     """The inversion cancels the nominal model exactly: the rates follow omega_m closely."""
     flight = Flight(_scenario("nominal.toml", 'adaptation.mode="off"'), plant="linear-nominal")
     status = flight.run()
-    assert status.status == "completed" and judge(flight.data, status.status, flight.dt)[0]
+    assert status.status == "completed" and judge(flight.data, status.status, flight.dt).stable
     err = flight.data.arrays[FCC.topic][:flight.data.n, FCC.index("err_p_rad_s"):
                                         FCC.index("err_r_rad_s") + 1]
     # a 3 deg/s doublet; what is left is the actuators' lag behind omega_m_dot
@@ -162,4 +162,7 @@ def test_delay_margin_command_on_the_linear_plant(capsys, tmp_path):
     from gtm_adaptive.flightlog import read_flight
 
     rec = read_flight(out["logs"]["stable"])
-    assert rec.status["status"] == "completed" and rec.data.n == 25 * 120 + 1
+    # flown as its probe was: on past 25 s while the criterion was undecided
+    probe = next(p for p in out["probes"] if p["delay_s"] == out["bracket_s"][0])
+    assert rec.status["status"] == "completed"
+    assert rec.data.n == round(probe["judged_s"] * 120) + 1 >= 25 * 120 + 1

@@ -13,6 +13,14 @@ of worker processes (which only sets how many of a round's probes fly at the sam
 
 Probes fly the JSBSim aircraft or the linear rate model (``plant``: a name of
 :data:`gtm_adaptive.assembly.PLANTS`), with the same FCC, delay and criterion.
+
+A probe is flown on past the scenario's ``duration_s`` while its verdict is undecided, every
+:data:`~gtm_adaptive.outcome.EXTEND_S` up to :data:`~gtm_adaptive.outcome.CAP_S`
+(:func:`fly_judged`). In disturbed air (:func:`gtm_adaptive.scenario.is_disturbed`) every probe is
+judged against the reference: the flight without added delay, flown to the cap once. With seeds
+(:func:`search_seeds`) each seed is one search, every random draw of its flights seeded from it
+(:func:`gtm_adaptive.scenario.seed_overrides`), and the result is the tolerated delay per seed,
+its median and its 5-95 % range.
 """
 
 from __future__ import annotations
@@ -23,35 +31,52 @@ import os
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from gtm_adaptive import paths
 from gtm_adaptive.assembly import PLANTS
+from gtm_adaptive.flightdata import FCC
 from gtm_adaptive.flightlog import FlightLogError
-from gtm_adaptive.outcome import CRITERION, judge, median_tdm_estimate
+from gtm_adaptive.outcome import (
+    CAP_S,
+    CRITERION,
+    ERRORS,
+    EXTEND_S,
+    envelope,
+    judge,
+    median_tdm_estimate,
+)
 from gtm_adaptive.processes import kill_pool, start_pool
 
 #: Interior probes per bisection round (the bracket is split into ``CUTS + 1`` parts).
 CUTS = 2
-#: The most probes a round flies at once (the first round flies no delay and the largest):
-#: more worker processes than that would only wait.
+#: The most probes a round of one search flies at once (the first round flies no delay and the
+#: largest): more worker processes than that, per seed searched, would only wait.
 PARALLEL_PROBES = max(2, CUTS)
 #: ``--oversubscribe`` allows at most this many worker processes per core.
 OVERSUBSCRIBE = 4
 
 __all__ = ["CUTS", "OVERSUBSCRIBE", "PARALLEL_PROBES", "PLANTS", "DelayMarginResult", "Probe",
-           "default_workers", "log_path", "probe", "search"]
+           "SeedsResult", "default_workers", "fly_judged", "log_path", "probe", "search",
+           "search_seeds"]
 
 
 @dataclass(frozen=True)
 class Probe:
-    """One flight of the search."""
+    """One flight of the search and its verdict (:class:`gtm_adaptive.outcome.Verdict`)."""
 
     delay_s: float
     stable: bool
     status: str
     reason: str
     tail_rms_dps: float
-    growth: float
+    growth_per_s: float
     tdm_estimate_s: float | None
+    verdict: str = ""
+    verdict_reason: str = ""
+    growth_ci_per_s: float = math.nan
+    amplitude_dps: float = math.nan
+    judged_s: float = 0.0
 
 
 @dataclass
@@ -67,12 +92,42 @@ class DelayMarginResult:
     probes: list[Probe] = field(default_factory=list)
     logs: dict[str, str] = field(default_factory=dict)
     plant: str = "jsbsim"
+    seed: int | None = None
 
     def as_dict(self) -> dict:
         d = asdict(self)
         d["bracket_s"] = list(self.bracket_s)
         d["probes"] = sorted(d["probes"], key=lambda p: p["delay_s"])
         return d
+
+
+@dataclass
+class SeedsResult:
+    """Outcome of :func:`search_seeds`: one search a seed, and the distribution."""
+
+    scenario: str
+    criterion: str
+    seeds: list[int]
+    results: list[DelayMarginResult]
+
+    @property
+    def tolerated_s(self) -> list[float]:
+        return [r.tolerated_delay_s for r in self.results]
+
+    def summary(self) -> dict:
+        """The tolerated delay's ``median_s``, ``p05_s`` and ``p95_s`` over the seeds (numpy's
+        linear percentiles) and ``per_seed`` (seed, tolerated, bracket)."""
+        t = np.array(self.tolerated_s, dtype=float)
+        p05, med, p95 = (float(x) for x in np.percentile(t, [5.0, 50.0, 95.0]))
+        return {"median_s": med, "p05_s": p05, "p95_s": p95,
+                "min_s": float(t.min()), "max_s": float(t.max()),
+                "per_seed": [{"seed": s, "tolerated_delay_s": r.tolerated_delay_s,
+                              "bracket_s": list(r.bracket_s)}
+                             for s, r in zip(self.seeds, self.results)]}
+
+    def as_dict(self) -> dict:
+        return {"scenario": self.scenario, "criterion": self.criterion, **self.summary(),
+                "searches": [r.as_dict() for r in self.results]}
 
 
 def default_workers() -> int:
@@ -93,29 +148,241 @@ def log_path(folder: str | Path, scenario_name: str, label: str, delay_s: float,
     return Path(folder) / f"{stem}.mcap"
 
 
-def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None,
-          plant: str = "jsbsim") -> Probe:
-    """Fly the scenario with ``delay_s`` (runs in a worker process)."""
+def checkpoints(duration_s: float, cap_s: float) -> list[float]:
+    """Flight lengths at which a flight is judged: its own, then every
+    :data:`~gtm_adaptive.outcome.EXTEND_S` up to ``cap_s`` (only its own when it is longer)."""
+    times = [float(duration_s)]
+    while times[-1] + EXTEND_S < cap_s - 1e-9:
+        times.append(times[-1] + EXTEND_S)
+    if cap_s > times[-1] + 1e-9:
+        times.append(float(cap_s))
+    return times
+
+
+def fly_judged(scenario_toml: str, source: str, overrides=(), *, plant="jsbsim", sinks=(),
+               reference=None, cap_s: float = CAP_S):
+    """Fly a scenario and judge it, flying on while the verdict is undecided.
+
+    The flight is judged at its ``duration_s``, then every
+    :data:`~gtm_adaptive.outcome.EXTEND_S` up to ``cap_s``, and ends at the first decided
+    verdict (undecided at the cap is the answer there).
+
+    Parameters
+    ----------
+    scenario_toml, source : str
+        The scenario's text and the name its messages give.
+    overrides : sequence of str
+        ``--set`` overrides on it (the added delay, the seed).
+    plant : str
+        What flies (a name of :data:`PLANTS`).
+    sinks : sequence
+        Flight-data sinks (an MCAP log).
+    reference : ndarray, ``"self"`` or None
+        The reference flight's envelope (:func:`gtm_adaptive.outcome.envelope`) in disturbed air;
+        ``"self"``: this flight is the reference, flown to the cap and judged against itself.
+
+    Returns
+    -------
+    flight : Flight
+    verdict : Verdict
+    envelope : ndarray
+        This flight's envelope (the reference's, for ``reference="self"``).
+    """
     from gtm_adaptive.flight import Flight
     from gtm_adaptive.scenario import parse_scenario
 
-    sc = parse_scenario(scenario_toml, source=source, overrides=[f"delay_s={delay_s!r}"])
+    sc = parse_scenario(scenario_toml, source=source, overrides=list(overrides))
+    times = checkpoints(sc.duration_s, max(sc.duration_s, cap_s))
+    if times[-1] > sc.duration_s:
+        sc = parse_scenario(scenario_toml, source=source,
+                            overrides=[*overrides, f"duration_s={times[-1]!r}"])
+    flight = Flight(sc, sinks=list(sinks), plant=plant)
+    dt = flight.dt
+    own = isinstance(reference, str)
+
+    def decided(f) -> bool:
+        return judge(f.data, "running", dt, reference).decided
+
+    steps = [round(t / dt) + 1 for t in times[:-1]]
+    status = flight.run(check=None if own else decided, check_steps=steps)
+    err = np.degrees(flight.data.arrays[FCC.topic][:flight.data.n, ERRORS])
+    env = envelope(err, dt)
+    verdict = judge(flight.data, status.status, dt, env if own else reference, status.reason)
+    if flight.data.n >= round(times[-1] / dt) + 1:
+        verdict = verdict.at_cap()
+    return flight, verdict, env
+
+
+def probe(scenario_toml: str, delay_s: float, source: str, log_path: str | None = None,
+          plant: str = "jsbsim", reference=None, overrides=(), cap_s: float = CAP_S) -> Probe:
+    """Fly the scenario with ``delay_s`` and judge it (runs in a worker process).
+
+    ``reference``: as :func:`fly_judged`; ``overrides`` are applied before the delay (the seed).
+    """
+    return _probe(scenario_toml, delay_s, source, log_path, plant, reference, overrides,
+                  cap_s)[0]
+
+
+def _probe(scenario_toml, delay_s, source, log_path=None, plant="jsbsim", reference=None,
+           overrides=(), cap_s=CAP_S):
+    """:func:`probe` and the flight's envelope."""
     sinks = []
     if log_path:
         from gtm_adaptive.flightlog import McapSink
 
         sinks.append(McapSink(log_path))
-    flight = Flight(sc, sinks=sinks, plant=plant)
-    st = flight.run()
-    stable, tail, growth = judge(flight.data, st.status, flight.dt)
+    flight, v, env = fly_judged(scenario_toml, source, [*overrides, f"delay_s={delay_s!r}"],
+                                plant=plant, sinks=sinks, reference=reference, cap_s=cap_s)
+    st = flight.status
     tdm = median_tdm_estimate({axis: [r["tdm_est_s"] for _, r in rows]
                                for axis, rows in flight.data.windows.items()})
-    return Probe(delay_s, stable, st.status, st.reason, tail, growth, tdm)
+    return (Probe(delay_s, v.stable, st.status, st.reason, v.tail_rms_dps, v.growth_per_s, tdm,
+                  v.kind, v.reason, v.growth_ci_per_s, v.amplitude_dps, v.judged_s), env)
+
+
+def _pool(workers: int):
+    return start_pool(workers) if workers > 1 else None
+
+
+def _map(pool, fn, *args):
+    return list(pool.map(fn, *args) if pool is not None else map(fn, *args))
+
+
+class _Bisection:
+    """The search of one scenario (and seed) in rounds: :meth:`cuts` asks for the probes of the
+    next round, :meth:`take` records them (module text)."""
+
+    def __init__(self, scenario, resolution_s, max_delay_s, plant, seed, cap_s) -> None:
+        from gtm_adaptive.scenario import is_disturbed, seed_overrides
+
+        self.scenario = scenario
+        self.dt = dt = scenario.dt_s
+        self.text = scenario.to_toml()
+        self.source = f"{scenario.source_name or scenario.name} (delay-margin probe)"
+        self.step_res = max(1, math.ceil(resolution_s / dt - 1e-9))
+        self.hi_steps = math.floor(max_delay_s / dt + 1e-9)
+        self.plant = plant
+        self.seed = seed
+        self.cap_s = cap_s
+        self.overrides = tuple(seed_overrides(seed)) if seed is not None else ()
+        self.disturbed = is_disturbed(scenario)
+        self.reference = None
+        self.probes: dict[int, Probe] = {}
+        self.lo: int | None = 0
+        self.hi: int | None = self.hi_steps
+        self.rounds = 2 + max(1, math.ceil(math.log(max(self.hi_steps, 2) / self.step_res,
+                                                    CUTS + 1)))
+
+    def args(self, k: int) -> tuple:
+        """The arguments of :func:`_probe` for the probe at ``k`` steps."""
+        ref = "self" if (self.disturbed and k == 0) else self.reference
+        return (self.text, k * self.dt, self.source, None, self.plant, ref, self.overrides,
+                self.cap_s)
+
+    def take(self, ks: list[int], results) -> None:
+        for k, (p, env) in zip(ks, results):
+            self.probes[k] = p
+            if k == 0 and self.disturbed:
+                self.reference = env
+
+    def plan(self):
+        """The rounds: yields the delays (in steps) to fly next, reads their probes after.
+
+        First the flight without delay (in disturbed air alone: it is the reference of the
+        others) and the largest delay; then the bisection of the bracket.
+        """
+        probes, hi_steps = self.probes, self.hi_steps
+        if self.disturbed:
+            yield [0]
+            if probes[0].stable:
+                yield [hi_steps]
+        else:
+            yield [0, hi_steps]
+        lo, hi = 0, hi_steps
+        if not probes[0].stable:
+            lo, hi = None, 0
+        elif probes[hi_steps].stable:
+            lo, hi = hi_steps, None
+        while lo is not None and hi is not None and hi - lo > self.step_res:
+            cuts = sorted({lo + round((hi - lo) * (i + 1) / (CUTS + 1))
+                           for i in range(CUTS)} - {lo, hi})
+            yield cuts
+            for k in cuts:
+                if probes[k].stable:
+                    lo = k
+                else:
+                    hi = k
+                    break
+        self.lo, self.hi = lo, hi
+
+    def result(self) -> DelayMarginResult:
+        dt, lo, hi = self.dt, self.lo, self.hi
+        return DelayMarginResult(
+            scenario=self.scenario.name, criterion=CRITERION,
+            tolerated_delay_s=(lo * dt) if lo is not None else 0.0,
+            bracket_s=(lo * dt if lo is not None else None, hi * dt if hi is not None else None),
+            tdm_estimate_s=self.probes[0].tdm_estimate_s, resolution_s=self.step_res * dt,
+            probes=list(self.probes.values()), plant=self.plant, seed=self.seed)
+
+    def keep(self, keep_dir, result: DelayMarginResult) -> None:
+        keep = Path(keep_dir)
+        keep.mkdir(parents=True, exist_ok=True)
+        tag = f"-seed{self.seed}" if self.seed is not None else ""
+        now = datetime.datetime.now()
+        for label, k in (("stable", self.lo), ("unstable", self.hi)):
+            if k is not None:
+                # the name is taken now, exclusively (the next free one if it exists): the
+                # flight then writes over this empty file of its own, never over another log
+                claim = paths.claim_file(
+                    log_path(keep, f"{self.scenario.name}{tag}", label, k * self.dt, now),
+                    f"the {label} flight's log", FlightLogError, if_exists="rename")
+                claim.close()
+                args = list(self.args(k))
+                args[3] = str(claim.path)
+                try:
+                    _probe(*args)
+                except BaseException:
+                    claim.remove()
+                    raise
+                result.logs[label] = str(claim.path)
+
+
+def _run(searches: list[_Bisection], workers: int, progress) -> None:
+    """Fly the searches' rounds together: each round's probes of every search in one map."""
+    pool = _pool(workers)
+    total = max(b.rounds for b in searches)
+    plans = [(b, b.plan()) for b in searches]
+    pending = [(b, plan, next(plan)) for b, plan in plans]
+    done = 0
+    try:
+        while pending:
+            pairs = [(b, k) for b, _, ks in pending for k in ks if k not in b.probes]
+            results = _map(pool, _probe, *zip(*(b.args(k) for b, k in pairs))) if pairs else []
+            for b, _, _ in pending:
+                b.take([k for bb, k in pairs if bb is b],
+                       [r for (bb, _), r in zip(pairs, results) if bb is b])
+            still = []
+            for b, plan, _ in pending:
+                ks = next(plan, None)
+                if ks is not None:
+                    still.append((b, plan, ks))
+            pending = still
+            done += 1
+            if progress:
+                progress(min(done, total - 1), total)
+    except BaseException:
+        if pool is not None:
+            kill_pool(pool)  # its flights end now, not when they would have finished
+        raise
+    else:
+        if pool is not None:
+            pool.shutdown()
 
 
 def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
            workers: int | None = None, keep_dir: str | Path | None = None,
-           progress=None, plant: str = "jsbsim") -> DelayMarginResult:
+           progress=None, plant: str = "jsbsim", seed: int | None = None,
+           cap_s: float = CAP_S) -> DelayMarginResult:
     """Bisect the tolerated delay of ``scenario``.
 
     Parameters
@@ -136,82 +403,34 @@ def search(scenario, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
         ``progress(done, total)`` after each round (total is an estimate).
     plant : str
         What the probes fly (a name of :data:`PLANTS`).
+    seed : int, optional
+        Seed every random draw of the flights from this integer
+        (:func:`gtm_adaptive.scenario.seed_overrides`); the probes are then judged against the
+        seed's flight without added delay. None: the scenario's own seeds.
+    cap_s : float
+        Longest a probe is flown on while undecided (s).
     """
+    return search_seeds(scenario, [seed], resolution_s=resolution_s, max_delay_s=max_delay_s,
+                        workers=workers, keep_dir=keep_dir, progress=progress, plant=plant,
+                        cap_s=cap_s).results[0]
+
+
+def search_seeds(scenario, seeds, *, resolution_s: float = 0.005, max_delay_s: float = 0.5,
+                 workers: int | None = None, keep_dir: str | Path | None = None,
+                 progress=None, plant: str = "jsbsim", cap_s: float = CAP_S) -> SeedsResult:
+    """One :func:`search` per seed (``None``: the scenario's own seeds), their rounds flown
+    together so that the workers stay busy; each seed's result does not depend on the others
+    nor on ``workers``."""
     if plant not in PLANTS:
         raise ValueError(f"plant = {plant!r}; allowed: {', '.join(PLANTS)}")
-    dt = scenario.dt_s
-    text = scenario.to_toml()
-    source = f"{scenario.source_name or scenario.name} (delay-margin probe)"
-    step_res = max(1, math.ceil(resolution_s / dt - 1e-9))
-    hi_steps = math.floor(max_delay_s / dt + 1e-9)
-    workers = min(max(1, workers or default_workers()), PARALLEL_PROBES)
-    probes: dict[int, Probe] = {}
-
-    def run(steps_list: list[int], pool) -> None:
-        todo = [k for k in steps_list if k not in probes]
-        args = ([text] * len(todo), [k * dt for k in todo], [source] * len(todo),
-                [None] * len(todo), [plant] * len(todo))
-        results = pool.map(probe, *args) if pool is not None else map(probe, *args)
-        for k, p in zip(todo, results):
-            probes[k] = p
-
-    rounds = 2 + max(1, math.ceil(math.log(max(hi_steps, 2) / step_res, CUTS + 1)))
-    done = 0
-    pool = start_pool(workers) if workers > 1 else None
-    try:
-        run([0, hi_steps], pool)
-        done += 1
-        if progress:
-            progress(done, rounds)
-        lo, hi = 0, hi_steps
-        if not probes[0].stable:
-            lo, hi = None, 0
-        elif probes[hi_steps].stable:
-            lo, hi = hi_steps, None
-        while lo is not None and hi is not None and hi - lo > step_res:
-            cuts = sorted({lo + round((hi - lo) * (i + 1) / (CUTS + 1))
-                           for i in range(CUTS)} - {lo, hi})
-            run(cuts, pool)
-            for k in cuts:
-                if probes[k].stable:
-                    lo = k
-                else:
-                    hi = k
-                    break
-            done += 1
-            if progress:
-                progress(min(done, rounds - 1), rounds)
-    except BaseException:
-        if pool is not None:
-            kill_pool(pool)  # its flights end now, not when they would have finished
-        raise
-    else:
-        if pool is not None:
-            pool.shutdown()
-    result = DelayMarginResult(
-        scenario=scenario.name, criterion=CRITERION,
-        tolerated_delay_s=(lo * dt) if lo is not None else 0.0,
-        bracket_s=(lo * dt if lo is not None else None, hi * dt if hi is not None else None),
-        tdm_estimate_s=probes[0].tdm_estimate_s, resolution_s=step_res * dt,
-        probes=list(probes.values()), plant=plant)
+    seeds = list(seeds)
+    workers = min(max(1, workers or default_workers()), PARALLEL_PROBES * max(1, len(seeds)))
+    searches = [_Bisection(scenario, resolution_s, max_delay_s, plant, s, cap_s) for s in seeds]
+    _run(searches, workers, progress)
+    results = [b.result() for b in searches]
     if keep_dir is not None:
-        keep = Path(keep_dir)
-        keep.mkdir(parents=True, exist_ok=True)
-        now = datetime.datetime.now()
-        for label, k in (("stable", lo), ("unstable", hi)):
-            if k is not None:
-                # the name is taken now, exclusively (the next free one if it exists): the
-                # flight then writes over this empty file of its own, never over another log
-                claim = paths.claim_file(log_path(keep, scenario.name, label, k * dt, now),
-                                         f"the {label} flight's log", FlightLogError,
-                                         if_exists="rename")
-                claim.close()
-                try:
-                    probe(text, k * dt, source, str(claim.path), plant)
-                except BaseException:
-                    claim.remove()
-                    raise
-                result.logs[label] = str(claim.path)
+        for b, r in zip(searches, results):
+            b.keep(keep_dir, r)
     if progress:
-        progress(rounds, rounds)
-    return result
+        progress(1, 1)
+    return SeedsResult(scenario.name, CRITERION, seeds, results)

@@ -178,8 +178,12 @@ class Flight:
             self._flush()
         return self.status
 
-    def run(self, progress=None) -> FlightStatus:
+    def run(self, progress=None, check=None, check_steps=()) -> FlightStatus:
         """Reset and fly to the end; ``progress(k, n)`` is called every batch if given.
+
+        ``check(flight)``, if given, is called when the flight has flown each step number of
+        ``check_steps`` (ascending); when it returns True the flight ends there, ``completed``
+        (the stability criterion flying a flight on only until it is decided).
 
         Ctrl-C (or a SIGTERM turned into ``KeyboardInterrupt``) ends the flight ``interrupted``
         with every finished step delivered to the sinks, then re-raises. If the reset fails (a
@@ -192,11 +196,17 @@ class Flight:
             self._close_sinks({"status": "interrupted", "t_end_s": 0.0, "steps": 0,
                                "reason": "the flight could not start"})
             raise
+        checks = iter(check_steps if check is not None else ())
+        at = next(checks, -1)
         try:
             while self.status.status == "running":
                 self.step()
                 if progress is not None and self.k % self.batch == 0:
                     progress(self.k, self.n_steps)
+                if self.k == at and self.status.status == "running":
+                    if check(self):
+                        self._finish("completed", self.data.t[self.data.n - 1], "")
+                    at = next(checks, -1)
         except KeyboardInterrupt:
             self._finish("interrupted", self.data.n and self.data.t[self.data.n - 1] or 0.0,
                          "interrupted by the user")

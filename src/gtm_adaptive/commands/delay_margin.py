@@ -7,7 +7,8 @@ results so far, so the result does not depend on ``--workers``. The stability cr
 with the result (see :mod:`gtm_adaptive.delay_margin`). The last stable and the first unstable
 flights are kept as MCAP files (``--keep``). ``--json`` prints ``tolerated_delay_s``,
 ``bracket_s`` (stable, unstable), ``tdm_estimate_s`` (the BLSA estimate of the same flight without
-delay), ``probes``, ``criterion``, ``plant`` and ``logs``.
+delay), ``probes`` (each with its ``verdict`` and ``verdict_reason``), ``criterion``, ``plant``
+and ``logs``.
 
 ``--plant linear-nominal`` flies the same FCC against the linear rate model with the undamaged
 dynamics, which the dynamic inversion cancels exactly (the ideal plant of the BLSA open loop,
@@ -16,6 +17,13 @@ eq 30), and the damage only as its moment step (a matched constant uncertainty);
 own setting). Both hold alpha, beta, phi at trim and have no actuator rate limits.
 ``--plant linear-full`` flies the full linear model of the rigid aircraft (``linearize --full``:
 speed, alpha, pitch, sideslip, bank, heading, rates, altitude), damaged from the damage time.
+
+In disturbed air (``sensors.noise``) each probe is judged against the same seed's flight
+without added delay, and ``--seeds N`` (seeds 0 to N-1) or ``--seed-list A,B,...`` searches once
+per seed, every random draw of a seed's flights seeded from it (the flights of a seed differ only
+in the added delay): it prints the tolerated delay per seed, the median and the 5-95 % range
+(``--json``: ``median_s``, ``p05_s``, ``p95_s``, ``per_seed``, ``searches``). The numbers do
+not depend on ``--workers``.
 
 Exit code: 0 a delay was bracketed, 1 the flight is unstable already without added delay, 2 bad
 input, 130 interrupted.
@@ -37,6 +45,8 @@ from gtm_adaptive.commands._common import (
 )
 from gtm_adaptive.delay_margin import OVERSUBSCRIBE, PARALLEL_PROBES, PLANTS, default_workers
 from gtm_adaptive.errors import UserError
+from gtm_adaptive.scenario import is_disturbed
+from gtm_adaptive.scenario.seeds import MAX_SEED
 
 PLANT_TEXT = {
     "jsbsim": "the JSBSim aircraft",
@@ -83,6 +93,12 @@ def add_parser(sub) -> None:
                       help="folder for the MCAP logs of the last stable and first unstable "
                            "flights (default: <outputs.directory>/delay-margin/)")
     keep.add_argument("--no-keep", action="store_true", help="do not keep any flight log")
+    seeds = p.add_mutually_exclusive_group()
+    seeds.add_argument("--seeds", type=int, metavar="N",
+                       help="in disturbed air: one search per seed 0 .. N-1; prints each seed's "
+                            "tolerated delay, the median and the 5-95 %% range")
+    seeds.add_argument("--seed-list", metavar="A,B,...",
+                       help="as --seeds, with these seeds")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
@@ -102,6 +118,37 @@ def check_arguments(resolution_s: float, max_delay_s: float, workers: int | None
         raise UserError(f"--resolution-s {resolution_s:g} is above --max-delay-s "
                         f"{max_delay_s:g}; allowed: a resolution below the largest delay")
     check_workers(workers, oversubscribe)
+
+
+#: Most seeds one command searches.
+MAX_SEEDS = 1000
+
+
+def seed_list(seeds: int | None, listed: str | None, scenario) -> list[int] | None:
+    """The seeds of ``--seeds N`` / ``--seed-list``, or None for neither; refused for a scenario
+    without random inputs (every seed would fly the same flights)."""
+    if seeds is None and listed is None:
+        return None
+    flag = "--seeds" if seeds is not None else "--seed-list"
+    if seeds is not None:
+        if not 1 <= seeds <= MAX_SEEDS:
+            raise UserError(f"--seeds {seeds}: allowed: an integer from 1 to {MAX_SEEDS}")
+        out = list(range(seeds))
+    else:
+        try:
+            out = [int(x) for x in listed.split(",") if x.strip()]
+        except ValueError:
+            raise UserError(f"--seed-list {listed!r}: allowed: seeds as whole numbers separated "
+                            "by commas (3,5,7)") from None
+        if not out or len(out) > MAX_SEEDS or len(set(out)) != len(out) or min(out) < 0 \
+                or max(out) > MAX_SEED:
+            raise UserError(f"--seed-list {listed!r}: allowed: 1 to {MAX_SEEDS} distinct seeds "
+                            f"from 0 to {MAX_SEED}")
+    if not is_disturbed(scenario):
+        raise UserError(f"{flag}: the scenario has no random input (sensors.noise = false), so "
+                        "every seed flies the same flights; allowed: a scenario with "
+                        "sensors.noise = true")
+    return out
 
 
 def check_workers(workers: int | None, oversubscribe: bool = False) -> None:
@@ -145,26 +192,66 @@ def result_json(result) -> dict:
 
 
 def run(args) -> int:
-    from gtm_adaptive.delay_margin import search
+    from gtm_adaptive.delay_margin import search_seeds
 
     scenario = load_scenario_arg(args)
     dt = scenario.dt_s
     check_arguments(args.resolution_s, args.max_delay_s, args.workers, dt, args.oversubscribe)
+    seeds = seed_list(args.seeds, args.seed_list, scenario)
     folder = keep_folder(args, scenario)
     progress = Progress(f"delay margin of {scenario.name}", after_s=0.5, enabled=not args.quiet)
     with sigterm_as_interrupt():
         try:
-            result = search(scenario, resolution_s=args.resolution_s,
-                            max_delay_s=args.max_delay_s, workers=args.workers,
-                            keep_dir=folder, progress=progress, plant=args.plant)
+            result = search_seeds(scenario, seeds if seeds is not None else [None],
+                                  resolution_s=args.resolution_s, max_delay_s=args.max_delay_s,
+                                  workers=args.workers, keep_dir=folder, progress=progress,
+                                  plant=args.plant)
         finally:
             progress.close()
-    out = result_json(result)
+    if seeds is None:
+        out = result_json(result.results[0])
+        if args.json:
+            print_json(out)
+        else:
+            print(format_result(out, scenario, dt))
+        return 1 if out["unstable_without_delay"] else 0
+    out = seeds_json(result)
     if args.json:
         print_json(out)
     else:
-        print(format_result(out, scenario, dt))
-    return 1 if out["unstable_without_delay"] else 0
+        print(format_seeds(out, scenario, dt))
+    return 1 if all(r["unstable_without_delay"] for r in out["searches"]) else 0
+
+
+def seeds_json(result) -> dict:
+    """:meth:`SeedsResult.as_dict` with each search as :func:`result_json`."""
+    d = result.as_dict()
+    d["searches"] = [result_json(r) for r in result.results]
+    return d
+
+
+def format_seeds(d: dict, scenario, dt: float) -> str:
+    """Readable text of a search over seeds (the dict of :func:`seeds_json`)."""
+    source = scenario.source_name
+    lines = [f"delay margin of {scenario.name}" + (f" ({source})" if source != "<string>" else "")
+             + f", {len(d['per_seed'])} seeds",
+             f"  plant: {PLANT_TEXT[d['searches'][0].get('plant', 'jsbsim')]}",
+             f"  criterion: {d['criterion']}",
+             (f"  tolerated added delay: median {d['median_s']:.4f} s, 5-95 % range "
+              f"{d['p05_s']:.4f} - {d['p95_s']:.4f} s (min {d['min_s']:.4f}, max "
+              f"{d['max_s']:.4f} s)"), "",
+             f"  {'seed':>6} {'tolerated (s)':>14} {'first unstable (s)':>19}  verdict there"]
+    for row, search in zip(d["per_seed"], d["searches"]):
+        hi = row["bracket_s"][1]
+        first = next((p for p in search["probes"] if hi is not None
+                      and abs(p["delay_s"] - hi) < 1e-12), None)
+        lines.append(f"  {row['seed']:>6} {row['tolerated_delay_s']:>14.4f} "
+                     f"{'-' if hi is None else f'{hi:.4f}':>19}  "
+                     f"{first['verdict_reason'] if first else ''}")
+    for search in d["searches"]:
+        for label, path in search["logs"].items():
+            lines.append(f"  log (seed {search['seed']}, {label}): {path}")
+    return "\n".join(lines)
 
 
 def format_result(d: dict, scenario, dt: float) -> str:
@@ -176,10 +263,8 @@ def format_result(d: dict, scenario, dt: float) -> str:
              f"  criterion: {d['criterion']}"]
     if lo is None:
         first = next((p for p in d["probes"] if p["delay_s"] == 0.0), None)
-        why = (first["reason"] or f"tail RMS tracking error {first['tail_rms_dps']:.3g} deg/s, "
-               f"growth {first['growth']:.3g}") if first else ""
-        lines.append(f"  UNSTABLE ALREADY WITHOUT ADDED DELAY ({first['status'] if first else ''}"
-                     f"{': ' + why if why else ''}); no delay is tolerated")
+        why = first["verdict_reason"] if first else ""
+        lines.append(f"  UNSTABLE ALREADY WITHOUT ADDED DELAY ({why}); no delay is tolerated")
     elif hi is None:
         lines.append(f"  stable at the largest delay tried, {lo:.4f} s ({round(lo / dt)} steps): "
                      "the tolerated delay is at least that (raise --max-delay-s)")
@@ -201,15 +286,13 @@ def format_result(d: dict, scenario, dt: float) -> str:
         lines.append("  BLSA estimate: none (no tuned or analysed axis reported a window)")
     lines.append("")
     lines.append(f"  {'delay (s)':>10} {'steps':>6}  {'result':<9} {'tail RMS':>10} "
-                 f"{'growth':>7}  flight")
-    lines.append(f"  {'':>10} {'':>6}  {'':<9} {'(deg/s)':>10} {'':>7}")
+                 f"{'flown':>6}  verdict")
+    lines.append(f"  {'':>10} {'':>6}  {'':<9} {'(deg/s)':>10} {'(s)':>6}")
     for p in d["probes"]:
         rms = "-" if p["tail_rms_dps"] is None else f"{p['tail_rms_dps']:.4g}"
-        growth = "-" if p["growth"] is None else f"{p['growth']:.3g}"
-        flight = p["status"] + (f" ({p['reason']})" if p["reason"] else "")
         lines.append(f"  {p['delay_s']:10.4f} {round(p['delay_s'] / dt):6d}  "
-                     f"{'stable' if p['stable'] else 'unstable':<9} {rms:>10} {growth:>7}  "
-                     f"{flight}")
+                     f"{'stable' if p['stable'] else 'unstable':<9} {rms:>10} "
+                     f"{p['judged_s']:6.1f}  {p['verdict_reason']}")
     for label, path in d["logs"].items():
         lines.append(f"  log ({label}): {path}")
     return "\n".join(lines)

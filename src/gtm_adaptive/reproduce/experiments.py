@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive.delay_margin import DelayMarginResult, probe, search
+from gtm_adaptive.delay_margin import DelayMarginResult, fly_judged, probe, search
 from gtm_adaptive.flightdata import FlightData
-from gtm_adaptive.outcome import judge
+from gtm_adaptive.outcome import Verdict, judge
 from gtm_adaptive.stats import finite_median
 
 #: The paper's two cases: the adjusted (tuned) gain and the fixed Γ = 1000.
@@ -70,6 +70,7 @@ class FlightRun:
     stable: bool
     tail_rms_dps: float
     summary: dict
+    verdict: Verdict | None = None
 
     def series(self, spec, name: str) -> np.ndarray:
         return self.data.column(spec, name)
@@ -97,10 +98,14 @@ class FlightRun:
 
     @property
     def outcome(self) -> str:
-        """``departed at T s``, ``stable`` or ``unstable (criterion)``."""
+        """``departed at T s``, ``stable``, ``unstable (growing)``, ``unstable (limit cycle)``
+        or ``undecided at the cap`` (the criterion's verdict, :class:`Verdict`)."""
         if self.status["status"] == "departed":
             return f"departed at {self.status['t_end_s']:.1f} s"
-        return "stable" if self.stable else "unstable (criterion)"
+        if self.stable:
+            return "stable"
+        kind = self.verdict.kind if self.verdict is not None else "criterion"
+        return "undecided at the cap" if kind == "undecided" else f"unstable ({kind})"
 
 
 class Experiments:
@@ -139,11 +144,14 @@ class Experiments:
             sc = self.scenario(path, overrides)
             flight = Flight(sc)
             st = flight.run()
-            stable, tail, _ = judge(flight.data, st.status, flight.dt)
+            verdict = judge(flight.data, st.status, flight.dt, reason=st.reason)
+            if not verdict.decided:  # the criterion flies it on, as the searches do
+                verdict = fly_judged(sc.to_toml(), f"{path} (flown on)")[1]
             summary = summarize(flight.data, st.as_dict(), flight.delta_max,
                                 flight.dt)
             self._flights[key] = FlightRun(label, path, tuple(overrides), flight.data,
-                                           st.as_dict(), flight.dt, stable, tail, summary)
+                                           st.as_dict(), flight.dt, verdict.stable,
+                                           verdict.tail_rms_dps, summary, verdict)
             self.log(f"flew {label}: {st.status}")
         return self._flights[key]
 

@@ -28,7 +28,7 @@ The package, one job a module:
 ``loading``               files and text: size, nesting, TOML, then the two above
 ``nesting``               how deep a document may nest, checked without recursion
 ``docs``                  the key tables of ``scenarios/README.md``, from the schema
-``seeds``                 every random draw of a scenario seeded from one integer
+``seeds``                 every random draw of a scenario, seeded from one integer
 ========================  ==========================================================
 """
 
@@ -42,7 +42,7 @@ from gtm_adaptive.scenario.loading import (
     parse_scenario,
     shipped_scenarios,
 )
-from gtm_adaptive.scenario.seeds import SEED_KEYS, seed_overrides
+from gtm_adaptive.scenario.seeds import SEED_KEYS, is_disturbed, seed_overrides
 from gtm_adaptive.scenario.tables import (
     AXES,
     DEFAULT_SCENARIO,
@@ -86,6 +86,7 @@ __all__: list[str] = [
     "Tuner",
     "default_scenario_path",
     "deg_to_rad",
+    "is_disturbed",
     "load_scenario",
     "parse_scenario",
     "schema",

@@ -16,8 +16,13 @@ from __future__ import annotations
 
 import numpy as np
 
+__all__ = ["MAX_SEED", "SEED_KEYS", "is_disturbed", "seed_overrides"]
+
 #: The keys that seed a scenario's random draws.
 SEED_KEYS = ("atmosphere.turbulence.seed", "sensors.seed")
+
+#: Largest flight seed :func:`seed_overrides` takes.
+MAX_SEED = 2**63 - 1
 
 
 def seed_overrides(seed: int) -> list[str]:
@@ -34,7 +39,15 @@ def seed_overrides(seed: int) -> list[str]:
         ``["atmosphere.turbulence.seed=<a>", "sensors.seed=<b>"]``, ``a`` in 0 .. 2**31 - 1 (a
         JSBSim integer) and ``b`` in 0 .. 2**32 - 1, both drawn from ``seed``.
     """
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ValueError(f"seed: {seed!r}; allowed: an integer >= 0")
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        raise ValueError(f"seed: {seed!r}; allowed: an integer from 0 to {MAX_SEED}")
     turbulence, sensors = np.random.SeedSequence(seed).generate_state(2, dtype=np.uint32).tolist()
     return [f"{SEED_KEYS[0]}={turbulence & 0x7FFFFFFF}", f"{SEED_KEYS[1]}={sensors}"]
+
+
+def is_disturbed(scenario) -> bool:
+    """Whether a flight of ``scenario`` has random inputs (turbulence, the instruments' noise, the
+    added sensor noise), so that its verdicts and tolerated delay depend on the seed. Gusts and
+    wind are deterministic and do not count."""
+    return bool(scenario.sensors.noise or scenario.sensors.model != "ideal"
+                or scenario.atmosphere.turbulence.model != "none")

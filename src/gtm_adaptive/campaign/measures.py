@@ -10,7 +10,10 @@ as the command that measures one scenario:
   and ``log`` is its path relative to the campaign folder;
 - ``delay_margin``: the result of ``gtm-adaptive delay-margin --json`` (without ``logs``,
   ``scenario`` and ``criterion``; the probes as one JSON text), the search run with
-  ``workers=1`` inside the task (its result does not depend on the worker count);
+  ``workers=1`` inside the task (its result does not depend on the worker count); with the
+  option ``seeds = N`` (disturbed air), that of ``delay-margin --seeds N``: ``median_s``,
+  ``p05_s``, ``p95_s``, ``min_s``, ``max_s``, ``per_seed`` (JSON text: seed, tolerated delay,
+  bracket), ``n_seeds``, ``n_probes``, and ``tolerated_delay_s`` the median;
 - ``margins``: the row of ``gtm-adaptive margins SCENARIO --gamma-alpha0 --gammas G
   --off-nominal --mimo --json`` for the analysed axis (``[margins] axis``, default the
   scenario's first tuner axis) at the case's own ``G = Gamma alpha0``: the law's tuned gain for
@@ -96,15 +99,26 @@ def measure_fly(scenario, log: dict | None = None) -> dict:
 
 
 def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
-                         plant: str = "jsbsim") -> dict:
-    """The tolerated delay, as ``delay-margin --json`` prints it (the probes as JSON text)."""
-    from gtm_adaptive.delay_margin import search
+                         plant: str = "jsbsim", seeds: int | None = None) -> dict:
+    """The tolerated delay, as ``delay-margin --json`` prints it (the probes as JSON text); with
+    ``seeds``, its distribution over seeds 0 .. seeds-1 as ``delay-margin --seeds`` gives it."""
+    from gtm_adaptive.delay_margin import search, search_seeds
 
+    if seeds is not None:
+        result = search_seeds(scenario, range(seeds), resolution_s=resolution_s,
+                              max_delay_s=max_delay_s, workers=1, plant=plant)
+        d = result.summary()
+        d["tolerated_delay_s"] = d["median_s"]
+        d["per_seed"] = json.dumps(d["per_seed"], allow_nan=False)
+        d["n_seeds"] = len(result.seeds)
+        d["n_probes"] = sum(len(r.probes) for r in result.results)
+        d["unstable_without_delay"] = all(r.bracket_s[0] is None for r in result.results)
+        return d
     result = search(scenario, resolution_s=resolution_s, max_delay_s=max_delay_s, workers=1,
                     plant=plant)
     d = result.as_dict()
     probes = [{k: _finite_or_none(v) for k, v in p.items()} for p in d.pop("probes")]
-    for key in ("logs", "scenario", "criterion"):
+    for key in ("logs", "scenario", "criterion", "seed"):
         d.pop(key, None)
     d["unstable_without_delay"] = d["bracket_s"][0] is None
     d["n_probes"] = len(probes)
@@ -240,7 +254,7 @@ def estimate_s(scenario, measures: dict) -> float:
             hi = max(2, math.floor(opts["max_delay_s"] / dt + 1e-9))
             res = max(1, math.ceil(opts["resolution_s"] / dt - 1e-9))
             rounds = max(1, math.ceil(math.log(max(hi / res, 2.0), 3)))
-            total += (2 + 2 * rounds) * flight
+            total += (2 + 2 * rounds) * flight * opts.get("seeds", 1)
         elif name == "margins":
             total += MARGINS_S
         elif name == "modes":

@@ -24,6 +24,7 @@ A campaign file is TOML::
     resolution_s = 0.005
     max_delay_s = 0.5
     plant = "jsbsim"
+    seeds = 20                            # in disturbed air: one search per seed 0 .. N-1
 
     [margins]
     axis = "q"                            # default: the scenario's first tuner axis
@@ -61,7 +62,7 @@ import numpy as np
 
 from gtm_adaptive import paths
 from gtm_adaptive.errors import ScenarioError, UserError
-from gtm_adaptive.scenario import Scenario, nesting, parse_scenario, schema, to_toml
+from gtm_adaptive.scenario import Scenario, is_disturbed, nesting, parse_scenario, schema, to_toml
 from gtm_adaptive.scenario.loading import read_scenario_file
 from gtm_adaptive.scenario.overrides import path_parts
 from gtm_adaptive.tomltext import display_text
@@ -88,11 +89,13 @@ MAX_FILE_BYTES = 1 << 20
 #: parts of a dotted key or table header; deeper text is refused before it is parsed.
 MAX_NESTING = 8
 MAX_KEY_PARTS = 4
+#: Most seeds of a case's delay_margin measure.
+MAX_SEEDS = 1000
 
 _TOP_KEYS = ("name", "description", "scenario", "measure", "set", "combine", "n", "seed",
              "keep_logs", "axes", "delay_margin", "margins", "report")
 _AXIS_KEYS = ("key", "values", "start", "stop", "step", "count", "scale", "label")
-_OPTION_KEYS = {"delay_margin": ("resolution_s", "max_delay_s", "plant"),
+_OPTION_KEYS = {"delay_margin": ("resolution_s", "max_delay_s", "plant", "seeds"),
                 "margins": ("axis",), "report": ("metrics",)}
 
 __all__ = ["COMBINE", "MEASURES", "Axis", "Campaign", "CampaignError", "Case", "load_campaign",
@@ -345,6 +348,11 @@ class Campaign:
                 raise CampaignError(f"{where}: delay_margin.max_delay_s = {dm['max_delay_s']:g} "
                                     f"is below one step ({dt:.6g} s); allowed: {dt:.6g} s <= "
                                     f"max_delay_s <= {MAX_DELAY_LIMIT_S:g} s")
+            if dm.get("seeds") is not None and not is_disturbed(sc):
+                raise CampaignError(f"{where}: delay_margin.seeds = {dm['seeds']}: the case has "
+                                    "no random input (sensors.noise = false), so every seed "
+                                    "flies the same flights; allowed: seeds with sensors.noise "
+                                    "= true")
 
     def scenario_columns(self, cases: list[Case] | None = None) -> list[str]:
         """Scenario keys the table holds: the axes, then every other resolved key (flattened)
@@ -686,6 +694,9 @@ def parse_campaign(text: str, *, source: str = "<string>",
         plant = ck.string(dm, "plant", "delay_margin.", "jsbsim", PLANTS)
         options["delay_margin"] = {"resolution_s": float(res), "max_delay_s": float(mx),
                                    "plant": plant}
+        seeds = ck.number(dm, "seeds", "delay_margin.", None, lo=1, hi=MAX_SEEDS, integer=True)
+        if seeds is not None:  # only when given: the cases of a campaign without it keep theirs
+            options["delay_margin"]["seeds"] = int(seeds)
     elif dm:
         raise ck.error("delay_margin", "options given but \"delay_margin\" is not measured "
                        "(add it to measure)")

@@ -329,3 +329,32 @@ def test_the_three_axis_analysis_refuses_l1_naming_the_laws_it_takes():
     with_leak = scenario_margins(sc, 57.4)
     mrac = scenario_margins(load_scenario("scenarios/damaged_metrics_driven.toml"), 57.4)
     assert with_leak.tdm_s != mrac.tdm_s
+
+
+# -- e-modification's size of the error: each axis' own, or the norm over the axes -------------
+def test_emod_norm_over_the_axes_matches_its_equation_and_differs_from_each_axis_own():
+    rng = np.random.default_rng(13)
+    model = random_model(rng)
+    delta_max = np.array([0.4, 0.3, 0.5])
+    cmd, omega, sigma = inputs(rng, 400)
+    runs = {}
+    for norm in ("axis", "all"):
+        p = dataclasses.replace(params("fixed", 1e6), law="emod",
+                                law_settings=(("mu", 40.0), ("norm", norm)))
+        fcc = FlightControlComputer(p, model, delta_max)
+        assert fcc.law.norm_all == (norm == "all")
+        got = np.array([fcc.compute(tuple(c), tuple(o), tuple(s))
+                        for c, o, s in zip(cmd.tolist(), omega.tolist(), sigma.tolist())])
+        want = numpy_fcc(p, model, delta_max, cmd, omega, sigma)
+        scale = np.maximum(np.abs(want).max(axis=0), 1.0)
+        assert np.all(np.abs(got - want) <= 1e-12 * scale)
+        runs[norm] = got
+    assert not np.allclose(runs["axis"], runs["all"])
+
+
+def test_emod_norm_defaults_to_each_axis_and_refuses_other_words():
+    loops = LoopConstants.from_gains([3.5] * 3, [6.25] * 3)
+    emod = law_module("emod").LAW
+    assert emod(7, loops, [1.0] * 3, DT, math.inf).settings["norm"] == "axis"
+    with pytest.raises(ScenarioError, match=r'adaptation\.emod\.norm: "sum" .* "axis", "all"'):
+        emod(7, loops, [1.0] * 3, DT, math.inf, {"norm": "sum"})

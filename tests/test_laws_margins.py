@@ -156,26 +156,80 @@ def test_gamma_for_target_is_the_first_crossing(name, settings, target, a0):
                for g in np.geomspace(lo, got, 200))
 
 
-def test_sigma_with_a_large_leakage_holds_the_target_for_every_gain():
+def test_sigma_with_a_large_leakage_holds_the_target_for_every_gain_at_the_dip():
     analysis = law("sigma", sigma=0.01).analysis(1)
     # the notes: sigma = 0.01, alpha0 = 0.37 keeps the margin above 45 deg for every gain
-    pms = [analysis.margins(g, 0.37).pm_deg for g in np.geomspace(1.0, 1e5, 400)]
-    assert min(pms) > 45.0
-    assert analysis.gamma_for_target(45.0, 0.37, 1.0, 1e5) == 1e5
+    gains = np.geomspace(1.0, 1e5, 4000)
+    pms = np.array([analysis.margins(g, 0.37).pm_deg for g in gains])
+    assert pms.min() > 45.0
+    # not gamma_max (where the stepped update diverges) but the end of the falling branch:
+    # the gain of the margin's minimum, beyond which the delay margin no longer follows it
+    g = analysis.gamma_for_target(45.0, 0.37, 1.0, 1e5)
+    assert g == pytest.approx(gains[pms.argmin()], rel=0.01)
+    assert analysis.margins(g, 0.37).pm_deg == pytest.approx(pms.min(), abs=1e-3)
+    tdm = [analysis.margins(x, 0.37).tdm_s for x in (g, 10 * g, 1e5)]
+    assert tdm[0] > tdm[1] and tdm[0] > tdm[2]
     # and a target above the dip is met at the first crossing
-    dip = min(pms)
+    dip = pms.min()
     g = analysis.gamma_for_target(dip + 3.0, 0.37, 1.0, 1e5)
     assert analysis.margins(g, 0.37).pm_deg == pytest.approx(dip + 3.0, abs=1e-6)
 
 
-def test_a_target_no_gain_meets_gives_the_gain_with_the_most_margin():
-    analysis = law("ocm", nu=0.1).analysis(1)
+def test_a_target_only_the_rising_branch_reaches_takes_its_smallest_gain():
+    analysis = law("ocm", nu=1.0).analysis(1)
     # above the Gamma -> 0 limit (65.5 deg), only the high-gain branch reaches 70 deg; with the
     # gains capped at 100, none does: the lowest gain has the most margin
     assert analysis.gamma_for_target(70.0, 0.36, 1.0, 100.0) == 1.0
-    # with the bracket open upwards, the high-gain branch holds it to gamma_max
+    # with the bracket open upwards, the smallest gain of the high-gain branch that holds it
     g = analysis.gamma_for_target(70.0, 0.36, 1.0, 1e6)
-    assert g == 1e6 and analysis.margins(g, 0.36).pm_deg > 70.0
+    assert analysis.margins(g, 0.36).pm_deg == pytest.approx(70.0, abs=1e-6)
+    assert analysis.margins(0.99 * g, 0.36).pm_deg < 70.0 < analysis.margins(2 * g, 0.36).pm_deg
+
+
+def test_stepped_limit_is_the_laws_own_statement():
+    a0 = 0.36
+    sigma = law("sigma", sigma=0.01)        # dt Gamma sigma < 2
+    assert sigma.stepped_limit(1, a0) == pytest.approx(2.0 / (DT * 0.01), rel=1e-12)
+    ocm = law("ocm", nu=1.0)                # dt Gamma nu |c| alpha0 < 2
+    assert ocm.stepped_limit(1, a0) == pytest.approx(2.0 / (DT * abs(ocm.c[1]) * a0),
+                                                     rel=1e-12)
+    assert law("mrac").stepped_limit(1, a0) == math.inf
+    assert law("projection").stepped_limit(1, a0) == math.inf
+
+
+def test_the_gain_never_exceeds_half_the_stepped_limit():
+    lw = law("sigma", sigma=10.0)  # limit 2 / (dt sigma) = 24 at 120 Hz
+    analysis = lw.analysis(1)
+    limit = lw.stepped_limit(1, 0.36)
+    assert limit == pytest.approx(24.0)
+    for target in (20.0, 45.0, 60.0):
+        g = analysis.gamma_for_target(target, 0.36, 1.0, 1e5)
+        assert g <= 0.5 * limit and lw.dt * g * lw.sigma <= 1.0
+
+
+def test_emod_stepped_limit_takes_the_largest_error_of_the_window():
+    lw = law("emod", mu=10.0)
+    assert lw.stepped_limit(1, 0.36) == math.inf  # no error yet
+    w = lw.weights
+    for e in (0.01, -0.05, 0.02):
+        w, _ = lw.fused_update(w, (0.6,) + (0.0,) * 6, (0.0, e, 0.0), (0.0, 0.0, 0.0),
+                               (100.0,) * 3)
+    peak = abs(-0.05 * lw.p22_t[1])
+    assert lw.stepped_limit(1, 0.36) == pytest.approx(2.0 / (lw.dt * 10.0 * peak))
+    lw.start_window(1)
+    assert lw.stepped_limit(1, 0.36) == math.inf
+
+
+def test_stated_figures_are_the_codes():
+    # sigma-mod's 45 deg gain at alpha0 = 0.37 (its module text), the OCM's, and MRAC's margin at
+    # the fixed gain's Gamma alpha0 (the README): 21.60 deg at 370, 21.88 at the flights' 360
+    assert law("sigma").analysis(1).gamma_for_target(45.0, 0.37, 1.0, 1e5) * 0.37 == \
+        pytest.approx(61.15, abs=0.005)
+    assert law("ocm").analysis(1).gamma_for_target(45.0, 0.37, 1.0, 1e5) * 0.37 == \
+        pytest.approx(59.06, abs=0.005)
+    mrac = law("mrac").analysis(1)
+    assert mrac.margins(370.0, 1.0).pm_deg == pytest.approx(21.60, abs=0.005)
+    assert mrac.margins(360.0, 1.0).pm_deg == pytest.approx(21.88, abs=0.005)
 
 
 def test_mrac_closed_form_and_generic_search_agree():
@@ -233,11 +287,16 @@ def test_an_unreachable_target_is_refused_naming_the_law_limit(name, settings, t
                      gamma_init=10.0, gamma_min=1.0, gamma_max=1e5)
 
 
-def test_ocm_reaches_targets_above_the_low_gain_limit():
-    analysis = axis_analysis("ocm", LOOPS, 1, {"nu": 0.1})
-    analysis.check_target(80.0)
-    g = analysis.gamma_for_target(80.0, 0.36, 1.0, 1e7)
-    assert analysis.margins(g, 0.36).pm_deg >= 80.0 - 1e-9
+def test_ocm_reaches_targets_above_the_low_gain_limit_within_its_stepped_limit():
+    analysis = axis_analysis("ocm", LOOPS, 1, {"nu": 1.0})
+    analysis.check_target(78.0)
+    g = analysis.gamma_for_target(78.0, 0.36, 1.0, 1e7)
+    assert analysis.margins(g, 0.36).pm_deg >= 78.0 - 1e-9 and g <= analysis.gamma_limit(0.36)
+    # nu = 0.1 reaches 80 deg only far beyond its stepped limit: the gain stops at the limit
+    weak = axis_analysis("ocm", LOOPS, 1, {"nu": 0.1})
+    weak.check_target(80.0)
+    g = weak.gamma_for_target(80.0, 0.36, 1.0, 1e7)
+    assert g == weak.gamma_limit(0.36) and weak.margins(g, 0.36).pm_deg < 80.0
 
 
 @pytest.mark.parametrize("name", law_names())

@@ -21,8 +21,10 @@ its end the tuner
 1. estimates the margins of the window that just ended from the gain that was in effect
    during it, with the law's linear equivalent in the ideal open loop (for MRAC ``Gamma alpha0``
    in ``G*`` of eq 30: an a-posteriori estimate, :func:`gtm_adaptive.blsa.ideal_margins`);
-2. sets the gain of the next window to the one that gives the target margin, clamped to
-   ``[gamma_min, gamma_max]`` (for MRAC ``Gamma = (Gamma alpha0)* / alpha0``, where
+2. sets the gain of the next window to the one that gives the target margin, on the branch
+   that keeps the delay margin, clamped to ``[gamma_min, gamma_max]`` and never above the
+   stability limit of the law's stepped update
+   (:meth:`~gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_limit`) (for MRAC ``Gamma = (Gamma alpha0)* / alpha0``, where
    ``(Gamma alpha0)*`` is solved once with :func:`gtm_adaptive.blsa.solve_gamma_alpha0`;
    for a law with a leakage the search of
    :meth:`gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_for_target`);
@@ -31,7 +33,7 @@ its end the tuner
    starts the next window's).
 
 A vanishing excitation, ``alpha0 < alpha0_floor``, would ask for an unbounded gain: the next
-gain is then ``gamma_max``. A non-finite ``alpha0`` (a diverged flight) sets ``gamma_min`` and
+gain is then ``gamma_max`` (or the stepped limit, if lower). A non-finite ``alpha0`` (a diverged flight) sets ``gamma_min`` and
 reports nan margins. The first window uses ``gamma_init``.
 
 :class:`FixedGain` has the same interface and window bookkeeping but never changes ``gamma``:
@@ -268,12 +270,13 @@ class MetricsTuner(_WindowedGain):
             raise ScenarioError(f"tuner.target_pm_deg: {exc}") from None
         self.target_pm_deg = float(target_pm_deg)
         self._for_target = analysis.gamma_for_target
+        self._limit = getattr(analysis, "gamma_limit", lambda alpha0: math.inf)
 
     def _next_gamma(self, alpha0: float) -> float:
         if not math.isfinite(alpha0):
             return self.gamma_min
         if alpha0 < self.alpha0_floor or alpha0 <= 0.0:
-            return self.gamma_max
+            return min(self.gamma_max, self._limit(max(alpha0, 0.0)))
         return self._for_target(self.target_pm_deg, alpha0, self.gamma_min, self.gamma_max)
 
 

@@ -688,6 +688,16 @@ def _check_reachable(sc, ctx) -> None:
                             f"reached by the {law} law on axis {axis} (kp = {c.kp[j]:.6g}, "
                             f"ki = {c.ki[j]:.6g}): {exc}; allowed: 1 <= tuner.target_pm_deg <= "
                             "that limit") from None
+        limit = analysis.gamma_limit(alpha0)
+        if got < want - 0.02 * abs(want) and gain >= limit * (1.0 - 1e-12) \
+                and limit < t.gamma_max:
+            raise ctx.error("tuner.target_pm_deg", f"{number_text(target)} deg: on axis {axis} "
+                            f"the {law} law reaches it only with a gain beyond the stability "
+                            f"limit of its stepped update at rate_hz = {number_text(sc.rate_hz)}"
+                            f": {analysis.limit_text(alpha0)} (at alpha0 = basis_scale^2 = "
+                            f"{alpha0:.3g} that gain gives {got:.4g} against {want:.4g}); "
+                            "allowed: a target the law holds within the limit (lower it, or "
+                            "raise rate_hz)")
         if got < want - 0.02 * abs(want):
             raise ctx.error("tuner.target_pm_deg", f"{number_text(target)} deg: on axis {axis} "
                             f"the {law} law reaches it only with a gain outside [tuner.gamma_min, "

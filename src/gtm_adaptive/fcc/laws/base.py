@@ -170,6 +170,20 @@ class AdaptiveLaw:
         ``alpha0`` = the window mean of beta' beta (MRAC's: ``g = gamma alpha0``, no leakage)."""
         return LinearEquivalent(gamma * alpha0, 0.0)
 
+    #: The stability condition of the law's stepped update, as its module states it.
+    STEPPED_LIMIT = "none: the update has no leakage of its own (the margin target bounds Gamma)"
+
+    def stepped_limit(self, axis: int, alpha0: float) -> float:
+        """The largest gain at which the law's stepped (forward-Euler) update on ``axis`` is
+        still stable at the FCC rate (inf when the update has no such limit).
+
+        Over a step the leakage ``lambda`` of the linear equivalent multiplies ``u_ad`` (and the
+        weights along it) by ``1 - dt lambda``, which decays only while ``dt lambda < 2``. The
+        leakage of every law of the family is proportional to the gain, so the limit is
+        ``Gamma < 2 / (dt lambda(Gamma = 1))`` (:data:`STEPPED_LIMIT` states it per law)."""
+        per_gain = self.linear_equivalent(axis, 1.0, alpha0).leakage
+        return 2.0 / (self.dt * per_gain) if per_gain > 0.0 else math.inf
+
     # -- the BLSA analysis of one axis (the metrics tuner's model) -----------------------------
     def analysis(self, axis: int) -> AxisAnalysis:
         """The BLSA margins of ``axis`` against the gain, for the tuner and the reports."""
@@ -195,6 +209,11 @@ class AxisAnalysis:
 
     #: Grid points per decade of the gain in the scan of :meth:`gamma_for_target`.
     SCAN_PER_DECADE = 16
+    #: The share of the stepped update's stability limit (:meth:`AdaptiveLaw.stepped_limit`)
+    #: that the tuner may use: at the limit itself the stepped leakage flips the sign of
+    #: ``u_ad`` every step without decaying; at half of it (``dt lambda <= 1``) it decays
+    #: without flipping.
+    LIMIT_SHARE = 0.5
 
     def __init__(self, law: AdaptiveLaw, axis: int) -> None:
         self.law = law
@@ -240,24 +259,52 @@ class AxisAnalysis:
                 f"this axis: allowed 0 < target <= {limit:.2f} deg (its Gamma -> 0 limit for "
                 f"k_p = {self.loop.kp:.6g}, k_i = {self.loop.ki:.6g})")
 
+    def gamma_limit(self, alpha0: float) -> float:
+        """The largest gain the tuner gives (:data:`LIMIT_SHARE` of the law's stepped limit;
+        inf for a law without one)."""
+        limit = getattr(self.law, "stepped_limit", None)
+        if limit is None:
+            return math.inf
+        return self.LIMIT_SHARE * limit(self.axis, alpha0)
+
+    def limit_text(self, alpha0: float) -> str:
+        """The stepped limit in words, for the messages that refuse a target."""
+        lim = self.gamma_limit(alpha0)
+        return (f"the {self.law.name} law's stepped update is stable only for "
+                f"{self.law.STEPPED_LIMIT} (Gamma < {lim / self.LIMIT_SHARE:.4g} here); the tuner "
+                f"keeps Gamma <= {lim:.4g}, {self.LIMIT_SHARE:g} of it")
+
     def gamma_for_target(self, target_pm_deg: float, alpha0: float, gamma_min: float,
                          gamma_max: float) -> float:
-        """The gain in ``[gamma_min, gamma_max]`` that holds the target margin.
+        """The gain that holds the target margin, on the branch that keeps the delay margin,
+        within ``[gamma_min, gamma_max]`` and never above :meth:`gamma_limit`.
 
         With a leakage the margin need not fall monotonically with the gain: it falls from the
-        ``Gamma -> 0`` limit, may reach a minimum and rise again towards the high-gain limit of
-        the leaky loop. The rule: the set ``S`` of gains whose :meth:`metric` is at least the
-        target is scanned from ``gamma_min`` up (:data:`SCAN_PER_DECADE` points a decade of
-        ``log gamma``); the answer is the largest gain of the first interval of ``S``, located
-        by bisection on ``log gamma`` where the metric crosses the target. So
+        ``Gamma -> 0`` limit (the *falling branch*, on which the delay margin falls with it, as
+        for MRAC), may reach a minimum and rise again towards the high-gain limit of the leaky
+        loop (the *rising branch*, whose phase margin recovers while the crossover frequency
+        keeps rising, so that its delay margin does not follow). The gains from ``gamma_min`` to
+        ``gamma_max`` are scanned (:data:`SCAN_PER_DECADE` points a
+        decade of ``log gamma``, the scan of :meth:`_branch_gain`); the answer, at most
+        :meth:`gamma_limit` (which on the falling branch still meets the target), is
 
-        - a margin that falls with the gain (MRAC) gives the gain at which it equals the target;
-        - a margin that dips below the target and rises again gives the first crossing, the
-          largest gain below which every gain holds the target;
-        - a margin at or above the target for every gain of the bracket gives ``gamma_max``
-          (the target does not limit the gain);
-        - a target met by no gain of the scan gives the scanned gain with the largest margin.
+        - on the falling branch, the largest gain that meets the target: where the margin
+          crosses it (bisected on ``log gamma``), or, when the margin's minimum still meets it
+          (the target holds for every gain), the gain of that minimum; a margin that falls
+          and meets the target all the way to ``gamma_max`` gives ``gamma_max``;
+        - for a target that only the rising branch reaches (above the ``Gamma -> 0`` limit),
+          the smallest gain there that meets it;
+        - a target met by no gain of the scan: the scanned gain with the largest margin.
+
+        A target that no gain up to the limit meets is refused before the flight (the scenario
+        check, :func:`gtm_adaptive.scenario.tables._check_reachable`, names the limit).
         """
+        limit = self.gamma_limit(alpha0)
+        return min(self._branch_gain(target_pm_deg, alpha0, gamma_min, gamma_max), limit)
+
+    def _branch_gain(self, target_pm_deg, alpha0, gamma_min, gamma_max) -> float:
+        """:meth:`gamma_for_target` before the stepped limit: the scan of
+        ``[gamma_min, gamma_max]``."""
         lo, hi = float(gamma_min), float(gamma_max)
         target = self.target_value(target_pm_deg)
 
@@ -269,25 +316,45 @@ class AxisAnalysis:
         n = max(2, math.ceil(self.SCAN_PER_DECADE * math.log10(hi / lo)) + 1)
         step = math.log(hi / lo) / (n - 1)
         grid = [lo * math.exp(step * i) for i in range(n - 1)] + [hi]
-        values = []
-        start = None
-        for i, g in enumerate(grid):
-            v = f(g)
+        values = [f(grid[0])]
+        for i in range(1, n):
+            v = f(grid[i])
             values.append(v)
-            if v >= 0.0:
-                start = i
+            if values[0] >= 0.0:  # on the falling branch from the start
+                if v < 0.0:
+                    return self._bisect(f, grid[i - 1], grid[i])
+                if v > values[i - 1]:  # past the margin's minimum: the falling branch ended
+                    return self._minimum(f, grid[max(0, i - 2)], grid[i])
+            elif v >= 0.0:  # the rising branch reaches the target
+                return self._bisect(f, grid[i], grid[i - 1])
+        if values[0] >= 0.0:
+            return hi
+        return grid[max(range(n), key=values.__getitem__)]
+
+    @staticmethod
+    def _minimum(f, a: float, b: float) -> float:
+        """The gain in ``[a, b]`` where ``f`` is smallest (golden section on ``log gamma``)."""
+        x0, x1 = math.log(a), math.log(b)
+        r = (math.sqrt(5.0) - 1.0) / 2.0
+        c, d = x1 - r * (x1 - x0), x0 + r * (x1 - x0)
+        fc, fd = f(math.exp(c)), f(math.exp(d))
+        for _ in range(60):
+            if abs(x1 - x0) < 1e-9:
                 break
-        if start is None:  # no gain of the scan holds the target: the one with the most margin
-            return grid[max(range(n), key=values.__getitem__)]
-        for i in range(start + 1, n):
-            if f(grid[i]) < 0.0:
-                return self._bisect(f, grid[i - 1], grid[i])
-        return hi
+            if fc <= fd:
+                x1, d, fd = d, c, fc
+                c = x1 - r * (x1 - x0)
+                fc = f(math.exp(c))
+            else:
+                x0, c, fc = c, d, fd
+                d = x0 + r * (x1 - x0)
+                fd = f(math.exp(d))
+        return math.exp(0.5 * (x0 + x1))
 
     @staticmethod
     def _bisect(f, good: float, bad: float) -> float:
         """The gain where ``f`` changes sign between ``good`` (f >= 0) and ``bad`` (f < 0), on
-        ``log gamma``; returns the side where ``f >= 0``."""
+        ``log gamma`` (either may be the larger); returns the side where ``f >= 0``."""
         a, b = math.log(good), math.log(bad)
         for _ in range(80):
             if abs(b - a) < 1e-12:

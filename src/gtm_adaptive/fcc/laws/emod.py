@@ -4,7 +4,19 @@ Annaswamy).
 The law, per axis ``j`` in the signs of eq 10 (``a_j = P12_j z_j + P22_j omega_e_j``, column
 ``j`` of ``e' P b``)::
 
-    W_dot_j = -Gamma_j (beta a_j + mu |a_j| W_j)
+    W_dot_j = -Gamma_j (beta a_j + mu |a|_j W_j)
+
+where the size of the error ``|a|_j`` is, by ``adaptation.emod.norm``,
+
+- ``"axis"`` (the default): the axis' own ``|a_j|``. Each axis' leakage follows its own error,
+  so the three axes stay decoupled, as the per-axis BLSA analysis (and the tuner, which
+  analyses one axis) takes them; and an error on one axis does not pull the weights of the
+  others, which on this aircraft's asymmetric damage would leak the roll error into pitch.
+  It keeps the project's flights and figures as they were.
+- ``"all"``: the norm over the axes ``|a| = sqrt(a_p^2 + a_q^2 + a_r^2)``, the same for every
+  axis: the law as Narendra and Annaswamy state it for a multi-input plant
+  (``W_dot = -Gamma (beta e'PB + mu |e'PB| W)``), whose Lyapunov proof bounds the weights of
+  all axes together.
 
 Like sigma-modification it bounds the weights under a persistent error that they cannot remove
 (``|W_j| <= |beta| / mu`` is where the leakage outweighs the update), but the leakage vanishes
@@ -12,7 +24,9 @@ with the error, so that a constant uncertainty is still cancelled without a resi
 
 Integration: forward Euler, ``W(k+1) = W(k) (1 - dt Gamma mu |a(k)|) - dt Gamma beta a(k)``,
 then the optional hard clip of ``adaptation.weight_limit``. The discrete leakage is stable while
-``dt Gamma mu |a| < 2``; a larger error at a high gain makes the weights oscillate and grow.
+``dt Gamma mu |a| < 2``; a larger error at a high gain makes the weights oscillate and grow. The
+error is a flight's, so the limit the tuner keeps (:meth:`EModification.stepped_limit`) is taken
+with the largest ``|a|`` of the window that just ended.
 
 Linear equivalent (BLSA). Over a window, ``d(u_ad)/dt = beta' W_dot = -Gamma alpha0 b' P e -
 Gamma mu |b' P e| u_ad``. The leakage multiplies ``u_ad`` by the error's magnitude, so the law
@@ -40,6 +54,8 @@ A. M. Annaswamy, *Stable Adaptive Systems* (Prentice Hall, 1989).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from gtm_adaptive.fcc.laws.base import (
@@ -54,22 +70,29 @@ from gtm_adaptive.parameters import Key
 
 NAME = "emod"
 TITLE = "e-modification (Narendra and Annaswamy)"
+NORMS = ("axis", "all")
 PARAMETERS = (
     Key("mu", "float", 1.0, "Leakage mu of dW/dt = -Gamma (beta e'Pb + mu |e'Pb| W) "
               "(Narendra and Annaswamy); its BLSA leakage pole is mu Gamma times the window "
               "mean of |e'Pb|.", "", 0.0, 100.0),
+    Key("norm", "choice", "axis", "Size |e'Pb| of the leakage: axis: each axis' own |e'Pb_j| "
+        "(default: the axes decoupled, as the per-axis BLSA analysis takes them); all: the "
+        "norm over the three axes, the same for each (Narendra and Annaswamy's multi-input "
+        "law).", choices=NORMS),
 )
 
 
 class EModification(AdaptiveLaw):
     """e-modification with forward Euler and the optional norm clip (module docstring).
 
-    ``settings``: ``mu`` (:data:`PARAMETERS`).
+    ``settings``: ``mu``, ``norm`` (:data:`PARAMETERS`).
 
     Attributes
     ----------
     abs_epb_sum : list of 3 float
-        State: the sum of ``|a_j|`` over the updates of the current window, per axis.
+        State: the sum of ``|a|_j`` over the updates of the current window, per axis.
+    abs_epb_max : list of 3 float
+        State: the largest ``|a|_j`` of those updates.
     abs_epb_count : list of 3 int
         State: the number of those updates.
     """
@@ -80,47 +103,67 @@ class EModification(AdaptiveLaw):
     def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
         super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
         self.mu = self.settings["mu"]
+        self.norm_all = self.settings["norm"] == "all"
         self.p12_t = loops.column("p12")
         self.p22_t = loops.column("p22")
 
     def reset(self) -> None:
         super().reset()
         self.abs_epb_sum = [0.0, 0.0, 0.0]
+        self.abs_epb_max = [0.0, 0.0, 0.0]
         self.abs_epb_count = [0, 0, 0]
 
     def fused_update(self, w, beta, e, z, gamma):
-        """One Euler step of the law on plain floats, then the clip; accounts ``|a_j|``."""
+        """One Euler step of the law on plain floats, then the clip; accounts ``|a|_j``."""
         mdt, mu = -self.dt, self.mu
-        sums, counts = self.abs_epb_sum, self.abs_epb_count
+        sums, peaks, counts = self.abs_epb_sum, self.abs_epb_max, self.abs_epb_count
+        p12, p22 = self.p12_t, self.p22_t
+        a3 = (p12[0] * z[0] + p22[0] * e[0], p12[1] * z[1] + p22[1] * e[1],
+              p12[2] * z[2] + p22[2] * e[2])
+        if self.norm_all:
+            size = math.sqrt(a3[0] * a3[0] + a3[1] * a3[1] + a3[2] * a3[2])
+            sizes = (size, size, size)
+        else:
+            sizes = (abs(a3[0]), abs(a3[1]), abs(a3[2]))
         out = []
-        for j, (col, p12, zj, p22, ej, g) in enumerate(zip(columns(w), self.p12_t, z,
-                                                            self.p22_t, e, gamma)):
-            a = p12 * zj + p22 * ej
-            sums[j] += abs(a)
+        for j, (col, a, m, g) in enumerate(zip(columns(w), a3, sizes, gamma)):
+            sums[j] += m
+            peaks[j] = max(peaks[j], m)
             counts[j] += 1
             k = g * mdt
-            f = 1.0 + (k * mu) * abs(a)
+            f = 1.0 + (k * mu) * m
             ka = a * k
             out.append(tuple(x * f + b * ka for x, b in zip(col, beta)))
         return clipped(out, self.weight_limit)
 
     def reference_update(self, W, beta, z, e, gamma):
-        """``W - dt (beta a' + mu W diag|a|) Gamma`` with numpy, then the clip."""
+        """``W - dt (beta a' + mu W diag|a|) Gamma`` with numpy (``|a|`` each axis' own or the
+        norm over the axes), then the clip."""
         W = np.asarray(W, dtype=float)
         a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
+        size = np.full(3, np.linalg.norm(a)) if self.norm_all else np.abs(a)
         g = np.asarray(gamma, dtype=float)
-        W = W - self.dt * (np.outer(beta, a) + self.mu * W * np.abs(a)) * g
+        W = W - self.dt * (np.outer(beta, a) + self.mu * W * size) * g
         return clip_array(W, self.weight_limit)
 
     def window_mean_abs_epb(self, axis: int) -> float:
-        """The mean ``|a_j|`` over the current window's updates (0 before the first)."""
+        """The mean ``|a|_j`` over the current window's updates (0 before the first)."""
         n = self.abs_epb_count[axis]
         return self.abs_epb_sum[axis] / n if n else 0.0
 
     def start_window(self, axis: int) -> None:
-        """Start a new mean of ``|a_j|`` on ``axis``."""
+        """Start a new mean (and peak) of ``|a|_j`` on ``axis``."""
         self.abs_epb_sum[axis] = 0.0
+        self.abs_epb_max[axis] = 0.0
         self.abs_epb_count[axis] = 0
+
+    STEPPED_LIMIT = "dt Gamma mu |e'Pb| < 2"
+
+    def stepped_limit(self, axis: int, alpha0: float) -> float:
+        """``Gamma < 2 / (dt mu max|a|_j)`` with the largest ``|a|_j`` of the current window
+        (inf before any error, or with ``mu = 0``)."""
+        m = self.mu * self.abs_epb_max[axis]
+        return 2.0 / (self.dt * m) if m > 0.0 else math.inf
 
     def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
         """``g = Gamma alpha0``, ``lambda = mu Gamma mean|a_j|`` of the current window."""

@@ -30,7 +30,11 @@ MRAC's margin goes to zero instead. The margin falls from the ``Gamma -> 0`` lim
 rises to that of ``L_inf``: the largest reachable margin (:meth:`OCMAnalysis.max_phase_margin`)
 is the larger of the two limits, and a target is met at the first crossing as the gain grows
 (:meth:`~gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_for_target`). With the default
-``nu = 0.1`` a 45 deg target is met at ``Gamma alpha0 = 60.5`` (MRAC: 57.4).
+``nu = 0.1`` a 45 deg target is met at ``Gamma alpha0 = 59.06`` (MRAC: 57.4; the leakage
+``nu g |c|`` is set by ``g`` alone, so the figure does not depend on alpha0). The stepped update
+multiplies ``u_ad`` by ``1 - dt Gamma nu |c| beta'beta`` over a step: the tuner keeps
+``dt Gamma nu |c| alpha0 <= 1``, half the stable limit, so a target that only the high-gain
+branch reaches beyond it is refused before the flight.
 
 Sources: N. T. Nguyen, K. Krishnakumar and J. Boskovic, "An optimal control modification to
 model-reference adaptive control for fast adaptation", AIAA Guidance, Navigation and Control
@@ -116,6 +120,10 @@ class OptimalControlModification(AdaptiveLaw):
         """``g = Gamma alpha0``, ``lambda = nu g |c|``."""
         g = gamma * alpha0
         return LinearEquivalent(g, self.nu * g * abs(self.c[axis]))
+
+    #: Along ``beta`` the stepped update multiplies ``u_ad`` by ``1 - dt Gamma nu |c| beta'beta``
+    #: (``beta'beta ~ alpha0`` over a window).
+    STEPPED_LIMIT = "dt Gamma nu |c| alpha0 < 2"
 
     def analysis(self, axis: int) -> OCMAnalysis:
         return OCMAnalysis(self, axis)

@@ -30,9 +30,14 @@ PI-like loop ``[(k_p + P22 alpha0 / sigma) s + (k_i + P12 alpha0 / sigma)] / s^2
 finite. In between the margin dips, and for ``sigma / alpha0`` large enough the dip stays above
 a target: that target then holds for every gain (with alpha0 = 0.37 and the paper's pitch
 gains, sigma = 0.01 keeps the margin above 51 deg). The tuner's search
-(:meth:`~gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_for_target`) takes the first crossing of
-the target as the gain grows. The default ``sigma = 0.001`` gives a dip to about 24 deg, so a
-45 deg target is met at ``Gamma alpha0 = 62.7`` (MRAC: 57.4).
+(:meth:`~gtm_adaptive.fcc.laws.base.AxisAnalysis.gamma_for_target`) stays on the falling branch,
+where the delay margin falls with the phase margin: it takes the first crossing of the target as
+the gain grows, or, for a target that holds for every gain, the gain of the dip (``sigma =
+0.01``: ``Gamma alpha0 = 84``, 51.6 deg and 0.166 s at alpha0 = 0.36; beyond it the phase margin
+recovers but the delay margin keeps falling, to 0.133 s at ``Gamma alpha0 = 370``). The default
+``sigma = 0.001`` gives a dip to about 24 deg, so a 45 deg target is met at ``Gamma alpha0 =
+61.15`` at alpha0 = 0.37 (61.27 at the flights' 0.36; MRAC: 57.4). The tuner never exceeds half
+the stepped limit ``dt Gamma sigma < 2`` (:data:`SigmaModification.STEPPED_LIMIT`).
 
 Sources: P. A. Ioannou and P. V. Kokotovic, *Adaptive Systems with Reduced Models* (Springer,
 1983) and "Instability analysis and improvement of robustness of adaptive control",
@@ -98,6 +103,9 @@ class SigmaModification(AdaptiveLaw):
     def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
         """``g = Gamma alpha0``, ``lambda = sigma Gamma``."""
         return LinearEquivalent(gamma * alpha0, self.sigma * gamma)
+
+    #: The factor ``1 - dt Gamma sigma`` of the stepped leakage must stay inside (-1, 1).
+    STEPPED_LIMIT = "dt Gamma sigma < 2"
 
 
 LAW = SigmaModification

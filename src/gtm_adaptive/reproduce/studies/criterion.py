@@ -1,8 +1,8 @@
 """The stability criterion of the delay-margin searches, and whether the flights are long enough.
 
 States the criterion (:data:`gtm_adaptive.outcome.CRITERION`) and the searches' resolution; the
-full run also searches both paper cases with 30, 40 and 80 s flights, to show that the shipped
-40 s are long enough for the criterion to tell settling from growth.
+full run also searches both paper cases with 30, 40 and 80 s flights, to show that the verdicts
+do not depend on the flight's length (an undecided flight is flown on up to the cap).
 """
 
 from __future__ import annotations
@@ -50,25 +50,30 @@ def run(ex: Experiments, done: Results) -> Criterion:
 def write(r: Criterion, figures) -> dict[str, list[str]]:
     L = ["## Stability criterion of the delay-margin search", "",
          (f"{CRITERION}. Departure means leaving the scenario's `[limits]` (rates beyond "
-          "60 deg/s, bank beyond 75°, …). This is the distinction of the paper's Fig 13: "
-          "within the tolerated delay the tracking error settles after the doublet; beyond "
-          "it the error grows or locks into a sustained oscillation until the aircraft "
-          "departs. Each probe is a whole flight; the delay is bisected over whole steps "
-          f"down to {r.resolution_s * 1000:.1f} ms."), ""]
+          "60 deg/s, bank beyond 75°, …). Each verdict gives its reason (departed, growing at "
+          "X per second, settled, limit cycle of amplitude A, undecided at the cap). This is "
+          "the distinction of the paper's Fig 13: within the tolerated delay the tracking error "
+          "settles after the doublet; beyond it the error grows or locks into a sustained "
+          "oscillation until the aircraft departs. Each probe is a whole flight; the delay is "
+          f"bisected over whole steps down to {r.resolution_s * 1000:.1f} ms."), ""]
     if r.rows:
         L += ["Flight length: the same searches with "
               + ", ".join(f"{row['duration_s']:g} s" for row in r.rows[:-1])
-              + f" and {r.rows[-1]['duration_s']:g} s flights (the criterion looks at the last "
-              "10 s):", "",
+              + f" and {r.rows[-1]['duration_s']:g} s flights (each probe judged at its end, "
+              "then flown on while undecided):", "",
               ("| flight length | adjusted Γ: tolerated / first unstable (s) | fixed Γ = 1000 "
               "(s) |"), "|---|---|---|"]
         for row in r.rows:
             L.append(f"| {row['duration_s']:g} s | {fmt(row['adj'][0])} / {fmt(row['adj'][1])} "
                      f"| {fmt(row['fix'][0])} / {fmt(row['fix'][1])} |")
-        L += ["", ("A 30 s flight leaves only 20 s after the doublet: slowly growing "
-                   "oscillations near the limit have not yet shown, or slowly decaying ones not "
-                   "yet settled, so its bracket can differ by a step or two; 40 s and 80 s "
-                   "agree, so the shipped 40 s flights are long enough."), ""]
+        same = all(row["adj"] == r.rows[0]["adj"] and row["fix"] == r.rows[0]["fix"]
+                   for row in r.rows)
+        L += ["", ("Every length gives the same brackets: a flight still decaying or not yet "
+                   "showing its growth at its end is flown on until the criterion decides, so "
+                   "the verdict is the flight's, not its length's." if same else
+                   "The brackets differ with the flight length: a flight decided at its own end "
+                   "(a verdict the flying on never revisits) can differ from a longer one's; "
+                   "the shipped 40 s are the reference."), ""]
     return {"criterion": L}
 
 

@@ -127,7 +127,8 @@ def test_a_leakage_that_keeps_the_margin_above_the_target_is_said(capsys):
     assert not out["target"]["every_gain"]
     strong = run_json(capsys, SCENARIO, "--law", "sigma", "--set", "adaptation.sigma.sigma=0.01",
                       "--alpha0", "0.37")
-    assert strong["target"]["every_gain"] and strong["target"]["gain"] == 1.0e5
+    # the tuner's gain is the dip's (Gamma alpha0 about 84), not gamma_max = 1e5
+    assert strong["target"]["every_gain"] and 150.0 < strong["target"]["gain"] < 300.0
     assert main(["margins", SCENARIO, "--law", "sigma", "--set",
                  "adaptation.sigma.sigma=0.01"]) == 0
     assert "stays above the target for every Gamma" in capsys.readouterr().out

@@ -177,7 +177,7 @@ def fly_judged(scenario_toml: str, source: str, overrides=(), *, plant="jsbsim",
         What flies (a name of :data:`PLANTS`).
     sinks : sequence
         Flight-data sinks (an MCAP log).
-    reference : ndarray, ``"self"`` or None
+    reference : Envelope, ``"self"`` or None
         The reference flight's envelope (:func:`gtm_adaptive.outcome.envelope`) in disturbed air;
         ``"self"``: this flight is the reference, flown to the cap and judged against itself.
 
@@ -185,7 +185,7 @@ def fly_judged(scenario_toml: str, source: str, overrides=(), *, plant="jsbsim",
     -------
     flight : Flight
     verdict : Verdict
-    envelope : ndarray
+    envelope : Envelope
         This flight's envelope (the reference's, for ``reference="self"``).
     """
     from gtm_adaptive.flight import Flight
@@ -249,8 +249,8 @@ def _map(pool, fn, *args):
 
 
 class _Bisection:
-    """The search of one scenario (and seed) in rounds: :meth:`cuts` asks for the probes of the
-    next round, :meth:`take` records them (module text)."""
+    """The search of one scenario (and seed) in rounds: :meth:`plan` yields the probes of each
+    round, :meth:`take` records them (module text)."""
 
     def __init__(self, scenario, resolution_s, max_delay_s, plant, seed, cap_s) -> None:
         from gtm_adaptive.scenario import is_disturbed, seed_overrides

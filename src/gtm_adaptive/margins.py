@@ -569,8 +569,9 @@ class LawTarget:
     margins : Margins
         The law's margins at ``gain``.
     every_gain : bool
-        Whether the target holds at ``gamma_max``, the top of the bracket, the tuner then having
-        nothing to limit (a leakage that keeps the margin above the target).
+        Whether the target holds at every gain of the bracket (a leakage that keeps the margin
+        above it): the tuner then takes the gain of the margin's dip, the end of the branch
+        that keeps the delay margin, instead of a crossing.
     gamma_min, gamma_max : float
         The bracket of the search.
     """
@@ -610,7 +611,7 @@ def law_target(la: LawAxis, alpha0: float | None = None,
     gain = la.analysis.gamma_for_target(t, a0, lo, hi)
     target = la.analysis.target_value(t)
     m = la.analysis.margins(gain, a0)
-    every = gain >= hi and la.analysis.metric(hi, a0) >= target
+    every = la.analysis.metric(hi, a0) >= target and m.pm_deg > t + 1e-6 and not la.filtered
     return LawTarget(t, target, gain, a0, m, every, lo, hi)
 
 

@@ -326,7 +326,8 @@ def _print_law_text(la, alpha0, limit, target, rows, plot) -> None:
                 f"TDM {t.tdm_s:.3f} s")
         if target.every_gain:
             line += (f" (the margin stays above the target for every {name} up to "
-                     f"tuner.gamma_max = {target.gamma_max:g})")
+                     f"tuner.gamma_max = {target.gamma_max:g}: the gain of its dip, the end of "
+                     "the branch that keeps the delay margin)")
         print(line)
         print()
         head = f"  {'Gamma':>10} " if alpha0 is not None else "  "

@@ -12,8 +12,7 @@ from gtm_adaptive.campaign.spec import CampaignError, parse_campaign
 from gtm_adaptive.cli import main
 from gtm_adaptive.delay_margin import search_seeds
 from gtm_adaptive.paths import scenarios_dir
-from gtm_adaptive.scenario import SEEDED, is_disturbed, load_scenario, seed_overrides
-from gtm_adaptive.scenario.seeds import stream_seed
+from gtm_adaptive.scenario import SEED_KEYS, is_disturbed, load_scenario, seed_overrides
 
 BASE = scenarios_dir() / "damaged_metrics_driven.toml"
 NOISE = ["sensors.noise=true", "sensors.rate_noise_rad_s=0.00827",
@@ -22,13 +21,17 @@ NOISE = ["sensors.noise=true", "sensors.rate_noise_rad_s=0.00827",
 CHEAP = [*NOISE, "duration_s=20"]
 
 
-def test_seed_overrides_seed_every_random_draw_and_sensors_take_the_seed_itself():
-    assert [o.split("=")[0] for o in seed_overrides(5)] == [k for k, _ in SEEDED]
-    assert "sensors.seed=5" in seed_overrides(5)
-    assert stream_seed(5, 1) != stream_seed(5, 2) != 5 and stream_seed(5, 1) == stream_seed(5, 1)
+def test_seed_overrides_seed_every_random_draw_and_disturbed_air_is_recognised():
+    assert [o.split("=")[0] for o in seed_overrides(5)] == list(SEED_KEYS)
+    values = [int(o.split("=")[1]) for o in seed_overrides(5)]
+    assert len(set(values)) == 2 and values != [int(o.split("=")[1]) for o in seed_overrides(6)]
     sc = load_scenario(BASE, overrides=[*NOISE, *seed_overrides(7)])
-    assert sc.sensors.seed == 7 and is_disturbed(sc)
+    assert sc.sensors.seed == int(seed_overrides(7)[1].split("=")[1]) and is_disturbed(sc)
     assert not is_disturbed(load_scenario(BASE))
+    turbulent = load_scenario(scenarios_dir() / "turbulence_moderate.toml")
+    assert is_disturbed(turbulent)
+    assert not is_disturbed(load_scenario(BASE, overrides=[
+        "atmosphere.wind.from_deg=90", "atmosphere.wind.speed_kt=20"]))
 
 
 @pytest.mark.slow

@@ -94,6 +94,40 @@ def test_margin_origin_study_separates_control_law_from_aircraft(quick_run):
     assert rows[1.0][1][1] > rows[0.0][1][1]
 
 
+def test_results_file_holds_every_table_and_check_of_the_report(quick_run):
+    """``results.json`` beside the report: the same tables, cell for cell, and the same checks."""
+    from gtm_adaptive.reproduce import results
+
+    _, out, text = quick_run
+    doc = results.load(out / "results.json")
+    assert doc["quick"] is True and doc["versions"]["gtm_adaptive"]
+    report_rows = [results.cells(line) for line in text.splitlines() if line.startswith("|")]
+    file_rows = [r for t in doc["tables"].values() for r in (t["columns"], *t["rows"])]
+    body = [r for r in report_rows if not all(set(c) <= set("-: ") for c in r)]
+    assert sorted(body) == sorted(file_rows)
+    for table in doc["tables"].values():  # no cell split by an unescaped "|"
+        assert all(len(r) == len(table["columns"]) for r in table["rows"]), table["heading"]
+    fig12 = next(r for r in doc["tables"]["paper/summary"]["rows"] if r[0].startswith("Fig 12"))
+    assert "max |u_ad| p " in fig12[2]
+    assert [c["claim"] for c in doc["checks"]] == [c.claim for c in CHECKS]
+    assert all(c["ok"] for c in doc["checks"])
+    paper = doc["results"]["paper"]
+    assert paper["dm_adj"]["tolerated_delay_s"] > paper["dm_fix"]["tolerated_delay_s"] > 0
+    assert "data" not in paper["adj"] and paper["adj"]["summary"]["status"] == "completed"
+
+
+def test_a_table_cell_keeps_its_bars():
+    from gtm_adaptive.reproduce.results import cells, tables_of
+    from gtm_adaptive.reproduce.text import cell
+
+    row = f"| a | {cell('max |u_ad| 0.6')} | `{cell('x || y')}` |"
+    assert cells(row) == ["a", "max |u_ad| 0.6", "`x || y`"]
+    found = tables_of("s", "beyond", ["### A b", "", "| x | y |", "|---|---|", "| 1 | 2 |",
+                                      "", "| x | y |", "|---|---|", "| 3 | 4 |"], {})
+    assert list(found) == ["s/a-b", "s/a-b-2"]
+    assert found["s/a-b-2"]["rows"] == [["3", "4"]]
+
+
 def test_bad_out_is_a_clear_error(tmp_path, capsys):
     f = tmp_path / "file"
     f.write_text("x")

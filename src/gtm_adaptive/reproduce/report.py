@@ -45,6 +45,11 @@ class Report:
     def path(self) -> Path:
         return self.out_dir / "report.md"
 
+    @property
+    def results_path(self) -> Path:
+        """The run's results as data (:mod:`gtm_adaptive.reproduce.results`)."""
+        return self.out_dir / "results.json"
+
 
 def verdict_line(v: Verdict) -> str:
     """One check as a list item: the verdict, the claim, the paper's figures, the measurement."""

@@ -6,6 +6,7 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from gtm_adaptive.reproduce import results as results_file
 from gtm_adaptive.reproduce.experiments import Experiments, Options
 from gtm_adaptive.reproduce.paper import CHECKS, Check, evaluate
 from gtm_adaptive.reproduce.report import Report, markdown
@@ -16,7 +17,8 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
               root: str | Path | None = None, log: Callable[[str], None] | None = None,
               studies: Sequence[Study] | None = None,
               checks: Sequence[Check] = CHECKS) -> Report:
-    """Run every study, draw every figure, check the paper's claims, write ``out_dir/report.md``.
+    """Run every study, draw every figure, check the paper's claims, write ``out_dir/report.md``
+    and its results as data, ``out_dir/results.json`` (:mod:`gtm_adaptive.reproduce.results`).
 
     Parameters
     ----------
@@ -52,6 +54,7 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
     ex = Experiments(root, opts, log)
     rep = Report(out, quick)
     sections: dict[str, list[str]] = {part: [] for part in PARTS}
+    by_study: dict[str, dict[str, list[str]]] = {}
     for study in studies:
         missing = [k for k in study.needs if k not in rep.results]
         if missing:
@@ -62,14 +65,17 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
         rep.results[study.key] = result
         figures = study.draw(result, out)
         rep.figures.update(figures)
-        for part, lines in study.write(result, figures).items():
+        written = study.write(result, figures)
+        for part, lines in written.items():
             if part not in sections:
                 raise ValueError(f"study {study.key!r} writes to part {part!r}; the report's "
                                  f"parts are {', '.join(PARTS)}")
             sections[part].extend(lines)
+        by_study[study.key] = {part: list(lines) for part, lines in written.items()}
         log(f"{study.title}: done ({time.monotonic() - t0:.1f} s)")
     rep.checks = evaluate(rep.results, checks)
     rep.elapsed_s = time.monotonic() - t_start
     rep.path.write_text(markdown(rep, sections, opts), encoding="utf-8")
+    results_file.write(rep.results_path, results_file.document(rep, by_study))
     log(f"wrote {rep.path} ({rep.elapsed_s:.0f} s)")
     return rep

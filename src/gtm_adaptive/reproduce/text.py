@@ -21,3 +21,8 @@ def ratio_text(a: float, f: float, spec: str = ".1f") -> str:
     """:func:`ratio` as text, ∞ for an infinite ratio."""
     r = ratio(a, f)
     return "∞" if math.isinf(r) else f"{r:{spec}}"
+
+
+def cell(text: str) -> str:
+    """``text`` as a markdown table cell: ``|`` escaped, so that ``|u_ad|`` stays in one cell."""
+    return str(text).replace("\\|", "|").replace("|", "\\|").replace("\n", " ")

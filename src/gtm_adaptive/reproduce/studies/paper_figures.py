@@ -32,7 +32,7 @@ from gtm_adaptive.reproduce.experiments import (
 from gtm_adaptive.reproduce.measures import uad_roughness
 from gtm_adaptive.reproduce.paper import FIGURES, PAPER
 from gtm_adaptive.reproduce.study import Results, Study
-from gtm_adaptive.reproduce.text import fmt, ratio_text
+from gtm_adaptive.reproduce.text import cell, fmt, ratio_text
 from gtm_adaptive.stats import finite_range
 
 G50 = "adaptation.gamma=[50.0, 50.0, 50.0]"
@@ -300,7 +300,8 @@ def write(r: PaperFigures, figures: dict[str, str]) -> dict[str, list[str]]:
              "|---|---|---|---|"]
     for fig, subject, paper in FIGURES:
         ours, cmd = values[fig]
-        table.append(f"| {fig} ({subject}) | {paper} | {ours} | `{cmd}` |")
+        table.append(f"| {cell(f'{fig} ({subject})')} | {cell(paper)} | {cell(ours)} | "
+                     f"`{cell(cmd)}` |")
     table.append("")
     shown = ["## Figures", ""]
     captions = _captions(r)

@@ -108,8 +108,8 @@ def _ranges() -> dict[str, Key]:
 #: (Gamma also 0, the Fig 4 limit); alpha0 from the tuner's floor for a vanished excitation
 #: (1e-6) to far above any basis of this aircraft; Gamma*alpha0 up to the product of the two;
 #: L1's omega_c as its scenario key allows it (also 0, the PI loop); e-modification's window mean
-#: of |e'Pb| up to 10 (an error of tens of rad/s). Within them eqs 29-32 and the laws' loops stay
-#: finite; beyond them (e.g. alpha0 = 1e300) they overflow.
+#: of ``|e'Pb|`` up to 10 (an error of tens of rad/s). Within them eqs 29-32 and the laws' loops
+#: stay finite; beyond them (e.g. alpha0 = 1e300) they overflow.
 RANGES = _ranges()
 
 

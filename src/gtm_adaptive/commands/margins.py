@@ -19,7 +19,7 @@ damaged loop's simultaneous (singular-value) phase margin.
 its linear equivalent over a window, eq 27 with the law's leakage, against Gamma, with MRAC's
 G* beside them; for l1 the margins of its loop L0(s) against the filter bandwidth omega_c
 (``--gammas`` then lists omega_c in rad/s). The law's own keys come from SCENARIO (``--set
-adaptation.ocm.nu=1``); e-modification's leakage also takes the window mean of |e'Pb|
+adaptation.ocm.nu=1``); e-modification's leakage also takes the window mean of ``|e'Pb|``
 (``--abs-epb``, default 0, where it is MRAC's).
 
 Every number has an allowed range: the PI design and gains, the Lyapunov weight, Gamma and the

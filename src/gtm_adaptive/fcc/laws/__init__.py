@@ -17,14 +17,16 @@ family (flown in :class:`~gtm_adaptive.fcc.computer.FlightControlComputer`), or,
 another structure (L1), ``make_controller(params, model, delta_max)`` and ``analysis(loops,
 axis, settings)``. See :mod:`gtm_adaptive.fcc.laws.base`.
 
-| name | law | its linear equivalent over a window (``d u_ad/dt = -g b'P e - lambda u_ad``) |
-|---|---|---|
-| ``mrac`` | eq 10 | ``g = Gamma alpha0``, ``lambda = 0`` (eq 27) |
-| ``sigma`` | sigma-modification | ``lambda = sigma Gamma`` |
-| ``emod`` | e-modification | ``lambda = mu Gamma mean|e'Pb|`` |
-| ``projection`` | smooth projection | MRAC's inside the bound |
-| ``ocm`` | optimal control modification | ``lambda = nu Gamma alpha0 |b'P A_c^-1 b|`` |
-| ``l1`` | L1, piecewise constant | none: the loop ``L0(s)`` through the filter ``C(s)`` |
+The registered laws::
+
+    | name | law | its linear equivalent over a window (``d u_ad/dt = -g b'P e - lambda u_ad``) |
+    |---|---|---|
+    | ``mrac`` | eq 10 | ``g = Gamma alpha0``, ``lambda = 0`` (eq 27) |
+    | ``sigma`` | sigma-modification | ``lambda = sigma Gamma`` |
+    | ``emod`` | e-modification | ``lambda = mu Gamma mean|e'Pb|`` |
+    | ``projection`` | smooth projection | MRAC's inside the bound |
+    | ``ocm`` | optimal control modification | ``lambda = nu Gamma alpha0 |b'P A_c^-1 b|`` |
+    | ``l1`` | L1, piecewise constant | none: the loop ``L0(s)`` through the filter ``C(s)`` |
 """
 
 from __future__ import annotations

@@ -138,13 +138,13 @@ class Flown:
         The pitch tuner's BLSA estimates, median over the windows after the first (nan without
         adaptation).
     peak_cmd_deg : dict
-        Largest |surface command| per axis after the damage (deg).
+        Largest absolute surface command per axis after the damage (deg).
     saturations : dict
         Axis -> :class:`Saturation`, for the axes whose command reached its limit.
     wnorm_end : dict
         ‖W‖ per axis at the end of the flight.
     peak_beta_deg : float
-        Largest |sideslip| after the damage (deg).
+        Largest absolute sideslip after the damage (deg).
     bracket : tuple
         The delay-margin search's final bracket (None for the yaw-doublet flights).
     """

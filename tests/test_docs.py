@@ -76,7 +76,8 @@ def test_the_site_builds_without_warnings(site):
                  "reference/exit-codes", "reference/aircraft", "reference/campaign-file",
                  "explanation/method", "explanation/eq30-eq32", "explanation/delay-ratio",
                  "explanation/laws", "explanation/damage-cases", "explanation/performance",
-                 "explanation/aircraft-checks", "explanation/documentation", "citing",
+                 "explanation/aircraft-checks", "explanation/limitations",
+                 "explanation/documentation", "citing",
                  "changelog"):
         assert (out / f"{page}.html").is_file(), page
     assert (out / "_images" / "first-flight.png").is_file()
@@ -220,7 +221,7 @@ def first_flight(tmp_path_factory):
 
 def python_blocks(page: str) -> list[str]:
     text = (DOCS / page).read_text(encoding="utf-8")
-    return re.findall(r"^```python\n(.*?)^```", text, flags=re.S | re.M)
+    return re.findall(r"^```python\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE)
 
 
 def test_the_first_flight_tutorials_code_runs(first_flight, monkeypatch, capsys):

@@ -75,7 +75,8 @@ def test_the_site_builds_without_warnings(site):
                  "reference/scenario", "reference/flight-log", "reference/summary",
                  "reference/exit-codes", "reference/aircraft", "reference/campaign-file",
                  "explanation/method", "explanation/eq30-eq32", "explanation/delay-ratio",
-                 "explanation/laws", "explanation/damage-cases", "explanation/performance",
+                 "explanation/laws", "explanation/damage-cases", "explanation/flight-dynamics",
+                 "explanation/performance",
                  "explanation/aircraft-checks", "explanation/limitations",
                  "explanation/documentation", "citing",
                  "changelog"):
@@ -132,7 +133,8 @@ def test_the_result_tables_are_the_committed_results(site):
                  "paper/summary", "origin/where-the-delay-margin-beyond-the-estimate-comes-from"],
              "explanation/laws": [k for k in doc["tables"] if k.startswith("laws/")],
              "explanation/damage-cases": [k for k in doc["tables"]
-                                          if k.startswith("damage_cases/")]}
+                                          if k.startswith("damage_cases/")],
+             "explanation/flight-dynamics": [k for k in doc["tables"] if k.startswith("modes/")]}
     for page, tables in shown.items():
         assert tables, page
         text = text_of(out / f"{page}.html")

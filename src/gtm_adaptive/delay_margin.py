@@ -77,6 +77,9 @@ class Probe:
     growth_ci_per_s: float = math.nan
     amplitude_dps: float = math.nan
     judged_s: float = 0.0
+    activity: dict | None = None
+    """The flight without added delay: :func:`gtm_adaptive.activity.activity` from the damage
+    (or the start) to the scenario's end; None for the other probes."""
 
 
 @dataclass
@@ -121,9 +124,30 @@ class SeedsResult:
         p05, med, p95 = (float(x) for x in np.percentile(t, [5.0, 50.0, 95.0]))
         return {"median_s": med, "p05_s": p05, "p95_s": p95,
                 "min_s": float(t.min()), "max_s": float(t.max()),
+                "activity": self.activity(),
                 "per_seed": [{"seed": s, "tolerated_delay_s": r.tolerated_delay_s,
                               "bracket_s": list(r.bracket_s)}
                              for s, r in zip(self.seeds, self.results)]}
+
+    def activity(self) -> dict:
+        """Each figure of the flights without added delay
+        (:func:`gtm_adaptive.activity.activity`) over the seeds: ``{figure: {key: {"median",
+        "p05", "p95"}}}``, the percentiles over the seeds whose flight has the figure."""
+        flights = [next((p.activity for p in r.probes if p.activity is not None), None)
+                   for r in self.results]
+        flights = [f for f in flights if f is not None]
+        out: dict = {}
+        for figure in ("rms_surface_rate_deg_s", "uad_hf_rms", "rms_error_dps", "wnorm_growth"):
+            keys = flights[0][figure] if flights else {}
+            out[figure] = {}
+            for key in keys:
+                x = np.array([f[figure][key] for f in flights], dtype=float)
+                x = x[np.isfinite(x)]
+                out[figure][key] = ({"median": float(np.median(x)),
+                                     "p05": float(np.percentile(x, 5.0)),
+                                     "p95": float(np.percentile(x, 95.0))} if x.size else
+                                    {"median": math.nan, "p05": math.nan, "p95": math.nan})
+        return out
 
     def as_dict(self) -> dict:
         return {"scenario": self.scenario, "criterion": self.criterion, **self.summary(),
@@ -236,8 +260,20 @@ def _probe(scenario_toml, delay_s, source, log_path=None, plant="jsbsim", refere
     st = flight.status
     tdm = median_tdm_estimate({axis: [r["tdm_est_s"] for _, r in rows]
                                for axis, rows in flight.data.windows.items()})
+    busy = _activity(flight, scenario_toml, source, overrides) if delay_s == 0.0 else None
     return (Probe(delay_s, v.stable, st.status, st.reason, v.tail_rms_dps, v.growth_per_s, tdm,
-                  v.kind, v.reason, v.growth_ci_per_s, v.amplitude_dps, v.judged_s), env)
+                  v.kind, v.reason, v.growth_ci_per_s, v.amplitude_dps, v.judged_s, busy), env)
+
+
+def _activity(flight, scenario_toml: str, source: str, overrides) -> dict:
+    """The activity of a flight from the damage (or its start) to its scenario's own end (the
+    flight may have been flown on beyond it)."""
+    from gtm_adaptive.activity import activity
+    from gtm_adaptive.scenario import parse_scenario
+
+    sc = parse_scenario(scenario_toml, source=source, overrides=list(overrides))
+    t0 = sc.damage.time_s if sc.damage.enabled else 0.0
+    return activity(flight.data, flight.dt, t0, sc.duration_s)
 
 
 def _pool(workers: int):

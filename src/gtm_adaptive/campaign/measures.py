@@ -47,15 +47,10 @@ import time
 import traceback
 
 from gtm_adaptive.campaign.spec import flatten
+from gtm_adaptive.stats import finite_or_none
 
 __all__ = ["estimate_s", "measure_delay_margin", "measure_fly", "measure_margins",
            "measure_modes", "run_batch", "run_case"]
-
-
-def _finite_or_none(value):
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
 
 
 def measure_fly(scenario, log: dict | None = None) -> dict:
@@ -101,13 +96,20 @@ def measure_fly(scenario, log: dict | None = None) -> dict:
 def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
                          plant: str = "jsbsim", seeds: int | None = None) -> dict:
     """The tolerated delay, as ``delay-margin --json`` prints it (the probes as JSON text); with
-    ``seeds``, its distribution over seeds 0 .. seeds-1 as ``delay-margin --seeds`` gives it."""
+    ``seeds``, its distribution over seeds 0 .. seeds-1 as ``delay-margin --seeds`` gives it,
+    with the activity of each seed's flight without added delay (``activity.<figure>.<key>.
+    median``, ``p05``, ``p95``: :meth:`gtm_adaptive.delay_margin.SeedsResult.activity`). A case
+    in still air with ideal instruments has no random input: its seeds would fly the same
+    flights, so it is one search (``n_seeds`` 1), and the campaign's still-air and disturbed
+    cases share the columns."""
     from gtm_adaptive.delay_margin import search, search_seeds
+    from gtm_adaptive.scenario import is_disturbed
 
     if seeds is not None:
-        result = search_seeds(scenario, range(seeds), resolution_s=resolution_s,
-                              max_delay_s=max_delay_s, workers=1, plant=plant)
-        d = result.summary()
+        result = search_seeds(scenario, range(seeds) if is_disturbed(scenario) else [None],
+                              resolution_s=resolution_s, max_delay_s=max_delay_s, workers=1,
+                              plant=plant)
+        d = finite_or_none(result.summary())
         d["tolerated_delay_s"] = d["median_s"]
         d["per_seed"] = json.dumps(d["per_seed"], allow_nan=False)
         d["n_seeds"] = len(result.seeds)
@@ -117,7 +119,7 @@ def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
     result = search(scenario, resolution_s=resolution_s, max_delay_s=max_delay_s, workers=1,
                     plant=plant)
     d = result.as_dict()
-    probes = [{k: _finite_or_none(v) for k, v in p.items()} for p in d.pop("probes")]
+    probes = [{k: finite_or_none(v) for k, v in p.items()} for p in d.pop("probes")]
     for key in ("logs", "scenario", "criterion", "seed"):
         d.pop(key, None)
     d["unstable_without_delay"] = d["bracket_s"][0] is None

@@ -47,6 +47,7 @@ from gtm_adaptive.delay_margin import OVERSUBSCRIBE, PARALLEL_PROBES, PLANTS, de
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.scenario import is_disturbed
 from gtm_adaptive.scenario.seeds import MAX_SEED
+from gtm_adaptive.stats import finite_or_none
 
 PLANT_TEXT = {
     "jsbsim": "the JSBSim aircraft",
@@ -177,16 +178,9 @@ def keep_folder(args, scenario) -> Path | None:
     return output_folder(folder, "--keep")
 
 
-def _finite_or_none(value):
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
 def result_json(result) -> dict:
     """:meth:`DelayMarginResult.as_dict` with non-finite numbers as ``null`` (strict JSON)."""
-    d = result.as_dict()
-    d["probes"] = [{k: _finite_or_none(v) for k, v in p.items()} for p in d["probes"]]
+    d = finite_or_none(result.as_dict())
     d["unstable_without_delay"] = d["bracket_s"][0] is None
     return d
 
@@ -225,7 +219,7 @@ def run(args) -> int:
 
 def seeds_json(result) -> dict:
     """:meth:`SeedsResult.as_dict` with each search as :func:`result_json`."""
-    d = result.as_dict()
+    d = finite_or_none(result.as_dict())
     d["searches"] = [result_json(r) for r in result.results]
     return d
 

@@ -169,6 +169,25 @@ class Experiments:
                      f"{bracket_text(result.bracket_s)} ({time.monotonic() - t0:.1f} s)")
         return self._searches[key]
 
+    def delay_margin_seeds(self, label: str, path: str, overrides: Sequence[str],
+                           seeds: Sequence[int]):
+        """The tolerated delay of the scenario over ``seeds``
+        (:func:`gtm_adaptive.delay_margin.search_seeds`, searched once)."""
+        from gtm_adaptive.delay_margin import search_seeds
+
+        key = (path, tuple(overrides), "seeds", tuple(seeds))
+        if key not in self._searches:
+            t0 = time.monotonic()
+            sc = self.scenario(path, overrides)
+            result = search_seeds(sc, list(seeds), resolution_s=self.options.resolution,
+                                  max_delay_s=0.5, workers=self.options.workers)
+            self._searches[key] = result
+            s = result.summary()
+            self.log(f"delay margin of {label} over {len(seeds)} seeds: median "
+                     f"{s['median_s']:.4f} s, 5-95 % {s['p05_s']:.4f}-{s['p95_s']:.4f} s "
+                     f"({time.monotonic() - t0:.1f} s)")
+        return self._searches[key]
+
     def probe_at(self, path: str, overrides: Sequence[str], delay_s: float) -> bool:
         """Is the flight stable with exactly ``delay_s`` (interpolated between steps)?"""
         sc = self.scenario(path, [*overrides, "delay_mode=interpolate"])

@@ -1,0 +1,218 @@
+"""The adaptive laws compared in disturbed air: still air against moderate turbulence on the T2
+instruments.
+
+Each registered law, with a fixed gain (Γ = 1000) and metrics-driven, on the wing-tip case: in
+still air with ideal instruments (the scenarios of the laws study: one flight, one search) and in
+moderate Dryden turbulence on the GTM T2's instruments (``scenarios/turbulence_moderate.toml``,
+the same case otherwise: one search per seed, every random draw seeded from it). Per law and
+air: the tolerated delay (median and 5-95 % over the seeds), and from each seed's flight without
+added delay, from the damage to the scenario's end, the RMS tracking error, the RMS surface rates
+and the RMS of u_ad above 2 Hz (:mod:`gtm_adaptive.activity`); and how much the weights' norm
+grows from the scenario's end to the end of that flight (flown on to the criterion's cap in
+disturbed air). The campaigns ``scenarios/campaigns/laws_in_still_air.toml`` and
+``laws_in_turbulence.toml`` measure the same cases with ``gtm-adaptive campaign``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from gtm_adaptive.delay_margin import SeedsResult
+from gtm_adaptive.fcc.laws import law_names
+from gtm_adaptive.reproduce.experiments import ADJUSTED, FIXED, Experiments
+from gtm_adaptive.reproduce.studies.laws import law_overrides
+from gtm_adaptive.reproduce.study import Results, Study
+from gtm_adaptive.reproduce.text import fmt
+
+#: The turbulent scenario (metrics-driven); its fixed-gain form adds ``adaptation.mode=fixed``.
+TURBULENT = "scenarios/turbulence_moderate.toml"
+SEEDS_FULL = 20
+SEEDS_QUICK = 2
+LAWS_QUICK = ("mrac", "sigma")
+#: The two gains: key -> (still-air scenario, overrides of the turbulent one, label).
+TUNINGS = {"fixed": (FIXED, ["adaptation.mode=fixed"], "fixed Γ = 1000"),
+           "tuned": (ADJUSTED, [], "metrics-driven 45°")}
+AIRS = ("still", "turbulent")
+AIR_LABELS = {"still": "still air, ideal instruments",
+              "turbulent": "moderate turbulence, T2 instruments"}
+
+
+@dataclass
+class Cell:
+    """One law, gain and air: the tolerated delay over the seeds and the activity figures
+    (``{figure: {key: {"median", "p05", "p95"}}}``, :meth:`SeedsResult.activity`)."""
+
+    law: str
+    tuning: str
+    air: str
+    seeds: int
+    median_s: float
+    p05_s: float
+    p95_s: float
+    activity: dict = field(default_factory=dict)
+
+    def figure(self, name: str, key: str, stat: str = "median") -> float:
+        v = self.activity.get(name, {}).get(key, {}).get(stat)
+        return math.nan if v is None else float(v)
+
+
+@dataclass
+class DisturbedStudy:
+    laws: tuple[str, ...]
+    cells: list[Cell]
+    quick: bool = False
+
+    def cell(self, law: str, tuning: str, air: str) -> Cell | None:
+        return next((c for c in self.cells if (c.law, c.tuning, c.air) == (law, tuning, air)),
+                    None)
+
+
+def run(ex: Experiments, done: Results) -> DisturbedStudy:
+    quick = ex.options.quick
+    laws = tuple(x for x in law_names() if not quick or x in LAWS_QUICK)
+    seeds = list(range(SEEDS_QUICK if quick else SEEDS_FULL))
+    cells = []
+    for law in laws:
+        for tuning, (still_path, turbulent_ov, label) in TUNINGS.items():
+            ov = law_overrides(law)
+            # still air: the laws study's own search (one flight: nothing random)
+            search = ex.delay_margin(f"{law}, {label}, paper actuators", still_path, ov)
+            still = SeedsResult(search.scenario, search.criterion, [None], [search])
+            turb = ex.delay_margin_seeds(f"{law}, {label}, turbulence", TURBULENT,
+                                         [*ov, *turbulent_ov], seeds)
+            for air, result in (("still", still), ("turbulent", turb)):
+                s = result.summary()
+                cells.append(Cell(law, tuning, air, len(result.seeds), s["median_s"],
+                                  s["p05_s"], s["p95_s"], s["activity"]))
+    return DisturbedStudy(laws, cells, quick)
+
+
+# -- the figure ------------------------------------------------------------------------------------
+
+def draw(s: DisturbedStudy, out: Path) -> dict[str, str]:
+    """``disturbed_laws.png``: tolerated delay against the elevator's RMS rate, with the 5-95 %
+    bars over the seeds, a colour per law, filled metrics-driven, open fixed; still air left,
+    turbulence right."""
+    from matplotlib.lines import Line2D
+
+    from gtm_adaptive.plots import pyplot, save
+
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.2), sharey=True)
+    colors = {law: f"C{i}" for i, law in enumerate(law_names())}
+    for ax, air in zip(axes, AIRS):
+        for c in (c for c in s.cells if c.air == air):
+            x = c.figure("rms_surface_rate_deg_s", "elevator")
+            xlo = c.figure("rms_surface_rate_deg_s", "elevator", "p05")
+            xhi = c.figure("rms_surface_rate_deg_s", "elevator", "p95")
+            ax.errorbar([x], [c.median_s],
+                        xerr=[[max(0.0, x - xlo)], [max(0.0, xhi - x)]],
+                        yerr=[[c.median_s - c.p05_s], [c.p95_s - c.median_s]],
+                        fmt="o", ms=8, color=colors[c.law], capsize=3,
+                        mfc=colors[c.law] if c.tuning == "tuned" else "white")
+        ax.set_title(AIR_LABELS[air] + ("" if air == "still" else
+                                        f" ({s.cells[-1].seeds} seeds, 5–95 %)"))
+        ax.set_xscale("log")
+        ax.set_xlabel("RMS elevator rate from the damage on, no added delay (deg/s)")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("tolerated added delay (s)")
+    handles = [Line2D([], [], marker="o", ls="", color=colors[law], label=law) for law in s.laws]
+    handles += [Line2D([], [], marker="o", ls="", color="k", label="metrics-driven"),
+                Line2D([], [], marker="o", ls="", color="k", mfc="white", label="fixed Γ = 1000")]
+    axes[1].legend(handles=handles, fontsize=8, loc="best")
+    fig.suptitle("Beyond the paper: the adaptive laws in still air and in moderate turbulence "
+                 "(wing-tip case)")
+    fig.tight_layout()
+    return {"disturbed laws": save(fig, Path(out) / "disturbed_laws.png")}
+
+
+# -- the section -----------------------------------------------------------------------------------
+
+def _ranking(s: DisturbedStudy, tuning: str, air: str) -> list[str]:
+    cells = [s.cell(law, tuning, air) for law in s.laws]
+    return [c.law for c in sorted((c for c in cells if c is not None),
+                                  key=lambda c: (-c.median_s, c.law))]
+
+
+def _ratio(a: float, b: float) -> str:
+    return fmt(a / b, ".2f") if b and math.isfinite(a) and math.isfinite(b) else "n/a"
+
+
+def write(s: DisturbedStudy, figures: dict[str, str]) -> dict[str, list[str]]:
+    n = max((c.seeds for c in s.cells if c.air == "turbulent"), default=0)
+    L = ["### The laws in disturbed air", "",
+         (f"Each law, fixed Γ = 1000 and metrics-driven, on the wing-tip case in still air "
+          f"(ideal instruments: one flight) and in moderate Dryden turbulence on the GTM T2's "
+          f"instruments (`{TURBULENT}`, {n} seeds, every random draw seeded from each). The "
+          "tolerated delay is the median over the seeds with its 5–95 % range; the other "
+          "figures are the medians over the seeds of each seed's flight without added delay, "
+          "from the damage to the scenario's end: RMS tracking error (pitch, as the FCC "
+          "measured it), RMS elevator and aileron rates, RMS of u_ad above 2 Hz (pitch), and "
+          "the growth of the pitch weights' norm from the scenario's end to the end of that "
+          "flight (flown on to the criterion's cap in turbulence)."), "",
+         ("| law | gain | air | tolerated delay (s) | 5–95 % (s) | RMS error q (deg/s) | "
+          "RMS elevator rate (deg/s) | RMS aileron rate (deg/s) | u_ad q above 2 Hz (rad/s²) "
+          "| weight norm growth q |"),
+         "|---|---|---|---|---|---|---|---|---|---|"]
+    for c in s.cells:
+        growth = c.figure("wnorm_growth", "q")
+        L.append(
+            f"| {c.law} | {TUNINGS[c.tuning][2]} | {c.air} | {c.median_s:.4f} | "
+            f"{c.p05_s:.4f}–{c.p95_s:.4f} | {fmt(c.figure('rms_error_dps', 'q'), '.3f')} | "
+            f"{fmt(c.figure('rms_surface_rate_deg_s', 'elevator'), '.3f')} | "
+            f"{fmt(c.figure('rms_surface_rate_deg_s', 'aileron'), '.3f')} | "
+            f"{fmt(c.figure('uad_hf_rms', 'q'), '.4f')} | "
+            f"{fmt(growth, '.3f') if c.air == 'turbulent' else '–'} |")
+    L.append("")
+    # what the paper argues: high gain passes noise to the surfaces; the metrics-driven gain less
+    fixed, tuned = (s.cell("mrac", t, "turbulent") for t in ("fixed", "tuned"))
+    if fixed is not None and tuned is not None:
+        fe, te = (c.figure("rms_surface_rate_deg_s", "elevator") for c in (fixed, tuned))
+        fu, tu = (c.figure("uad_hf_rms", "q") for c in (fixed, tuned))
+        less = te < fe and tu < fu
+        L.append(
+            f"**Noise into the surfaces.** In turbulence, MRAC with the fixed Γ = 1000 moves the "
+            f"elevator at {fmt(fe, '.3f')} deg/s RMS and its u_ad carries {fmt(fu, '.4f')} rad/s² "
+            f"above 2 Hz; metrics-driven, {fmt(te, '.3f')} deg/s and {fmt(tu, '.4f')} rad/s² "
+            f"(ratios {_ratio(te, fe)} and {_ratio(tu, fu)}): "
+            + ("the metrics-driven gain passes less of the noise to the actuators, as the "
+               "paper's argument against high gain expects." if less else
+               "the metrics-driven gain does not pass less of the noise to the actuators here."))
+        L.append("")
+    drift = {c.law: c.figure("wnorm_growth", "q") for c in s.cells
+             if c.air == "turbulent" and c.tuning == "fixed"}
+    if "mrac" in drift:
+        others = {law: g for law, g in drift.items() if law != "mrac" and math.isfinite(g)}
+        below = sorted(law for law, g in others.items() if g < drift["mrac"])
+        L.append(
+            "**Weights under persistent disturbance.** From the scenario's end to the end of the "
+            f"flight flown on, the pitch weights' norm of fixed-gain MRAC grows by a factor of "
+            f"{fmt(drift['mrac'], '.3f')}; "
+            + ", ".join(f"{law} {fmt(g, '.3f')}" for law, g in sorted(others.items()))
+            + (f". The modifications whose weights grow less than MRAC's: "
+               f"{', '.join(below) if below else 'none'}." if others else ".")
+            + " A factor near 1 is a norm that stays bounded over that time; a law without "
+              "weights (L1) has none.")
+        L.append("")
+    for tuning in TUNINGS:
+        still, turb = _ranking(s, tuning, "still"), _ranking(s, tuning, "turbulent")
+        L.append(f"**Ranking by tolerated delay, {TUNINGS[tuning][2]}.** Still air: "
+                 f"{' > '.join(still)}; turbulence: {' > '.join(turb)}: "
+                 + ("the ranking holds." if still == turb else "the ranking changes."))
+        L.append("")
+    tol = [c.median_s for c in s.cells if c.air == "turbulent"]
+    still_tol = [c.median_s for c in s.cells if c.air == "still"]
+    if tol and still_tol:
+        L.append(f"Across the laws the median tolerated delay in turbulence is "
+                 f"{np.median(tol):.4f} s against {np.median(still_tol):.4f} s in still air.")
+        L.append("")
+    L += [f"![disturbed laws]({figures['disturbed laws']})", ""]
+    return {"beyond": L}
+
+
+STUDY = Study(key="disturbed_laws", title="the laws in disturbed air", run=run, draw=draw,
+              write=write, needs=())

@@ -95,7 +95,7 @@ def test_keep_logs_wrong_type_says_what_is_allowed(tmp_path, capsys):
     path.write_text(f'scenario = "{BASE}"\nkeep_logs = "yes"\n')
     assert main(["campaign", str(path), "--dry-run"]) == 2
     err = capsys.readouterr().err
-    assert 'bad.toml: keep_logs: must be true or false, got "yes"' in err
+    assert 'bad.toml: keep_logs: must be a boolean (true or false), got string "yes"' in err
 
 
 def test_keep_logs_flag_without_a_fly_measure_is_refused(tmp_path, capsys):

@@ -66,11 +66,14 @@ def test_cli_refuses_bad_seeds(capsys, flag):
 
 def test_campaign_seeds_option_is_checked():
     text = f'scenario = "{BASE}"\nmeasure = ["delay_margin"]\n[delay_margin]\nseeds = 3\n'
-    with pytest.raises(CampaignError, match="no random input"):
-        parse_campaign(text, source="t.toml").cases()
+    # a case in still air takes the option too: its measure is one search (a campaign may mix
+    # still and disturbed cases and keeps one set of columns)
+    assert parse_campaign(text, source="t.toml").cases()[0].scenario.sensors.noise is False
     noisy = text.replace("measure", f"set = {json.dumps(NOISE)}\nmeasure")
     c = parse_campaign(noisy, source="t.toml")
     assert c.cases()[0].scenario.sensors.noise
     assert c.measure_spec()["delay_margin"]["seeds"] == 3
     with pytest.raises(CampaignError, match="seeds"):
         parse_campaign(text.replace("seeds = 3", "seeds = 0.5"), source="t.toml")
+    with pytest.raises(CampaignError, match=r"seeds: 1001 is out of range; allowed: 1 <= x <= 1000"):
+        parse_campaign(text.replace("seeds = 3", "seeds = 1001"), source="t.toml")

@@ -101,3 +101,70 @@ def tomllib_dump(doc: dict) -> str:
     from gtm_adaptive.tomltext import to_toml
 
     return to_toml(doc)
+
+
+# -- campaign files ---------------------------------------------------------------------------
+
+CAMPAIGN_SCHEMA = json.loads(schema_text("campaign"))
+CAMPAIGN_VALIDATOR = jsonschema.Draft202012Validator(CAMPAIGN_SCHEMA)
+CAMPAIGNS = sorted((scenarios_dir() / "campaigns").glob("*.toml"))
+
+
+def test_the_campaign_schema_is_valid_and_shipped(capsys):
+    jsonschema.Draft202012Validator.check_schema(CAMPAIGN_SCHEMA)
+    assert main(["schema", "campaign"]) == 0
+    assert capsys.readouterr().out == shipped_path("campaign").read_text(encoding="utf-8"), (
+        "scenarios/campaigns/campaign.schema.json is stale: run "
+        "`gtm-adaptive schema campaign --write`")
+
+
+@pytest.mark.parametrize("path", CAMPAIGNS, ids=lambda p: p.name)
+def test_every_shipped_campaign_points_to_its_schema_and_validates(path):
+    text = path.read_text(encoding="utf-8")
+    assert text.splitlines()[0] == "#:schema ./campaign.schema.json"
+    errors = list(CAMPAIGN_VALIDATOR.iter_errors(tomllib.loads(text)))
+    assert not errors, [e.message for e in errors]
+
+
+@pytest.mark.parametrize("data, where", [
+    ({"scenario": "a.toml", "measure": ["fly", "shake"]}, "measure"),
+    ({"scenario": "a.toml", "combine": "sobol"}, "combine"),
+    ({"scenario": "a.toml", "measure": ["delay_margin"], "delay_margin": {"max_delay_s": 2.0}},
+     "max_delay_s"),
+    ({"scenario": "a.toml", "measure": ["delay_margin"], "delay_margin": {"seeds": 0}},
+     "seeds"),
+    ({"scenario": "a.toml", "axes": [{"key": "damage.severity", "valuez": [1]}]}, "valuez"),
+    ({"scenario": "a.toml", "axes": [{"key": "damage.severity", "values": []}]}, "values"),
+    ({"scenario": "a.toml", "keep_logs": "yes"}, "keep_logs"),
+    ({"measure": ["fly"]}, "scenario"),
+])
+def test_hostile_campaigns_fail_the_schema_and_the_loader(tmp_path, data, where):
+    from gtm_adaptive.campaign.spec import CampaignError, parse_campaign
+    from gtm_adaptive.tomltext import to_toml
+
+    errors = list(CAMPAIGN_VALIDATOR.iter_errors(data))
+    assert errors and any(where in "/".join(map(str, e.absolute_path)) + e.message
+                          for e in errors)
+    base = scenarios_dir() / "damaged_metrics_driven.toml"
+    doc = {**data, "scenario": str(base)} if "scenario" in data else data
+    with pytest.raises(CampaignError, match=where):
+        parse_campaign(to_toml(doc), source="bad.toml").cases()
+
+
+def test_only_the_parameters_package_words_a_range_refusal():
+    """One validator: every "is out of range" of a parameter comes from
+    gtm_adaptive.parameters (a list index out of range is another message)."""
+    import pathlib
+
+    import gtm_adaptive
+
+    root = pathlib.Path(gtm_adaptive.__file__).parent
+    offenders = []
+    for path in root.rglob("*.py"):
+        if path.parent.name == "parameters":
+            continue
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            if ("is out of range; allowed" in line and "index" not in line
+                    and not line.lstrip().startswith("``")):  # a docstring quoting the format
+                offenders.append(f"{path.relative_to(root)}:{n}")
+    assert not offenders, offenders

@@ -61,27 +61,23 @@ from typing import Any
 import numpy as np
 
 from gtm_adaptive import paths
+from gtm_adaptive.campaign import keys as K
+from gtm_adaptive.campaign.keys import (  # noqa: F401  (the campaign's constants, re-exported)
+    COMBINE,
+    DEFAULT_MAX_DELAY_S,
+    DEFAULT_RESOLUTION_S,
+    MAX_CASES,
+    MAX_DELAY_LIMIT_S,
+    MAX_SEEDS,
+    MEASURES,
+)
 from gtm_adaptive.errors import ScenarioError, UserError
-from gtm_adaptive.scenario import Scenario, is_disturbed, nesting, parse_scenario, schema, to_toml
+from gtm_adaptive.parameters import FILE_STEM, REQUIRED, UNSET, Key
+from gtm_adaptive.scenario import Scenario, nesting, parse_scenario, schema, to_toml
 from gtm_adaptive.scenario.loading import read_scenario_file
 from gtm_adaptive.scenario.overrides import path_parts
 from gtm_adaptive.tomltext import display_text
 
-#: What a case can measure: the flight's summary (as ``fly --json``), the tolerated delay (the
-#: ``delay-margin`` search), the BLSA margins at the case's adaptive gain (as ``margins
-#: --gamma-alpha0 --off-nominal --mimo``) and the aircraft's modes and their levels (as
-#: ``modes --json``).
-MEASURES = ("fly", "delay_margin", "margins", "modes")
-COMBINE = ("grid", "random", "latin_hypercube")
-#: The delay-margin search's defaults, those of ``gtm-adaptive delay-margin``.
-DEFAULT_RESOLUTION_S = 0.005
-DEFAULT_MAX_DELAY_S = 0.5
-MAX_DELAY_LIMIT_S = 1.0
-#: The most cases a campaign may have: a guard against a grid that multiplies out by mistake, and
-#: what a run can hold: each case is validated (about 10 to 30 ms on one core here) and kept as its
-#: scenario (about 18 KiB) before the first flight. ``--dry-run`` lists the cases as they are
-#: validated, so a large campaign prints at once and holds none of them.
-MAX_CASES = 100_000
 #: The largest campaign file read (the shipped ones are about 1 kB).
 MAX_FILE_BYTES = 1 << 20
 #: How deep a campaign file's arrays and inline tables may nest (a list-valued axis written
@@ -89,8 +85,6 @@ MAX_FILE_BYTES = 1 << 20
 #: parts of a dotted key or table header; deeper text is refused before it is parsed.
 MAX_NESTING = 8
 MAX_KEY_PARTS = 4
-#: Most seeds of a case's delay_margin measure.
-MAX_SEEDS = 1000
 
 _TOP_KEYS = ("name", "description", "scenario", "measure", "set", "combine", "n", "seed",
              "keep_logs", "axes", "delay_margin", "margins", "report")
@@ -348,11 +342,9 @@ class Campaign:
                 raise CampaignError(f"{where}: delay_margin.max_delay_s = {dm['max_delay_s']:g} "
                                     f"is below one step ({dt:.6g} s); allowed: {dt:.6g} s <= "
                                     f"max_delay_s <= {MAX_DELAY_LIMIT_S:g} s")
-            if dm.get("seeds") is not None and not is_disturbed(sc):
-                raise CampaignError(f"{where}: delay_margin.seeds = {dm['seeds']}: the case has "
-                                    "no random input (sensors.noise = false), so every seed "
-                                    "flies the same flights; allowed: seeds with sensors.noise "
-                                    "= true")
+            # delay_margin.seeds on a case without random input (still air, ideal instruments,
+            # no added noise) is one search: a campaign may mix such cases with disturbed ones
+            # (an axis on sensors.model) and keeps one set of columns
 
     def scenario_columns(self, cases: list[Case] | None = None) -> list[str]:
         """Scenario keys the table holds: the axes, then every other resolved key (flattened)
@@ -423,6 +415,9 @@ def _suggest(word: str, allowed) -> str:
 
 
 class _Checker:
+    """Reads a campaign file's values, each checked by its declaration
+    (:mod:`gtm_adaptive.campaign.keys`) as a scenario's are, naming the file and the key."""
+
     def __init__(self, source: str) -> None:
         self.source = source
 
@@ -435,56 +430,16 @@ class _Checker:
                 raise self.error(f"{prefix}{k}", f"unknown key; allowed keys in {what}: "
                                  f"{', '.join(allowed)}{_suggest(k, allowed)}")
 
-    def string(self, table: dict, key: str, prefix: str = "", default=None,
-               choices=None) -> str | None:
-        v = table.get(key, default)
-        if v is None:
-            return None
-        if not isinstance(v, str):
-            raise self.error(prefix + key, f"must be a string, got {_got(v)}")
-        if choices is not None and v not in choices:
-            raise self.error(prefix + key, f"{json.dumps(v)} is not allowed; allowed: "
-                             f"{', '.join(json.dumps(c) for c in choices)}{_suggest(v, choices)}")
-        return v
-
-    def number(self, table: dict, key: str, prefix: str, default, lo=None, hi=None,
-               lo_open=False, integer=False):
-        v = table.get(key, default)
-        if v is None:
-            return None
-        ok = isinstance(v, int) if integer else _is_number(v)
-        if isinstance(v, bool) or not ok or (isinstance(v, float) and not math.isfinite(v)):
-            raise self.error(prefix + key, f"must be {'an integer' if integer else 'a number'}"
-                             f", got {_got(v)}")
-        if (lo is not None and (v <= lo if lo_open else v < lo)) or (hi is not None and v > hi):
-            rng = (f"{'>' if lo_open else '>='} {lo:g}" if hi is None
-                   else f"{lo:g} {'<' if lo_open else '<='} x <= {hi:g}")
-            raise self.error(prefix + key, f"{v!r} is out of range; allowed: x {rng}"
-                             if hi is None else f"{v!r} is out of range; allowed: {rng}")
-        return v
-
-    def boolean(self, table: dict, key: str, default: bool) -> bool:
-        v = table.get(key, default)
-        if not isinstance(v, bool):
-            raise self.error(key, f"must be true or false, got {_got(v)}")
-        return v
-
-    def strings(self, table: dict, key: str, default, choices=None,
-                prefix: str = "") -> tuple[str, ...]:
-        v = table.get(key, default)
-        key = prefix + key
-        if isinstance(v, str) and choices is not None:
-            v = [v]
-        if not isinstance(v, list) or not all(isinstance(s, str) for s in v):
-            raise self.error(key, f"must be a list of strings, got {_got(v)}")
-        for i, s in enumerate(v):
-            if choices is not None and s not in choices:
-                raise self.error(f"{key}[{i}]", f"{json.dumps(s)} is not allowed; allowed: "
-                                 f"{', '.join(json.dumps(c) for c in choices)}"
-                                 f"{_suggest(s, choices)}")
-            if choices is not None and s in v[:i]:
-                raise self.error(f"{key}[{i}]", f"{json.dumps(s)} is repeated")
-        return tuple(v)
+    def value(self, table: dict, key: Key, prefix: str = ""):
+        """The checked value of ``key`` in ``table``, or its default (None when it has none).
+        An integer given for a number stays an integer (a range of integers is drawn as
+        integers)."""
+        if key.name not in table:
+            d = key.default_value
+            return None if d in (REQUIRED, UNSET, FILE_STEM) else d
+        v = table[key.name]
+        checked = key.check(v, prefix + key.name, self.error)
+        return v if key.kind == "float" and type(v) is int else checked
 
 
 def _schema_key(key: str):
@@ -505,15 +460,15 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
         raise ck.error(f"axes[{i}]", "must be a table ([[axes]] with key and values, or key, "
                        f"start, stop and step or count), got {_got(raw)}")
     ck.keys(raw, _AXIS_KEYS, prefix, "an axis")
-    key = ck.string(raw, "key", prefix)
+    key = ck.value(raw, K.key(K.AXIS, "key"), prefix)
     if not key:
         raise ck.error(prefix + "key", "is required: the scenario key to sweep, as --set names "
                        "it (e.g. damage.severity, trim.mach, commands.q[0].amplitude_deg_s)")
     if path_parts(key) is None:
         raise ck.error(prefix + "key", f"{json.dumps(key)} is not a key; use dotted names with "
                        "optional [index], as --set does")
-    label = ck.string(raw, "label", prefix) or key
-    scale = ck.string(raw, "scale", prefix, "linear", ("linear", "log"))
+    label = ck.value(raw, K.key(K.AXIS, "label"), prefix) or key
+    scale = ck.value(raw, K.key(K.AXIS, "scale"), prefix)
     has_range = any(k in raw for k in ("start", "stop", "step", "count"))
     if "values" in raw:
         if has_range:
@@ -543,8 +498,8 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
         if k not in raw:
             raise ck.error(prefix + k, "is required for a range (start, stop, and step or "
                            "count; or start and stop alone for random sampling)")
-    start = ck.number(raw, "start", prefix, None)
-    stop = ck.number(raw, "stop", prefix, None)
+    start = ck.value(raw, K.key(K.AXIS, "start"), prefix)
+    stop = ck.value(raw, K.key(K.AXIS, "stop"), prefix)
     if not stop > start:
         raise ck.error(prefix + "stop", f"{stop!r} is not above start = {start!r}; allowed: "
                        "start < stop")
@@ -555,7 +510,7 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
     if "step" in raw:
         if scale == "log":
             raise ck.error(prefix + "step", "a log scale takes count, not step")
-        step = ck.number(raw, "step", prefix, None, lo=0, lo_open=True)
+        step = ck.value(raw, K.key(K.AXIS, "step"), prefix)
         span = (float(stop) - float(start)) / float(step)  # inf for a range beyond a double
         if not span + 1 <= MAX_CASES:
             many = f"{span + 1:.3g}" if math.isfinite(span) else "more"
@@ -567,7 +522,7 @@ def _axis(ck: _Checker, raw: Any, i: int, combine: str) -> Axis:
                        for j in range(m))
         return Axis(key, label, values, start, stop, scale)
     if "count" in raw:
-        count = ck.number(raw, "count", prefix, None, lo=1, integer=True)
+        count = ck.value(raw, K.key(K.AXIS, "count"), prefix)
         if count > MAX_CASES:
             raise ck.error(prefix + "count", f"{count}; allowed: at most {MAX_CASES}")
         if scale == "log":
@@ -615,7 +570,7 @@ def parse_campaign(text: str, *, source: str = "<string>",
             if not isinstance(raw[table], dict):
                 raise ck.error(table, f"must be a table ([{table}]), got {_got(raw[table])}")
             ck.keys(raw[table], _OPTION_KEYS[table], f"{table}.", f"[{table}]")
-    name = ck.string(raw, "name")
+    name = ck.value(raw, K.key(K.TOP, "name"))
     stem = Path(source).stem if source != "<string>" else "campaign"
     bad = next((c for c in (stem if name is None else name) if not c.isprintable()), None)
     if bad is not None:  # as a scenario's name: it reaches the terminal and the report
@@ -624,8 +579,8 @@ def parse_campaign(text: str, *, source: str = "<string>",
         raise ck.error("name", f"{what} holds the control character U+{ord(bad):04X}; allowed: "
                        "printable text" + ("" if name is not None else "; give a name"))
     name = name or stem
-    description = ck.string(raw, "description") or ""
-    scen = ck.string(raw, "scenario")
+    description = ck.value(raw, K.key(K.TOP, "description")) or ""
+    scen = ck.value(raw, K.key(K.TOP, "scenario"))
     if not scen:
         raise ck.error("scenario", "is required: the base scenario file, relative to the "
                        "campaign file or absolute")
@@ -641,19 +596,18 @@ def parse_campaign(text: str, *, source: str = "<string>",
     except (OSError, RuntimeError) as exc:  # a loop of links
         raise ck.error("scenario", f"{display_text(scen)} cannot be resolved: {exc}") from None
 
-    measures = ck.strings(raw, "measure", ["fly"], MEASURES)
-    if not measures:
-        raise ck.error("measure", f"is empty; allowed: one or more of "
-                       f"{', '.join(json.dumps(m) for m in MEASURES)}")
-    overrides = ck.strings(raw, "set", [])
+    if isinstance(raw.get("measure"), str):  # one measure may be given as a string
+        raw = {**raw, "measure": [raw["measure"]]}
+    measures = ck.value(raw, K.key(K.TOP, "measure"))
+    overrides = ck.value(raw, K.key(K.TOP, "set"))
     for i, item in enumerate(overrides):
         if "=" not in item:
             raise ck.error(f"set[{i}]", f"{json.dumps(item)} is not key=value (e.g. "
                            "\"duration_s=30\")")
-    combine = ck.string(raw, "combine", default="grid", choices=COMBINE)
-    n = ck.number(raw, "n", "", None, lo=1, integer=True)
-    seed = ck.number(raw, "seed", "", 0, lo=0, integer=True)
-    keep_logs = ck.boolean(raw, "keep_logs", False)
+    combine = ck.value(raw, K.key(K.TOP, "combine"))
+    n = ck.value(raw, K.key(K.TOP, "n"))
+    seed = ck.value(raw, K.key(K.TOP, "seed"))
+    keep_logs = ck.value(raw, K.key(K.TOP, "keep_logs"))
     if keep_logs and "fly" not in measures:
         raise ck.error("keep_logs", f"keeps the MCAP logs of the \"fly\" measure, which this "
                        f"campaign does not take (measure = {toml_value(list(measures))}); add "
@@ -682,19 +636,15 @@ def parse_campaign(text: str, *, source: str = "<string>",
     options: dict[str, dict] = {}
     dm = raw.get("delay_margin", {})
     if "delay_margin" in measures:
-        from gtm_adaptive.assembly import PLANTS
-
-        res = ck.number(dm, "resolution_s", "delay_margin.", DEFAULT_RESOLUTION_S, lo=0,
-                        lo_open=True)
-        mx = ck.number(dm, "max_delay_s", "delay_margin.", DEFAULT_MAX_DELAY_S, lo=0,
-                       hi=MAX_DELAY_LIMIT_S, lo_open=True)
+        res = ck.value(dm, K.key(K.DELAY_MARGIN, "resolution_s"), "delay_margin.")
+        mx = ck.value(dm, K.key(K.DELAY_MARGIN, "max_delay_s"), "delay_margin.")
         if res > mx:
             raise ck.error("delay_margin.resolution_s", f"{res:g} is above max_delay_s = "
                            f"{mx:g}; allowed: a resolution below the largest delay")
-        plant = ck.string(dm, "plant", "delay_margin.", "jsbsim", PLANTS)
+        plant = ck.value(dm, K.plant_key(), "delay_margin.")
         options["delay_margin"] = {"resolution_s": float(res), "max_delay_s": float(mx),
                                    "plant": plant}
-        seeds = ck.number(dm, "seeds", "delay_margin.", None, lo=1, hi=MAX_SEEDS, integer=True)
+        seeds = ck.value(dm, K.key(K.DELAY_MARGIN, "seeds"), "delay_margin.")
         if seeds is not None:  # only when given: the cases of a campaign without it keep theirs
             options["delay_margin"]["seeds"] = int(seeds)
     elif dm:
@@ -702,14 +652,14 @@ def parse_campaign(text: str, *, source: str = "<string>",
                        "(add it to measure)")
     mg = raw.get("margins", {})
     if "margins" in measures:
-        axis = ck.string(mg, "axis", "margins.", None, ("p", "q", "r"))
+        axis = ck.value(mg, K.key(K.MARGINS, "axis"), "margins.")
         options["margins"] = {"axis": axis} if axis else {}
     elif mg:
         raise ck.error("margins", "options given but \"margins\" is not measured (add it to "
                        "measure)")
     report = dict(raw.get("report", {}))
     if "metrics" in report:
-        report["metrics"] = list(ck.strings(report, "metrics", [], prefix="report."))
+        report["metrics"] = list(ck.value(report, K.key(K.REPORT, "metrics"), "report."))
     return Campaign(name=name, description=description, source=source, text=text,
                     scenario_path=scenario_path, scenario_text=scenario_text,
                     measures=measures, options=options, overrides=overrides, axes=axes,

@@ -1,11 +1,12 @@
-"""``gtm-adaptive schema [DOCUMENT]``: the JSON Schema of scenario files, for editors.
+"""``gtm-adaptive schema [scenario|campaign]``: the JSON Schema of scenario or campaign files.
 
-The schema is written from the declarations (:mod:`gtm_adaptive.parameters`), registries
-included, so it holds every key's type, range, allowed strings, default and meaning. The shipped
-copy (``scenarios/scenario.schema.json``) is what the shipped TOML files point to with a first
-line ``#:schema ./scenario.schema.json``, the directive of TOML language servers (Taplo, Even
-Better TOML), which then complete and check the keys while a file is edited. ``--write`` rewrites
-the shipped copy (a test fails when it is stale).
+The schema is written from the declarations (:mod:`gtm_adaptive.parameters`,
+:mod:`gtm_adaptive.campaign.keys`), registries included, so it holds every key's type, range,
+allowed strings, default and meaning. The shipped copies (``scenarios/scenario.schema.json``,
+``scenarios/campaigns/campaign.schema.json``) are what the shipped TOML files point to with a
+first line ``#:schema ./scenario.schema.json`` (``./campaign.schema.json``), the directive of
+TOML language servers (Taplo, Even Better TOML), which then complete and check the keys while a
+file is edited. ``--write`` rewrites the shipped copy (a test fails when it is stale).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from gtm_adaptive.errors import UserError
 #: Document -> (what it is, where the shipped copy lives under the scenarios folder).
 DOCUMENTS = {
     "scenario": ("a gtm-adaptive scenario file", "scenario.schema.json"),
+    "campaign": ("a gtm-adaptive campaign file", "campaigns/campaign.schema.json"),
 }
 
 
@@ -29,6 +31,10 @@ def schema_of(document: str) -> dict:
         from gtm_adaptive.scenario.tables import TOP
 
         return json_schema(TOP, "gtm-adaptive scenario", "gtm-adaptive/scenario.schema.json")
+    if document == "campaign":
+        from gtm_adaptive.campaign.keys import json_schema as campaign_schema
+
+        return campaign_schema()
     raise UserError(f"schema: {document!r} is not a document; allowed: {', '.join(DOCUMENTS)}")
 
 
@@ -44,7 +50,7 @@ def shipped_path(document: str):
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("schema", help="print the JSON Schema of scenario files (for editors)",
+    p = sub.add_parser("schema", help="print the JSON Schema of scenario or campaign files (for editors)",
                        description=__doc__.split("\n\n")[0])
     p.add_argument("document", nargs="?", default="scenario", choices=list(DOCUMENTS),
                    help="which file's schema (default: scenario)")

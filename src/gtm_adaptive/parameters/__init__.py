@@ -54,6 +54,7 @@ from gtm_adaptive.parameters.keys import (
     radian_name,
     resolve,
     show,
+    strings,
     suggest,
     text,
 )
@@ -63,7 +64,7 @@ __all__ = [
     "FILE_STEM", "KINDS", "NAME_MAX_BYTES", "REQUIRED", "UNSET", "Derived", "Fail", "Key",
     "Registered", "Settings", "Table", "TableObject", "choice", "choices", "default_value",
     "deg_to_rad", "elements", "flag", "integer", "json_schema", "key_schema", "level",
-    "name_problem", "number", "numbers", "radian_name", "resolve", "show", "subtable", "suggest",
+    "name_problem", "number", "numbers", "radian_name", "resolve", "show", "strings", "subtable", "suggest",
     "table", "table_schema", "text",
 ]
 

@@ -79,6 +79,8 @@ def key_schema(key: Key) -> dict[str, Any]:
                "uniqueItems": True}
         if key.min_items:
             out["minItems"] = key.min_items
+    elif kind == "strings":
+        out = {"type": "array", "items": {"type": "string"}}
     elif kind == "elements":
         out = {"type": "array", "items": element_schema(key.element.__table__)}
     else:  # pragma: no cover

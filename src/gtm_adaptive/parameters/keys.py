@@ -16,7 +16,7 @@ __all__ = [
     "FILE_STEM", "KINDS", "NAME_MAX_BYTES", "REQUIRED", "UNSET", "Derived", "Fail", "Key",
     "Registered", "choice", "choices", "default_value", "deg_to_rad", "elements", "flag",
     "integer", "level", "name_problem", "number", "numbers", "radian_name", "resolve", "show",
-    "suggest", "text",
+    "strings", "suggest", "text",
 ]
 
 
@@ -105,6 +105,7 @@ KINDS: dict[str, str] = {
     "level": "str | int",  # one of ``choices``, or an integer in [lo, hi] (a level or its index)
     "floats": "tuple[float, ...]",  # a list of ``length`` numbers (any length if None)
     "choices": "tuple[str, ...]",  # distinct strings from ``choices``, at least ``min_items``
+    "strings": "tuple[str, ...]",  # a list of any strings (``--set`` overrides, column names)
     "elements": "tuple",  # an array of tables of ``element`` (e.g. [[commands.q]])
 }
 
@@ -228,6 +229,8 @@ class Key:
             return "a folder name without NUL characters"
         if self.kind == "bool":
             return "true or false"
+        if self.kind == "strings":
+            return "a list of strings"
         lo, hi = self.lo, self.hi
         if lo is not None and hi is not None:
             return (f"{number_text(lo)} {'<' if self.lo_open else '<='} x "
@@ -253,6 +256,7 @@ class Key:
                        else f"a list of {self.length} numbers" if self.length
                        else "a list of numbers"),
             "choices": "a list of strings",
+            "strings": "a list of strings",
             "elements": "an array of tables",
         }[self.kind]
 
@@ -318,6 +322,11 @@ class Key:
                          for i, v in enumerate(value))
         if kind == "choices":
             return self._choices(value, path, fail)
+        if kind == "strings":
+            if not isinstance(value, (list, tuple)) or not all(isinstance(v, str)
+                                                               for v in value):
+                raise fail(path, f"must be a list of strings, got {display_value(value)}")
+            return tuple(self._string(v, _join(path, i), fail) for i, v in enumerate(value))
         if kind == "elements":
             if element is None:  # pragma: no cover - a caller's fault
                 raise TypeError(f"key {self.name}: checking an array of tables needs `element`")
@@ -460,6 +469,11 @@ def choices(default: Any, allowed: tuple[str, ...] | Registered, doc: str, *, mi
             name: str = "") -> Any:
     """Distinct strings of ``allowed``, at least ``min_items`` of them."""
     return Key(name, "choices", default, doc, choices=allowed, min_items=min_items)
+
+
+def strings(default: Any, doc: str, *, name: str = "") -> Any:
+    """A list of any strings."""
+    return Key(name, "strings", default, doc)
 
 
 def elements(element: type, default: Any, doc: str, *, name: str = "") -> Any:

@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -157,7 +158,7 @@ class DamagedGTMEnv(gym.Env):
         FCC's own flight of the episode.
     """
 
-    metadata = {"render_modes": []}
+    metadata: ClassVar[dict] = {"render_modes": []}
 
     def __init__(self, scenario=None, *, overrides=(), action: str = "residual",
                  residual_scale: float = 0.25, steps_per_action: int = 1,

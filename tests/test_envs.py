@@ -261,3 +261,36 @@ def test_bad_arguments_name_the_argument(kw, field):
         DamagedGTMEnv(TURBULENT, **kw)
     message = str(exc.value)
     assert message.startswith(f"{field} = ") and "allowed" in message and "\n" not in message
+
+
+def test_observation_names_its_columns_of_the_flight_data():
+    env = make("residual", reseed=False)
+    obs, _ = env.reset(seed=0)
+    data = env.unwrapped.flight.data
+    names = env.unwrapped.observation_names
+    assert len(names) == obs.shape[0] == env.observation_space.shape[0]
+    for i, name in enumerate(names):
+        if name == "theta_rad":
+            value = data.arrays["/aircraft"][0, AIRCRAFT.index(name)]
+        elif i < 6:  # measured: the FCC's instruments in this scenario
+            value = data.arrays["/measured"][0, i]
+        else:
+            value = data.arrays["/fcc"][0, FCC.index(name)]
+        assert obs[i] == np.float32(value), name
+    assert not np.array_equal(obs[:6], data.arrays["/aircraft"][0, :6].astype(np.float32))
+
+
+def test_a_scenario_object_and_episode_overrides():
+    from gtm_adaptive.scenario import load_scenario
+    from gtm_adaptive.scenario.loading import scenarios_dir
+
+    sc = load_scenario(scenarios_dir() / "turbulence_moderate.toml", ["duration_s=3",
+                                                                     "delay_s=0.025"])
+    env = DamagedGTMEnv(sc, reseed=False)
+    assert env.scenario == sc
+    env.reset(options={"overrides": ["damage.severity=0.5"]})
+    assert env.scenario.damage.severity == 0.5 and env.scenario.delay_s == 0.025
+    env.reset()
+    assert env.scenario.damage.severity == sc.damage.severity
+    with pytest.raises(EnvError, match="options"):
+        env.reset(options={"seed": 3})

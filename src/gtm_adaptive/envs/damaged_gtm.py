@@ -79,14 +79,14 @@ OBSERVATION = (
 WINDOW_FIELDS = (("log10_gamma", -12.0, 12.0), ("alpha0", 0.0, 1.0e3),
                  ("pm_est_deg", -180.0, 180.0))
 
-_MEASURED = [MEASURED.index(n) for n in ("p_rad_s", "q_rad_s", "r_rad_s", "alpha_rad",
-                                         "beta_rad", "phi_rad")]
-_TRUTH = [AIRCRAFT.index(n) for n in ("p_rad_s", "q_rad_s", "r_rad_s", "alpha_rad", "beta_rad",
-                                      "phi_rad")]
+# The observation's columns in the flight data: p .. phi measured (or the truth), theta, and the
+# FCC's command, reference and error (each a run of neighbouring fields of its channel).
+_MEASURED = slice(MEASURED.index("p_rad_s"), MEASURED.index("phi_rad") + 1)
+_TRUTH = slice(AIRCRAFT.index("p_rad_s"), AIRCRAFT.index("phi_rad") + 1)
 _THETA = AIRCRAFT.index("theta_rad")
-_RATES = slice(AIRCRAFT.index("p_rad_s"), AIRCRAFT.index("r_rad_s") + 1)
 _SIGNALS = slice(FCC.index("cmd_p_rad_s"), FCC.index("err_r_rad_s") + 1)
-_REF = slice(FCC.index("ref_p_rad_s"), FCC.index("ref_r_rad_s") + 1)
+_P, _Q, _R = (AIRCRAFT.index(f"{a}_rad_s") for a in "pqr")
+_REF = FCC.index("ref_p_rad_s")
 
 
 class EnvError(UserError, ValueError):
@@ -211,6 +211,7 @@ class DamagedGTMEnv(gym.Env):
             for n, _, _ in WINDOW_FIELDS)
         self._low = np.array(low, np.float32)
         self._high = np.array(high, np.float32)
+        self._low64, self._high64 = self._low.astype(float), self._high.astype(float)
         self.observation_space = spaces.Box(self._low, self._high, dtype=np.float32)
         self.flight = None
         self._done = True
@@ -250,8 +251,9 @@ class DamagedGTMEnv(gym.Env):
         self.flight = flight = Flight(sc, plant=self._actuated)
         flight.reset()
         self._trim = np.asarray(flight.model.delta_trim_rad, dtype=float)
-        self._scale = 1.0 / np.asarray(flight.delta_max, dtype=float)
-        self._delta_max = np.asarray(flight.delta_max, dtype=float)
+        self._trim_t = tuple(self._trim.tolist())
+        self._limits = tuple(np.asarray(flight.delta_max, dtype=float).tolist())
+        self._scale_t = tuple(1.0 / m for m in self._limits)
         self._window = {axis: (0.0, 0.0, 0.0) for axis in self._tuned}
         self._windows_seen = 0
         self._done = False
@@ -266,17 +268,19 @@ class DamagedGTMEnv(gym.Env):
         """Apply ``action`` and fly one environment step (see the module)."""
         if self._done:
             raise RuntimeError("the episode has ended: call reset() first")
-        a = np.asarray(action, dtype=np.float64).reshape(self.action_space.shape)
-        if not np.all(np.isfinite(a)):
-            raise EnvError(f"action = {action!r}; allowed: finite numbers in [-1, 1]")
-        a = np.clip(a, -1.0, 1.0)
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != self.action_space.shape or not np.isfinite(a).all():
+            raise EnvError(f"action = {action!r}; allowed: {self.action_space.shape[0]} finite "
+                           "numbers in [-1, 1]")
+        a = [min(max(x, -1.0), 1.0) for x in a.tolist()]
         act = self._actuated
         if self.action_mode == "residual":
-            act.command = tuple((a * self.residual_scale * self._delta_max).tolist())
+            s = self.residual_scale
+            act.command = tuple(x * s * m for x, m in zip(a, self._limits))
             reward = self._fly(self.steps_per_action)
         elif self.action_mode == "surfaces":
-            act.command = tuple(np.clip(self._trim + a * self._delta_max, -self._delta_max,
-                                        self._delta_max).tolist())
+            act.command = tuple(min(max(t + x * m, -m), m)
+                                for t, x, m in zip(self._trim_t, a, self._limits))
             reward = self._fly(self.steps_per_action)
         else:
             self._set_gains(a)
@@ -296,16 +300,19 @@ class DamagedGTMEnv(gym.Env):
         step = flight.step
         data = flight.data
         ac, fc = data.arrays[AIRCRAFT.topic], data.arrays[FCC.topic]
-        trim, scale, act = self._trim, self._scale, self._actuated
+        (ta, te, tr), (sa, se, sr), act = self._trim_t, self._scale_t, self._actuated
         wt, wu = self.tracking_weight, self.effort_weight
         reward = 0.0
         n = 0
         while flight.status.status == "running":
             k = flight.k
             step()
-            e = fc[k, _REF] - ac[k, _RATES]
-            u = (np.asarray(act.applied, dtype=float) - trim) * scale
-            reward -= wt * float(e @ e) + wu * float(u @ u)
+            a, f = ac[k], fc[k]
+            ep, eq, er = f[_REF] - a[_P], f[_REF + 1] - a[_Q], f[_REF + 2] - a[_R]
+            da, de, dr = act.applied
+            ua, ue, ur = (da - ta) * sa, (de - te) * se, (dr - tr) * sr
+            reward -= (wt * float(ep * ep + eq * eq + er * er)
+                       + wu * (ua * ua + ue * ue + ur * ur))
             n += 1
             if steps is None:
                 if self._window_ended():
@@ -342,15 +349,18 @@ class DamagedGTMEnv(gym.Env):
         data = self.flight.data
         k = data.n - 1
         ac = data.arrays[AIRCRAFT.topic][k]
-        measured = (data.arrays[MEASURED.topic][k, _MEASURED] if data.has(MEASURED)
-                    else ac[_TRUTH])
-        parts = [measured, ac[_THETA:_THETA + 1], data.arrays[FCC.topic][k, _SIGNALS]]
+        values = (data.arrays[MEASURED.topic][k, _MEASURED] if data.has(MEASURED)
+                  else ac[_TRUTH]).tolist()
+        values.append(float(ac[_THETA]))
+        values += data.arrays[FCC.topic][k, _SIGNALS].tolist()
         if self.action_mode == "gain":
             for axis in self._tuned:
                 g, alpha0, pm = self._window[axis]
-                parts.append(np.array([math.log10(g) if g > 0.0 else -12.0, alpha0, pm]))
-        obs = np.nan_to_num(np.concatenate(parts), nan=0.0, posinf=1e30, neginf=-1e30)
-        return np.clip(obs.astype(np.float32), self._low, self._high)
+                values += (math.log10(g) if g > 0.0 else -12.0, alpha0, pm)
+        obs = np.array(values)
+        if np.isnan(obs).any():  # a diverged flight's last row: nan stands as 0
+            np.nan_to_num(obs, copy=False, nan=0.0)
+        return np.clip(obs, self._low64, self._high64, out=obs).astype(np.float32)
 
     def _info(self) -> dict:
         st = self.flight.status

@@ -294,3 +294,18 @@ def test_a_scenario_object_and_episode_overrides():
     assert env.scenario.damage.severity == sc.damage.severity
     with pytest.raises(EnvError, match="options"):
         env.reset(options={"seed": 3})
+
+
+def test_the_how_to_pages_code_runs(capsys):
+    import re
+    from pathlib import Path
+
+    page = Path(__file__).resolve().parent.parent / "docs" / "how-to" / "rl-environment.md"
+    blocks = re.findall(r"^```python\n(.*?)^```", page.read_text(encoding="utf-8"),
+                        flags=re.DOTALL | re.MULTILINE)
+    assert len(blocks) == 2
+    namespace: dict = {}
+    for code in blocks:
+        exec(compile(code, page.name, "exec"), namespace)  # noqa: S102 - the page's own code
+    status, t_end, _ = capsys.readouterr().out.split()
+    assert status in ("completed", "departed") and 0.0 < float(t_end) <= 3.0

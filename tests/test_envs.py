@@ -309,3 +309,15 @@ def test_the_how_to_pages_code_runs(capsys):
         exec(compile(code, page.name, "exec"), namespace)  # noqa: S102 - the page's own code
     status, t_end, _ = capsys.readouterr().out.split()
     assert status in ("completed", "departed") and 0.0 < float(t_end) <= 3.0
+
+
+def test_gain_mode_sets_the_l1_filter_bandwidth():
+    """For L1 the tuned 'gain' is the filter bandwidth omega_c, set through its own setter."""
+    env = make("gain", SHORT + ("adaptation.law=l1",))
+    env.reset(seed=1)
+    env.step(np.array([-0.5], np.float32))
+    sc = env.unwrapped.scenario
+    want = math.sqrt(math.sqrt(sc.tuner.gamma_min ** 3 * sc.tuner.gamma_max))  # a = -1/2
+    flown = env.unwrapped.flight.data.arrays["/adaptive"][1:sc.window_steps, 1]
+    assert type(env.unwrapped.flight.fcc).__name__ == "L1Controller"
+    assert np.all(flown == pytest.approx(want))

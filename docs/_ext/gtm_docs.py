@@ -345,6 +345,37 @@ def eq30_margins() -> str:
     return _table(("figure", "eq 30, this project", "the paper"), rows)
 
 
+@generator("criterion")
+def criterion() -> str:
+    """The stability criterion of the delay-margin search as :mod:`gtm_adaptive.outcome` states
+    it, and the constants it is made of, with their values now."""
+    import math
+
+    from gtm_adaptive import outcome
+
+    o = outcome
+    rows = [
+        ("`WINDOW_S`", f"{o.WINDOW_S:g} s",
+         "window of one sample of the error's envelope (its RMS)"),
+        ("`FLOOR_DPS`", f"{o.FLOOR_DPS:g} deg/s",
+         "an envelope below this counts as this: integration dust"),
+        ("`FLAT_PER_S`", f"ln 2 / {math.log(2) / o.FLAT_PER_S:g} s = {o.FLAT_PER_S:.4f} 1/s",
+         "a growth rate within this of zero is flat: doubling or halving slower than that"),
+        ("`Z`", f"{o.Z:g}", "standard errors of the growth rate's interval (about 95 %)"),
+        ("`AMPLITUDE_S`", f"{o.AMPLITUDE_S:g} s",
+         "the tail over which the oscillation's excess RMS is taken"),
+        ("`SETTLED_DPS`", f"{o.SETTLED_DPS:g} deg/s",
+         "excess RMS below which a flight that does not grow has settled (in disturbed air: or "
+         "the reference flight's own RMS, if larger)"),
+        ("`MIN_TAIL_S`", f"{o.MIN_TAIL_S:g} s",
+         "shortest tail the fit takes; a shorter flight is undecided"),
+        ("`EXTEND_S`", f"{o.EXTEND_S:g} s", "an undecided flight is flown on this much at a time"),
+        ("`CAP_S`", f"{o.CAP_S:g} s", "... up to this length; undecided at the cap is not stable"),
+    ]
+    return "\n".join([f"> {outcome.CRITERION}", "",
+                      _table(("constant", "value", "meaning"), rows)])
+
+
 @generator("bibtex-software")
 def bibtex_software() -> str:
     """The BibTeX entry of the software, at the installed package's version."""

@@ -76,7 +76,9 @@ def test_the_site_builds_without_warnings(site):
                  "reference/exit-codes", "reference/aircraft", "reference/campaign-file",
                  "explanation/method", "explanation/eq30-eq32", "explanation/delay-ratio",
                  "explanation/laws", "explanation/damage-cases", "explanation/flight-dynamics",
-                 "explanation/performance",
+                 "explanation/stability-criterion", "explanation/disturbed-laws",
+                 "how-to/delay-margin", "how-to/disturbed-flight", "how-to/modes", "how-to/rerun",
+                 "reference/campaign-folder", "explanation/performance",
                  "explanation/aircraft-checks", "explanation/limitations",
                  "explanation/documentation", "citing",
                  "changelog"):
@@ -134,7 +136,11 @@ def test_the_result_tables_are_the_committed_results(site):
              "explanation/laws": [k for k in doc["tables"] if k.startswith("laws/")],
              "explanation/damage-cases": [k for k in doc["tables"]
                                           if k.startswith("damage_cases/")],
-             "explanation/flight-dynamics": [k for k in doc["tables"] if k.startswith("modes/")]}
+             "explanation/flight-dynamics": [k for k in doc["tables"] if k.startswith("modes/")],
+             "explanation/disturbed-laws": [k for k in doc["tables"]
+                                            if k.startswith("disturbed_laws/")],
+             "explanation/stability-criterion": [k for k in doc["tables"]
+                                                 if k.startswith("criterion/")]}
     for page, tables in shown.items():
         assert tables, page
         text = text_of(out / f"{page}.html")
@@ -325,6 +331,54 @@ def test_every_module_is_on_an_api_page():
              if not m.name.endswith("__main__")}
     assert sorted(set(named)) == sorted(every)
     assert len(named) == len(set(named))  # each on one page
+
+
+def test_the_criterion_page_states_the_codes_criterion(site):
+    from gtm_adaptive import outcome
+
+    _, out = site
+    text = text_of(out / "explanation" / "stability-criterion.html")
+    assert plain_text(outcome.CRITERION) in text
+    assert f"{outcome.CAP_S:g} s" in text and f"{outcome.SETTLED_DPS:g} deg/s" in text
+
+
+# --- the README ---------------------------------------------------------------------------------
+
+README = ROOT / "README.md"
+
+
+def test_the_readme_is_short_and_keeps_the_two_commands():
+    text = README.read_text(encoding="utf-8")
+    assert len(text.splitlines()) < 200
+    # .ci/run runs the second; the first is what a newcomer types
+    assert ("python3 -m venv .venv && .venv/bin/pip install -e '.[test]' && "
+            ".venv/bin/gtm-adaptive fly") in text
+    assert "\n.venv/bin/python -m pytest\n" in text
+    assert ".venv/bin/python -m pytest" in (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+
+
+def test_the_readmes_links_and_picture_exist():
+    text = README.read_text(encoding="utf-8")
+    targets = re.findall(r"\]\(([^)#\s]+)\)", text)
+    local = [t for t in targets if "://" not in t]
+    assert len(local) > 20
+    assert [t for t in local if not (ROOT / t).exists()] == []
+    picture = re.search(r"!\[[^\]]*\]\(([^)]+\.png)\)", text).group(1)
+    assert picture.startswith("docs/") and (ROOT / picture).stat().st_size < 200_000
+    # every page it links to is one the site builds
+    pages = {str(p.relative_to(DOCS)) for p in DOCS.rglob("*.md") if "_build" not in p.parts}
+    assert all(t.removeprefix("docs/") in pages for t in local if t.endswith(".md")
+               and t.startswith("docs/"))
+
+
+def test_the_readmes_bibtex_is_the_citing_pages():
+    text = README.read_text(encoding="utf-8")
+    bibtex = re.search(r"^```bibtex\n(.*?)^```", text, re.DOTALL | re.MULTILINE).group(1)
+    software = gtm_docs.bibtex_software().removeprefix("```bibtex\n").removesuffix("\n```")
+    assert software in bibtex
+    citing = (DOCS / "citing.md").read_text(encoding="utf-8")
+    paper = re.search(r"^```bibtex\n(.*?)^```", citing, re.DOTALL | re.MULTILINE).group(1)
+    assert paper in bibtex
 
 
 def test_the_citation_file_names_the_package_version():

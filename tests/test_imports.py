@@ -1,4 +1,4 @@
-"""The import graph is the README's data flow: the import-linter contract in pyproject.toml."""
+"""The import graph is the data flow of docs/explanation/method.md: the import-linter contract in pyproject.toml."""
 
 from __future__ import annotations
 

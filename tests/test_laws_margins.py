@@ -222,7 +222,8 @@ def test_emod_stepped_limit_takes_the_largest_error_of_the_window():
 
 def test_stated_figures_are_the_codes():
     # sigma-mod's 45 deg gain at alpha0 = 0.37 (its module text), the OCM's, and MRAC's margin at
-    # the fixed gain's Gamma alpha0 (the README): 21.60 deg at 370, 21.88 at the flights' 360
+    # the fixed gain's Gamma alpha0: 21.60 deg at 370, 21.88 at the flights' 360 (the basis in
+    # docs/explanation/method.md)
     assert law("sigma").analysis(1).gamma_for_target(45.0, 0.37, 1.0, 1e5) * 0.37 == \
         pytest.approx(61.15, abs=0.005)
     assert law("ocm").analysis(1).gamma_for_target(45.0, 0.37, 1.0, 1e5) * 0.37 == \

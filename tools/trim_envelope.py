@@ -9,7 +9,7 @@ peaks near CL 0.99.
 
 Usage::
 
-    python tools/trim_envelope.py            # the README's table
+    python tools/trim_envelope.py            # the table of aircraft/gtm/README.md
     python tools/trim_envelope.py --json     # every trim as JSON
 """
 

@@ -2,7 +2,7 @@
 
 The campaign file names a base scenario, the keys to sweep (``[[axes]]``), how to combine them
 (a grid, random or Latin-hypercube samples) and what to measure per case (``fly``,
-``delay_margin``, ``margins``); see ``scenarios/campaigns/`` and the README. Every case's
+``delay_margin``, ``margins``); see ``scenarios/campaigns/`` and ``docs/tutorials/campaign.md``. Every case's
 scenario is validated before anything runs.
 
 The cases run as Dask futures: on a new local cluster of ``--workers`` processes (one thread

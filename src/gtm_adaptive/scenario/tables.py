@@ -608,8 +608,8 @@ class Adaptation(TableObject):
         1.0, "Weight k of the state neurons against the bias neuron: beta = s [1, k p, k q, k r, "
         "k (alpha - alpha_trim), k (beta - beta_trim), k (phi - phi_trim)]. 1 takes the rates "
         "(rad/s) and angle deviations (rad) as they are; 0 leaves the bias alone, for which the "
-        "BLSA linear equivalent of the adaptive law (eq 27) is exact. The main README's basis "
-        "study shows how it moves the tolerated delay.", "", 0.0, 1.0e3)
+        "BLSA linear equivalent of the adaptive law (eq 27) is exact. The reproduction report's "
+        "basis study shows how it moves the tolerated delay.", "", 0.0, 1.0e3)
     weight_limit: float = number(1000.0, "Projection bound on the norm of each axis' weight "
                                  "vector W_j (inf: no bound).", "", 0.0, math.inf, lo_open=True)
     integration: str = choice("euler", ("euler",),

@@ -150,7 +150,7 @@ def _real(n, spiral: bool) -> str:
 
 
 def table(cases) -> list[str]:
-    """The markdown table of the modes and levels (also the README's)."""
+    """The markdown table of the modes and levels, as the report shows it."""
     L = [("| case | short period ωn (rad/s) / ζ | L | phugoid ωn / ζ | L | Dutch roll ωn / ζ "
           "| L | roll τR | L | spiral | L | N_β (1/s²) |"),
          "|---|---|---|---|---|---|---|---|---|---|---|---|"]

@@ -71,7 +71,7 @@ class CaseModes:
         Criterion -> :class:`~gtm_adaptive.modes.handling.Rating`.
     coupling : dict
         ``cross_share``: the largest share of the other axis in a named mode, and which;
-        ``decoupled_shift``: per named mode, |lambda_sub - lambda| / |lambda| of the decoupled
+        ``decoupled_shift``: per named mode, ``|lambda_sub - lambda| / |lambda|`` of the decoupled
         subsystems' mode of the same name (nan when that subsystem has no such mode).
     derivatives : dict
         :data:`DERIVATIVES` read from the model.

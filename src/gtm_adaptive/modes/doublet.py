@@ -123,7 +123,7 @@ class Response:
         return float(np.sqrt(np.mean(d * d)))
 
     def peak(self, state: str) -> float:
-        """Largest |deviation| of one state on the nonlinear aircraft."""
+        """Largest absolute deviation of one state on the nonlinear aircraft."""
         return float(np.max(np.abs(self.column(state))))
 
 

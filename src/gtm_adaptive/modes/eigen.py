@@ -113,12 +113,12 @@ class Mode:
 
     @property
     def wn_rad_s(self) -> float:
-        """Natural frequency |lambda| (rad/s)."""
+        """Natural frequency ``|lambda|`` (rad/s)."""
         return float(abs(self.eigenvalue))
 
     @property
     def zeta(self) -> float:
-        """Damping ratio -Re(lambda)/|lambda| (for a real root: 1 stable, -1 unstable)."""
+        """Damping ratio ``-Re(lambda)/|lambda|`` (for a real root: 1 stable, -1 unstable)."""
         wn = self.wn_rad_s
         return -self.sigma / wn if wn > 0 else math.nan
 
@@ -155,7 +155,7 @@ class Mode:
                          for s, v in self.dominant(min_share))
 
     def amplitude_ratio(self, num: str, den: str) -> float:
-        """|v_num / v_den| of the right eigenvector (rad/rad for angles: ``|phi/beta|``)."""
+        """``|v_num / v_den|`` of the right eigenvector (rad/rad for angles: ``|phi/beta|``)."""
         i, j = self.states.index(num), self.states.index(den)
         d = abs(self.vector[j])
         return float(abs(self.vector[i]) / d) if d > 0 else math.inf

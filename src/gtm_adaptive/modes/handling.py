@@ -53,8 +53,8 @@ DUTCH_ROLL_MIN = {
     "B": {1: (0.08, 0.15, 0.4), 2: (0.02, 0.05, 0.4), 3: (0.0, None, 0.4)},
     "C": {1: (0.08, 0.10, 0.4), 2: (0.02, 0.05, 0.4), 3: (0.0, None, 0.4)},
 }
-#: MIL-F-8785C §3.3.1.1: when omega_nd^2 |phi/beta|_d exceeds 20 (rad/s)^2, the minimum
-#: zeta_d omega_nd is raised by K (omega_nd^2 |phi/beta|_d - 20), K per level.
+#: MIL-F-8785C §3.3.1.1: when ``omega_nd^2 |phi/beta|_d`` exceeds 20 (rad/s)^2, the minimum
+#: zeta_d omega_nd is raised by ``K (omega_nd^2 |phi/beta|_d - 20)``, K per level.
 DUTCH_ROLL_PHI_BETA_K = {1: 0.014, 2: 0.009, 3: 0.005}
 DUTCH_ROLL_PHI_BETA_LIMIT = 20.0
 #: Roll-mode time constant tau_R, maximum (s). MIL-F-8785C Table IX (§3.3.1.2), "Maximum
@@ -163,7 +163,7 @@ def dutch_roll_frequency_level(wn: float, category: str) -> int:
 def dutch_roll_damping_minimum(level: int, category: str, wn: float,
                                phi_beta: float) -> float:
     """The smallest zeta_d that meets ``level`` at ``wn``: the larger of Table VI's zeta_d and
-    its zeta_d omega_nd / omega_nd, the latter raised by §3.3.1.1's |phi/beta| term."""
+    its zeta_d omega_nd / omega_nd, the latter raised by §3.3.1.1's ``|phi/beta|`` term."""
     z_min, zw_min, _ = DUTCH_ROLL_MIN[category][level]
     zw = zw_min if zw_min is not None else 0.0
     x = wn * wn * phi_beta if math.isfinite(phi_beta) else 0.0

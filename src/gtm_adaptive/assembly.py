@@ -11,6 +11,10 @@ condition and the damage (case and severity).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
 from gtm_adaptive.delay import TransportDelay
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
@@ -24,17 +28,11 @@ from gtm_adaptive.plant.linear import LinearRatePlant
 from gtm_adaptive.plant.linear_full import LinearFullPlant
 from gtm_adaptive.plant.linear_model import linearize_full
 from gtm_adaptive.plant.sensors import Measurement
+from gtm_adaptive.registry import Registry
 
-#: What a flight can fly: the JSBSim aircraft, or the linear rate model (eq 18) with the
-#: undamaged dynamics (the ideal plant of eq 30, the damage as its moment step only) or with the
-#: damaged dynamics from the damage on (the paper's own setting), or the full linear model of
-#: the rigid aircraft (all ten states, :mod:`gtm_adaptive.plant.linear_full`), damaged from the
-#: damage on.
-PLANTS = ("jsbsim", "linear-nominal", "linear-damaged", "linear-full")
-
-__all__ = ["PLANTS", "atmosphere_of", "damage_of", "damaged_model", "fcc_parameters",
+__all__ = ["PLANTS", "PlantEntry", "atmosphere_of", "damage_of", "damaged_model", "fcc_parameters",
            "flight_condition", "full_model", "instruments_of", "make_controller", "make_delay",
-           "make_plant", "nominal_model", "rate_model"]
+           "make_plant", "nominal_model", "plant_title", "rate_model", "register_plant"]
 
 
 def fcc_parameters(scenario) -> FCCParameters:
@@ -130,6 +128,141 @@ def damaged_model(scenario):
     return rate_model(flight_condition(scenario), Damage.named(d.case, d.severity))
 
 
+@dataclass(frozen=True)
+class PlantEntry:
+    """What a plant name builds: the entry of :data:`PLANTS`.
+
+    Attributes
+    ----------
+    title : str
+        What flies, in a few words (``delay-margin``'s text says it: "plant: <title>").
+    make : callable
+        ``make(scenario) -> Plant``: the plant (:class:`gtm_adaptive.plant.base.Plant`) set up
+        to fly the validated scenario; a scenario it cannot fly is refused with an error whose
+        message names the key and what is allowed.
+    """
+
+    title: str
+    make: Callable[[Any], Any]
+
+
+def _check_plant(name: str, entry) -> None:
+    if not isinstance(entry, PlantEntry):
+        raise TypeError(f"plant {name!r}: an entry of gtm_adaptive.assembly.PLANTS is a "
+                        f"gtm_adaptive.assembly.PlantEntry(title, make), got "
+                        f"{type(entry).__name__}")
+
+
+def _still_air(name: str, scenario) -> None:
+    if not scenario.atmosphere.still or scenario.sensors.model != "ideal":
+        raise UserError(f"plant {name}: the linear models fly neither the atmosphere nor "
+                        "the aircraft's instruments; allowed: the jsbsim plant, or "
+                        "atmosphere.turbulence.model = \"none\", no atmosphere.gusts or wind "
+                        "and sensors.model = \"ideal\"")
+
+
+def _jsbsim(scenario):
+    return JSBSimAircraft(dt=scenario.dt_s, condition=flight_condition(scenario),
+                          properties=scenario.aircraft.jsbsim_properties(),
+                          damage=damage_of(scenario), damage_time_s=scenario.damage.time_s,
+                          measurement=Measurement.of_scenario(scenario.sensors,
+                                                              scenario.n_steps + 1),
+                          atmosphere=atmosphere_of(scenario),
+                          instruments=instruments_of(scenario))
+
+
+def _linear_rate(scenario, name: str):
+    _still_air(name, scenario)
+    damage = damage_of(scenario)
+    return LinearRatePlant(nominal_model(scenario), scenario.dt_s,
+                           scenario.aircraft.actuator_bandwidth_rad_s,
+                           damaged=damaged_model(scenario) if damage is not None else None,
+                           damage_time_s=scenario.damage.time_s,
+                           damaged_dynamics=name == "linear-damaged",
+                           severity=damage.severity if damage is not None else 0.0,
+                           measurement=Measurement.of_scenario(scenario.sensors,
+                                                               scenario.n_steps + 1))
+
+
+def _linear_full(scenario):
+    _still_air("linear-full", scenario)
+    damage = damage_of(scenario)
+    condition = flight_condition(scenario)
+    return LinearFullPlant(full_model(condition), scenario.dt_s,
+                           scenario.aircraft.actuator_bandwidth_rad_s,
+                           damaged=(full_model(condition, damage)
+                                    if damage is not None else None),
+                           damage_time_s=scenario.damage.time_s,
+                           severity=damage.severity if damage is not None else 0.0,
+                           measurement=Measurement.of_scenario(scenario.sensors,
+                                                               scenario.n_steps + 1))
+
+
+JSBSIM = PlantEntry("the JSBSim aircraft", _jsbsim)
+LINEAR_NOMINAL = PlantEntry(
+    "linear rate model with the undamaged dynamics, which the inversion cancels exactly (the "
+    "ideal plant of eq 30), and the damage as its moment step",
+    lambda scenario: _linear_rate(scenario, "linear-nominal"))
+LINEAR_DAMAGED = PlantEntry("linear rate model, damaged from the damage time",
+                            lambda scenario: _linear_rate(scenario, "linear-damaged"))
+LINEAR_FULL = PlantEntry("full linear model of the rigid aircraft (all ten states), damaged "
+                         "from the damage time", _linear_full)
+
+#: What a flight can fly: the JSBSim aircraft, or the linear rate model (eq 18) with the
+#: undamaged dynamics (the ideal plant of eq 30, the damage as its moment step only) or with the
+#: damaged dynamics from the damage on (the paper's own setting), or the full linear model of
+#: the rigid aircraft (all ten states, :mod:`gtm_adaptive.plant.linear_full`), damaged from the
+#: damage on; and the plants of installed plugins (entry-point group ``gtm_adaptive.plants``,
+#: each naming a :class:`PlantEntry` as ``module:attribute``) and those a script registers with
+#: :func:`register_plant`. Iterating gives the names, the default (``jsbsim``) first.
+PLANTS = Registry("gtm_adaptive.plants", {
+    "jsbsim": "gtm_adaptive.assembly:JSBSIM",
+    "linear-nominal": "gtm_adaptive.assembly:LINEAR_NOMINAL",
+    "linear-damaged": "gtm_adaptive.assembly:LINEAR_DAMAGED",
+    "linear-full": "gtm_adaptive.assembly:LINEAR_FULL",
+}, "plant", _check_plant)
+
+
+def register_plant(name: str, entry: str | PlantEntry) -> str:
+    """Register a plant for this process and the worker processes it starts; returns ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The plant's name (``--plant``, ``[delay_margin] plant``): letters, digits, ``_``, ``-``.
+    entry : str or PlantEntry
+        The dotted path ``module:attribute`` of a :class:`PlantEntry`, or the entry itself when
+        its module holds it as a module-level attribute (found by identity), so that a worker
+        process imports it by path.
+
+    Raises
+    ------
+    TypeError
+        For something that is not a :class:`PlantEntry`, or an entry not found in its module.
+    ValueError
+        For a name another plant already has.
+    """
+    PLANTS.register(name, entry if isinstance(entry, str) else _path_of(entry))
+    return name
+
+
+def _path_of(entry) -> str:
+    """``module:attribute`` of a module-level object (found by identity in its module)."""
+    import sys
+
+    module = getattr(entry.make, "__module__", None)
+    for attribute, value in vars(sys.modules.get(module) or object()).items():
+        if value is entry:
+            return f"{module}:{attribute}"
+    raise TypeError(f"{entry!r}: allowed: a module-level attribute of an importable module "
+                    "(give its dotted path module:attribute)")
+
+
+def plant_title(name: str) -> str:
+    """What the plant ``name`` flies, in a few words."""
+    return PLANTS.get(name).title
+
+
 def make_plant(scenario, name: str = "jsbsim"):
     """The plant ``name`` (one of :data:`PLANTS`) set up to fly ``scenario``.
 
@@ -142,36 +275,7 @@ def make_plant(scenario, name: str = "jsbsim"):
     """
     if name not in PLANTS:
         raise ValueError(f"plant = {name!r}; allowed: {', '.join(PLANTS)}")
-    measurement = Measurement.of_scenario(scenario.sensors, scenario.n_steps + 1)
-    dt = scenario.dt_s
-    damage = damage_of(scenario)
-    if name == "jsbsim":
-        return JSBSimAircraft(dt=dt, condition=flight_condition(scenario),
-                              properties=scenario.aircraft.jsbsim_properties(), damage=damage,
-                              damage_time_s=scenario.damage.time_s, measurement=measurement,
-                              atmosphere=atmosphere_of(scenario),
-                              instruments=instruments_of(scenario))
-    if not scenario.atmosphere.still or scenario.sensors.model != "ideal":
-        raise UserError(f"plant {name}: the linear models fly neither the atmosphere nor "
-                        "the aircraft's instruments; allowed: the jsbsim plant, or "
-                        "atmosphere.turbulence.model = \"none\", no atmosphere.gusts or wind "
-                        "and sensors.model = \"ideal\"")
-    if name == "linear-full":
-        condition = flight_condition(scenario)
-        return LinearFullPlant(full_model(condition), dt,
-                               scenario.aircraft.actuator_bandwidth_rad_s,
-                               damaged=(full_model(condition, damage)
-                                        if damage is not None else None),
-                               damage_time_s=scenario.damage.time_s,
-                               severity=damage.severity if damage is not None else 0.0,
-                               measurement=measurement)
-    return LinearRatePlant(nominal_model(scenario), dt,
-                           scenario.aircraft.actuator_bandwidth_rad_s,
-                           damaged=damaged_model(scenario) if damage is not None else None,
-                           damage_time_s=scenario.damage.time_s,
-                           damaged_dynamics=name == "linear-damaged",
-                           severity=damage.severity if damage is not None else 0.0,
-                           measurement=measurement)
+    return PLANTS.get(name).make(scenario)
 
 
 def make_controller(scenario, model, delta_max, params: FCCParameters | None = None):

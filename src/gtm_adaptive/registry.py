@@ -127,8 +127,9 @@ class Registry:
         TypeError
             For an entry that is not of this registry's kind (the registry's check).
         """
-        if not isinstance(name, str) or not name.isidentifier():
-            raise ValueError(f"{self.what} name {name!r}: allowed: a Python identifier")
+        if not isinstance(name, str) or not name.replace("-", "_").isidentifier():
+            raise ValueError(f"{self.what} name {name!r}: allowed: a Python identifier (with "
+                             "hyphens)")
         taken = {**self._builtins, **self.installed()}
         if name in taken and taken[name] != path:
             raise ValueError(f"{self.what} {name!r} is already {taken[name]}")

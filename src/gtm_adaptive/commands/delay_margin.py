@@ -35,6 +35,7 @@ import argparse
 import math
 from pathlib import Path
 
+from gtm_adaptive.assembly import plant_title
 from gtm_adaptive.commands._common import (
     Progress,
     add_scenario_arguments,
@@ -49,14 +50,6 @@ from gtm_adaptive.scenario import is_disturbed
 from gtm_adaptive.scenario.seeds import MAX_SEED
 from gtm_adaptive.stats import finite_or_none
 
-PLANT_TEXT = {
-    "jsbsim": "the JSBSim aircraft",
-    "linear-nominal": "linear rate model with the undamaged dynamics, which the inversion cancels "
-                      "exactly (the ideal plant of eq 30), and the damage as its moment step",
-    "linear-damaged": "linear rate model, damaged from the damage time",
-    "linear-full": "full linear model of the rigid aircraft (all ten states), damaged from the "
-                   "damage time",
-}
 DEFAULT_RESOLUTION_S = 0.005
 DEFAULT_MAX_DELAY_S = 0.5
 #: The largest delay a scenario accepts (``delay_s``).
@@ -77,11 +70,11 @@ def add_parser(sub) -> None:
     p.add_argument("--max-delay-s", type=float, default=DEFAULT_MAX_DELAY_S, metavar="S",
                    help=f"largest delay tried (default {DEFAULT_MAX_DELAY_S:g} s, at most "
                         f"{MAX_DELAY_LIMIT_S:g} s)")
-    p.add_argument("--plant", choices=PLANTS, default="jsbsim",
+    p.add_argument("--plant", choices=PLANTS.names(), default="jsbsim",
                    help="what the probes fly: the JSBSim aircraft (default), the linear rate "
                         "model with the undamaged dynamics (exactly inverted; the damage as a "
                         "moment step) or the damaged ones, or the full linear model of the "
-                        "rigid aircraft")
+                        "rigid aircraft, or an installed plugin's plant")
     p.add_argument("--workers", type=int, default=None, metavar="N",
                    help=f"flights in parallel (default and largest: the cores this process may "
                         f"use, {default_workers()}; a round flies at most {PARALLEL_PROBES}, so "
@@ -229,7 +222,7 @@ def format_seeds(d: dict, scenario, dt: float) -> str:
     source = scenario.source_name
     lines = [f"delay margin of {scenario.name}" + (f" ({source})" if source != "<string>" else "")
              + f", {len(d['per_seed'])} seeds",
-             f"  plant: {PLANT_TEXT[d['searches'][0].get('plant', 'jsbsim')]}",
+             f"  plant: {plant_title(d['searches'][0].get('plant', 'jsbsim'))}",
              f"  criterion: {d['criterion']}",
              (f"  tolerated added delay: median {d['median_s']:.4f} s, 5-95 % range "
               f"{d['p05_s']:.4f} - {d['p95_s']:.4f} s (min {d['min_s']:.4f}, max "
@@ -253,7 +246,7 @@ def format_result(d: dict, scenario, dt: float) -> str:
     lo, hi = d["bracket_s"]
     source = scenario.source_name
     lines = [f"delay margin of {scenario.name}" + (f" ({source})" if source != "<string>" else ""),
-             f"  plant: {PLANT_TEXT[d.get('plant', 'jsbsim')]}",
+             f"  plant: {plant_title(d.get('plant', 'jsbsim'))}",
              f"  criterion: {d['criterion']}"]
     if lo is None:
         first = next((p for p in d["probes"] if p["delay_s"] == 0.0), None)

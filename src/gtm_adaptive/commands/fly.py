@@ -59,7 +59,7 @@ def add_parser(sub) -> None:
     p.add_argument("--plant", choices=_plants(), default="jsbsim",
                    help="what flies: the JSBSim aircraft (default), the linear rate model with "
                         "the undamaged or the damaged dynamics, or the full linear model of the "
-                        "rigid aircraft (linear-full)")
+                        "rigid aircraft (linear-full), or an installed plugin's plant")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
 
@@ -67,7 +67,7 @@ def add_parser(sub) -> None:
 def _plants() -> tuple[str, ...]:
     from gtm_adaptive.assembly import PLANTS
 
-    return PLANTS
+    return PLANTS.names()
 
 
 def default_log_path(scenario, now: _dt.datetime | None = None) -> Path:

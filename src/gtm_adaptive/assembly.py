@@ -28,7 +28,7 @@ from gtm_adaptive.plant.linear import LinearRatePlant
 from gtm_adaptive.plant.linear_full import LinearFullPlant
 from gtm_adaptive.plant.linear_model import linearize_full
 from gtm_adaptive.plant.sensors import Measurement
-from gtm_adaptive.registry import Registry
+from gtm_adaptive.registry import Registry, path_of
 
 __all__ = ["PLANTS", "PlantEntry", "atmosphere_of", "damage_of", "damaged_model", "fcc_parameters",
            "flight_condition", "full_model", "instruments_of", "make_controller", "make_delay",
@@ -242,20 +242,8 @@ def register_plant(name: str, entry: str | PlantEntry) -> str:
     ValueError
         For a name another plant already has.
     """
-    PLANTS.register(name, entry if isinstance(entry, str) else _path_of(entry))
+    PLANTS.register(name, entry if isinstance(entry, str) else path_of(entry, entry.make))
     return name
-
-
-def _path_of(entry) -> str:
-    """``module:attribute`` of a module-level object (found by identity in its module)."""
-    import sys
-
-    module = getattr(entry.make, "__module__", None)
-    for attribute, value in vars(sys.modules.get(module) or object()).items():
-        if value is entry:
-            return f"{module}:{attribute}"
-    raise TypeError(f"{entry!r}: allowed: a module-level attribute of an importable module "
-                    "(give its dotted path module:attribute)")
 
 
 def plant_title(name: str) -> str:

@@ -47,6 +47,7 @@ from gtm_adaptive.outcome import (
     median_tdm_estimate,
 )
 from gtm_adaptive.processes import kill_pool, start_pool
+from gtm_adaptive.stats import finite_or_none
 
 #: Interior probes per bisection round (the bracket is split into ``CUTS + 1`` parts).
 CUTS = 2
@@ -103,6 +104,14 @@ class DelayMarginResult:
         d["probes"] = sorted(d["probes"], key=lambda p: p["delay_s"])
         return d
 
+    def to_json(self) -> dict:
+        """The result's one JSON form (``delay-margin --json``, the campaign's ``delay_margin``
+        measure): :meth:`as_dict` with non-finite numbers as ``null`` (strict JSON) and
+        ``unstable_without_delay`` (no delay tried was stable)."""
+        d = finite_or_none(self.as_dict())
+        d["unstable_without_delay"] = d["bracket_s"][0] is None
+        return d
+
 
 @dataclass
 class SeedsResult:
@@ -152,6 +161,13 @@ class SeedsResult:
     def as_dict(self) -> dict:
         return {"scenario": self.scenario, "criterion": self.criterion, **self.summary(),
                 "searches": [r.as_dict() for r in self.results]}
+
+    def to_json(self) -> dict:
+        """The one JSON form (``delay-margin --seeds --json``, the campaign measure with
+        ``seeds``): :meth:`as_dict` with each search as :meth:`DelayMarginResult.to_json`."""
+        d = finite_or_none(self.as_dict())
+        d["searches"] = [r.to_json() for r in self.results]
+        return d
 
 
 def default_workers() -> int:

@@ -27,7 +27,7 @@ import importlib
 from collections.abc import Callable, Iterator
 from typing import Any
 
-__all__ = ["Registry", "registered", "restore"]
+__all__ = ["Registry", "load", "path_of", "registered", "restore"]
 
 _REGISTRIES: dict[str, Registry] = {}
 
@@ -155,6 +155,29 @@ def load(path: str) -> Any:
     for part in attribute.split("."):
         obj = getattr(obj, part)
     return obj
+
+
+def path_of(obj: Any, anchor: Any = None) -> str:
+    """``module:attribute`` of a module-level object, found by identity in the module that
+    defines ``anchor`` (default ``obj``; a function of the object, for an instance).
+
+    Raises
+    ------
+    TypeError
+        When that module holds no attribute that is ``obj``.
+    """
+    import sys
+
+    module = getattr(anchor if anchor is not None else obj, "__module__", None)
+    for attribute, value in vars(sys.modules.get(module) or _Empty).items():
+        if value is obj:
+            return f"{module}:{attribute}"
+    raise TypeError(f"{obj!r}: allowed: a module-level attribute of an importable module "
+                    "(or its dotted path module:attribute)")
+
+
+class _Empty:
+    pass
 
 
 def registered() -> dict[str, dict[str, str]]:

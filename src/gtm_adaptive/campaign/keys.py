@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from typing import Any
 
+from gtm_adaptive.campaign.measure import MEASURES
 from gtm_adaptive.parameters import (
     FILE_STEM,
     REQUIRED,
     UNSET,
     Key,
+    Registered,
     choice,
     choices,
     flag,
@@ -25,11 +27,12 @@ from gtm_adaptive.parameters import (
     text,
 )
 
-#: What a case can measure: the flight's summary (as ``fly --json``), the tolerated delay (the
-#: ``delay-margin`` search), the BLSA margins at the case's adaptive gain (as ``margins
-#: --gamma-alpha0 --off-nominal --mimo``) and the aircraft's modes and their levels (as
-#: ``modes --json``).
-MEASURES = ("fly", "delay_margin", "margins", "modes")
+#: What a case can measure (:mod:`gtm_adaptive.campaign.measure`): the flight's summary (as
+#: ``fly --json``), the tolerated delay (the ``delay-margin`` search), the BLSA margins at the
+#: case's adaptive gain (as ``margins --gamma-alpha0 --off-nominal --mimo``), the aircraft's modes
+#: and their levels (as ``modes --json``), and the measures of plugins and scripts.
+MEASURE_NAMES = Registered(MEASURES.names, lambda: MEASURES.default,
+                           "the campaign measures of gtm_adaptive.campaign.measure")
 COMBINE = ("grid", "random", "latin_hypercube")
 #: The delay-margin search's defaults, those of ``gtm-adaptive delay-margin``.
 DEFAULT_RESOLUTION_S = 0.005
@@ -55,10 +58,10 @@ TOP: tuple[Key, ...] = (
     text("", "Free text.", name="description"),
     text(REQUIRED, "The base scenario, relative to the campaign file or absolute.",
          name="scenario"),
-    choices(("fly",), MEASURES, "What each case measures: fly (the summary of fly --json), "
+    choices(("fly",), MEASURE_NAMES, "What each case measures: fly (the summary of fly --json), "
             "delay_margin (the search of delay-margin --json), margins (margins --json at the "
-            "case's own gain), modes (modes --json of the case's aircraft).", min_items=1,
-            name="measure"),
+            "case's own gain), modes (modes --json of the case's aircraft), or a plugin's "
+            "measure.", min_items=1, name="measure"),
     strings((), "Overrides applied to every case, as --set key=value.", name="set"),
     choice("grid", COMBINE, "grid (every combination, the first axis slowest), random (each "
            "axis drawn independently), latin_hypercube (each axis split into n strata).",
@@ -103,8 +106,18 @@ AXIS: tuple[Key, ...] = (
            "draws.", name="scale"),
 )
 
-#: The option tables: name -> their keys.
-OPTIONS = {"delay_margin": DELAY_MARGIN, "margins": MARGINS, "report": REPORT}
+def options() -> dict[str, tuple[Key, ...]]:
+    """The option tables: each measure's with options (its :attr:`Measure.options
+    <gtm_adaptive.campaign.measure.Measure.options>`, the plugins' too), then ``report``."""
+    out = {}
+    for name in MEASURES.names():
+        try:
+            keys = MEASURES.get(name).options
+        except (ImportError, AttributeError, TypeError):  # a broken plugin: no table of its own
+            keys = ()
+        if keys:
+            out[name] = tuple(keys)
+    return {**out, "report": REPORT}
 
 
 def key(keys: tuple[Key, ...], name: str) -> Key:
@@ -144,7 +157,7 @@ def json_schema() -> dict[str, Any]:
         "axes": {"type": "array", "description": "The swept keys.", "items": axis},
         **{name: _object(keys, f"Options of the {name} measure" if name != "report"
                          else "What report.md draws.")
-           for name, keys in OPTIONS.items()},
+           for name, keys in options().items()},
     })
     return {"$schema": "https://json-schema.org/draft/2020-12/schema",
             "$id": "gtm-adaptive/campaign.schema.json", "title": "gtm-adaptive campaign", **top}

@@ -27,7 +27,9 @@ as the command that measures one scenario:
   :meth:`gtm_adaptive.modes.CaseModes.measure` condenses it (``modes.dutch_roll.zeta``,
   ``modes.levels.spiral_time_to_double``, ``modes.derivatives.N_beta``).
 
-A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
+Each is a :class:`~gtm_adaptive.campaign.measure.Measure` (:data:`FLY`, :data:`DELAY_MARGIN`,
+:data:`MARGINS`, :data:`MODES`) in :data:`gtm_adaptive.campaign.measure.MEASURES`, beside those of
+plugins. A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
 ``fly.rms_error_dps.q``, ``delay_margin.bracket_s[1]``, ``margins.mimo_damaged.tdm_s``), and the
 case's own: ``case.id``, ``case.index``, ``case.status`` (``ok`` or ``failed``; a departure is a
 result and is ``ok``), ``case.error``, ``case.attempts``, ``case.wall_s``, ``case.cpu_s`` (the
@@ -46,11 +48,12 @@ import socket
 import time
 import traceback
 
+from gtm_adaptive.campaign import keys as K
+from gtm_adaptive.campaign.measure import MEASURES, Measure
 from gtm_adaptive.campaign.spec import flatten
-from gtm_adaptive.stats import finite_or_none
 
-__all__ = ["estimate_s", "measure_delay_margin", "measure_fly", "measure_margins",
-           "measure_modes", "run_batch", "run_case"]
+__all__ = ["DELAY_MARGIN", "FLY", "MARGINS", "MODES", "estimate_s", "measure_delay_margin",
+           "measure_fly", "measure_margins", "measure_modes", "run_batch", "run_case"]
 
 
 def measure_fly(scenario, log: dict | None = None) -> dict:
@@ -109,20 +112,22 @@ def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
         result = search_seeds(scenario, range(seeds) if is_disturbed(scenario) else [None],
                               resolution_s=resolution_s, max_delay_s=max_delay_s, workers=1,
                               plant=plant)
-        d = finite_or_none(result.summary())
+        d = result.to_json()
+        searches = d.pop("searches")
+        for key in ("scenario", "criterion"):
+            d.pop(key, None)
         d["tolerated_delay_s"] = d["median_s"]
         d["per_seed"] = json.dumps(d["per_seed"], allow_nan=False)
-        d["n_seeds"] = len(result.seeds)
-        d["n_probes"] = sum(len(r.probes) for r in result.results)
-        d["unstable_without_delay"] = all(r.bracket_s[0] is None for r in result.results)
+        d["n_seeds"] = len(searches)
+        d["n_probes"] = sum(len(r["probes"]) for r in searches)
+        d["unstable_without_delay"] = all(r["unstable_without_delay"] for r in searches)
         return d
     result = search(scenario, resolution_s=resolution_s, max_delay_s=max_delay_s, workers=1,
                     plant=plant)
-    d = result.as_dict()
-    probes = [{k: finite_or_none(v) for k, v in p.items()} for p in d.pop("probes")]
+    d = result.to_json()
+    probes = d.pop("probes")
     for key in ("logs", "scenario", "criterion", "seed"):
         d.pop(key, None)
-    d["unstable_without_delay"] = d["bracket_s"][0] is None
     d["n_probes"] = len(probes)
     d["probes"] = json.dumps(probes, allow_nan=False)
     return d
@@ -208,17 +213,9 @@ def run_case(payload: dict) -> dict:
     try:
         sc = parse_scenario(payload["scenario_toml"], source=payload["source"])
         for name, opts in payload["measures"].items():
-            if name == "fly":
-                out = measure_fly(sc, payload.get("log"))
-            elif name == "delay_margin":
-                out = measure_delay_margin(sc, **opts)
-            elif name == "margins":
-                out = measure_margins(sc, **opts)
-            elif name == "modes":
-                out = measure_modes(sc)
-            else:
-                raise ValueError(f"unknown measure {name!r}")
-            row.update(flatten(out, name))
+            m = MEASURES.get(name)
+            extra = {"log": payload.get("log")} if m.keeps_log else {}
+            row.update(flatten(m.compute(sc, **opts, **extra), name))
     except Exception as exc:  # noqa: BLE001 - one bad case is a row, not the end of the campaign
         last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
         where = f" (at {last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
@@ -245,20 +242,103 @@ MODES_S = 0.5
 
 
 def estimate_s(scenario, measures: dict) -> float:
-    """A rough run time of a case (s), used only to size batches."""
-    flight = scenario.n_steps * STEP_S + FLIGHT_SETUP_S
-    total = 0.0
-    for name, opts in measures.items():
-        if name == "fly":
-            total += flight
-        elif name == "delay_margin":
-            dt = scenario.dt_s
-            hi = max(2, math.floor(opts["max_delay_s"] / dt + 1e-9))
-            res = max(1, math.ceil(opts["resolution_s"] / dt - 1e-9))
-            rounds = max(1, math.ceil(math.log(max(hi / res, 2.0), 3)))
-            total += (2 + 2 * rounds) * flight * opts.get("seeds", 1)
-        elif name == "margins":
-            total += MARGINS_S
-        elif name == "modes":
-            total += MODES_S
-    return total
+    """A rough run time of a case (s), used only to size batches: the sum of its measures'
+    :meth:`~gtm_adaptive.campaign.measure.Measure.estimate_s`."""
+    return sum(MEASURES.get(name).estimate_s(scenario, opts) for name, opts in measures.items())
+
+
+def _flight_s(scenario) -> float:
+    return scenario.n_steps * STEP_S + FLIGHT_SETUP_S
+
+
+def _delay_margin_s(scenario, opts: dict) -> float:
+    flight = _flight_s(scenario)
+    dt = scenario.dt_s
+    hi = max(2, math.floor(opts["max_delay_s"] / dt + 1e-9))
+    res = max(1, math.ceil(opts["resolution_s"] / dt - 1e-9))
+    rounds = max(1, math.ceil(math.log(max(hi / res, 2.0), 3)))
+    return (2 + 2 * rounds) * flight * opts.get("seeds", 1)
+
+
+# ---------------------------------------------------------------------------------------------
+# the options of the package's measures (the campaign file's [delay_margin] and [margins])
+
+
+def _delay_margin_options(ck, dm: dict) -> dict:
+    res = ck.value(dm, K.key(K.DELAY_MARGIN, "resolution_s"), "delay_margin.")
+    mx = ck.value(dm, K.key(K.DELAY_MARGIN, "max_delay_s"), "delay_margin.")
+    if res > mx:
+        raise ck.error("delay_margin.resolution_s", f"{res:g} is above max_delay_s = "
+                       f"{mx:g}; allowed: a resolution below the largest delay")
+    plant = ck.value(dm, K.plant_key(), "delay_margin.")
+    options = {"resolution_s": float(res), "max_delay_s": float(mx), "plant": plant}
+    seeds = ck.value(dm, K.key(K.DELAY_MARGIN, "seeds"), "delay_margin.")
+    if seeds is not None:  # only when given: the cases of a campaign without it keep theirs
+        options["seeds"] = int(seeds)
+    return options
+
+
+def _delay_margin_case(scenario, dm: dict) -> str | None:
+    dt = scenario.dt_s
+    if dm["max_delay_s"] < dt - 1e-12:
+        return (f"delay_margin.max_delay_s = {dm['max_delay_s']:g} is below one step "
+                f"({dt:.6g} s); allowed: {dt:.6g} s <= max_delay_s <= "
+                f"{K.MAX_DELAY_LIMIT_S:g} s")
+    # delay_margin.seeds on a case without random input (still air, ideal instruments, no added
+    # noise) is one search: a campaign may mix such cases with disturbed ones (an axis on
+    # sensors.model) and keeps one set of columns
+    return None
+
+
+FLY = Measure(
+    "fly", "the flight's summary, as fly --json prints it", measure_fly,
+    columns={"fly.status": "", "fly.duration_s": "s", "fly.rms_error_dps.p": "deg/s",
+             "fly.rms_error_dps.q": "deg/s", "fly.rms_error_dps.r": "deg/s",
+             "fly.log": ""},
+    estimate=lambda scenario, opts: _flight_s(scenario),
+    figure=("fly.rms_error_dps.q", "fly.rms_error_dps.p"),
+    labels={"fly.rms_error_dps.p": "roll-rate RMS error (deg/s)",
+            "fly.rms_error_dps.q": "pitch-rate RMS error (deg/s)",
+            "fly.rms_error_dps.r": "yaw-rate RMS error (deg/s)"},
+    figure_order=1, departed=lambda r: r.get("fly.status") == "departed", keeps_log=True)
+
+DELAY_MARGIN = Measure(
+    "delay_margin", "the tolerated added delay, as delay-margin --json prints it",
+    measure_delay_margin,
+    columns={"delay_margin.tolerated_delay_s": "s", "delay_margin.bracket_s[0]": "s",
+             "delay_margin.bracket_s[1]": "s", "delay_margin.tdm_estimate_s": "s",
+             "delay_margin.unstable_without_delay": "", "delay_margin.n_probes": "",
+             "delay_margin.median_s": "s", "delay_margin.p05_s": "s",
+             "delay_margin.p95_s": "s"},
+    options=K.DELAY_MARGIN,
+    estimate=_delay_margin_s, figure=("delay_margin.tolerated_delay_s",),
+    labels={"delay_margin.tolerated_delay_s": "tolerated delay (s)",
+            "delay_margin.tdm_estimate_s": "BLSA TDM estimate (s)"},
+    figure_order=0, departed=lambda r: r.get("delay_margin.unstable_without_delay") is True,
+    check_case=_delay_margin_case, parse_options=_delay_margin_options)
+
+MARGINS = Measure(
+    "margins", "the BLSA margins at the case's Gamma alpha0, as margins --json prints them",
+    measure_margins,
+    columns={"margins.gamma_alpha0": "", "margins.tdm_s": "s", "margins.pm_deg": "deg",
+             "margins.tdm_offnominal_s": "s", "margins.pm_offnominal_deg": "deg",
+             "margins.mimo_ideal_lags.tdm_s": "s", "margins.mimo_damaged.tdm_s": "s"},
+    options=K.MARGINS,
+    estimate=MARGINS_S, figure=("margins.mimo_damaged.tdm_s",),
+    labels={"margins.mimo_damaged.tdm_s": "3-axis delay margin,\ndamaged + lags (s)",
+            "margins.mimo_ideal_lags.tdm_s": "3-axis delay margin,\nideal + lags (s)",
+            "margins.tdm_offnominal_s": "TDM, off-nominal eq 29 (s)",
+            "margins.pm_offnominal_deg": "PM, off-nominal eq 29 (deg)",
+            "margins.tdm_s": "TDM, G* eq 30 (s)"},
+    figure_order=2)
+
+MODES = Measure(
+    "modes", "the aircraft's modes and handling-quality levels at its trim, as modes --json",
+    measure_modes,
+    columns={"modes.dutch_roll.zeta": "", "modes.short_period.zeta": "",
+             "modes.worst_level": ""},
+    estimate=MODES_S, figure=("modes.dutch_roll.zeta", "modes.short_period.zeta"),
+    labels={"modes.dutch_roll.zeta": "Dutch-roll damping ratio",
+            "modes.short_period.zeta": "short-period damping ratio",
+            "modes.worst_level": "worst handling-quality level"},
+    figure_order=3)

@@ -30,34 +30,13 @@ from gtm_adaptive.campaign.folder import (
     as_folder,
     read_campaign_json,
 )
+from gtm_adaptive.campaign.measure import MEASURES
 from gtm_adaptive.campaign.spec import CampaignError
 
 FIGURE = "figure.png"
-#: The columns drawn by default, per measure.
-DEFAULT_METRICS = {
-    "delay_margin": ("delay_margin.tolerated_delay_s",),
-    "fly": ("fly.rms_error_dps.q", "fly.rms_error_dps.p"),
-    "margins": ("margins.mimo_damaged.tdm_s",),
-    "modes": ("modes.dutch_roll.zeta", "modes.short_period.zeta"),
-}
-LABELS = {
-    "delay_margin.tolerated_delay_s": "tolerated delay (s)",
-    "delay_margin.tdm_estimate_s": "BLSA TDM estimate (s)",
-    "fly.rms_error_dps.p": "roll-rate RMS error (deg/s)",
-    "fly.rms_error_dps.q": "pitch-rate RMS error (deg/s)",
-    "fly.rms_error_dps.r": "yaw-rate RMS error (deg/s)",
-    "margins.mimo_damaged.tdm_s": "3-axis delay margin,\ndamaged + lags (s)",
-    "margins.mimo_ideal_lags.tdm_s": "3-axis delay margin,\nideal + lags (s)",
-    "margins.tdm_offnominal_s": "TDM, off-nominal eq 29 (s)",
-    "margins.pm_offnominal_deg": "PM, off-nominal eq 29 (deg)",
-    "margins.tdm_s": "TDM, G* eq 30 (s)",
-    "modes.dutch_roll.zeta": "Dutch-roll damping ratio",
-    "modes.short_period.zeta": "short-period damping ratio",
-    "modes.worst_level": "worst handling-quality level",
-}
 MAX_TABLE_ROWS = 200
 
-__all__ = ["DEFAULT_METRICS", "FIGURE", "layout", "load", "metrics_of", "write_report"]
+__all__ = ["FIGURE", "default_metrics", "layout", "load", "metrics_of", "write_report"]
 
 
 def _num(v) -> bool:
@@ -128,11 +107,34 @@ def metrics_of(spec: dict, rows: list[dict]) -> list[str]:
                 raise CampaignError(f"report.metrics[{i}]: {json.dumps(m)} is not a column "
                                     f"of the table; allowed: {', '.join(numeric)}")
         return list(chosen)
+    return [m for m in default_metrics(spec.get("measures", [])) if m in names]
+
+
+def _known(measures) -> list:
+    """The registered measures among ``measures`` (a plugin uninstalled since the campaign ran
+    has none: its columns are drawn as any others)."""
     out = []
-    for measure in ("delay_margin", "fly", "margins", "modes"):
-        if measure in spec.get("measures", []):
-            out.extend(m for m in DEFAULT_METRICS[measure] if m in names)
+    for name in measures if isinstance(measures, (list, tuple)) else ():
+        if isinstance(name, str) and name in MEASURES:
+            try:
+                out.append(MEASURES.get(name))
+            except (ImportError, AttributeError, TypeError):
+                pass
     return out
+
+
+def default_metrics(measures) -> list[str]:
+    """The columns the figure draws by default: each measure's :attr:`figure`, the measures in
+    their :attr:`figure_order`."""
+    ordered = sorted(_known(measures), key=lambda m: m.figure_order)
+    return [c for m in ordered for c in m.figure]
+
+
+def _departure(spec: dict):
+    """``departed(row)``: whether a row's case departed by one of the campaign's measures (the
+    flight departed, the flight without added delay was already unstable)."""
+    tests = [m.departed for m in _known(spec.get("measures", [])) if m.departed is not None]
+    return lambda r: any(t(r) for t in tests)
 
 
 def layout(spec: dict, rows: list[dict]) -> tuple[str, list[dict], list[dict]]:
@@ -189,17 +191,15 @@ def _failed(r: dict) -> bool:
     return r.get("case.status") != "ok"
 
 
-def _departed(r: dict) -> bool:
-    return r.get("fly.status") == "departed" or r.get("delay_margin.unstable_without_delay") is True
-
-
 def _value(r: dict, metric: str) -> float:
     v = r.get(metric)
     return float(v) if _num(v) and not _failed(r) else math.nan
 
 
 def _label(metric: str) -> str:
-    return LABELS.get(metric, metric)
+    prefix = metric.split(".", 1)[0]
+    m = _known([prefix])
+    return m[0].label(metric) if m else metric
 
 
 def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
@@ -210,6 +210,7 @@ def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
     from gtm_adaptive.plots import pyplot
 
     plt = pyplot()
+    _departed = _departure(spec)
     kind, numeric, series_axes = layout(spec, rows)
     groups = _series_of(rows, series_axes)
     nm = max(1, len(metrics))
@@ -390,6 +391,7 @@ def write_report(out_dir) -> Path:
                      f"({type(exc).__name__}: {str(exc)[:120]})")
     axes = spec.get("axes", [])
     n_failed = sum(_failed(r) for r in rows)
+    _departed = _departure(spec)
     n_dep = sum(_departed(r) and not _failed(r) for r in rows)
     total = len(spec.get("cases", rows))
     L = [f"# Campaign {spec.get('name', '')}", ""]

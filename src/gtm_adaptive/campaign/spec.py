@@ -86,11 +86,33 @@ MAX_FILE_BYTES = 1 << 20
 MAX_NESTING = 8
 MAX_KEY_PARTS = 4
 
-_TOP_KEYS = ("name", "description", "scenario", "measure", "set", "combine", "n", "seed",
-             "keep_logs", "axes", "delay_margin", "margins", "report")
 _AXIS_KEYS = ("key", "values", "start", "stop", "step", "count", "scale", "label")
-_OPTION_KEYS = {"delay_margin": ("resolution_s", "max_delay_s", "plant", "seeds"),
-                "margins": ("axis",), "report": ("metrics",)}
+
+
+def _option_keys(raw: dict, ck) -> dict[str, tuple[str, ...]]:
+    """The option tables a campaign file may have: each measure's with options, and
+    ``[report]``. A plugin's measure that cannot be loaded is refused when the file names it,
+    and has no table otherwise."""
+    named = raw.get("measure")
+    used = set(raw) | {m for m in (named if isinstance(named, list) else [named])
+                       if isinstance(m, str)}
+    out = {}
+    for name in MEASURES.names():
+        try:
+            keys = MEASURES.get(name).option_names()
+        except Exception as exc:  # noqa: BLE001 - an installed plugin's fault, named
+            if name in used:
+                raise ck.error("measure", f"{json.dumps(name)} cannot be loaded: "
+                               f"{type(exc).__name__}: {exc}") from None
+            keys = ()
+        if keys:
+            out[name] = keys
+    return {**out, "report": ("metrics",)}
+
+
+def _top_keys(tables) -> tuple[str, ...]:
+    return ("name", "description", "scenario", "measure", "set", "combine", "n", "seed",
+            "keep_logs", "axes", *tables)
 
 __all__ = ["COMBINE", "MEASURES", "Axis", "Campaign", "CampaignError", "Case", "load_campaign",
            "parse_campaign", "path_parts", "toml_value", "value_at"]
@@ -335,16 +357,11 @@ class Campaign:
             index += 1
 
     def _check_case_options(self, sc: Scenario, where: str) -> None:
-        dm = self.options.get("delay_margin")
-        if "delay_margin" in self.measures and dm:
-            dt = sc.dt_s
-            if dm["max_delay_s"] < dt - 1e-12:
-                raise CampaignError(f"{where}: delay_margin.max_delay_s = {dm['max_delay_s']:g} "
-                                    f"is below one step ({dt:.6g} s); allowed: {dt:.6g} s <= "
-                                    f"max_delay_s <= {MAX_DELAY_LIMIT_S:g} s")
-            # delay_margin.seeds on a case without random input (still air, ideal instruments,
-            # no added noise) is one search: a campaign may mix such cases with disturbed ones
-            # (an axis on sensors.model) and keeps one set of columns
+        for name in self.measures:
+            check = MEASURES.get(name).check_case
+            problem = check(sc, self.options.get(name, {})) if check is not None else None
+            if problem:
+                raise CampaignError(f"{where}: {problem}")
 
     def scenario_columns(self, cases: list[Case] | None = None) -> list[str]:
         """Scenario keys the table holds: the axes, then every other resolved key (flattened)
@@ -564,12 +581,13 @@ def parse_campaign(text: str, *, source: str = "<string>",
         raw = tomllib.loads(text)
     except (tomllib.TOMLDecodeError, ValueError, RecursionError) as exc:
         raise CampaignError(f"{shown}: not valid TOML: {display_text(str(exc))}") from None
-    ck.keys(raw, _TOP_KEYS, "", "a campaign")
-    for table in ("delay_margin", "margins", "report"):
+    tables = _option_keys(raw, ck)
+    ck.keys(raw, _top_keys(tables), "", "a campaign")
+    for table, allowed in tables.items():
         if table in raw:
             if not isinstance(raw[table], dict):
                 raise ck.error(table, f"must be a table ([{table}]), got {_got(raw[table])}")
-            ck.keys(raw[table], _OPTION_KEYS[table], f"{table}.", f"[{table}]")
+            ck.keys(raw[table], allowed, f"{table}.", f"[{table}]")
     name = ck.value(raw, K.key(K.TOP, "name"))
     stem = Path(source).stem if source != "<string>" else "campaign"
     bad = next((c for c in (stem if name is None else name) if not c.isprintable()), None)
@@ -600,6 +618,7 @@ def parse_campaign(text: str, *, source: str = "<string>",
         raw = {**raw, "measure": [raw["measure"]]}
     measures = ck.value(raw, K.key(K.TOP, "measure"))
     overrides = ck.value(raw, K.key(K.TOP, "set"))
+    known = MEASURES.names()
     for i, item in enumerate(overrides):
         if "=" not in item:
             raise ck.error(f"set[{i}]", f"{json.dumps(item)} is not key=value (e.g. "
@@ -634,29 +653,15 @@ def parse_campaign(text: str, *, source: str = "<string>",
                        f"allowed: at most {MAX_CASES}")
 
     options: dict[str, dict] = {}
-    dm = raw.get("delay_margin", {})
-    if "delay_margin" in measures:
-        res = ck.value(dm, K.key(K.DELAY_MARGIN, "resolution_s"), "delay_margin.")
-        mx = ck.value(dm, K.key(K.DELAY_MARGIN, "max_delay_s"), "delay_margin.")
-        if res > mx:
-            raise ck.error("delay_margin.resolution_s", f"{res:g} is above max_delay_s = "
-                           f"{mx:g}; allowed: a resolution below the largest delay")
-        plant = ck.value(dm, K.plant_key(), "delay_margin.")
-        options["delay_margin"] = {"resolution_s": float(res), "max_delay_s": float(mx),
-                                   "plant": plant}
-        seeds = ck.value(dm, K.key(K.DELAY_MARGIN, "seeds"), "delay_margin.")
-        if seeds is not None:  # only when given: the cases of a campaign without it keep theirs
-            options["delay_margin"]["seeds"] = int(seeds)
-    elif dm:
-        raise ck.error("delay_margin", "options given but \"delay_margin\" is not measured "
-                       "(add it to measure)")
-    mg = raw.get("margins", {})
-    if "margins" in measures:
-        axis = ck.value(mg, K.key(K.MARGINS, "axis"), "margins.")
-        options["margins"] = {"axis": axis} if axis else {}
-    elif mg:
-        raise ck.error("margins", "options given but \"margins\" is not measured (add it to "
-                       "measure)")
+    for measure in known:
+        given = raw.get(measure, {}) if measure in tables else {}
+        if measure in measures:
+            m = MEASURES.get(measure)
+            if m.options or m.parse_options is not None:
+                options[measure] = m.read_options(ck, given)
+        elif given:
+            raise ck.error(measure, f"options given but \"{measure}\" is not measured (add it "
+                           "to measure)")
     report = dict(raw.get("report", {}))
     if "metrics" in report:
         report["metrics"] = list(ck.value(report, K.key(K.REPORT, "metrics"), "report."))

@@ -48,7 +48,6 @@ from gtm_adaptive.delay_margin import OVERSUBSCRIBE, PARALLEL_PROBES, PLANTS, de
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.scenario import is_disturbed
 from gtm_adaptive.scenario.seeds import MAX_SEED
-from gtm_adaptive.stats import finite_or_none
 
 DEFAULT_RESOLUTION_S = 0.005
 DEFAULT_MAX_DELAY_S = 0.5
@@ -171,13 +170,6 @@ def keep_folder(args, scenario) -> Path | None:
     return output_folder(folder, "--keep")
 
 
-def result_json(result) -> dict:
-    """:meth:`DelayMarginResult.as_dict` with non-finite numbers as ``null`` (strict JSON)."""
-    d = finite_or_none(result.as_dict())
-    d["unstable_without_delay"] = d["bracket_s"][0] is None
-    return d
-
-
 def run(args) -> int:
     from gtm_adaptive.delay_margin import search_seeds
 
@@ -196,13 +188,13 @@ def run(args) -> int:
         finally:
             progress.close()
     if seeds is None:
-        out = result_json(result.results[0])
+        out = result.results[0].to_json()
         if args.json:
             print_json(out)
         else:
             print(format_result(out, scenario, dt))
         return 1 if out["unstable_without_delay"] else 0
-    out = seeds_json(result)
+    out = result.to_json()
     if args.json:
         print_json(out)
     else:
@@ -210,15 +202,8 @@ def run(args) -> int:
     return 1 if all(r["unstable_without_delay"] for r in out["searches"]) else 0
 
 
-def seeds_json(result) -> dict:
-    """:meth:`SeedsResult.as_dict` with each search as :func:`result_json`."""
-    d = finite_or_none(result.as_dict())
-    d["searches"] = [result_json(r) for r in result.results]
-    return d
-
-
 def format_seeds(d: dict, scenario, dt: float) -> str:
-    """Readable text of a search over seeds (the dict of :func:`seeds_json`)."""
+    """Readable text of a search over seeds (the dict of :meth:`SeedsResult.to_json`)."""
     source = scenario.source_name
     lines = [f"delay margin of {scenario.name}" + (f" ({source})" if source != "<string>" else "")
              + f", {len(d['per_seed'])} seeds",
@@ -242,7 +227,7 @@ def format_seeds(d: dict, scenario, dt: float) -> str:
 
 
 def format_result(d: dict, scenario, dt: float) -> str:
-    """Readable text of a search result (the dict of :func:`result_json`)."""
+    """Readable text of a search result (the dict of :meth:`DelayMarginResult.to_json`)."""
     lo, hi = d["bracket_s"]
     source = scenario.source_name
     lines = [f"delay margin of {scenario.name}" + (f" ({source})" if source != "<string>" else ""),

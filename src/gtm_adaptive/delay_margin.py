@@ -26,6 +26,7 @@ its median and its 5-95 % range.
 from __future__ import annotations
 
 import datetime
+import functools
 import math
 import os
 from dataclasses import asdict, dataclass, field
@@ -47,6 +48,7 @@ from gtm_adaptive.outcome import (
     median_tdm_estimate,
 )
 from gtm_adaptive.processes import kill_pool, start_pool
+from gtm_adaptive.registry import registered, restore
 from gtm_adaptive.stats import finite_or_none
 
 #: Interior probes per bisection round (the bracket is split into ``CUTS + 1`` parts).
@@ -293,7 +295,12 @@ def _activity(flight, scenario_toml: str, source: str, overrides) -> dict:
 
 
 def _pool(workers: int):
-    return start_pool(workers) if workers > 1 else None
+    """The probes' worker processes, with what this process' scripts registered (laws, plants:
+    :func:`gtm_adaptive.registry.restore`), or None for one worker (this process)."""
+    if workers <= 1:
+        return None
+    state = registered()
+    return start_pool(workers, functools.partial(restore, state) if state else None)
 
 
 def _map(pool, fn, *args):

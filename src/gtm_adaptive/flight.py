@@ -72,6 +72,11 @@ class Flight:
     plant : str or Plant
         What flies: a name of :data:`gtm_adaptive.assembly.PLANTS` (default ``"jsbsim"``) or a
         plant object (:class:`gtm_adaptive.plant.base.Plant`).
+    controller : Controller, optional
+        What controls it: None (default) for the scenario's flight-control computer (its
+        ``adaptation.law``, built at each :meth:`reset` for the plant's command limits), or a
+        controller object (:class:`gtm_adaptive.fcc.controller.Controller`), reset at each
+        :meth:`reset`.
 
     Attributes
     ----------
@@ -84,6 +89,7 @@ class Flight:
     scenario: object
     sinks: list = field(default_factory=list)
     plant: object = "jsbsim"
+    controller: object = None
 
     def __post_init__(self) -> None:
         sc = self.scenario
@@ -124,7 +130,12 @@ class Flight:
         self.status = FlightStatus()
         self._meas = self.plant.reset()
         self._plant_step = self.plant.step
-        self.fcc = assembly.make_controller(sc, self.model, self.plant.delta_max, self.params)
+        if self.controller is None:
+            self.fcc = assembly.make_controller(sc, self.model, self.plant.delta_max,
+                                                self.params)
+        else:
+            self.fcc = self.controller
+            self.fcc.reset()
         self.delay = assembly.make_delay(sc, self.model)
         self.k = 0
         self._flushed = 0

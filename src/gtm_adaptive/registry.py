@@ -30,6 +30,10 @@ from typing import Any
 __all__ = ["Registry", "load", "path_of", "registered", "restore"]
 
 _REGISTRIES: dict[str, Registry] = {}
+#: The module that defines each of the package's registries (imported by :func:`restore`).
+HOMES = {"gtm_adaptive.laws": "gtm_adaptive.fcc.laws",
+         "gtm_adaptive.plants": "gtm_adaptive.assembly",
+         "gtm_adaptive.measures": "gtm_adaptive.campaign.measure"}
 
 
 class Registry:
@@ -188,8 +192,8 @@ def registered() -> dict[str, dict[str, str]]:
 def restore(state: dict[str, dict[str, str]]) -> None:
     """Register in this process what :func:`registered` gave in another (a worker's set-up).
 
-    The registries named must exist in this process (the caller imports the modules that define
-    them, as a worker does that flies, searches or measures).
+    The package's registries are imported here when needed (:data:`HOMES`); another group must
+    have been imported by the caller.
 
     Raises
     ------
@@ -197,6 +201,8 @@ def restore(state: dict[str, dict[str, str]]) -> None:
         For a group no imported module defines.
     """
     for group, entries in (state or {}).items():
+        if group not in _REGISTRIES and group in HOMES:
+            importlib.import_module(HOMES[group])
         reg = _REGISTRIES[group]
         for name, path in entries.items():
             if name not in reg.paths():

@@ -42,6 +42,7 @@ from gtm_adaptive.campaign import logs, measures, table
 from gtm_adaptive.campaign.folder import Folder, as_folder
 from gtm_adaptive.campaign.spec import Campaign, CampaignError, Case, toml_value, value_at
 from gtm_adaptive.errors import UserError
+from gtm_adaptive.registry import registered
 from gtm_adaptive.signals import held_signals
 
 #: A task should take about this long (s): a task costs the scheduler about a millisecond.
@@ -354,6 +355,9 @@ def payload(case: Case, campaign: Campaign, attempt: int = 1, *,
          "source": f"{campaign.scenario_path.name} (campaign {campaign.name}, case "
                    f"{case.index})",
          "measures": campaign.measure_spec(), "attempt": attempt}
+    added = registered()
+    if added:  # what this process' scripts registered: the workers register it too
+        p["registered"] = added
     if log_folder is not None and "fly" in p["measures"]:
         name = log_name or logs.log_name(case.index, case.id)
         p["log"] = {"folder": str(log_folder), "name": name,

@@ -211,6 +211,10 @@ def run_case(payload: dict) -> dict:
                  "case.status": "ok", "case.error": None,
                  "case.attempts": payload.get("attempt", 1)}
     try:
+        if payload.get("registered"):
+            from gtm_adaptive.registry import restore
+
+            restore(payload["registered"])
         sc = parse_scenario(payload["scenario_toml"], source=payload["source"])
         for name, opts in payload["measures"].items():
             m = MEASURES.get(name)

@@ -104,7 +104,7 @@ def _run(plugin: Path, *args: str, cwd: Path | None = None, timeout: float = 600
     env["PYTHONPATH"] = os.pathsep.join([str(plugin), env.get("PYTHONPATH", "")]).rstrip(
         os.pathsep)
     return subprocess.run([sys.executable, "-m", "gtm_adaptive", *args], capture_output=True,
-                          text=True, env=env, cwd=cwd, timeout=timeout)
+                          text=True, env=env, cwd=cwd, timeout=timeout, check=False)
 
 
 def test_the_plugin_is_not_part_of_the_package():
@@ -217,16 +217,17 @@ def test_what_a_script_registers_reaches_the_search_workers_and_a_campaign_worke
     (code / "gtm_plugin_demo").symlink_to(plugin / "gtm_plugin_demo")
     env = {**os.environ, "PYTHONPATH": str(code)}
     r = subprocess.run([sys.executable, "-c", SCRIPT, str(NOMINAL)], capture_output=True,
-                       text=True, env=env, timeout=600)
+                       text=True, env=env, timeout=600, check=False)
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     assert out["plant"] == "demo-linear" and out["probes"] >= 2
     assert set(out["payload"]["registered"]) == {"gtm_adaptive.laws", "gtm_adaptive.plants",
                                                  "gtm_adaptive.measures"}
+    task = ("import json, sys; from gtm_adaptive.campaign.measures import run_case; "
+            "print(json.dumps(run_case(json.load(sys.stdin))))")
     worker = subprocess.run(  # a campaign worker: a fresh process given the task's payload
-        [sys.executable, "-c", "import json, sys; from gtm_adaptive.campaign.measures import "
-         "run_case; print(json.dumps(run_case(json.load(sys.stdin))))"],
-        input=json.dumps(out["payload"]), capture_output=True, text=True, env=env, timeout=600)
+        [sys.executable, "-c", task], input=json.dumps(out["payload"]), capture_output=True,
+        text=True, env=env, timeout=600, check=False)
     row = json.loads(worker.stdout)
     assert row["case.status"] == "ok", row["case.error"]
     assert row["peak_rate.axis"] == "q" and row["peak_rate.peak_dps"] > 0

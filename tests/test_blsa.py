@@ -10,7 +10,7 @@ import pytest
 from scipy.linalg import solve_continuous_lyapunov
 
 from gtm_adaptive import blsa
-from gtm_adaptive.errors import UserError
+from gtm_adaptive.cli import exit_code
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +25,7 @@ def test_pi_gains():
     kp, ki = blsa.pi_gains(2.5, 0.5)
     assert kp == pytest.approx(2.5)
     assert ki == pytest.approx(6.25)
-    with pytest.raises(UserError, match="omega_n"):
+    with pytest.raises(blsa.BLSAError, match="omega_n"):
         blsa.pi_gains(-1.0)
 
 
@@ -51,7 +51,7 @@ def test_lyapunov_p_pitch_values(pitch):
 @pytest.mark.parametrize("q", [0.0, -1.0, [[1.0, 2.0], [2.0, 1.0]], [[1.0, 0.0], [0.5, 1.0]],
                                [1.0, 2.0, 3.0]])
 def test_lyapunov_p_refuses_bad_q(q):
-    with pytest.raises(UserError, match="Q"):
+    with pytest.raises(blsa.BLSAError, match="Q"):
         blsa.lyapunov_p(3.0, 6.0, q)
 
 
@@ -139,7 +139,7 @@ def test_unreachable_target_names_the_limit(pitch):
         blsa.solve_gamma_alpha0(70.0, *pitch)
     text = str(err.value)
     assert "65.5" in text and "70" in text and "k_p" in text
-    assert isinstance(err.value, UserError)
+    assert isinstance(err.value, blsa.BLSAError) and exit_code(err.value) == 2
 
 
 @pytest.mark.parametrize("target", [0.0, -5.0, float("nan"), "abc"])
@@ -165,7 +165,7 @@ def test_target_at_the_limit_gives_zero_gain(pitch):
     ((3.5, 6.25, 1.0, 0.08, float("nan")), "P22"),
 ])
 def test_ideal_margins_refuses_bad_input(args, name):
-    with pytest.raises(UserError, match=name):
+    with pytest.raises(blsa.BLSAError, match=name):
         blsa.ideal_margins(*args)
 
 
@@ -192,7 +192,7 @@ def test_margins_table_rows(pitch):
     raw = blsa.margins_table(*pitch, [0.0, 57.4])
     assert "gamma" not in raw[0]
     assert raw[0]["pm_deg"] == pytest.approx(blsa.max_phase_margin(*pitch).pm_deg)
-    with pytest.raises(UserError, match="alpha0"):
+    with pytest.raises(blsa.BLSAError, match="alpha0"):
         blsa.margins_table(*pitch, [1.0], alpha0=0.0)
 
 
@@ -235,7 +235,7 @@ def test_offnominal_loop_matches_the_block_diagram(pitch):
 
 
 def test_offnominal_refuses_zero_nominal_control_power(pitch):
-    with pytest.raises(UserError, match="b_nom"):
+    with pytest.raises(blsa.BLSAError, match="b_nom"):
         blsa.offnominal_open_loop(*pitch[:2], 1.0, *pitch[2:], -1.0, -5.0, -1.0, 0.0)
 
 

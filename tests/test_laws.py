@@ -319,11 +319,11 @@ def test_leakage_bounds_the_weights_under_a_persistent_disturbance_where_mrac_gr
 
 
 def test_the_three_axis_analysis_refuses_l1_naming_the_laws_it_takes():
-    from gtm_adaptive.mimo import scenario_margins
+    from gtm_adaptive.mimo import MIMOError, scenario_margins
     from gtm_adaptive.scenario import load_scenario
 
     sc = load_scenario("scenarios/damaged_metrics_driven.toml", ["adaptation.law=l1"])
-    with pytest.raises(UserError, match=r"adaptation.law = 'l1'.*mrac, sigma, emod"):
+    with pytest.raises(MIMOError, match=r"adaptation.law = 'l1'.*mrac, sigma, emod"):
         scenario_margins(sc, 57.4)
     sc = load_scenario("scenarios/damaged_metrics_driven.toml", ["adaptation.law=sigma"])
     with_leak = scenario_margins(sc, 57.4)

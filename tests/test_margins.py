@@ -8,7 +8,6 @@ import math
 import pytest
 
 from gtm_adaptive import blsa, margins
-from gtm_adaptive.errors import UserError
 
 
 def test_axis_gains_precedence():
@@ -53,7 +52,7 @@ def test_table_is_blsas_and_the_target_is_solved():
     ("zeta", 0.0), ("target_pm_deg", 1e-300), ("alpha0", math.nan), ("kp", math.inf),
 ])
 def test_values_outside_the_ranges_are_refused(name, value):
-    with pytest.raises(UserError, match=r"^--flag: .*(is out of range|got nan); allowed: .* <= x <"):
+    with pytest.raises(margins.MarginsError, match=r"^--flag: .*(is out of range|got nan); allowed: .* <= x <"):
         margins.check(name, value, "--flag")
 
 
@@ -83,5 +82,5 @@ def test_the_ranges_are_the_scenarios():
         assert (r.lo, r.hi) == (keys[key].lo, keys[key].hi) and f"controller.{key}" in r.doc
     with pytest.raises(ScenarioError, match=r"0\.01 <= x <= 100"):
         load_scenario(default_scenario_path(), ["controller.kp=[150.0, 150.0, 150.0]"])
-    with pytest.raises(UserError, match=r"0\.01 <= x <= 100 \(1/s\)"):
+    with pytest.raises(margins.MarginsError, match=r"0\.01 <= x <= 100 \(1/s\)"):
         margins.axis_gains("q", kp=150.0)

@@ -195,12 +195,12 @@ def test_law_plot_writes_a_png(tmp_path, capsys, law):
 
 def test_the_library_refuses_what_the_command_refuses():
     g = margins.axis_gains("q")
-    with pytest.raises(UserError, match="not registered"):
+    with pytest.raises(margins.MarginsError, match="not registered"):
         margins.law_axis(g, "nope")
     la = margins.law_axis(g, "emod", abs_epb=0.01)
     assert la.abs_epb == 0.01 and la.leakage(1000.0, 0.37) == pytest.approx(10.0)
     assert margins.law_axis(g, "emod").leakage(1000.0, 0.37) == 0.0
-    with pytest.raises(UserError, match="alpha0"):
+    with pytest.raises(margins.MarginsError, match="alpha0"):
         margins.law_table(margins.law_axis(g, "l1"), [1.0], 0.37)
 
 
@@ -221,7 +221,7 @@ def test_the_law_tables_at_the_corners_of_the_ranges_are_finite_or_refused():
                               R["gamma"].hi):
                     try:
                         rows = margins.law_table(la, [gamma], a0)
-                    except UserError as exc:
+                    except (UserError, ValueError) as exc:
                         assert not (design and a0 == 0.37
                                     and gamma <= margins.DEFAULT_GAMMA_BOUNDS[1]), exc
                         assert f"the {law} law's margins at" in str(exc)

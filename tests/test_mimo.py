@@ -14,7 +14,6 @@ from gtm_adaptive import blsa, mimo
 from gtm_adaptive.assembly import damaged_model, fcc_parameters, nominal_model
 from gtm_adaptive.cli import main
 from gtm_adaptive.delay_margin import search
-from gtm_adaptive.errors import UserError
 from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.scenario import load_scenario
 
@@ -66,9 +65,9 @@ def test_lags_cost_delay_margin():
 
 
 def test_bad_gains_are_refused():
-    with pytest.raises(UserError, match="kp"):
+    with pytest.raises(mimo.MIMOError, match="kp"):
         mimo.mimo_margins(integrator(), integrator(), **{**per_axis(1.0), "kp": (1.0, 0.0, 1.0)})
-    with pytest.raises(UserError, match="gamma_alpha0"):
+    with pytest.raises(mimo.MIMOError, match="gamma_alpha0"):
         mimo.mimo_margins(integrator(), integrator(), **per_axis(-1.0))
 
 

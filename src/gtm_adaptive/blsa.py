@@ -55,9 +55,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gtm_adaptive.errors import UserError
-
 __all__ = [
+    "BLSAError",
     "Margins",
     "UnreachableMarginError",
     "crosscheck_with_control",
@@ -80,7 +79,13 @@ __all__ = [
 ]
 
 
-class UnreachableMarginError(UserError):
+class BLSAError(ValueError):
+    """An input the analysis does not take (a gain, a weight, a plant that is not finite or
+    positive); the message names it and what is allowed. The command line reports it as bad
+    input (exit code 2)."""
+
+
+class UnreachableMarginError(BLSAError):
     """A target phase margin that no adaptive gain ``Gamma alpha0 >= 0`` gives."""
 
 
@@ -111,7 +116,7 @@ class Margins:
 # gains and the Lyapunov matrix
 
 
-def _positive(name: str, value: float, error: type[UserError] = UserError) -> float:
+def _positive(name: str, value: float, error: type[BLSAError] = BLSAError) -> float:
     try:
         v = float(value)
     except (TypeError, ValueError):
@@ -125,9 +130,9 @@ def _non_negative(name: str, value: float) -> float:
     try:
         v = float(value)
     except (TypeError, ValueError):
-        raise UserError(f"{name} must be a non-negative number, got {value!r}") from None
+        raise BLSAError(f"{name} must be a non-negative number, got {value!r}") from None
     if not (math.isfinite(v) and v >= 0.0):
-        raise UserError(f"{name} must be a non-negative finite number, got {value!r}")
+        raise BLSAError(f"{name} must be a non-negative finite number, got {value!r}")
     return v
 
 
@@ -180,11 +185,11 @@ def lyapunov_p(kp: float, ki: float, q=1.0) -> np.ndarray:
     elif qa.shape == (2, 2):
         qm = qa
         if not (np.all(np.isfinite(qm)) and np.allclose(qm, qm.T)):
-            raise UserError(f"Q (lyapunov_q) must be a finite symmetric 2x2 matrix, got {q!r}")
+            raise BLSAError(f"Q (lyapunov_q) must be a finite symmetric 2x2 matrix, got {q!r}")
         if np.min(np.linalg.eigvalsh(qm)) <= 0.0:
-            raise UserError(f"Q (lyapunov_q) must be positive definite, got {q!r}")
+            raise BLSAError(f"Q (lyapunov_q) must be positive definite, got {q!r}")
     else:
-        raise UserError(
+        raise BLSAError(
             f"Q (lyapunov_q) must be a positive number or a 2x2 matrix, got shape {qa.shape}")
     p12 = qm[0, 0] / (2.0 * ki)
     p22 = (p12 + 0.5 * qm[1, 1]) / kp
@@ -790,9 +795,9 @@ def offnominal_open_loop(kp: float, ki: float, gamma_alpha0: float, p12: float, 
     vals = {"a_true": a_true, "b_true": b_true, "a_nom": a_nom, "b_nom": b_nom}
     for name, v in vals.items():
         if not math.isfinite(float(v)):
-            raise UserError(f"{name} must be a finite number, got {v!r}")
+            raise BLSAError(f"{name} must be a finite number, got {v!r}")
     if float(b_nom) == 0.0:
-        raise UserError("b_nom (nominal control power) must be non-zero for the inversion")
+        raise BLSAError("b_nom (nominal control power) must be non-zero for the inversion")
     r = float(b_true) / float(b_nom)
     pole = r * float(a_nom) - float(a_true)
     if g == 0.0:

@@ -72,15 +72,34 @@ def _main(argv: list[str] | None) -> int:
         args = parser.parse_args(["fly", *(argv or [])])
     try:
         return int(args.func(args) or 0)
-    except UserError as exc:
-        print(f"gtm-adaptive {args.command}: error: {exc}", file=sys.stderr)
-        return exc.exit_code
     except KeyboardInterrupt:
         print(f"gtm-adaptive {args.command}: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:  # output piped into e.g. head
         sys.stderr.close()
         return 0
+    except Exception as exc:
+        code = exit_code(exc)
+        if code is None:
+            raise
+        print(f"gtm-adaptive {args.command}: error: {exc}", file=sys.stderr)
+        return code
+
+
+#: The library's errors that are bad input, by the class' dotted name (its module is not
+#: imported to look): the command line prints their one-line message and exits with code 2, as
+#: for a :class:`~gtm_adaptive.errors.UserError` (whose ``exit_code`` says).
+INPUT_ERRORS = ("gtm_adaptive.blsa.BLSAError", "gtm_adaptive.margins.MarginsError",
+                "gtm_adaptive.mimo.MIMOError")
+
+
+def exit_code(exc: BaseException) -> int | None:
+    """The exit code of an error the command line reports in one line (None: a fault, whose
+    traceback is shown)."""
+    if isinstance(exc, UserError):
+        return exc.exit_code
+    names = {f"{c.__module__}.{c.__qualname__}" for c in type(exc).__mro__}
+    return 2 if names.intersection(INPUT_ERRORS) else None
 
 
 if __name__ == "__main__":  # pragma: no cover

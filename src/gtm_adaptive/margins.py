@@ -27,7 +27,7 @@ estimate at the ``Gamma alpha0`` that the pitch tuner holds.
 
 Every input has an allowed range (:data:`RANGES`), that of the same scenario key where there is
 one, within which the analysis stays finite: a value outside it is refused with a
-:class:`~gtm_adaptive.errors.UserError` that names it and the range.
+:class:`MarginsError` that names it and the range.
 """
 
 from __future__ import annotations
@@ -38,15 +38,21 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from gtm_adaptive import blsa
-from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.loop import AXES, AxisLoop, LoopConstants
 from gtm_adaptive.parameters import REQUIRED, Key
 
-__all__ = ["AXES", "AXIS_NAMES", "RANGES", "AxisGains", "LawAxis", "LawTarget",
+__all__ = ["AXES", "AXIS_NAMES", "RANGES", "AxisGains", "LawAxis", "LawTarget", "MarginsError",
            "add_off_nominal", "add_three_axis", "axis_gains", "check", "lagged_tdm", "law_axis",
            "law_limit", "law_table", "law_target", "margins_at", "off_nominal_plant",
            "reachable_limit", "scenario_axis_gains", "table", "target_margins",
            "three_axis_delay_margins", "tuned_gain_tdm"]
+
+
+class MarginsError(ValueError):
+    """An input of the margin analysis outside its range, or a question it cannot answer (a law
+    without the asked-for gain); the message names the input and what is allowed. The command
+    line reports it as bad input (exit code 2)."""
+
 
 AXIS_NAMES = {"p": "roll", "q": "pitch", "r": "yaw"}
 #: Natural frequencies of the PI error dynamics per axis when none is given (rad/s).
@@ -118,14 +124,14 @@ def check(name: str, value: float | None, label: str | None = None) -> float | N
 
     Raises
     ------
-    UserError
+    MarginsError
         ``<label>: <value> is out of range; allowed: <range> (<unit>) (<what it is>)``.
     """
     if value is None:
         return None
     key = RANGES[name]
     return float(key.check(value, label or name,
-                           lambda path, message: UserError(f"{path}: {message} ({key.doc})")))
+                           lambda path, message: MarginsError(f"{path}: {message} ({key.doc})")))
 
 
 @dataclass(frozen=True)
@@ -202,11 +208,11 @@ def axis_gains(axis: str = "q", *, scenario=None, source: str | None = None,
 
     Raises
     ------
-    UserError
+    MarginsError
         An input outside its range (the scenario's own values are checked by the scenario).
     """
     if axis not in AXES:
-        raise UserError(f"axis {axis!r}: allowed: one of {', '.join(AXES)}")
+        raise MarginsError(f"axis {axis!r}: allowed: one of {', '.join(AXES)}")
     labels = labels or {}
     given = {"omega_n": omega_n, "zeta": zeta, "kp": kp, "ki": ki, "q": q,
              "target_pm_deg": target_pm_deg}
@@ -293,7 +299,7 @@ def table(g: AxisGains, grid: Iterable[float], alpha0: float | None = None, *,
     rows = blsa.margins_table(*g.gains, values, alpha0=alpha0)
     for r in rows:
         if not all(math.isfinite(r[k]) for k in ("pm_deg", "tdm_s", "wg_rad_s")):
-            raise UserError(f"the margins at Gamma*alpha0 = {r['gamma_alpha0']:g} are not "
+            raise MarginsError(f"the margins at Gamma*alpha0 = {r['gamma_alpha0']:g} are not "
                             f"finite for k_p = {g.kp:g}, k_i = {g.ki:g}, q = {g.q:g}; choose "
                             "gains and values nearer the defaults")
     return rows
@@ -442,7 +448,7 @@ def law_axis(g: AxisGains, law: str, settings: Mapping[str, float] | None = None
 
     Raises
     ------
-    UserError
+    MarginsError
         A law that is not registered, ``abs_epb`` for a law other than e-modification or out
         of its range, or settings the law does not take (a ScenarioError naming the key).
     """
@@ -450,7 +456,7 @@ def law_axis(g: AxisGains, law: str, settings: Mapping[str, float] | None = None
 
     labels = labels or {}
     if law not in law_names():
-        raise UserError(f"adaptive law {law!r} is not registered; allowed: "
+        raise MarginsError(f"adaptive law {law!r} is not registered; allowed: "
                         f"{', '.join(law_names())}")
     module = law_module(law)
     j = AXES.index(g.axis)
@@ -458,7 +464,7 @@ def law_axis(g: AxisGains, law: str, settings: Mapping[str, float] | None = None
     analysis = axis_analysis(law, loops, j, dict(settings or {}))
     has_window = hasattr(getattr(analysis, "law", None), "abs_epb_sum")
     if abs_epb is not None and not has_window:
-        raise UserError(f"{labels.get('abs_epb', 'abs_epb')} applies to the emod law only "
+        raise MarginsError(f"{labels.get('abs_epb', 'abs_epb')} applies to the emod law only "
                         f"(its leakage mu Gamma mean|e'Pb|); the {law} law has no such term")
     if has_window:
         abs_epb = check("abs_epb", 0.0 if abs_epb is None else abs_epb, labels.get("abs_epb"))
@@ -494,7 +500,7 @@ def law_table(la: LawAxis, grid: Iterable[float], alpha0: float | None = None, *
 
     Raises
     ------
-    UserError
+    MarginsError
         A value out of its range, ``alpha0`` for L1, a table against ``Gamma alpha0`` for a law
         whose leakage needs ``Gamma`` and ``alpha0`` apart, or margins that are not finite.
     """
@@ -504,7 +510,7 @@ def law_table(la: LawAxis, grid: Iterable[float], alpha0: float | None = None, *
     rows = []
     if la.filtered:
         if alpha0 is not None:
-            raise UserError(f"{labels.get('alpha0', 'alpha0')}: the {la.law} law's gain is the "
+            raise MarginsError(f"{labels.get('alpha0', 'alpha0')}: the {la.law} law's gain is the "
                             "filter bandwidth omega_c, which no alpha0 scales; give omega_c "
                             "values alone")
         for v in grid:
@@ -514,7 +520,7 @@ def law_table(la: LawAxis, grid: Iterable[float], alpha0: float | None = None, *
                          "tdm_s": m.tdm_s})
     else:
         if alpha0 is None and not la.product_only():
-            raise UserError(f"the {la.law} law's linear equivalent depends on Gamma and alpha0 "
+            raise MarginsError(f"the {la.law} law's linear equivalent depends on Gamma and alpha0 "
                             f"apart (its leakage at Gamma = 1000: {la.leakage(1000.0, 1.0):g} "
                             "1/s at alpha0 = 1, "
                             f"{la.leakage(250.0, 4.0):g} 1/s at Gamma = 250, alpha0 = 4); "
@@ -537,7 +543,7 @@ def law_table(la: LawAxis, grid: Iterable[float], alpha0: float | None = None, *
     for r in rows:
         if not all(math.isfinite(r[k]) for k in ("pm_deg", "tdm_s", "wg_rad_s")):
             at = r.get("omega_c_rad_s", r.get("gamma", r.get("gamma_alpha0")))
-            raise UserError(f"the {la.law} law's margins at {at:g} are not finite for "
+            raise MarginsError(f"the {la.law} law's margins at {at:g} are not finite for "
                             f"k_p = {g.kp:g}, k_i = {g.ki:g}, q = {g.q:g} and "
                             f"{la.settings}; choose values nearer the defaults")
     return rows

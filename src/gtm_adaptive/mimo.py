@@ -38,7 +38,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from gtm_adaptive.errors import UserError
+
+class MIMOError(ValueError):
+    """An input of the three-axis analysis it does not take (a gain, a law without a linear
+    equivalent); the message names it and what is allowed. The command line reports it as bad
+    input (exit code 2)."""
+
 
 #: Frequency grid of the eigen-loci and singular-value scans (rad/s).
 DEFAULT_GRID = np.logspace(-2, 3, 6000)
@@ -98,7 +103,7 @@ def scenario_margins(scenario, gamma_alpha0: float, *, damaged: bool = False,
     a0 = float(alpha0) if alpha0 is not None else params.basis_scale ** 2
     module = law_module(params.law)
     if not hasattr(module, "LAW"):
-        raise UserError(
+        raise MIMOError(
             f"adaptation.law = {params.law!r}: the three-axis margins take a law of the MRAC "
             "family as its linear equivalent (eq 27 with a leakage); this law is an FCC of "
             "another structure (allowed: " + ", ".join(
@@ -118,7 +123,7 @@ def controller_gains(kp, ki, p12, p22, gamma_alpha0):
         a = np.broadcast_to(np.asarray(v, dtype=float), (3,)).copy()
         if not np.all(np.isfinite(a)) or np.any(a < 0) or (name != "gamma_alpha0"
                                                             and np.any(a == 0)):
-            raise UserError(f"{name} must be {'>= 0' if name == 'gamma_alpha0' else '> 0'} "
+            raise MIMOError(f"{name} must be {'>= 0' if name == 'gamma_alpha0' else '> 0'} "
                             f"and finite on every axis, got {a.tolist()}")
         arrays.append(a)
     return arrays
@@ -198,7 +203,7 @@ def closed_loop_poles(plant, nominal, kp, ki, p12, p22, gamma_alpha0,
 def _leakage(leakage) -> np.ndarray:
     lam = np.broadcast_to(np.asarray(leakage, dtype=float), (3,)).copy()
     if not np.all(np.isfinite(lam)) or np.any(lam < 0):
-        raise UserError(f"leakage must be >= 0 and finite on every axis, got {lam.tolist()}")
+        raise MIMOError(f"leakage must be >= 0 and finite on every axis, got {lam.tolist()}")
     return lam
 
 

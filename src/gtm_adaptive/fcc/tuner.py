@@ -266,7 +266,7 @@ class MetricsTuner(_WindowedGain):
             analysis.check_target(target_pm_deg)
         except blsa.UnreachableMarginError as exc:
             raise blsa.UnreachableMarginError(f"tuner.target_pm_deg: {exc}") from None
-        except UserError as exc:  # pragma: no cover - loop already validated
+        except (UserError, blsa.BLSAError) as exc:  # pragma: no cover - loop validated
             raise ScenarioError(f"tuner.target_pm_deg: {exc}") from None
         self.target_pm_deg = float(target_pm_deg)
         self._for_target = analysis.gamma_for_target

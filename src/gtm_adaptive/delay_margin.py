@@ -300,7 +300,7 @@ def _pool(workers: int):
     if workers <= 1:
         return None
     state = registered()
-    return start_pool(workers, functools.partial(restore, state) if state else None)
+    return start_pool(workers, functools.partial(restore, state)) if state else start_pool(workers)
 
 
 def _map(pool, fn, *args):

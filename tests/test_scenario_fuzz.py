@@ -225,7 +225,8 @@ def test_every_scenario_that_validates_round_trips(doc):
         sc = parse_scenario(to_toml(doc), source="valid.toml")
     except ScenarioError as exc:  # the one check the construction does not meet
         assert "tuner.target_pm_deg" in str(exc) and ("cannot be reached" in str(exc) or (
-            "only with a gain outside" in str(exc))), str(exc)
+            "only with a gain outside" in str(exc)) or (
+            "beyond the stability limit of its stepped update" in str(exc))), str(exc)
         doc["adaptation"]["mode"] = "fixed"
         sc = parse_scenario(to_toml(doc), source="valid.toml")
     check_round_trip(sc)

@@ -23,13 +23,10 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from gtm_adaptive.delay import delay_steps
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.parameters import (
     FILE_STEM,
-    REQUIRED,
     UNSET,
     Derived,
     Key,
@@ -39,23 +36,34 @@ from gtm_adaptive.parameters import (
     TableObject,
     choice,
     choices,
-    elements,
     flag,
-    integer,
-    level,
     number,
     numbers,
     subtable,
     table,
     text,
 )
+from gtm_adaptive.scenario.air_tables import (  # noqa: F401  (re-exported)
+    SEVERITIES,
+    TURBULENCE_MODELS,
+    Atmosphere,
+    Gust,
+    Turbulence,
+    Wind,
+)
+from gtm_adaptive.scenario.command_tables import (
+    CommandElement,
+    Commands,
+)
+from gtm_adaptive.scenario.constants import AXES, MAX_DURATION_S
+from gtm_adaptive.scenario.sensor_tables import (  # noqa: F401  (re-exported)
+    INSTRUMENT_KEYS,
+    SIGNAL_NAMES,
+    Sensors,
+)
 from gtm_adaptive.tomltext import number_text, to_toml
 
-AXES = ("p", "q", "r")
 DEFAULT_SCENARIO = "damaged_metrics_driven.toml"
-
-#: Longest flight, and so the latest time anything in a scenario can happen.
-MAX_DURATION_S = 3600.0
 _REL_TOL_STEPS = 1e-9
 
 
@@ -296,247 +304,6 @@ class Damage(TableObject):
 
 
 # ---------------------------------------------------------------------------------------------
-# [atmosphere]
-# ---------------------------------------------------------------------------------------------
-
-TURBULENCE_MODELS = ("none", "dryden", "tustin")
-SEVERITIES = ("light", "moderate", "severe")
-
-
-def _w20_default(values) -> float:
-    from gtm_adaptive.plant.atmosphere import default_w20_kt
-
-    return default_w20_kt(values["severity"])
-
-
-@table("atmosphere.turbulence", "JSBSim's Dryden turbulence (FGWinds, MIL-F-8785C), from the "
-       "trim on.")
-class Turbulence(TableObject):
-    model: str = choice("none", TURBULENCE_MODELS,
-                        "none: still air; dryden: FGWinds' milspec model (turb-type 3, "
-                        "MIL-HDBK-1797A's difference equations of the Dryden filters); tustin: "
-                        "its Tustin transforms of the same filters (turb-type 4). Both take the "
-                        "scale lengths and intensities of MIL-F-8785C for the altitude.")
-    severity: str | int = level("moderate", SEVERITIES, 1, 7,
-                                "The level: MIL-F-8785C's probability of exceedance, by name "
-                                "(light 1e-2, moderate 1e-3, severe 1e-5: rows 3, 4 and 6 of "
-                                "its figure 7, as FGWinds defines them) or by its row 1..7 "
-                                "(2e-1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6). At 15,000 ft light, "
-                                "moderate and severe give sigma_u = sigma_v = sigma_w = 4.6, 8.0 "
-                                "and 22.1 ft/s.")
-    w20_kt: float = number(Derived("15, 30 or 45 kt for light, moderate or severe (MIL-F-8785C "
-                                   "3.7.3); for a row, linear in it through 0 at 0 and those",
-                                   _w20_default),
-                           "The wind at 20 ft, which sets the intensity below 1,000 ft "
-                           "(sigma_w = 0.1 W20; interpolated to the table's up to 2,000 ft).",
-                           "kt", 0.0, 100.0)
-    seed: int = integer(0, "Seed of the turbulence's noise (JSBSim's atmosphere/randomseed): the "
-                        "same seed flies the same air.", "", 0, 2**31 - 1)
-
-    @property
-    def index(self) -> int:
-        """The probability-of-exceedance row (3, 4, 6 for light, moderate, severe)."""
-        from gtm_adaptive.plant.atmosphere import severity_index
-
-        return severity_index(self.severity)
-
-
-@table("atmosphere.wind", "a steady wind, and a ramp of it in time (a shear met in flight).")
-class Wind(TableObject):
-    from_deg: float = number(0.0, "Direction the wind blows from (true; 270: from the west).",
-                             "deg", 0.0, 360.0)
-    speed_kt: float = number(0.0, "Wind speed. The aircraft is trimmed in it (its air-relative "
-                             "state is that of still air): a steady wind changes only its "
-                             "ground track.", "kt", 0.0, 200.0)
-    ramp_start_s: float | None = number(UNSET, "Start of a ramp of the wind to ramp_to_speed_kt "
-                                        "from ramp_to_from_deg (the velocity changes linearly); "
-                                        "not set: no ramp.", "s", 0.0, MAX_DURATION_S)
-    ramp_duration_s: float | None = number(
-        Derived("`5.0` with a ramp", lambda v: None if v["ramp_start_s"] is None else 5.0),
-        "Length of the ramp (0: a step); only with ramp_start_s.", "s", 0.0, MAX_DURATION_S)
-    ramp_to_speed_kt: float | None = number(
-        Derived("speed_kt, with a ramp",
-                lambda v: None if v["ramp_start_s"] is None else v["speed_kt"]),
-        "Wind speed at the end of the ramp; only with ramp_start_s.", "kt", 0.0, 200.0)
-    ramp_to_from_deg: float | None = number(
-        Derived("from_deg, with a ramp",
-                lambda v: None if v["ramp_start_s"] is None else v["from_deg"]),
-        "Wind direction (from) at the end of the ramp; only with ramp_start_s.", "deg", 0.0,
-        360.0)
-
-
-@table("atmosphere.gusts", "one 1 - cos gust (FGWinds' cosine gust): it rises as 1 - cos over "
-       "rise_s, holds, and decays over decay_s.")
-class Gust(TableObject):
-    start_s: float = number(REQUIRED, "Start of the gust; before the end of the flight and after "
-                            "the end of the gust before (JSBSim runs one gust at a time).", "s",
-                            0.0, MAX_DURATION_S)
-    rise_s: float = number(0.5, "Rise time (1 - cos).", "s", 0.0, 600.0)
-    steady_s: float = number(1.0, "Time at full magnitude.", "s", 0.0, 600.0)
-    decay_s: float = number(0.5, "Decay time (1 - cos).", "s", 0.0, 600.0)
-    magnitude_fps: float = number(REQUIRED, "Gust velocity (the air's, along the direction).",
-                                  "ft/s", -200.0, 200.0)
-    frame: str = choice("body", ("body", "wind", "local"),
-                        "Axes of the direction: the aircraft's body or wind axes at the gust's "
-                        "start, or local north-east-down.")
-    x: float = number(0.0, "Direction, first component (body x forward, wind x along the "
-                      "airspeed, or north); the direction is normalised.", "", -1.0, 1.0)
-    y: float = number(0.0, "Direction, second component (right, or east).", "", -1.0, 1.0)
-    z: float = number(1.0, "Direction, third component (down). The default, a body-z gust, is an "
-                      "up/down gust: the air moving down (magnitude > 0) lowers alpha.", "",
-                      -1.0, 1.0)
-
-    @property
-    def end_s(self) -> float:
-        return self.start_s + self.rise_s + self.steady_s + self.decay_s
-
-
-def _check_turbulence(sc, ctx) -> None:
-    t = sc.atmosphere.turbulence
-    if t.model != "none" and t.index == 0:  # pragma: no cover - the range starts at 1
-        raise ctx.error("atmosphere.turbulence.severity", "0 is no turbulence")
-
-
-def _check_gusts(sc, ctx) -> None:
-    previous = None
-    for i, g in enumerate(sc.atmosphere.gusts):
-        where = f"atmosphere.gusts[{i}]"
-        if g.end_s <= g.start_s:
-            raise ctx.error(f"{where}.rise_s", f"the gust ends as it starts ({number_text(g.start_s)}"
-                            " s): rise_s + steady_s + decay_s is 0; allowed: a total above 0 s")
-        if g.start_s >= sc.duration_s:
-            raise ctx.error(f"{where}.start_s", f"{number_text(g.start_s)} s is not before the end "
-                            f"of the flight; allowed: start_s < duration_s = "
-                            f"{number_text(sc.duration_s)} s")
-        if g.x == 0.0 and g.y == 0.0 and g.z == 0.0:
-            raise ctx.error(f"{where}.z", "the direction (x, y, z) is zero; allowed: a direction "
-                            "with a non-zero component")
-        if previous is not None and g.start_s < previous.end_s:
-            raise ctx.error(f"{where}.start_s", f"{number_text(g.start_s)} s is before the end of "
-                            f"atmosphere.gusts[{i - 1}] ({number_text(previous.end_s)} s); JSBSim "
-                            "runs one 1 - cos gust at a time; allowed: gusts in time order, each "
-                            f"starting at or after the end of the one before (start_s >= "
-                            f"{number_text(previous.end_s)})")
-        previous = g
-
-
-def _check_wind(sc, ctx) -> None:
-    w = sc.atmosphere.wind
-    if w.ramp_start_s is None:
-        for key in ("ramp_duration_s", "ramp_to_speed_kt", "ramp_to_from_deg"):
-            if ctx.given(f"atmosphere.wind.{key}"):
-                raise ctx.error(f"atmosphere.wind.{key}", "is given without "
-                                "atmosphere.wind.ramp_start_s; allowed: with a ramp start")
-    elif w.ramp_start_s >= sc.duration_s:
-        raise ctx.error("atmosphere.wind.ramp_start_s", f"{number_text(w.ramp_start_s)} s is not "
-                        f"before the end of the flight; allowed: ramp_start_s < duration_s = "
-                        f"{number_text(sc.duration_s)} s")
-
-
-@table("atmosphere", "the air the aircraft flies in, JSBSim's own models: turbulence, 1 - cos "
-       "gusts and wind (all off by default: still air). They start after the trim.",
-       checks=(_check_turbulence, _check_gusts, _check_wind))
-class Atmosphere(TableObject):
-    gusts: tuple = elements(Gust, (), "The 1 - cos gusts, in time order ([[atmosphere.gusts]] "
-                            "entries; element keys below).")
-    turbulence: Turbulence = subtable(Turbulence)
-    wind: Wind = subtable(Wind)
-
-    @property
-    def still(self) -> bool:
-        """No turbulence, gust or wind."""
-        w = self.wind
-        return (self.turbulence.model == "none" and not self.gusts and w.speed_kt == 0.0
-                and w.ramp_start_s is None)
-
-
-# ---------------------------------------------------------------------------------------------
-# [commands]
-# ---------------------------------------------------------------------------------------------
-
-
-@table("commands.<axis>", "one element of a rate command: a doublet or a step (amplitude in "
-       "deg/s in the file).", variants={
-           "doublet": ("kind", "start_s", "amplitude_deg_s", "half_period_s"),
-           "step": ("kind", "start_s", "amplitude_deg_s", "duration_s"),
-       })
-class CommandElement(TableObject):
-    """A doublet is +amplitude on [start_s, start_s + half_period_s) and -amplitude on
-    [start_s + half_period_s, start_s + 2 half_period_s); a step is amplitude on
-    [start_s, start_s + duration_s), or from start_s on when ``duration_s`` is None."""
-
-    kind: str = choice(REQUIRED, ("doublet", "step"),
-                       "doublet: +amplitude for half_period_s then -amplitude for "
-                       "half_period_s; step: amplitude from start_s on (for duration_s if "
-                       "given).")
-    start_s: float = number(0.0, "Start time of the element.", "s", 0.0, MAX_DURATION_S)
-    amplitude_deg_s: float = number(REQUIRED, "Rate command amplitude (sign gives the "
-                                    "direction; for a doublet, the first half).", "deg/s",
-                                    -30.0, 30.0)
-    half_period_s: float | None = number(REQUIRED, "Doublet only: length of each half.", "s",
-                                         0.0, 30.0, lo_open=True)
-    duration_s: float | None = number(UNSET, "Step only: how long the step is held; absent: to "
-                                      "the end.", "s", 0.0, MAX_DURATION_S, lo_open=True)
-
-    @property
-    def end_s(self) -> float:
-        """Time after which the element is zero (inf for a step held to the end)."""
-        if self.kind == "doublet":
-            return self.start_s + 2.0 * float(self.half_period_s)
-        return math.inf if self.duration_s is None else self.start_s + self.duration_s
-
-    def value_rad_s(self, t: np.ndarray) -> np.ndarray:
-        """The element's command at times ``t`` (s), in rad/s."""
-        t = np.asarray(t, dtype=float)
-        a = self.amplitude_rad_s
-        on = (t >= self.start_s) & (t < self.end_s)
-        if self.kind == "doublet":
-            first = t < self.start_s + float(self.half_period_s)
-            return np.where(on, np.where(first, a, -a), 0.0)
-        return np.where(on, a, 0.0)
-
-
-_DEFAULT_DOUBLET = ({"kind": "doublet", "start_s": 5.0, "amplitude_deg_s": 3.0,
-                     "half_period_s": 2.5},)
-
-
-@table("commands", "the pilot rate commands per axis, each the sum of its elements.")
-class Commands(TableObject):
-    p: tuple = elements(CommandElement, (), "Roll-rate command elements.")
-    q: tuple = elements(CommandElement, _DEFAULT_DOUBLET, "Pitch-rate command elements.")
-    r: tuple = elements(CommandElement, (), "Yaw-rate command elements.")
-
-    def axis(self, name: str) -> tuple:
-        """The elements of axis ``name`` (``"p"``, ``"q"`` or ``"r"``)."""
-        if name not in AXES:
-            raise KeyError(f"unknown axis {name!r}; axes: p, q, r")
-        return getattr(self, name)
-
-    def rate_command(self, t: float) -> tuple[float, float, float]:
-        """The rate command ``(p, q, r)`` in rad/s at time ``t`` (s)."""
-        out = []
-        for elements_ in (self.p, self.q, self.r):
-            total = 0.0
-            for e in elements_:
-                if e.start_s <= t < e.end_s:
-                    if e.kind == "doublet" and t >= e.start_s + float(e.half_period_s):
-                        total -= e.amplitude_rad_s
-                    else:
-                        total += e.amplitude_rad_s
-            out.append(total)
-        return (out[0], out[1], out[2])
-
-    def rate_command_array(self, t: np.ndarray) -> np.ndarray:
-        """The rate commands at times ``t`` (s, shape (N,)), in rad/s, shape (N, 3): [p, q, r]."""
-        t = np.asarray(t, dtype=float).reshape(-1)
-        out = np.zeros((t.size, 3))
-        for j, elements_ in enumerate((self.p, self.q, self.r)):
-            for e in elements_:
-                out[:, j] += e.value_rad_s(t)
-        return out
-
-
-# ---------------------------------------------------------------------------------------------
 # [controller]
 # ---------------------------------------------------------------------------------------------
 
@@ -739,81 +506,8 @@ class Tuner(TableObject):
 
 
 # ---------------------------------------------------------------------------------------------
-# [sensors], [limits], [outputs]
+# [limits], [outputs]
 # ---------------------------------------------------------------------------------------------
-
-
-def _instrument(signal: str, what: str, unit: str, lo: float, hi: float) -> Any:
-    """An error figure of one instrument: its default the ``sensors.model``'s figure."""
-    def default(values, signal=signal, what=what):
-        from gtm_adaptive.plant.instruments import GTM_T2
-
-        return GTM_T2[what][signal] if values["model"] == "gtm_t2" else 0.0
-
-    from gtm_adaptive.plant.instruments import GTM_T2
-
-    figure = GTM_T2[what][signal]
-    name = {"noise": "white-noise standard deviation", "bias": "bias"}[what]
-    return number(Derived(f"`{number_text(figure)}` with gtm_t2, `0` with ideal", default),
-                  f"The {name} of the measured {SIGNAL_NAMES[signal]} (model gtm_t2; the "
-                  "default is GTM DesignSim's T2 figure).", unit, lo, hi)
-
-
-SIGNAL_NAMES = {"p": "roll rate", "q": "pitch rate", "r": "yaw rate", "alpha": "angle of attack",
-                "beta": "sideslip", "phi": "bank"}
-#: The keys of the instruments' errors, by (what, signal).
-INSTRUMENT_KEYS = {(what, s): f"{s}_{what}_{'deg_s' if s in AXES else 'deg'}"
-                   for what in ("noise", "bias") for s in SIGNAL_NAMES}
-
-
-def _check_instruments(sc, ctx) -> None:
-    if sc.sensors.model != "ideal":
-        return
-    for key in INSTRUMENT_KEYS.values():
-        if ctx.given(f"sensors.{key}") and getattr(sc.sensors, key) != 0.0:
-            raise ctx.error(f"sensors.{key}", "is an error of the aircraft's instruments, which "
-                            "sensors.model = \"ideal\" does not fly (the FCC reads the truth); "
-                            "allowed: with sensors.model = \"gtm_t2\", or 0")
-
-
-@table("sensors", "what the FCC measures: the aircraft's instruments (built in JSBSim) and any "
-       "noise added to them.", checks=(_check_instruments,))
-class Sensors(TableObject):
-    model: str = choice("ideal", ("ideal", "gtm_t2"),
-                        "ideal: the FCC reads the truth (the state after each step); gtm_t2: it "
-                        "reads the aircraft's instruments, built in its JSBSim model "
-                        "(Systems/sensors.xml): p, q, r and bank from an inertial unit, alpha "
-                        "and beta from air-data vanes, each the truth plus seeded white noise "
-                        "and a bias, GTM DesignSim's figures from T2 flight data by default "
-                        "(each replaceable by the keys below). The measured alpha and beta are "
-                        "of the step before (JSBSim computes them after its flight-control "
-                        "system, where the instruments run).")
-    seed: int = integer(0, "Seed of every noise of the measurements: each instrument's own "
-                        "stream is drawn from it (numpy SeedSequence), and the added noise's "
-                        "generator is seeded with it.", "", 0, 2**63 - 1)
-    p_noise_deg_s: float = _instrument("p", "noise", "deg/s", 0.0, 10.0)
-    q_noise_deg_s: float = _instrument("q", "noise", "deg/s", 0.0, 10.0)
-    r_noise_deg_s: float = _instrument("r", "noise", "deg/s", 0.0, 10.0)
-    alpha_noise_deg: float = _instrument("alpha", "noise", "deg", 0.0, 5.0)
-    beta_noise_deg: float = _instrument("beta", "noise", "deg", 0.0, 5.0)
-    phi_noise_deg: float = _instrument("phi", "noise", "deg", 0.0, 5.0)
-    p_bias_deg_s: float = _instrument("p", "bias", "deg/s", -10.0, 10.0)
-    q_bias_deg_s: float = _instrument("q", "bias", "deg/s", -10.0, 10.0)
-    r_bias_deg_s: float = _instrument("r", "bias", "deg/s", -10.0, 10.0)
-    alpha_bias_deg: float = _instrument("alpha", "bias", "deg", -5.0, 5.0)
-    beta_bias_deg: float = _instrument("beta", "bias", "deg", -5.0, 5.0)
-    phi_bias_deg: float = _instrument("phi", "bias", "deg", -5.0, 5.0)
-    noise: bool = flag(False, "Add seeded white noise to what the FCC reads (after the "
-                       "instruments, if any), on every plant, the linear rate model too.")
-    rate_noise_rad_s: float = number(1.0e-4, "Standard deviation of the added body-rate noise.",
-                                     "rad/s", 0.0, 1.0)
-    angle_noise_rad: float = number(1.0e-4, "Standard deviation of the added angle (alpha, "
-                                    "beta, bank) noise.", "rad", 0.0, 1.0)
-
-    def instrument_figures(self) -> tuple[dict[str, float], dict[str, float]]:
-        """The instruments' noise and bias by signal, deg and deg/s (as the keys give them)."""
-        return ({s: getattr(self, INSTRUMENT_KEYS["noise", s]) for s in SIGNAL_NAMES},
-                {s: getattr(self, INSTRUMENT_KEYS["bias", s]) for s in SIGNAL_NAMES})
 
 
 def _check_min_altitude(sc, ctx) -> None:

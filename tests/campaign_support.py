@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
+from gtm_adaptive.campaign.columns import plain_rows
 from gtm_adaptive.paths import scenarios_dir
 
 BASE = scenarios_dir() / "damaged_metrics_driven.toml"
@@ -21,5 +22,6 @@ def write_campaign(path: Path, body: str, overrides) -> Path:
 
 
 def rows_of(folder: Path) -> list[dict]:
-    """The rows of a campaign folder's results table."""
-    return pq.read_table(folder / "results.parquet").to_pylist()
+    """The rows of a campaign folder's results table, keyed by JSON path as measured
+    (``case.started`` in Unix seconds; the table's own names are ``case_started``, ...)."""
+    return plain_rows(pq.read_table(folder / "results.parquet"))

@@ -119,11 +119,11 @@ def test_campaign_row_equals_delay_margin_json_of_the_same_scenario(measured, ca
         lo, hi = alone["bracket_s"]
         assert lo is not None and hi is not None  # a real bracket, not a degenerate one
         assert r["delay_margin.tolerated_delay_s"] == alone["tolerated_delay_s"]
-        assert r["delay_margin.bracket_s[0]"] == lo and r["delay_margin.bracket_s[1]"] == hi
+        assert r["delay_margin.bracket_s"] == [lo, hi]
         assert r["delay_margin.tdm_estimate_s"] == alone["tdm_estimate_s"]
         assert r["delay_margin.resolution_s"] == alone["resolution_s"]
         assert r["delay_margin.unstable_without_delay"] is False
-        assert json.loads(r["delay_margin.probes"]) == alone["probes"]
+        assert r["delay_margin.probes"] == alone["probes"]  # a list of structs
 
 
 def test_campaign_row_equals_margins_json_at_the_cases_gain(measured, capsys):

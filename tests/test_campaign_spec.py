@@ -311,4 +311,5 @@ def test_the_dry_run_lists_each_case_as_it_is_validated(tmp_path, capsys):
     assert main(["campaign", str(path), "--dry-run", "--json"]) == 0
     listed = json.loads(capsys.readouterr().out)  # streamed, and one JSON document
     assert [c["values"]["damage.time_s"] for c in listed["cases"]] == [1.0, 2.0, 3.0]
-    assert listed["estimate_s"] > 0 and listed["name"] == "c"
+    assert listed["flights"] == [3, 3] and listed["name"] == "c"  # one flight a case
+    assert listed["simulated_s_at_most"] == pytest.approx(3 * 40.0)

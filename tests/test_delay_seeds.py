@@ -41,7 +41,7 @@ def test_campaign_measure_and_command_give_the_same_numbers_with_any_workers():
     result = search_seeds(sc, [0, 1], resolution_s=0.2, max_delay_s=0.4, workers=2)
     want = result.summary()
     assert got["median_s"] == want["median_s"] == got["tolerated_delay_s"]
-    assert json.loads(got["per_seed"]) == want["per_seed"] and got["n_seeds"] == 2
+    assert got["per_seed"] == want["per_seed"] and got["n_seeds"] == 2
     assert want["p05_s"] <= want["median_s"] <= want["p95_s"]
     assert got["n_probes"] == sum(len(r.probes) for r in result.results)
     # every probe of a seed is judged against that seed's flight without added delay

@@ -76,10 +76,10 @@ def log_name(index: int, case_id: str, taken: Collection[str] = ()) -> str:
 def done_logs(out_dir) -> dict[str, str]:
     """``case.id -> fly.log`` of the ``ok`` rows of a campaign folder that name a log."""
     parts = table.read_parts(out_dir)
-    if parts is None or "fly.log" not in parts.column_names:
+    if parts is None or "fly_log" not in parts.column_names:
         return {}
-    rows = zip(parts.column("case.id").to_pylist(), parts.column("case.status").to_pylist(),
-               parts.column("fly.log").to_pylist())
+    rows = zip(parts.column("case_id").to_pylist(), parts.column("case_status").to_pylist(),
+               parts.column("fly_log").to_pylist())
     return {cid: log for cid, status, log in rows
             if status == "ok" and isinstance(log, str) and log}
 

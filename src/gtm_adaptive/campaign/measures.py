@@ -9,11 +9,11 @@ as the command that measures one scenario:
   campaign's ``keep_logs``, the flight writes its MCAP log (:mod:`gtm_adaptive.campaign.logs`)
   and ``log`` is its path relative to the campaign folder;
 - ``delay_margin``: the result of ``gtm-adaptive delay-margin --json`` (without ``logs``,
-  ``scenario`` and ``criterion``; the probes as one JSON text), the search run with
+  ``scenario`` and ``criterion``; the probes a list of structs), the search run with
   ``workers=1`` inside the task (its result does not depend on the worker count); with the
   option ``seeds = N`` (disturbed air), that of ``delay-margin --seeds N``: ``median_s``,
-  ``p05_s``, ``p95_s``, ``min_s``, ``max_s``, ``per_seed`` (JSON text: seed, tolerated delay,
-  bracket), ``n_seeds``, ``n_probes``, and ``tolerated_delay_s`` the median;
+  ``p05_s``, ``p95_s``, ``min_s``, ``max_s``, ``per_seed`` (a list of structs: seed, tolerated
+  delay, bracket), ``n_seeds``, ``n_probes``, and ``tolerated_delay_s`` the median;
 - ``margins``: the row of ``gtm-adaptive margins SCENARIO --gamma-alpha0 --gammas G
   --off-nominal --mimo --json`` for the analysed axis (``[margins] axis``, default the
   scenario's first tuner axis) at the case's own ``G = Gamma alpha0``: the law's tuned gain for
@@ -29,19 +29,20 @@ as the command that measures one scenario:
 
 Each is a :class:`~gtm_adaptive.campaign.measure.Measure` (:data:`FLY`, :data:`DELAY_MARGIN`,
 :data:`MARGINS`, :data:`MODES`) in :data:`gtm_adaptive.campaign.measure.MEASURES`, beside those of
-plugins. A row's columns are the measures' JSON paths, prefixed with the measure (``fly.status``,
-``fly.rms_error_dps.q``, ``delay_margin.bracket_s[1]``, ``margins.mimo_damaged.tdm_s``), and the
-case's own: ``case.id``, ``case.index``, ``case.status`` (``ok`` or ``failed``; a departure is a
-result and is ``ok``), ``case.error``, ``case.attempts``, ``case.wall_s``, ``case.cpu_s`` (the
-worker process' CPU time: below the wall time when the machine is shared), ``case.started`` (Unix
-time), ``case.worker``, and
+plugins. A row is keyed by the measures' JSON paths, prefixed with the measure (``fly.status``,
+``fly.rms_error_dps.q``, ``delay_margin.bracket_s`` a list, ``margins.mimo_damaged.tdm_s``),
+and the case's own (the table names them ``fly_status``, ``case_started``, ...:
+:mod:`gtm_adaptive.campaign.columns`): ``case.id``, ``case.index``, ``case.status`` (``ok`` or
+``failed``; a departure is a result and is ``ok``), ``case.error``, ``case.attempts``,
+``case.wall_s``, ``case.cpu_s`` (the worker process' CPU time: below the wall time when the
+machine is shared), ``case.started`` (Unix time; a UTC timestamp in the table), ``case.worker``,
+and
 ``version.*`` (package, JSBSim, Python, numpy, source revision) of the worker that ran it.
 """
 
 from __future__ import annotations
 
 import functools
-import json
 import math
 import os
 import socket
@@ -50,10 +51,25 @@ import traceback
 
 from gtm_adaptive.campaign import keys as K
 from gtm_adaptive.campaign.measure import MEASURES, Measure
-from gtm_adaptive.campaign.spec import flatten
 
-__all__ = ["DELAY_MARGIN", "FLY", "MARGINS", "MODES", "estimate_s", "measure_delay_margin",
-           "measure_fly", "measure_margins", "measure_modes", "run_batch", "run_case"]
+__all__ = ["DELAY_MARGIN", "FLY", "MARGINS", "MODES", "estimate_s", "flight_budget",
+           "measure_delay_margin", "measure_fly", "measure_margins", "measure_modes",
+           "run_batch", "run_case"]
+
+
+def flatten_measure(data, prefix: str) -> dict:
+    """A measure's result as ``{dotted.path: value}``: tables by ``.``; a list is one value (a
+    list column: ``bracket_s``, the probes as a list of structs)."""
+    if isinstance(data, dict):
+        out: dict = {}
+        for k, v in data.items():
+            out.update(flatten_measure(v, f"{prefix}.{k}"))
+        return out
+    if isinstance(data, tuple):
+        data = list(data)
+    if isinstance(data, float) and not math.isfinite(data):
+        data = None
+    return {prefix: data}
 
 
 def measure_fly(scenario, log: dict | None = None) -> dict:
@@ -98,7 +114,7 @@ def measure_fly(scenario, log: dict | None = None) -> dict:
 
 def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
                          plant: str = "jsbsim", seeds: int | None = None) -> dict:
-    """The tolerated delay, as ``delay-margin --json`` prints it (the probes as JSON text); with
+    """The tolerated delay, as ``delay-margin --json`` prints it (the probes as a list); with
     ``seeds``, its distribution over seeds 0 .. seeds-1 as ``delay-margin --seeds`` gives it,
     with the activity of each seed's flight without added delay (``activity.<figure>.<key>.
     median``, ``p05``, ``p95``: :meth:`gtm_adaptive.delay_margin.SeedsResult.activity`). A case
@@ -117,7 +133,7 @@ def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
         for key in ("scenario", "criterion"):
             d.pop(key, None)
         d["tolerated_delay_s"] = d["median_s"]
-        d["per_seed"] = json.dumps(d["per_seed"], allow_nan=False)
+        d["per_seed"] = [{**r, "bracket_s": list(r["bracket_s"])} for r in d["per_seed"]]
         d["n_seeds"] = len(searches)
         d["n_probes"] = sum(len(r["probes"]) for r in searches)
         d["unstable_without_delay"] = all(r["unstable_without_delay"] for r in searches)
@@ -129,7 +145,7 @@ def measure_delay_margin(scenario, resolution_s: float, max_delay_s: float,
     for key in ("logs", "scenario", "criterion", "seed"):
         d.pop(key, None)
     d["n_probes"] = len(probes)
-    d["probes"] = json.dumps(probes, allow_nan=False)
+    d["probes"] = probes
     return d
 
 
@@ -219,7 +235,7 @@ def run_case(payload: dict) -> dict:
         for name, opts in payload["measures"].items():
             m = MEASURES.get(name)
             extra = {"log": payload.get("log")} if m.keeps_log else {}
-            row.update(flatten(m.compute(sc, **opts, **extra), name))
+            row.update(flatten_measure(m.compute(sc, **opts, **extra), name))
     except Exception as exc:  # noqa: BLE001 - one bad case is a row, not the end of the campaign
         last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
         where = f" (at {last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
@@ -253,6 +269,42 @@ def estimate_s(scenario, measures: dict) -> float:
 
 def _flight_s(scenario) -> float:
     return scenario.n_steps * STEP_S + FLIGHT_SETUP_S
+
+
+def flight_budget(scenario, measures: dict) -> tuple[int, int, float]:
+    """What a case flies, as bounds that hold whatever the flights do: ``(fewest flights, most
+    flights, most simulated seconds)`` (a departure ends a flight at any moment: there is no
+    useful fewest). Counted for the package's flying measures; another measure counts none.
+
+    ``fly`` is one flight of ``duration_s``. A delay-margin search flies, per seed, the flight
+    without added delay and the largest delay, then :data:`gtm_adaptive.delay_margin.CUTS`
+    probes a bisection round while the bracket is wider than the resolution; a probe is flown to
+    its ``duration_s`` and on while the criterion is undecided (a flight shorter than twice the
+    criterion's shortest tail always is), up to the cap (:data:`gtm_adaptive.outcome.CAP_S`);
+    in disturbed air the flight without delay is the reference, flown to the cap. The wall time
+    of a simulated second depends on the machine and the law, and is not guessed here: the
+    campaign reports the rate it ran at.
+    """
+    from gtm_adaptive.delay_margin import CUTS
+    from gtm_adaptive.outcome import CAP_S
+
+    duration = scenario.duration_s
+    f_lo = f_hi = 0
+    s_hi = 0.0
+    for name, opts in measures.items():
+        if name == "fly":
+            f_lo, f_hi, s_hi = f_lo + 1, f_hi + 1, s_hi + duration
+        elif name == "delay_margin":
+            dt = scenario.dt_s
+            hi = max(2, math.floor(opts["max_delay_s"] / dt + 1e-9))
+            res = max(1, math.ceil(opts["resolution_s"] / dt - 1e-9))
+            rounds = max(1, math.ceil(math.log(max(hi / res, 2.0), CUTS + 1)))
+            seeds = opts.get("seeds", 1)
+            probes = 2 + CUTS * rounds
+            f_lo += seeds  # the flight without added delay, unstable: the search ends there
+            f_hi += seeds * probes
+            s_hi += seeds * probes * max(duration, CAP_S)
+    return f_lo, f_hi, s_hi
 
 
 def _delay_margin_s(scenario, opts: dict) -> float:
@@ -309,8 +361,8 @@ FLY = Measure(
 DELAY_MARGIN = Measure(
     "delay_margin", "the tolerated added delay, as delay-margin --json prints it",
     measure_delay_margin,
-    columns={"delay_margin.tolerated_delay_s": "s", "delay_margin.bracket_s[0]": "s",
-             "delay_margin.bracket_s[1]": "s", "delay_margin.tdm_estimate_s": "s",
+    columns={"delay_margin.tolerated_delay_s": "s", "delay_margin.bracket_s": "s",
+             "delay_margin.tdm_estimate_s": "s", "delay_margin.resolution_s": "s",
              "delay_margin.unstable_without_delay": "", "delay_margin.n_probes": "",
              "delay_margin.median_s": "s", "delay_margin.p05_s": "s",
              "delay_margin.p95_s": "s"},

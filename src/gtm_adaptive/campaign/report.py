@@ -65,7 +65,9 @@ def load(out_dir) -> tuple[dict, list[dict], list[dict]]:
     if table is None or table.num_rows == 0:
         raise CampaignError(f"{out.shown()}: no finished case yet (no readable {RESULTS} and "
                             "no parts)")
-    rows = [{k: _plain(v) for k, v in r.items()} for r in table.to_pylist()]
+    from gtm_adaptive.campaign.columns import plain_rows
+
+    rows = [{k: _plain(v) for k, v in r.items()} for r in plain_rows(table)]
     return spec, rows, _runs(out)
 
 
@@ -363,6 +365,22 @@ def _stats(values: list[float]) -> str:
     return f"{med:.4g} [{vs[0]:.4g}, {vs[-1]:.4g}]"
 
 
+def _search_options(options: dict, rows: list[dict]) -> str:
+    """The delay-margin options as the campaign gave them, the resolution with what the
+    searches resolved (whole simulation steps: at 120 Hz a resolution_s below 1/120 s is one
+    step, as the table's ``delay_margin_resolution_s`` says)."""
+    done = sorted({r["delay_margin.resolution_s"] for r in rows
+                   if _num(r.get("delay_margin.resolution_s"))})
+    out = []
+    for k, v in options.items():
+        text = f"{k} = {v}"
+        if k == "resolution_s" and done and any(abs(d - v) > 1e-12 for d in done):
+            text += (" (searched to " + ", ".join(f"{d:.4g}" for d in done)
+                     + " s: whole simulation steps)")
+        out.append(text)
+    return ", ".join(out)
+
+
 def write_report(out_dir) -> Path:
     """Write ``DIR/report.md`` and ``DIR/figure.png`` from the folder's table; returns the path.
 
@@ -404,8 +422,8 @@ def write_report(out_dir) -> Path:
           + (f", with `{'`, `'.join(spec['set'])}`" if spec.get("set") else ""),
           f"- axes ({how}): " + ", ".join(f"`{a['key']}`" for a in axes),
           f"- measures: {', '.join(spec.get('measures', []))}"
-          + ("; delay-margin search: " + ", ".join(
-              f"{k} = {v}" for k, v in spec["options"]["delay_margin"].items())
+          + ("; delay-margin search: " + _search_options(spec["options"]["delay_margin"],
+                                                          rows)
              if "delay_margin" in spec.get("options", {}) else ""),
           (f"- cases: {total} in the campaign, {len(rows)} in the table, "
           f"{len(rows) - n_failed} measured, {n_failed} failed, {n_dep} departed")]
@@ -469,14 +487,16 @@ def write_report(out_dir) -> Path:
             L.append(f"- ... and {len(failed) - 50} more (see the table's `case.error`)")
         L.append("")
     L += ["## The table", "",
-          (f"`{RESULTS}` has one row per case: `case.*` (id, status, error, attempts, wall time, "
-          "worker, the `--set` overrides that fly it alone), the swept keys and every other "
-          "scenario key that differs from the base, the measures (`fly.*`, `delay_margin.*`, "
-          "`margins.*`, `modes.*`: the JSON paths of `fly --json`, `delay-margin --json`, "
-          "`margins --json`, `modes --json`) and `version.*`."), "",
+          (f"`{RESULTS}` has one row per case: `case_*` (id, status, error, attempts, wall time, "
+          "start as a UTC timestamp, worker, the `--set` overrides that fly it alone), the swept "
+          "keys and every other scenario key that differs from the base, the measures "
+          "(`fly_*`, `delay_margin_*`, `margins_*`, `modes_*`: the JSON paths of `fly --json`, "
+          "`delay-margin --json`, `margins --json`, `modes --json`, each `.` made `_`; the "
+          "probes a list of structs) and `version_*`. Each column's Arrow metadata holds its "
+          "JSON `path`, `unit` and `description`; the names need no quoting:"), "",
           "```python",
           "import duckdb",
-          f"duckdb.sql(\"SELECT * FROM '{RESULTS}'\").df()        # or:",
-          f"import pandas; pandas.read_parquet(\"{RESULTS}\")",
+          f"duckdb.sql(\"SELECT case_id, case_started, case_wall_s FROM '{RESULTS}' WHERE case_status = 'ok'\")",
+          f"import pandas; pandas.read_parquet(\"{RESULTS}\").query(\"case_status == 'ok'\")",
           "```", ""]
     return out.write_text("report.md", "\n".join(L))

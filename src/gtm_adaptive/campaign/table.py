@@ -19,13 +19,14 @@ the cases of the tasks still running. :func:`gather` reads the table gathered be
 every part (columns missing in a part are null; an integer column meeting a float one becomes
 float) and keeps each case once: its latest ``ok`` row, else its latest row. Reading the table
 too keeps the cases of a folder whose parts were deleted to save space. A part that cannot be
-read, lacks the ``case.id`` or ``case.status`` column, or has a column of a type the others
-cannot take (``case.id`` of integers) is skipped, and named in the folder's notes.
+read, lacks the ``case_id`` or ``case_status`` column, or has a column of a type the others
+cannot take (``case_id`` of integers) is skipped, and named in the folder's notes. Columns are
+named, typed and described by :mod:`gtm_adaptive.campaign.columns` (a part of the older layout,
+with dotted names, is read as one of today's).
 """
 
 from __future__ import annotations
 
-import json
 import os
 import time
 import uuid
@@ -34,6 +35,7 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from gtm_adaptive.campaign import columns
 from gtm_adaptive.campaign.folder import LOCK, PARTS, RESULTS, Folder, as_folder
 from gtm_adaptive.campaign.folder import hold as hold_folder
 from gtm_adaptive.campaign.spec import CampaignError
@@ -46,21 +48,10 @@ class TableWriteError(CampaignError):
     """A part or the table cannot be written (a full disk): what was written is kept."""
 
 
-def _column(values: list) -> pa.Array:
-    try:
-        return pa.array(values)
-    except (pa.ArrowInvalid, pa.ArrowTypeError):  # mixed types: keep them readable as JSON text
-        return pa.array([None if v is None else json.dumps(v, default=str) for v in values],
-                        type=pa.string())
-
-
 def rows_table(rows: list[dict], first: list[str] = ()) -> pa.Table:
-    """Rows (dicts) as a table with the union of their columns, ``first`` leading."""
-    names: dict[str, None] = {k: None for k in first}
-    for r in rows:
-        for k in r:
-            names.setdefault(k, None)
-    return pa.table({k: _column([r.get(k) for r in rows]) for k in names})
+    """Rows (dicts keyed by JSON path) as a table with the union of their columns, ``first``
+    leading, named, typed and described as :mod:`gtm_adaptive.campaign.columns` says."""
+    return columns.build(rows, first)
 
 
 class PartWriter:
@@ -95,7 +86,7 @@ class PartWriter:
 
 
 #: The columns every part has, with the type they must have.
-KEY_COLUMNS = {"case.id": pa.string(), "case.status": pa.string()}
+KEY_COLUMNS = {"case_id": pa.string(), "case_status": pa.string()}
 
 
 def _read_one(out: Folder, name: str, sub: str | None) -> pa.Table | None:
@@ -107,7 +98,7 @@ def _read_one(out: Folder, name: str, sub: str | None) -> pa.Table | None:
         return None
     try:
         with os.fdopen(fd, "rb") as f:
-            table = pq.read_table(f)
+            table = columns.normalize(pq.read_table(f))
     except Exception as exc:  # noqa: BLE001 - any damage: the part is skipped and named
         out.note(f"skipped {where}: it is not a readable Parquet table "
                  f"({type(exc).__name__}: {str(exc)[:120]})")
@@ -157,15 +148,15 @@ def done_ids(out_dir: str | Path | Folder) -> set[str]:
     table = read_parts(out_dir)
     if table is None:
         return set()
-    ids = table.column("case.id").to_pylist()
-    status = table.column("case.status").to_pylist()
+    ids = table.column("case_id").to_pylist()
+    status = table.column("case_status").to_pylist()
     return {i for i, s in zip(ids, status) if s == "ok"}
 
 
 def all_ids(out_dir: str | Path | Folder) -> set[str]:
     """The ids of every case a campaign folder holds a row for (any status)."""
     table = read_parts(out_dir)
-    return set() if table is None else set(table.column("case.id").to_pylist())
+    return set() if table is None else set(table.column("case_id").to_pylist())
 
 
 def gather(out_dir: str | Path | Folder, order: dict[str, int] | None = None) -> pa.Table | None:
@@ -177,13 +168,13 @@ def gather(out_dir: str | Path | Folder, order: dict[str, int] | None = None) ->
         The campaign folder.
     order : dict, optional
         ``case.id -> index`` of the campaign's cases: only those are kept, in that order, and
-        ``case.index`` is set from it.
+        ``case_index`` is set from it.
     """
     table = read_parts(out_dir)
     if table is None:
         return None
-    ids = table.column("case.id").to_pylist()
-    status = table.column("case.status").to_pylist()
+    ids = table.column("case_id").to_pylist()
+    status = table.column("case_status").to_pylist()
     best: dict[str, int] = {}
     for i, (cid, st) in enumerate(zip(ids, status)):
         if cid is None or (order is not None and cid not in order):
@@ -194,11 +185,12 @@ def gather(out_dir: str | Path | Folder, order: dict[str, int] | None = None) ->
     keep = sorted(best.values(), key=lambda i: (order[ids[i]] if order else i))
     out = table.take(pa.array(keep, type=pa.int64()))
     if order is not None:
-        index = pa.array([order[c] for c in out.column("case.id").to_pylist()], type=pa.int64())
-        col = out.schema.get_field_index("case.index")
-        out = (out.set_column(col, "case.index", index) if col >= 0
-               else out.add_column(0, "case.index", index))
-    return out
+        index = pa.array([order[c] for c in out.column("case_id").to_pylist()], type=pa.int64())
+        col = out.schema.get_field_index("case_index")
+        field = columns.field_for("case.index", pa.int64())
+        out = (out.set_column(col, field, index) if col >= 0
+               else out.add_column(0, field, index))
+    return columns.annotate(out)
 
 
 def write_results(out_dir: str | Path | Folder, order: dict[str, int] | None = None

@@ -244,15 +244,22 @@ def _summary_text(name: str, d: dict) -> str:
 
 def _dry_run(campaign, args) -> int:
     """List the cases as they are validated: a large campaign prints at once, and no case is
-    kept (the total estimate comes last)."""
+    kept. The total says how many flights and simulated seconds the cases fly at most
+    (:func:`gtm_adaptive.campaign.measures.flight_budget`), not a wall time: that depends on the
+    machine, and the run reports the rate it ran at."""
     import json
 
-    from gtm_adaptive.campaign.measures import estimate_s
+    from gtm_adaptive.campaign.measures import flight_budget
     from gtm_adaptive.commands._common import json_safe
 
     spec = campaign.measure_spec()
-    cost = 0.0
+    budget = [0, 0, 0.0]
     n = 0
+
+    def add(c) -> None:
+        for i, v in enumerate(flight_budget(c.scenario, spec)):
+            budget[i] += v
+
     if args.json:
         head = json.dumps({"name": campaign.name, "measures": list(campaign.measures)})
         sys.stdout.write(head[:-1] + ', "cases": [')
@@ -260,17 +267,22 @@ def _dry_run(campaign, args) -> int:
             item = json_safe({"index": c.index, "id": c.id, "values": c.values,
                               "overrides": list(c.overrides)})[0]
             sys.stdout.write(("," if n else "") + "\n  " + json.dumps(item, allow_nan=False))
-            cost += estimate_s(c.scenario, spec)
+            add(c)
             n += 1
-        sys.stdout.write(f"\n], \"estimate_s\": {json.dumps(cost)}}}\n")
+        sys.stdout.write(f"\n], \"flights\": [{budget[0]}, {budget[1]}], "
+                         f"\"simulated_s_at_most\": {json.dumps(budget[2])}}}\n")
         sys.stdout.flush()
         return 0
     print(f"campaign {campaign.name}: cases of {campaign.scenario_path.name}, measuring "
           f"{', '.join(campaign.measures)}, validated as they are listed:", flush=True)
     for c in campaign.iter_cases():
         print(f"  {c.index:5d}  {c.id}  {c.label or '(the base scenario)'}")
-        cost += estimate_s(c.scenario, spec)
+        add(c)
         n += 1
-    print(f"campaign {campaign.name}: {n} valid cases (about {_duration(cost)} of flying on one "
-          "core)")
+    flights = (f"{budget[0]} to {budget[1]} flights" if budget[0] != budget[1]
+               else f"{budget[1]} flights")
+    print(f"campaign {campaign.name}: {n} valid cases; {flights}, at most "
+          f"{_duration(budget[2])} of simulated flight (a delay-margin probe is flown on while "
+          "its verdict is undecided, up to the cap); the wall time depends on the machine: "
+          "the run reports its rate")
     return 0

@@ -13,6 +13,7 @@ import pytest
 
 from gtm_adaptive.cli import main
 from gtm_adaptive.flight import Flight
+from gtm_adaptive.flightdata import FCC
 from gtm_adaptive.flightlog import McapSink, read_flight
 from gtm_adaptive.flightlog.format import MAGIC
 from gtm_adaptive.paths import scenarios_dir
@@ -59,6 +60,19 @@ def test_fly_json_summary(tmp_path, capsys):
     assert out["duration_s"] == pytest.approx(12.0)
     assert set(out["pm_estimate_deg"]["q"]) == {"min", "median", "max"}
     assert out["logs"] == [str(tmp_path / "f.mcap")]
+    # the figures of the paper's Figs 6, 9 and 11/13, checked against the log's own data
+    data = read_flight(tmp_path / "f.mcap").data
+    windows = [r for _, r in data.windows["q"]]
+    tuner = out["tuner"]["q"]
+    assert tuner["alpha0_first"] == windows[0]["alpha0"] and tuner["gamma_first"] == 1000.0
+    assert tuner["gamma_next"] == windows[1]["gamma"] < 1000.0  # the tuned gain flies next
+    assert tuner["alpha0_median"] == pytest.approx(np.median([w["alpha0"] for w in windows[1:]]))
+    t, u = data.times(), data.column(FCC, "uad_p_rad_s2")
+    rate = np.diff(u) / (t[1] - t[0])
+    assert out["rms_duad_dt"]["p"] == pytest.approx(np.sqrt(np.mean(rate[t[1:] > 2.5] ** 2)))
+    # 12 s is shorter than the criterion's shortest judged flight: undecided, and it says why
+    assert out["verdict"]["kind"] == "undecided" and out["verdict"]["stable"] is False
+    assert "too short" in out["verdict"]["reason"]
 
 
 def test_log_round_trip_equals_the_flight(tmp_path):
@@ -105,6 +119,7 @@ def test_a_departing_flight_ends_clearly_and_its_log_is_complete(tmp_path, capsy
                  "--json", "--quiet", "--mcap", str(log)])
     out = json.loads(capsys.readouterr().out)
     assert code == 1 and out["status"] == "departed" and out["reason"]
+    assert out["verdict"]["kind"] == "departed" and out["verdict"]["stable"] is False
     assert out["duration_s"] < 40.0
     rec = read_flight(log)
     assert not rec.truncated and rec.status["status"] == "departed"

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from gtm_adaptive import stats
+from gtm_adaptive import outcome, stats
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, MEASURED, FlightData
 
 SURFACES = ("aileron_left_rad", "aileron_right_rad", "spoiler_left_rad", "spoiler_right_rad",
@@ -22,8 +22,65 @@ def flown(scenario) -> dict:
                        if d.enabled else None)}
 
 
+def tuner_figures(data: FlightData) -> dict:
+    """Per tuned axis, what the tuner measured and chose (paper Fig 6): ``windows``,
+    ``alpha0_first`` and ``alpha0_median`` (the window mean of ``beta' beta``: the first window
+    and the median of those after it), ``gamma_first`` (the gain the first window flew),
+    ``gamma_next`` (the gain it set for the second) and ``gamma_median`` (the median gain
+    of the windows after the first)."""
+    out = {}
+    for axis, rows in data.windows.items():
+        if not rows:
+            continue
+        first = rows[0][1]
+        later = [r for _, r in rows[1:]]
+        out[axis] = {
+            "windows": len(rows),
+            "alpha0_first": float(first["alpha0"]),
+            "alpha0_median": stats.finite_median([r["alpha0"] for r in later]) if later
+            else math.nan,
+            "gamma_first": float(first["gamma"]),
+            "gamma_next": float(first.get("gamma_next", math.nan)),
+            "gamma_median": stats.finite_median([r["gamma"] for r in later]) if later
+            else math.nan,
+        }
+    return out
+
+
+def duad_rms(data: FlightData, axis: str, dt: float, after_s: float) -> float:
+    """RMS of d(u_ad)/dt (rad/s^3) after ``after_s``: how much the adaptive signal oscillates
+    (paper Fig 9); nan when no step is after it."""
+    t = data.times()
+    u = data.column(FCC, f"uad_{axis}_rad_s2")
+    keep = t[1:] > after_s
+    return stats.rms((np.diff(u) / dt)[keep]) if keep.any() and dt > 0 else math.nan
+
+
+#: Seconds after the damage from which the RMS of du_ad/dt is taken (the damage's own step
+#: left out), or from the start without damage.
+DUAD_AFTER_DAMAGE_S = 0.5
+
+
+def verdict_of(data: FlightData, status: dict, dt: float, disturbed: bool) -> dict:
+    """The stability criterion's verdict on this flight at its end (:func:`outcome.judge`),
+    as ``kind``, ``stable`` and ``reason``; in disturbed air the criterion needs the same
+    seed's flight without added delay, which one flight does not have: not judged."""
+    if disturbed:
+        return {"kind": "not judged", "stable": None,
+                "reason": "disturbed air: the criterion compares with the same seed's flight "
+                          "without added delay; `gtm-adaptive delay-margin` flies and judges "
+                          "both"}
+    v = outcome.judge(data, status.get("status", ""), dt, reason=status.get("reason", ""))
+    reason = v.reason
+    if v.kind == "undecided":
+        reason += (f" (delay-margin flies an undecided flight on, up to {outcome.CAP_S:g} s; "
+                   "a longer duration_s decides it here)")
+    return {"kind": v.kind, "stable": v.stable, "reason": reason,
+            "growth_per_s": v.growth_per_s, "judged_s": v.judged_s}
+
+
 def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | None = None,
-              scenario=None) -> dict:
+              scenario=None, disturbed: bool | None = None) -> dict:
     """Flight summary as one JSON-able dict.
 
     Parameters
@@ -37,7 +94,12 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
     dt : float, optional
         Step, for the saturated time (default: from the time column).
     scenario : Scenario, optional
-        The scenario flown; with it the summary names it, its law and its damage (``flown``).
+        The scenario flown; with it the summary names it, its law and its damage (``flown``),
+        and has ``tuner`` (:func:`tuner_figures`) and ``rms_duad_dt`` (per axis, rad/s^3, from
+        :data:`DUAD_AFTER_DAMAGE_S` after the damage: :func:`duad_rms`).
+    disturbed : bool, optional
+        Whether the flight flew in disturbed air (:func:`gtm_adaptive.scenario.is_disturbed`);
+        given, the summary has ``verdict`` (:func:`verdict_of`).
 
     Returns
     -------
@@ -95,6 +157,13 @@ def summarize(data: FlightData, status: dict, delta_max_rad=None, dt: float | No
         out["tdm_estimate_s"] = tdm
     if scenario is not None:
         out["flown"] = flown(scenario)
+        if data.windows:
+            out["tuner"] = tuner_figures(data)
+        d = scenario.damage
+        after = d.time_s + DUAD_AFTER_DAMAGE_S if d.enabled else 0.0
+        out["rms_duad_dt"] = {a: duad_rms(data, a, dt, after) for a in AXES}
+    if disturbed is not None:
+        out["verdict"] = verdict_of(data, status, dt, disturbed)
     return out
 
 
@@ -109,7 +178,9 @@ def format_summary(s: dict, name: str = "") -> str:
         dmg = f["damage"]
         damage = (f"damage {dmg['case']} at {dmg['time_s']:g} s, severity {dmg['severity']:g}"
                   if dmg else "no damage")
-        lines.append(f"law {f['law']} ({f['adaptation']}), {damage}")
+        law = ("no adaptation (baseline controller alone)" if f["adaptation"] == "off"
+               else f"law {f['law']} ({f['adaptation']} gain)")
+        lines.append(f"{law}, {damage}")
     lines.append(f"{'axis':<6}{'rms err':>10}{'max err':>10}{'max|u_ad|':>11}{'Gamma end':>11}"
                  + (f"{'saturated':>11}" if "saturated_s" in s else ""))
     lines.append(f"{'':<6}{'deg/s':>10}{'deg/s':>10}{'rad/s2':>11}{'':>11}"
@@ -129,4 +200,17 @@ def format_summary(s: dict, name: str = "") -> str:
                 f"BLSA estimate, {axis} axis (windows after the first): phase margin "
                 f"{st['min']:.1f} / {st['median']:.1f} / {st['max']:.1f} deg (min/median/max), "
                 f"time-delay margin {td['min']:.3f} / {td['median']:.3f} / {td['max']:.3f} s")
+    for axis, t in s.get("tuner", {}).items():
+        lines.append(f"tuner, {axis} axis: alpha0 {t['alpha0_first']:.3f} (first window), "
+                     f"{t['alpha0_median']:.3f} (median after); Gamma {t['gamma_first']:.1f} "
+                     f"(first window) -> {t['gamma_next']:.1f} (next), {t['gamma_median']:.1f} "
+                     f"(median after), {t['windows']} windows")
+    if "rms_duad_dt" in s:
+        when = "after the damage" if (s.get("flown") or {}).get("damage") else "over the flight"
+        lines.append(f"RMS du_ad/dt {when} (rad/s3): " + ", ".join(
+            f"{a} {v:.3g}" for a, v in s["rms_duad_dt"].items()))
+    if "verdict" in s:
+        v = s["verdict"]
+        said = v["reason"] if v["reason"].startswith(v["kind"]) else f"{v['kind']}: {v['reason']}"
+        lines.append(f"stability criterion: {said}")
     return "\n".join(lines)

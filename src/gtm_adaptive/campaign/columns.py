@@ -237,7 +237,9 @@ def annotate(table: pa.Table) -> pa.Table:
 
 def normalize(table: pa.Table) -> pa.Table:
     """A part or table as this module writes it: a part of an older layout (dotted names,
-    ``case.started`` in Unix seconds, the probes as JSON text) renamed and converted."""
+    ``case.started`` in Unix seconds, the probes as JSON text) renamed and converted; a column
+    of another type is left as it is (the gathering skips a part whose key columns are not
+    text)."""
     arrays, flds = [], []
     for f, col in zip(table.schema, table.columns):
         path = path_of(f)
@@ -247,11 +249,10 @@ def normalize(table: pa.Table) -> pa.Table:
                 if path == "case.started" and (pa.types.is_floating(col.type)
                                               or pa.types.is_integer(col.type)):
                     col = _to_arrow(path, col.to_pylist())
-                elif pa.types.is_string(col.type) or pa.types.is_large_string(col.type):
+                elif ((pa.types.is_string(col.type) or pa.types.is_large_string(col.type))
+                      and pa.types.is_list(kind)):
                     col = pa.array([None if v is None else json.loads(v)
                                     for v in col.to_pylist()], type=kind)
-                else:
-                    col = col.cast(kind)
             except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError,
                     TypeError, ValueError):
                 pass  # left as it is: the gathering says whether it fits the others

@@ -86,6 +86,7 @@ def measure_fly(scenario, log: dict | None = None) -> dict:
     """
     from gtm_adaptive.flight import Flight
     from gtm_adaptive.flightlog import FlightLogError
+    from gtm_adaptive.scenario import is_disturbed
     from gtm_adaptive.summary import summarize
 
     kept = None
@@ -105,7 +106,8 @@ def measure_fly(scenario, log: dict | None = None) -> dict:
         if kept is not None:
             kept.discard()
         raise
-    out = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt, flight.scenario)
+    out = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt, flight.scenario,
+                    disturbed=is_disturbed(flight.scenario))
     if kept is not None:
         kept.keep()
         out["log"] = log["relative"]

@@ -174,6 +174,7 @@ def run(args) -> int:
 
 def _run(args) -> int:
     from gtm_adaptive.flight import Flight
+    from gtm_adaptive.scenario import is_disturbed
     from gtm_adaptive.summary import format_summary, summarize
 
     check_realtime(args.realtime)
@@ -206,7 +207,7 @@ def _run(args) -> int:
             return 130 if interrupted else 1
         status = flight.status
         summary = summarize(data, status.as_dict(), getattr(flight, "delta_max", None),
-                            flight.dt, scenario)
+                            flight.dt, scenario, disturbed=is_disturbed(scenario))
         logs = [str(s.path) for s in sinks
                 if getattr(s, "path", None) and getattr(s, "opened", True)]
         summary["logs"] = logs

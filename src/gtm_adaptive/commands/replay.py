@@ -118,6 +118,7 @@ def _run(args) -> int:
     from gtm_adaptive.flightlog import read_flight
     from gtm_adaptive.plant import load_fdm
     from gtm_adaptive.plant.actuators import command_limits_rad
+    from gtm_adaptive.scenario import is_disturbed
     from gtm_adaptive.summary import format_summary, summarize
 
     rec = read_flight(args.log)
@@ -128,7 +129,7 @@ def _run(args) -> int:
                             "t_end_s": float(rec.data.t[rec.data.n - 1]) if rec.data.n else 0.0,
                             "steps": rec.data.n}
     summary = summarize(rec.data, status, command_limits_rad(load_fdm(scenario.dt_s)),
-                        scenario.dt_s, scenario)
+                        scenario.dt_s, scenario, disturbed=is_disturbed(scenario))
     summary["log"] = str(rec.path)
     summary["truncated"] = rec.truncated
     summary["steps_expected"] = rec.steps_expected

@@ -18,6 +18,51 @@ def add_scenario_arguments(p, *, required: bool = False) -> None:
                         "(repeatable; same checks as the file)")
 
 
+def add_figure_arguments(p, what: str = "the figures") -> None:
+    """``--format png|pdf|svg`` and ``--dpi N`` of a command that draws figures."""
+    from gtm_adaptive.plots import DPI_RANGE, FORMATS
+
+    p.add_argument("--format", choices=FORMATS, default=None, dest="figure_format",
+                   help=f"file format of {what} (default png; pdf and svg are vector files "
+                        "for a paper)")
+    p.add_argument("--dpi", type=int, default=None, metavar="N",
+                   help=f"resolution of a png (dots per inch, {DPI_RANGE[0]} to "
+                        f"{DPI_RANGE[1]}; default each figure's own, about 100)")
+
+
+def figure_options(args, path_flag: str | None = None, path: str | None = None
+                   ) -> tuple[str, int | None]:
+    """The checked ``(format, dpi)`` of :func:`add_figure_arguments`; with ``path`` (a figure
+    file the user named under ``path_flag``), the format is its suffix's unless ``--format``
+    says it, and the two must agree.
+
+    Raises
+    ------
+    UserError
+        A dpi out of range, or a file name whose suffix is another format than ``--format``.
+    """
+    from pathlib import Path
+
+    from gtm_adaptive.errors import UserError
+    from gtm_adaptive.plots import DPI_RANGE, FORMATS
+
+    fmt, dpi = getattr(args, "figure_format", None), getattr(args, "dpi", None)
+    lo, hi = DPI_RANGE
+    if dpi is not None and not lo <= dpi <= hi:
+        raise UserError(f"--dpi {dpi}: allowed: {lo} to {hi} dots per inch")
+    if path is not None:
+        suffix = Path(path).suffix.lower().lstrip(".")
+        if suffix in FORMATS:
+            if fmt is not None and fmt != suffix:
+                raise UserError(f"{path_flag} {path}: a .{suffix} file but --format {fmt}; "
+                                f"allowed: a .{fmt} name, or no --format")
+            fmt = suffix
+        elif fmt is None:
+            raise UserError(f"{path_flag} {path}: allowed: a file name ending in "
+                            + ", ".join(f".{f}" for f in FORMATS) + " (or give --format)")
+    return fmt or "png", dpi
+
+
 def load_scenario_arg(args):
     from gtm_adaptive.scenario import default_scenario_path, load_scenario
 

@@ -35,9 +35,10 @@ import math
 from pathlib import Path
 
 from gtm_adaptive import blsa, margins
+from gtm_adaptive.commands._common import add_figure_arguments, figure_options
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.laws import DEFAULT_LAW, law_module, law_names
-from gtm_adaptive.margins import AXES, AXIS_NAMES, DEFAULT_ALPHA0, DEFAULT_TARGET_PM_DEG
+from gtm_adaptive.margins import AXES, AXIS_NAMES, DEFAULT_TARGET_PM_DEG
 
 #: The flag of each input, named in error messages.
 LABELS = {"omega_n": "--omega-n", "zeta": "--zeta", "kp": "--kp", "ki": "--ki", "q": "--q",
@@ -69,7 +70,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--q", dest="q_weight", type=float, metavar="Q",
                    help="Lyapunov weight, Q = q I (default 1)")
     p.add_argument("--alpha0", type=float, metavar="ALPHA0",
-                   help=f"window mean of beta'beta for the Gamma table (default {DEFAULT_ALPHA0})")
+                   help="window mean of beta'beta for the Gamma table (default: SCENARIO's "
+                        "adaptation.basis_scale squared, the alpha0 its flight measures: 0.36 "
+                        "for the shipped scenarios)")
     p.add_argument("--gamma-alpha0", action="store_true",
                    help="tabulate against the product Gamma*alpha0 instead of Gamma")
     p.add_argument("--gammas", metavar="LIST",
@@ -78,7 +81,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--target-pm", type=float, metavar="DEG",
                    help=f"target phase margin to solve for (default {DEFAULT_TARGET_PM_DEG:g} "
                         "deg, or the scenario's tuner.target_pm_deg)")
-    p.add_argument("--plot", metavar="FILE.png", help="draw Figs 2 and 4 into this PNG file")
+    p.add_argument("--plot", metavar="FILE", help="draw Figs 2 and 4 into this file (.png, "
+                   ".pdf or .svg; or a name and --format)")
+    add_figure_arguments(p, "--plot's file")
     p.add_argument("--off-nominal", action="store_true",
                    help="add the margins of the off-nominal open loop (eq 29) of the damaged "
                         "aircraft, from JSBSim's linearizations of the damaged and undamaged "
@@ -127,8 +132,37 @@ def _scenario(args):
     return load_scenario(args.scenario, overrides=args.overrides)
 
 
+def default_alpha0(scenario) -> tuple[float, str]:
+    """The alpha0 of the Gamma table when ``--alpha0`` is not given, and where it comes from:
+    the scenario's (default: the shipped default scenario's) ``basis_scale ** 2``, which is the
+    window mean of ``beta' beta`` its flight measures (the bias neuron's share; the tuner's
+    first window reads it before the damage) and the alpha0 its tuner designs with."""
+    if scenario is None:
+        from gtm_adaptive.scenario import default_scenario_path, load_scenario
+
+        scenario = load_scenario(default_scenario_path())
+        where = "the default scenario's"
+    else:
+        where = "SCENARIO's"
+    s = scenario.adaptation.basis_scale
+    return s * s, (f"{where} adaptation.basis_scale^2 = {s:g}^2, the alpha0 its flight "
+                   "measures; --alpha0 sets another")
+
+
+def _plot_target(args) -> tuple[str | None, str, int | None]:
+    """``--plot``'s file (its suffix the format's), the format and the dpi."""
+    if not args.plot:
+        if args.figure_format or args.dpi is not None:
+            raise UserError("--format and --dpi: only with --plot FILE")
+        return None, "png", None
+    fmt, dpi = figure_options(args, "--plot", args.plot)
+    path = args.plot if Path(args.plot).suffix.lower() == f".{fmt}" else f"{args.plot}.{fmt}"
+    return path, fmt, dpi
+
+
 def run(args) -> int:
     margins.check("alpha0", args.alpha0, "--alpha0")
+    args.plot, args.plot_format, args.plot_dpi = _plot_target(args)
     scenario = _scenario(args)
     g = margins.axis_gains(args.axis, scenario=scenario, source=args.scenario,
                            omega_n=args.omega_n, zeta=args.zeta, kp=args.kp, ki=args.ki,
@@ -139,8 +173,8 @@ def run(args) -> int:
     if args.abs_epb is not None:
         raise UserError("--abs-epb applies to --law emod only (its leakage mu Gamma "
                         "mean|e'Pb|); the mrac law has no such term")
-    alpha0 = None if args.gamma_alpha0 else (
-        args.alpha0 if args.alpha0 is not None else DEFAULT_ALPHA0)
+    alpha0, args.alpha0_source = (None, None) if args.gamma_alpha0 else (
+        (args.alpha0, "--alpha0") if args.alpha0 is not None else default_alpha0(scenario))
     if args.gamma_alpha0 and args.alpha0 is not None:
         raise UserError("--alpha0 and --gamma-alpha0 exclude each other: the table is against "
                         "Gamma at one alpha0, or against the product Gamma*alpha0")
@@ -166,7 +200,7 @@ def run(args) -> int:
         if args.mimo:
             three = margins.add_three_axis(rows, loop_scenario, path)
     if args.plot:
-        _plot(Path(args.plot), g, alpha0 if alpha0 is not None else DEFAULT_ALPHA0, limit,
+        _plot(args, g, alpha0 if alpha0 is not None else default_alpha0(scenario)[0], limit,
               target)
     if args.json:
         from gtm_adaptive.commands._common import print_json
@@ -181,6 +215,7 @@ def run(args) -> int:
             "scenario": g.scenario,
             "abscissa": "gamma_alpha0" if alpha0 is None else "gamma",
             "alpha0": alpha0,
+            "alpha0_source": args.alpha0_source,
             "pm_max_deg": limit.pm_deg,
             "pm_max_wg_rad_s": limit.wg_rad_s,
             "pm_max_tdm_s": limit.tdm_s,
@@ -198,7 +233,7 @@ def run(args) -> int:
         }
         print_json(out)
         return 0
-    _print_text(g, alpha0, limit, target, rows, args.plot, plants, three)
+    _print_text(g, alpha0, limit, target, rows, args.plot, plants, three, args.alpha0_source)
     return 0
 
 
@@ -231,7 +266,8 @@ def _run_law(args, scenario, g, law: str) -> int:
     if la.filtered or args.gamma_alpha0:
         alpha0 = None
     else:
-        alpha0 = args.alpha0 if args.alpha0 is not None else DEFAULT_ALPHA0
+        alpha0, args.alpha0_source = ((args.alpha0, "--alpha0") if args.alpha0 is not None
+                                      else default_alpha0(scenario))
     if args.gammas:
         grid = _parse_list(args.gammas, "--gammas")
     elif la.filtered:
@@ -247,7 +283,7 @@ def _run_law(args, scenario, g, law: str) -> int:
     except blsa.UnreachableMarginError as exc:
         raise _unreachable(args, g, exc) from None
     if args.plot:
-        _plot_law(Path(args.plot), la, alpha0, limit, target)
+        _plot_law(args, la, alpha0, limit, target)
     if args.json:
         from gtm_adaptive.commands._common import print_json
 
@@ -263,6 +299,7 @@ def _run_law(args, scenario, g, law: str) -> int:
             "abscissa": ("omega_c_rad_s" if la.filtered else
                          "gamma_alpha0" if alpha0 is None else "gamma"),
             "alpha0": alpha0,
+            "alpha0_source": args.alpha0_source,
             "pm_max_deg": limit.pm_deg,
             "pm_max_wg_rad_s": limit.wg_rad_s,
             "pm_max_tdm_s": limit.tdm_s,
@@ -279,7 +316,7 @@ def _run_law(args, scenario, g, law: str) -> int:
             "plot": args.plot,
         })
         return 0
-    _print_law_text(la, alpha0, limit, target, rows, args.plot)
+    _print_law_text(la, alpha0, limit, target, rows, args.plot, args.alpha0_source)
     return 0
 
 
@@ -290,7 +327,7 @@ def _keys_text(la) -> str:
     return keys
 
 
-def _print_law_text(la, alpha0, limit, target, rows, plot) -> None:
+def _print_law_text(la, alpha0, limit, target, rows, plot, alpha0_source=None) -> None:
     g = la.gains
     src = f" from {g.scenario}" if g.scenario else ""
     t = target.margins
@@ -320,7 +357,7 @@ def _print_law_text(la, alpha0, limit, target, rows, plot) -> None:
         print(f"  largest reachable phase margin: {limit.pm_deg:.2f} deg at w_g = "
               f"{limit.wg_rad_s:.3f} rad/s, TDM {limit.tdm_s:.3f} s")
         name = "Gamma*alpha0" if alpha0 is None else "Gamma"
-        at = "" if alpha0 is None else f" at alpha0 = {alpha0:g}"
+        at = "" if alpha0 is None else f" at alpha0 = {alpha0:g} ({alpha0_source})"
         line = (f"  target {target.target_pm_deg:g} deg: {name} = {target.gain:.4g}{at}, "
                 f"phase margin {t.pm_deg:.2f} deg, w_g = {t.wg_rad_s:.3f} rad/s, "
                 f"TDM {t.tdm_s:.3f} s")
@@ -345,7 +382,8 @@ def _print_law_text(la, alpha0, limit, target, rows, plot) -> None:
         print(f"\n  plot: {plot}")
 
 
-def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -> None:
+def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None,
+                alpha0_source=None) -> None:
     print(f"BLSA margins of the ideal open loop G*(s) (eq 30), {AXIS_NAMES[g.axis]} axis "
           f"({g.axis})")
     src = f" from {g.scenario}" if g.scenario else ""
@@ -388,7 +426,7 @@ def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -
         return text
 
     if alpha0 is not None:
-        print(f"  Fig 2 at alpha0 = {alpha0:g}")
+        print(f"  Fig 2 at alpha0 = {alpha0:g} ({alpha0_source})")
         print(f"  {'Gamma':>10} {'Gamma*alpha0':>13} {'phase margin':>13} {'w_g':>9} "
               f"{'TDM':>8}{extra_h}")
         print(f"  {'':>10} {'':>13} {'(deg)':>13} {'(rad/s)':>9} {'(s)':>8}{extra_u}")
@@ -406,27 +444,31 @@ def _print_text(g, alpha0, limit, target, rows, plot, plants=None, three=None) -
 
 
 def _check_plot_path(path: Path) -> None:
-    if path.suffix.lower() != ".png":
-        raise UserError(f"--plot: {path} must be a .png file")
     if not path.parent.exists():
         raise UserError(f"--plot: folder {path.parent} does not exist")
 
 
-def _plot(path: Path, g, alpha0: float, limit, target) -> None:
+def _plot(args, g, alpha0: float, limit, target) -> None:
+    from gtm_adaptive.plots import output
     from gtm_adaptive.plots.margins import margins_figure
 
+    path = Path(args.plot)
     _check_plot_path(path)
     try:
-        margins_figure(path, g, alpha0, limit, target)
+        with output(args.plot_format, args.plot_dpi):
+            margins_figure(path, g, alpha0, limit, target)
     except OSError as exc:
         raise UserError(f"--plot: cannot write {path}: {exc}") from None
 
 
-def _plot_law(path: Path, la, alpha0, limit, target) -> None:
+def _plot_law(args, la, alpha0, limit, target) -> None:
+    from gtm_adaptive.plots import output
     from gtm_adaptive.plots.margins import law_margins_figure
 
+    path = Path(args.plot)
     _check_plot_path(path)
     try:
-        law_margins_figure(path, la, alpha0, limit, target)
+        with output(args.plot_format, args.plot_dpi):
+            law_margins_figure(path, la, alpha0, limit, target)
     except OSError as exc:
         raise UserError(f"--plot: cannot write {path}: {exc}") from None

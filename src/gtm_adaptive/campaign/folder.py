@@ -4,7 +4,7 @@ Layout (see :mod:`gtm_adaptive.campaign.table` for the table, :mod:`.logs` for t
 
     DIR/.gtm-adaptive-campaign   the marker: this folder is a campaign's (its name, when made)
     DIR/.campaign.lock           held by the command writing into DIR (:func:`hold`)
-    DIR/campaign.toml, campaign.json, runs.json, results.parquet, report.md, figure.png
+    DIR/campaign.toml, campaign.json, runs.json, results.parquet, report.md, figure.png (.pdf, .svg)
     DIR/parts/, DIR/logs/
 
 The rules every writer follows:
@@ -57,7 +57,8 @@ LOGS = "logs"
 RESULTS = "results.parquet"
 CAMPAIGN_JSON = "campaign.json"
 #: The files and folders a campaign writes into its folder (and nothing else).
-FILES = ("campaign.toml", CAMPAIGN_JSON, "runs.json", RESULTS, "report.md", "figure.png")
+FILES = ("campaign.toml", CAMPAIGN_JSON, "runs.json", RESULTS, "report.md", "figure.png",
+         "figure.pdf", "figure.svg")
 FOLDERS = (PARTS, LOGS)
 OWN = (MARKER, LOCK, *FILES, *FOLDERS)
 #: Largest JSON file of the folder read (campaign.json of MAX_CASES cases is about 20 MB).

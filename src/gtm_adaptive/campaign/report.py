@@ -34,6 +34,13 @@ from gtm_adaptive.campaign.measure import MEASURES
 from gtm_adaptive.campaign.spec import CampaignError
 
 FIGURE = "figure.png"
+
+
+def figure_name(fmt: str = "png") -> str:
+    """The report's figure file in a format (``figure.png``, ``figure.pdf``, ``figure.svg``)."""
+    return f"figure.{fmt}"
+
+
 MAX_TABLE_ROWS = 200
 
 __all__ = ["FIGURE", "default_metrics", "layout", "load", "metrics_of", "write_report"]
@@ -198,15 +205,38 @@ def _value(r: dict, metric: str) -> float:
     return float(v) if _num(v) and not _failed(r) else math.nan
 
 
+def _spread(r: dict, metric: str) -> tuple[float, float]:
+    """How far below and above a row's value its true value may lie: for the tolerated delay,
+    its bisection bracket (the delay tolerated .. the first found unstable, which the true
+    margin lies between) or, searched over seeds, the 5-95 % range of the seeds; 0 otherwise."""
+    v = _value(r, metric)
+    if metric != "delay_margin.tolerated_delay_s" or not math.isfinite(v):
+        return 0.0, 0.0
+    lo, hi = r.get("delay_margin.p05_s"), r.get("delay_margin.p95_s")
+    if _num(lo) and _num(hi):
+        return max(v - lo, 0.0), max(hi - v, 0.0)
+    bracket = r.get("delay_margin.bracket_s")
+    if isinstance(bracket, list) and len(bracket) == 2 and _num(bracket[1]):
+        return 0.0, max(bracket[1] - v, 0.0)
+    return 0.0, 0.0
+
+
+def _spread_label(rows: list[dict]) -> str:
+    seeded = any(_num(r.get("delay_margin.p05_s")) for r in rows)
+    return ("bar: the seeds' 5-95 % range" if seeded
+            else "bar: bisection bracket, up to the first unstable delay")
+
+
 def _label(metric: str) -> str:
     prefix = metric.split(".", 1)[0]
     m = _known([prefix])
     return m[0].label(metric) if m else metric
 
 
-def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
-    """Draw the campaign's figure into ``path`` (a file name or a binary file); returns the
-    layout's kind."""
+def draw(path, spec: dict, rows: list[dict], metrics: list[str], fmt: str = "png",
+         dpi: int | None = None) -> str:
+    """Draw the campaign's figure into ``path`` (a file name or a binary file) as ``fmt`` (png,
+    pdf, svg) at ``dpi`` (png; default 110); returns the layout's kind."""
     import numpy as np
 
     from gtm_adaptive.plots import pyplot
@@ -227,6 +257,7 @@ def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                                 sharex=True)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     marked = {"failed": False, "departed": False}
+    spread_drawn: dict[str, bool] = {}
 
     def mark(ax, xs, rs, ys):
         for x, r, y in zip(xs, rs, ys):
@@ -248,9 +279,17 @@ def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                 xs = [r.get(key) for r in rs]
                 ys = [_value(r, metric) for r in rs]
                 ax.plot(xs, ys, "o-", color=colors[j % len(colors)], label=label, ms=4)
+                err = [_spread(r, metric) for r in rs]
+                if any(e != (0.0, 0.0) for e in err):
+                    ax.errorbar(xs, ys, yerr=np.array(err).T, fmt="none", capsize=3, lw=1,
+                                ecolor=colors[j % len(colors)], alpha=0.8)
+                    spread_drawn[metric] = True
                 mark(ax, xs, rs, ys)
             ax.set_ylabel(_label(metric))
             ax.grid(True, alpha=0.3)
+            if spread_drawn.get(metric):
+                ax.text(0.01, 0.97, _spread_label(rows), transform=ax.transAxes, fontsize=7,
+                        va="top", color="0.3")
             if i == nm - 1:
                 ax.set_xlabel(numeric[0]["label"])
         elif kind == "bars":
@@ -261,6 +300,18 @@ def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                   for rs in groups.values()]
             ax.bar(range(len(labels)), [0.0 if math.isnan(y) else y for y in ys],
                    color=[colors[j % len(colors)] for j in range(len(labels))])
+            if metric == "delay_margin.tolerated_delay_s":
+                # each case's own value and spread (the bar is the series' median)
+                for j, rs in enumerate(groups.values()):
+                    vals = [_value(r, metric) for r in rs]
+                    err = [_spread(r, metric) for r in rs]
+                    if any(e != (0.0, 0.0) for e in err):
+                        ax.errorbar([j] * len(rs), vals, yerr=np.array(err).T, fmt="_",
+                                    color="k", capsize=4, lw=1, ms=10)
+                        spread_drawn[metric] = True
+                if spread_drawn.get(metric):
+                    ax.text(0.01, 0.97, _spread_label(rows), transform=ax.transAxes,
+                            fontsize=7, va="top", color="0.3")
             for j, rs in enumerate(groups.values()):
                 mark(ax, [j] * len(rs), rs, [_value(r, metric) for r in rs])
             ax.set_xticks(range(len(labels)), labels, rotation=20, ha="right", fontsize=8)
@@ -350,8 +401,10 @@ def draw(path, spec: dict, rows: list[dict], metrics: list[str]) -> str:
                    frameon=False, bbox_to_anchor=(0.5, top + 0.05 / height))
         top -= (0.22 * rows_needed + 0.05) / height
     fig.tight_layout(rect=(0, 0, 1, top))
+    from gtm_adaptive.plots import write
+
     try:
-        fig.savefig(path, dpi=110, format="png")
+        write(fig, path, dpi=dpi or 110, fmt=fmt)
     finally:
         plt.close(fig)
     return kind
@@ -381,8 +434,9 @@ def _search_options(options: dict, rows: list[dict]) -> str:
     return ", ".join(out)
 
 
-def write_report(out_dir) -> Path:
-    """Write ``DIR/report.md`` and ``DIR/figure.png`` from the folder's table; returns the path.
+def write_report(out_dir, fmt: str = "png", dpi: int | None = None) -> Path:
+    """Write ``DIR/report.md`` and its figure (``DIR/figure.png``, or ``.pdf``, ``.svg`` with
+    ``fmt``; ``dpi`` for a png) from the folder's table; returns the path.
 
     Both are written as every file of the folder is (:mod:`gtm_adaptive.campaign.folder`):
     whole, never through a link; a folder or a link of either name is refused.
@@ -400,7 +454,8 @@ def write_report(out_dir) -> Path:
     if rows and metrics:
         kinds = []
         try:
-            out.write_bytes(FIGURE, lambda f: kinds.append(draw(f, spec, rows, metrics)))
+            out.write_bytes(figure_name(fmt),
+                            lambda f: kinds.append(draw(f, spec, rows, metrics, fmt, dpi)))
             kind = kinds[0]
         except CampaignError:
             raise
@@ -443,7 +498,7 @@ def write_report(out_dir) -> Path:
                                             for v, rev in versions))
     L.append("")
     if kind:
-        L += [f"![{spec.get('name')}]({FIGURE})", "",
+        L += [f"![{spec.get('name')}]({figure_name(fmt)})", "",
               f"Layout: {kind}. " + {
                   "lines": "one line per series against the numeric axis.",
                   "heatmap": "one heat map per series; D marks a departure.",

@@ -30,6 +30,8 @@ import time
 
 from gtm_adaptive.commands._common import (
     Progress,
+    add_figure_arguments,
+    figure_options,
     output_folder,
     print_json,
     sigterm_as_interrupt,
@@ -76,6 +78,7 @@ def add_parser(sub) -> None:
     p.add_argument("--dry-run", action="store_true",
                    help="validate the campaign and list its cases; run nothing")
     p.add_argument("--no-report", action="store_true", help="do not write DIR/report.md")
+    add_figure_arguments(p, "the report's figure (DIR/figure.png, .pdf or .svg)")
     p.add_argument("--json", action="store_true", help="print the run's result as one JSON "
                    "object")
     p.add_argument("--quiet", action="store_true", help="no progress output")
@@ -148,6 +151,7 @@ def run(args) -> int:
     from gtm_adaptive.campaign.folder import Folder
     from gtm_adaptive.campaign.spec import load_campaign
 
+    figure = figure_options(args)
     campaign = load_campaign(args.campaign)
     if args.keep_logs:
         if "fly" not in campaign.measures:
@@ -200,7 +204,7 @@ def run(args) -> int:
         if not args.no_report and result.results and not result.error:
             from gtm_adaptive.campaign.report import write_report
 
-            report = str(write_report(out))
+            report = str(write_report(out, *figure))
     d = {**result.as_dict(), "report": report, "out": str(out)}
     if args.json:
         print_json(d)

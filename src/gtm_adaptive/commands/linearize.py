@@ -19,7 +19,13 @@ import math
 
 import numpy as np
 
-from gtm_adaptive.commands._common import new_file, output_folder, print_json
+from gtm_adaptive.commands._common import (
+    add_figure_arguments,
+    figure_options,
+    new_file,
+    output_folder,
+    print_json,
+)
 from gtm_adaptive.commands.trim import (
     add_condition_arguments,
     condition_from_args,
@@ -57,6 +63,7 @@ def add_parser(sub) -> None:
     p.add_argument("--out", metavar="DIR", default="linearize-compare",
                    help="with --compare: the folder of the figures (default "
                         "linearize-compare/, created)")
+    add_figure_arguments(p, "--compare's figures")
     p.set_defaults(func=run)
 
 
@@ -143,7 +150,10 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--rate-hz {args.rate_hz:g}: allowed: 60 to 2400 Hz")
     condition = condition_from_args(args)
     if args.compare:
-        return _compare(args, condition)
+        from gtm_adaptive.plots import output
+
+        with output(*figure_options(args)):
+            return _compare(args, condition)
     from gtm_adaptive.plant.linear_model import linearize_full
 
     npz = new_file(args.npz, "--npz", ".npz", args.force) if args.npz else None

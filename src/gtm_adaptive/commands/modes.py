@@ -18,7 +18,13 @@ from __future__ import annotations
 import argparse
 import math
 
-from gtm_adaptive.commands._common import Progress, new_file, print_json
+from gtm_adaptive.commands._common import (
+    Progress,
+    add_figure_arguments,
+    figure_options,
+    new_file,
+    print_json,
+)
 from gtm_adaptive.errors import UserError
 
 
@@ -63,9 +69,10 @@ def add_parser(sub) -> None:
                    help="the flight phase of the levels (default: the scenario's "
                         "trim.flight_phase, or cruise)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--plot", metavar="F.png",
+    p.add_argument("--plot", metavar="FILE",
                    help="draw each mode's frequency and damping against the swept variable, "
-                        "a line per case, with the levels' limits")
+                        "a line per case, with the levels' limits (.png, .pdf or .svg)")
+    add_figure_arguments(p, "--plot's file")
     p.add_argument("--force", action="store_true", help="replace an existing --plot file")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
@@ -126,7 +133,10 @@ def run(args: argparse.Namespace) -> int:
     from gtm_adaptive.modes.analysis import sweep
 
     conditions, cases, severity, phase = plan(args)
-    plot_path = new_file(args.plot, "--plot", ".png", args.force) if args.plot else None
+    fmt, dpi = figure_options(args, "--plot", args.plot) if args.plot else ("png", None)
+    if args.plot and args.figure_format and not args.plot.lower().endswith(f".{fmt}"):
+        args.plot = f"{args.plot}.{fmt}"
+    plot_path = new_file(args.plot, "--plot", f".{fmt}", args.force) if args.plot else None
     progress = Progress("modes", enabled=not args.quiet and len(conditions) * len(cases) > 1)
     try:
         results = sweep(conditions, cases, severity=severity, flight_phase=phase,
@@ -139,7 +149,10 @@ def run(args: argparse.Namespace) -> int:
         from gtm_adaptive.plots.modes import modes_sweep
 
         x_key, x_label, series = _axes_of(conditions)
-        modes_sweep(plot_path, results, x_key, x_label, series)
+        from gtm_adaptive.plots import output
+
+        with output(fmt, dpi):
+            modes_sweep(plot_path, results, x_key, x_label, series)
     if args.json:
         print_json({"flight_phase": phase, "category": handling.category_of(phase),
                     "aircraft_class": handling.AIRCRAFT_CLASS, "severity": severity,

@@ -1,7 +1,8 @@
 """``gtm-adaptive reproduce --out DIR``: run the paper's experiments and write a report.
 
 Flies the paper's cases (adjusted Γ against fixed Γ = 1000, Γ = 50 against Γ = 700), searches the
-tolerated transport delays, draws one PNG per paper figure (Figs 2-4, 6-13) and writes
+tolerated transport delays, draws one figure per paper figure (Figs 2-4, 6-13; PNG, or
+``--format pdf`` / ``svg`` for a paper, ``--dpi`` for a PNG's resolution) and writes
 ``DIR/report.md``: a table of paper figure, the paper's value, this project's value and the
 command that reproduces it; the paper's claims, each checked PASS or FAIL; and the
 studies beyond the paper (tuner window T, the tuner on all three axes, actuator dynamics).
@@ -18,6 +19,8 @@ import time
 from pathlib import Path
 
 from gtm_adaptive.commands._common import (
+    add_figure_arguments,
+    figure_options,
     os_errors_as_user_errors,
     output_folder,
     sigterm_as_interrupt,
@@ -34,7 +37,7 @@ def add_parser(sub) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--out", required=True, metavar="DIR",
-                   help="folder for report.md and the PNG figures (created)")
+                   help="folder for report.md and the figures (created)")
     p.add_argument("--quick", action="store_true",
                    help="reduced run for CI: 30 s flights, bisection to 0.02 s, fewer points")
     p.add_argument("--workers", type=int, default=None, metavar="N",
@@ -43,6 +46,7 @@ def add_parser(sub) -> None:
     p.add_argument("--oversubscribe", action="store_true",
                    help="allow --workers above the number of cores")
     p.add_argument("--quiet", action="store_true", help="no progress output")
+    add_figure_arguments(p)
     p.set_defaults(func=run)
 
 
@@ -51,9 +55,11 @@ def _out_dir(text: str) -> Path:
 
 
 def run(args) -> int:
+    from gtm_adaptive.plots import output
     from gtm_adaptive.reproduce import reproduce
 
     check_workers(args.workers, args.oversubscribe)
+    fmt, dpi = figure_options(args)
     out = _out_dir(args.out)
     t0 = time.monotonic()
 
@@ -62,11 +68,11 @@ def run(args) -> int:
             print(f"[{time.monotonic() - t0:6.1f} s] {message}", file=sys.stderr, flush=True)
 
     # a disk that fills, or a folder that becomes unwritable, while the report is written
-    with sigterm_as_interrupt(), os_errors_as_user_errors(f"--out {out}"):
+    with sigterm_as_interrupt(), os_errors_as_user_errors(f"--out {out}"), output(fmt, dpi):
         report = reproduce(out, quick=args.quick, workers=args.workers, log=log)
     failed = [c for c in report.checks if not c.ok]
     print(f"report: {report.path}")
-    print(f"figures: {len(report.figures)} PNG files in {out}")
+    print(f"figures: {len(report.figures)} {fmt.upper()} files in {out}")
     for c in report.checks:
         print(f"  {'PASS' if c.ok else 'FAIL'}  {c.claim}")
     print(f"{len(report.checks) - len(failed)} of {len(report.checks)} checks pass; "

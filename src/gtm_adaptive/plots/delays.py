@@ -15,7 +15,8 @@ def tolerated_and_estimated(path: Path, labels: Sequence[str], colors: Sequence[
                             brackets: Sequence[tuple], estimates: Sequence[float],
                             paper_tolerated: Sequence[float], paper_estimates: Sequence[float],
                             title: str) -> str:
-    """Tolerated delay (bars, with the first unstable probe) beside the BLSA estimate, per case.
+    """Tolerated delay (bars, the bisection bracket up to the first unstable probe as an error
+    bar) beside the BLSA estimate, per case.
 
     Parameters
     ----------
@@ -35,10 +36,13 @@ def tolerated_and_estimated(path: Path, labels: Sequence[str], colors: Sequence[
     tol = [b[0] if b[0] is not None else 0.0 for b in brackets]
     hi = [b[1] for b in brackets]
     ax[0].bar(x, tol, color=colors, width=0.55, label="tolerated (last stable probe)")
+    # the bisection's bracket: the true margin lies between the last stable and the first
+    # unstable probe
+    up = [(h - t) if h is not None else 0.0 for h, t in zip(hi, tol)]
+    if any(h is not None for h in hi):
+        ax[0].errorbar(x, tol, yerr=[[0.0] * len(x), up], fmt="none", ecolor="k", capsize=8,
+                       lw=1.5, label="bracket: up to the first unstable probe")
     for i in range(len(labels)):
-        if hi[i] is not None:
-            ax[0].plot([x[i] - 0.27, x[i] + 0.27], [hi[i]] * 2, color="k", lw=1.5,
-                       label="first unstable probe" if i == 0 else None)
         ax[0].text(x[i], tol[i] / 2, f"{tol[i]:.3f} s", ha="center", color="w",
                    fontweight="bold")
     for i, est in enumerate(estimates):
@@ -86,7 +90,9 @@ def against_window(path: Path, windows: Sequence[float], tolerated: Sequence[flo
     """
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.4))
-    ax[0].plot(windows, tolerated, "o-", color="C0", label="tolerated delay")
+    up = [(h - t) if h is not None else 0.0 for h, t in zip(first_unstable, tolerated)]
+    ax[0].errorbar(windows, tolerated, yerr=[[0.0] * len(up), up], fmt="o-", color="C0",
+                   capsize=4, label="tolerated delay (bar: up to the first unstable probe)")
     ax[0].plot(windows, estimates, "s--", color="C1", label="BLSA estimate (median of windows)")
     ax[0].plot(windows, [h if h is not None else math.nan for h in first_unstable], "v",
                color="k", mfc="none", label="first unstable probe")

@@ -6,6 +6,7 @@ Each function takes flights as ``(data, label, colour)`` triples, ``data`` a
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -82,7 +83,8 @@ def columns(path: Path, left: Runs, right: Runs, name: str, ylabel: str, title: 
     """One FCC signal per axis: the ``left`` flights in one column, the ``right`` in another.
 
     Each column has its own vertical scale, so a stable flight stays readable beside one that
-    oscillates; a column is scaled to its first flight, clipping the others.
+    oscillates; each panel shows the whole of every trace in it (a departed flight's last
+    values included) and every panel is labelled.
     """
     plt = pyplot()
     fig, ax = plt.subplots(3, 2, figsize=(13, 8.4), sharex=True)
@@ -90,18 +92,20 @@ def columns(path: Path, left: Runs, right: Runs, name: str, ylabel: str, title: 
     for col, runs in enumerate((left, right)):
         for row, axis in enumerate(AXES):
             a = ax[row, col]
+            lo, hi = math.inf, -math.inf
             for i, (data, label, color) in enumerate(runs):
                 y = scale * data.column(FCC, f"{name}_{axis}_{unit}")
                 a.plot(data.times(), y, color=color, lw=1.0 if i else 1.3, label=label,
                        alpha=1.0 if i == 0 else 0.6, zorder=3 if i == 0 else 2)
-                if i == 0 and y.size:
-                    lo, hi = float(np.nanmin(y)), float(np.nanmax(y))
-                    pad = 0.15 * (hi - lo) + 1e-9
-                    a.set_ylim(lo - pad, hi + pad)
-            if col == 0:
-                a.set_ylabel(ylabel.format(axis=axis, name=AXIS_NAMES[axis]))
+                finite = y[np.isfinite(y)]
+                if finite.size:
+                    lo, hi = min(lo, float(finite.min())), max(hi, float(finite.max()))
+            if lo <= hi:
+                pad = 0.08 * (hi - lo) + 1e-9
+                a.set_ylim(lo - pad, hi + pad)
+            a.set_ylabel(ylabel.format(axis=axis, name=AXIS_NAMES[axis]))
             a.grid(alpha=0.3)
-        ax[0, col].legend(fontsize=8, loc="upper right")
+        ax[0, col].legend(fontsize=8, loc="best")
         ax[-1, col].set_xlabel("time (s)")
     fig.suptitle(title)
     fig.tight_layout()

@@ -98,14 +98,17 @@ class FlightRun:
 
     @property
     def outcome(self) -> str:
-        """``departed at T s``, ``stable``, ``unstable (growing)``, ``unstable (limit cycle)``
-        or ``undecided at the cap`` (the criterion's verdict, :class:`Verdict`)."""
+        """``departed at T s``, ``stable``, ``unstable: growing``, ``unstable: limit cycle``
+        or ``undecided at the cap`` (the criterion's verdict, :class:`Verdict`): no
+        parentheses, so that a legend can put it in its own."""
         if self.status["status"] == "departed":
             return f"departed at {self.status['t_end_s']:.1f} s"
         if self.stable:
             return "stable"
-        kind = self.verdict.kind if self.verdict is not None else "criterion"
-        return "undecided at the cap" if kind == "undecided" else f"unstable ({kind})"
+        if self.verdict is None:
+            return "unstable"
+        kind = self.verdict.kind
+        return "undecided at the cap" if kind == "undecided" else f"unstable: {kind}"
 
 
 class Experiments:

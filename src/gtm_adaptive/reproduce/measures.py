@@ -8,7 +8,7 @@ import numpy as np
 
 from gtm_adaptive.flightdata import AXES, FCC
 from gtm_adaptive.reproduce.experiments import FlightRun
-from gtm_adaptive.stats import rms
+from gtm_adaptive.summary import duad_rms
 
 
 def peak_rms_dps(run: FlightRun, window_s: float = 1.0) -> float:
@@ -24,7 +24,4 @@ def peak_rms_dps(run: FlightRun, window_s: float = 1.0) -> float:
 def uad_roughness(run: FlightRun, axis: str, after_s: float = 2.5) -> float:
     """RMS of d(u_ad)/dt (rad/s^3) after ``after_s``: how much the adaptive signal oscillates
     once the damage has struck."""
-    u = run.series(FCC, f"uad_{axis}_rad_s2")
-    keep = run.t[1:] > after_s
-    d = np.diff(u) / run.dt
-    return rms(d[keep]) if keep.any() else math.nan
+    return duad_rms(run.data, axis, run.dt, after_s)  # as ``fly --json``'s rms_duad_dt

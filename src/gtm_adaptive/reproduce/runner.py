@@ -23,7 +23,8 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
     Parameters
     ----------
     out_dir : path
-        Folder for ``report.md`` and the PNG figures (created).
+        Folder for ``report.md`` and the figures (created; PNG unless
+        :func:`gtm_adaptive.plots.output` says another format).
     quick : bool
         Reduced run for CI: 30 s flights, bisection to 0.02 s, fewer study points.
     workers : int, optional
@@ -55,7 +56,8 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
     rep = Report(out, quick)
     sections: dict[str, list[str]] = {part: [] for part in PARTS}
     by_study: dict[str, dict[str, list[str]]] = {}
-    for study in studies:
+    studies = list(studies)
+    for i, study in enumerate(studies, 1):
         missing = [k for k in study.needs if k not in rep.results]
         if missing:
             raise ValueError(f"study {study.key!r} needs {', '.join(missing)}, which must run "
@@ -72,10 +74,23 @@ def reproduce(out_dir: str | Path, *, quick: bool = False, workers: int | None =
                                  f"parts are {', '.join(PARTS)}")
             sections[part].extend(lines)
         by_study[study.key] = {part: list(lines) for part, lines in written.items()}
-        log(f"{study.title}: done ({time.monotonic() - t0:.1f} s)")
+        elapsed = time.monotonic() - t_start
+        left = (f", about {_duration(elapsed / i * (len(studies) - i))} left (if the studies "
+                "left take as long as those done, on average)" if i < len(studies) else "")
+        log(f"{study.title}: done ({time.monotonic() - t0:.1f} s); study {i} of "
+            f"{len(studies)}, {_duration(elapsed)} elapsed{left}")
     rep.checks = evaluate(rep.results, checks)
     rep.elapsed_s = time.monotonic() - t_start
     rep.path.write_text(markdown(rep, sections, opts), encoding="utf-8")
     results_file.write(rep.results_path, results_file.document(rep, by_study))
     log(f"wrote {rep.path} ({rep.elapsed_s:.0f} s)")
     return rep
+
+
+def _duration(s: float) -> str:
+    s = max(0.0, s)
+    if s < 60:
+        return f"{s:.0f} s"
+    if s < 3600:
+        return f"{int(s // 60)} min {int(s % 60):02d} s"
+    return f"{int(s // 3600)} h {int(s % 3600 // 60):02d} min"

@@ -56,7 +56,7 @@ def test_a_sweep_plots_the_modes_and_reports_what_does_not_trim(tmp_path, capsys
                                                    "35,000 ft, Mach 0.40")),
     (["--mach", "1.5"], "mach: 1.5 is outside the allowed range [0.1, 0.9]"),
     (["--severity", "2", "--case", "rudder"], "--severity 2: allowed: 0 <= severity <= 1"),
-    (["--plot", "x.pdf"], "--plot x.pdf: allowed: a .png file name"),
+    (["--plot", "x.jpg"], "--plot x.jpg: allowed: a file name ending in .png, .pdf, .svg"),
     (["--set", "trim.mach=0.5"], "--set changes a scenario"),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, message, capsys):

@@ -301,3 +301,22 @@ def test_a_disturbed_flight_shows_the_air_and_the_measured_rates(tmp_path: Path)
 
     assert "air" in names(bp.flight_blueprint(air=True).root_container)
     assert "air" not in names(bp.flight_blueprint().root_container)
+
+
+def test_the_layout_opens_on_simulation_time_with_the_3d_view_on_the_aircraft() -> None:
+    import rerun.blueprint as rrb
+
+    blueprint = bp.flight_blueprint()
+    assert blueprint.time_panel.timeline == bp.TIMELINE == "sim_time"
+
+    def views(node) -> list:
+        out = [node]
+        for child in getattr(node, "contents", None) or ():
+            if not isinstance(child, str):
+                out += views(child)
+        return out
+
+    (view,) = [v for v in views(blueprint.root_container) if isinstance(v, rrb.Spatial3DView)]
+    eye = view.properties["EyeControls3D"]
+    assert eye.tracking_entity is not None and eye.position is not None
+    assert str(eye.tracking_entity.as_arrow_array()[0]).strip("/") == bp.AIRCRAFT.strip("/")

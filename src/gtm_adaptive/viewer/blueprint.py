@@ -56,6 +56,19 @@ def _plot(origin: str, name: str) -> rrb.TimeSeriesView:
                               plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.LeftTop))
 
 
+#: Where the 3D view's eye starts, in the world's north-east-down metres: behind the aircraft
+#: (which sits at the origin and only turns), to its left and above it, the body's 6 m span and
+#: 5.6 m length filling the view.
+EYE_POSITION = (-13.0, -9.0, -6.0)
+
+
+def aircraft_eye() -> rrb.EyeControls3D:
+    """The 3D view's eye: orbiting the aircraft (tracked), up the world's up (-down)."""
+    return rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, position=EYE_POSITION,
+                             look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, -1.0),
+                             tracking_entity=AIRCRAFT)
+
+
 def flight_blueprint(air: bool = False) -> rrb.Blueprint:
     """The viewer layout: tracking on the left, adaptation in the middle, margins and 3D right;
     with ``air`` (a flight not in still air) the disturbance is a tab beside the attitude, the
@@ -80,7 +93,7 @@ def flight_blueprint(air: bool = False) -> rrb.Blueprint:
     margins = rrb.Vertical(
         _plot(PM_PLOT, "phase-margin estimate and target (deg)"),
         _plot(TDM_PLOT, "time-delay-margin estimate (s)"),
-        rrb.Spatial3DView(origin=WORLD, name="attitude"),
+        rrb.Spatial3DView(origin=WORLD, name="attitude", eye_controls=aircraft_eye()),
         rrb.Tabs(
             _plot(ATTITUDE_PLOT, "alpha, beta, phi, theta (deg)"),
             *air_tab,
@@ -93,6 +106,6 @@ def flight_blueprint(air: bool = False) -> rrb.Blueprint:
     )
     return rrb.Blueprint(
         rrb.Horizontal(tracking, adaptation, margins, column_shares=[1, 1, 1]),
-        rrb.TimePanel(state="collapsed"),
+        rrb.TimePanel(state="collapsed", timeline=TIMELINE),  # simulation time, not log time
         collapse_panels=True,
     )

@@ -68,8 +68,11 @@ def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
-        # No subcommand: the main job is flying the default scenario.
-        args = parser.parse_args(["fly", *(argv or [])])
+        # No subcommand: the usage, not a flight (`gtm-adaptive fly` flies the default)
+        parser.print_usage(sys.stderr)
+        print("gtm-adaptive: error: a command is required, e.g. `gtm-adaptive fly`; "
+              "`gtm-adaptive --help` lists them", file=sys.stderr)
+        return 2
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:

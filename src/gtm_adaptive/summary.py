@@ -40,7 +40,9 @@ def tuner_figures(data: FlightData) -> dict:
             "alpha0_median": stats.finite_median([r["alpha0"] for r in later]) if later
             else math.nan,
             "gamma_first": float(first["gamma"]),
-            "gamma_next": float(first.get("gamma_next", math.nan)),
+            # the gain the first window set; a log read back has it as the second's gain
+            "gamma_next": float(first.get("gamma_next", rows[1][1]["gamma"] if len(rows) > 1
+                                          else math.nan)),
             "gamma_median": stats.finite_median([r["gamma"] for r in later]) if later
             else math.nan,
         }

@@ -18,6 +18,19 @@ def add_scenario_arguments(p, *, required: bool = False) -> None:
                         "(repeatable; same checks as the file)")
 
 
+def plain_text(doc: str) -> str:
+    """A module text as ``--help`` shows it: reStructuredText's markup taken out
+    (````fly````, ``:mod:`gtm_adaptive.x```, ``:data:`~a.B```, ``*x*``)."""
+    import re
+
+    doc = re.sub(r":[a-z]+:`~?([^`<]*?)(?:\s*<[^`>]*>)?`",
+                 lambda m: m.group(1).rsplit(".", 1)[-1] if "~" in m.group(0) else m.group(1),
+                 doc)
+    doc = re.sub(r"``([^`]+)``", r"\1", doc)
+    doc = re.sub(r"(?<![\w*])\*([^*\s][^*]*)\*(?![\w*])", r"\1", doc)
+    return doc.replace("::\n", ":\n")
+
+
 def add_figure_arguments(p, what: str = "the figures") -> None:
     """``--format png|pdf|svg`` and ``--dpi N`` of a command that draws figures."""
     from gtm_adaptive.plots import DPI_RANGE, FORMATS

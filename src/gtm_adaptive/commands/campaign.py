@@ -33,6 +33,7 @@ from gtm_adaptive.commands._common import (
     add_figure_arguments,
     figure_options,
     output_folder,
+    plain_text,
     print_json,
     sigterm_as_interrupt,
 )
@@ -48,7 +49,7 @@ DASHBOARD_ADDRESS = "127.0.0.1:8787"
 def add_parser(sub) -> None:
     p = sub.add_parser(
         "campaign", help="sweeps and Monte Carlo over many flights, on a Dask cluster",
-        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        description=plain_text(__doc__.split("\n\n", 1)[1]) if __doc__ else None,
         formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("campaign", metavar="CAMPAIGN.toml", help="the campaign file")
     p.add_argument("--out", metavar="DIR",

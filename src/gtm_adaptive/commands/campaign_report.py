@@ -13,12 +13,12 @@ from __future__ import annotations
 
 import argparse
 
-from gtm_adaptive.commands._common import add_figure_arguments, figure_options
+from gtm_adaptive.commands._common import add_figure_arguments, figure_options, plain_text
 
 
 def add_parser(sub) -> None:
     p = sub.add_parser("campaign-report", help="rebuild a campaign's report.md from its table",
-                       description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+                       description=plain_text(__doc__.split("\n\n", 1)[1]) if __doc__ else None,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("out", metavar="DIR", help="the --out folder of `gtm-adaptive campaign`")
     add_figure_arguments(p, "the report's figure")

@@ -41,6 +41,7 @@ from gtm_adaptive.commands._common import (
     add_scenario_arguments,
     load_scenario_arg,
     output_folder,
+    plain_text,
     print_json,
     sigterm_as_interrupt,
 )
@@ -59,7 +60,7 @@ def add_parser(sub) -> None:
     p = sub.add_parser(
         "delay-margin",
         help="largest added transport delay the nonlinear flight tolerates (Fig 10)",
-        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        description=plain_text(__doc__.split("\n\n", 1)[1]) if __doc__ else None,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_scenario_arguments(p)

@@ -1,12 +1,20 @@
 """``gtm-adaptive fly SCENARIO``: fly a scenario and print its summary.
 
-Exit code: 0 the flight completed, 1 it departed (the summary says when and why), 2 bad input,
-130 interrupted (Ctrl-C or SIGTERM, at any moment; a log already started is finalised with every
-step flown, and a log not yet started is never created).
+The summary (``--json``: one object) gives the tracking errors, the adaptive signal, the
+surfaces, the tuner's alpha0 and Gamma, the RMS of du_ad/dt and the stability criterion's
+verdict on the flight, with its reason (``verdict``). With ``--rerun-serve`` the viewer's server
+keeps serving after the flight, until Ctrl-C (``--serve-for S``: S seconds more; 0: it ends with
+the flight).
+
+Exit code: 0 the flight completed (whatever the verdict: an oscillating flight that stays in its
+limits completes), 1 it departed (the summary says when and why), 2 bad input, 130 interrupted
+(Ctrl-C or SIGTERM, at any moment; a log already started is finalised with every step flown,
+and a log not yet started is never created).
 """
 
 from __future__ import annotations
 
+import argparse
 import datetime as _dt
 import math
 import os
@@ -19,6 +27,7 @@ from gtm_adaptive.commands._common import (
     add_scenario_arguments,
     load_scenario_arg,
     os_errors_as_user_errors,
+    plain_text,
     print_json,
     sigterm_as_interrupt,
 )
@@ -34,7 +43,8 @@ FORCE_HINT = "pass --force to replace it, or choose another name"
 
 def add_parser(sub) -> None:
     p = sub.add_parser("fly", help="fly a scenario (default: the damaged metrics-driven case)",
-                       description=__doc__.split("\n\n")[0])
+                       description=plain_text(__doc__.split("\n\n", 1)[1]),
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
     add_scenario_arguments(p)
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     log = p.add_mutually_exclusive_group()
@@ -49,6 +59,9 @@ def add_parser(sub) -> None:
     view.add_argument("--rerun-serve", action="store_true",
                       help="serve the flight to a browser (prints the URL to open)")
     view.add_argument("--rerun-save", metavar="FILE.rrd", help="record the Rerun stream to a file")
+    p.add_argument("--serve-for", type=float, default=None, metavar="S",
+                   help="with --rerun-serve: serve S seconds after the flight, then exit "
+                        "(default: until Ctrl-C; 0: end with the flight)")
     p.add_argument("--rerun-address", metavar="IP", default=None,
                    help="address the viewer's servers listen on (--rerun, --rerun-serve; "
                         "default 127.0.0.1, this machine only; 0.0.0.0 for every interface)")
@@ -178,8 +191,14 @@ def _run(args) -> int:
     from gtm_adaptive.summary import format_summary, summarize
 
     check_realtime(args.realtime)
+    serve_for = getattr(args, "serve_for", None)
+    if serve_for is not None and not (math.isfinite(serve_for) and serve_for >= 0):
+        raise UserError(f"--serve-for {serve_for:g}: allowed: 0 or more seconds")
     scenario = load_scenario_arg(args)
     sinks = make_sinks(args, scenario)
+    if serve_for is not None and not any(getattr(s, "mode", None) == "serve" for s in sinks):
+        close_sinks(sinks, None)
+        raise UserError("--serve-for: only with --rerun-serve")
     flight = None
     interrupted = False
     try:
@@ -208,21 +227,22 @@ def _run(args) -> int:
         status = flight.status
         summary = summarize(data, status.as_dict(), getattr(flight, "delta_max", None),
                             flight.dt, scenario, disturbed=is_disturbed(scenario))
-        logs = [str(s.path) for s in sinks
-                if getattr(s, "path", None) and getattr(s, "opened", True)]
+        written = [s for s in sinks if getattr(s, "path", None) and getattr(s, "opened", True)]
+        logs = [str(s.path) for s in written]
         summary["logs"] = logs
         if args.json:
             print_json(summary)
         else:
             print(format_summary(summary, scenario.name))
-            for path in logs:
-                print(f"log: {path}")
+            for s in written:  # the MCAP log, and a Rerun recording (not a log)
+                kind = "rerun recording" if getattr(s, "mode", None) == "save" else "log"
+                print(f"{kind}: {s.path}")
         if interrupted:
             print("gtm-adaptive fly: interrupted; the log holds every step flown",
                   file=sys.stderr)
             return 130
         if any(getattr(s, "mode", None) == "serve" for s in sinks):
-            serve_until_interrupted()
+            serve_until_interrupted(getattr(args, "serve_for", None))
         return EXIT.get(status.status, 1)
     finally:
         stop_servers(sinks)
@@ -260,13 +280,18 @@ class Pacer:
         self.progress.close()
 
 
-def serve_until_interrupted() -> None:
-    """Keep the gRPC server up after the flight so the browser keeps its data."""
-    print("flight served; the viewer keeps it while this runs: Ctrl-C to stop",
+def serve_until_interrupted(seconds: float | None = None) -> None:
+    """Keep the gRPC server up after the flight so the browser keeps its data: until Ctrl-C,
+    or ``seconds`` more (0: not at all)."""
+    if seconds is not None and seconds <= 0:
+        return
+    print("flight served; the viewer keeps it while this runs: Ctrl-C to stop"
+          + (f" (ends by itself in {seconds:g} s)" if seconds is not None else ""),
           file=sys.stderr, flush=True)
+    end = None if seconds is None else time.monotonic() + seconds
     with sigterm_as_interrupt():
         try:
-            while True:
-                time.sleep(3600)
+            while end is None or time.monotonic() < end:
+                time.sleep(3600 if end is None else min(1.0, max(0.0, end - time.monotonic())))
         except KeyboardInterrupt:
             pass

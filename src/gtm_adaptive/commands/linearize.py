@@ -24,6 +24,7 @@ from gtm_adaptive.commands._common import (
     figure_options,
     new_file,
     output_folder,
+    plain_text,
     print_json,
 )
 from gtm_adaptive.commands.trim import (
@@ -38,7 +39,8 @@ from gtm_adaptive.errors import UserError
 def add_parser(sub) -> None:
     p = sub.add_parser("linearize", help="linear model at a trim: the rate model of eq 19 "
                        "(A1, A2, B), or --full the rigid aircraft's",
-                       description=__doc__.split("\n\n")[0] + "\n\n" + __doc__.split("\n\n")[1],
+                       description=plain_text(__doc__.split("\n\n")[0] + "\n\n"
+                                              + __doc__.split("\n\n")[1]),
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     add_condition_arguments(p)
     p.add_argument("--full", action="store_true",

@@ -35,7 +35,7 @@ import math
 from pathlib import Path
 
 from gtm_adaptive import blsa, margins
-from gtm_adaptive.commands._common import add_figure_arguments, figure_options
+from gtm_adaptive.commands._common import add_figure_arguments, figure_options, plain_text
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.fcc.laws import DEFAULT_LAW, law_module, law_names
 from gtm_adaptive.margins import AXES, AXIS_NAMES, DEFAULT_TARGET_PM_DEG
@@ -50,7 +50,7 @@ def add_parser(subparsers) -> None:
     p = subparsers.add_parser(
         "margins",
         help="BLSA phase and time-delay margins against the adaptive gain (Figs 2 and 4)",
-        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        description=plain_text(__doc__.split("\n\n", 1)[1]) if __doc__ else None,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("scenario", nargs="?", metavar="SCENARIO",

@@ -23,6 +23,7 @@ from gtm_adaptive.commands._common import (
     add_figure_arguments,
     figure_options,
     new_file,
+    plain_text,
     print_json,
 )
 from gtm_adaptive.errors import UserError
@@ -47,7 +48,7 @@ def add_parser(sub) -> None:
 
     p = sub.add_parser("modes", help="the aircraft's modes and handling-quality levels, per "
                        "damage case (and over a sweep of conditions)",
-                       description=__doc__.split("\n\n", 1)[1],
+                       description=plain_text(__doc__.split("\n\n", 1)[1]),
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scenario", nargs="?", metavar="SCENARIO",
                    help="scenario TOML file whose [trim] table gives the condition and the "

@@ -1,7 +1,8 @@
 """``gtm-adaptive replay FLIGHT.mcap``: study a recorded flight.
 
-Prints the recorded flight's summary (the same as ``fly``); ``--rerun`` / ``--save FILE.rrd``
-stream it into Rerun with the live layout; ``--refly`` runs the recorded scenario's FCC again on
+Prints the recorded flight's summary (the same as ``fly``); ``--rerun``, ``--rerun-serve`` and
+``--rerun-save FILE.rrd`` show it in Rerun with the live layout, as ``fly``'s flags of the same
+names do (a served recording is kept until Ctrl-C, or ``--serve-for S`` seconds); ``--refly`` runs the recorded scenario's FCC again on
 the recorded sensor data and compares its commands with the recorded ones (exit 0 when they are
 identical, 1 otherwise); ``--export parquet|csv`` writes every channel as a table (one file a
 channel, the simulation time first, units in the Parquet field metadata) for pandas, polars,
@@ -14,12 +15,14 @@ is refused (exit 2).
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 from pathlib import Path
 
 from gtm_adaptive.commands._common import (
     os_errors_as_user_errors,
+    plain_text,
     print_json,
     sigterm_as_interrupt,
 )
@@ -27,16 +30,23 @@ from gtm_adaptive.commands._common import (
 
 def add_parser(sub) -> None:
     p = sub.add_parser("replay", help="summarise, view or re-fly a recorded flight (.mcap)",
-                       description=__doc__.split("\n\n")[0])
+                       description=plain_text(__doc__.split("\n\n", 1)[1]),
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("log", metavar="FLIGHT.mcap", help="a flight log written by gtm-adaptive fly")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     view = p.add_mutually_exclusive_group()
     view.add_argument("--rerun", action="store_true", help="stream the recording to a Rerun viewer")
-    view.add_argument("--save", metavar="FILE.rrd", help="write the Rerun stream to a file "
-                      "(an existing file is refused unless --force)")
-    p.add_argument("--force", action="store_true", help="replace an existing --save file")
+    view.add_argument("--rerun-serve", action="store_true",
+                      help="serve the recording to a browser (prints the URL to open)")
+    view.add_argument("--rerun-save", "--save", dest="save", metavar="FILE.rrd",
+                      help="write the Rerun stream to a file (an existing file is refused "
+                           "unless --force)")
+    p.add_argument("--force", action="store_true", help="replace an existing --rerun-save file")
+    p.add_argument("--serve-for", type=float, default=None, metavar="S",
+                   help="with --rerun-serve: serve S seconds, then exit (default: until Ctrl-C)")
     p.add_argument("--rerun-address", metavar="IP", default=None,
-                   help="address the viewer's server listens on (--rerun; default 127.0.0.1)")
+                   help="address the viewer's servers listen on (--rerun, --rerun-serve; "
+                        "default 127.0.0.1)")
     p.add_argument("--refly", action="store_true",
                    help="re-run the FCC on the recorded sensors and compare its commands")
     p.add_argument("--export", metavar="FORMAT", choices=EXPORT_FORMATS,
@@ -140,20 +150,32 @@ def _run(args) -> int:
         result = refly(scenario, rec.data)
         summary["refly"] = result.as_dict()
         code = 0 if result.max_abs_diff_rad == 0.0 else 1
-    if args.rerun or args.save:
+    serve = getattr(args, "rerun_serve", False)
+    served = None
+    if args.serve_for is not None and not serve:
+        from gtm_adaptive.errors import UserError
+
+        raise UserError("--serve-for: only with --rerun-serve")
+    if args.rerun or args.save or serve:
         from gtm_adaptive.errors import UserError
         from gtm_adaptive.viewer import DEFAULT_ADDRESS, RerunSink, log_recording
 
         if args.save and _same_file(Path(args.save), rec.path):
-            raise UserError(f"--save {args.save}: that is the log being replayed")
-        sink = RerunSink("spawn" if args.rerun else "save", path=args.save,
-                         address=args.rerun_address or DEFAULT_ADDRESS,
+            raise UserError(f"--rerun-save {args.save}: that is the log being replayed")
+        if args.serve_for is not None and not args.serve_for >= 0:
+            raise UserError(f"--serve-for {args.serve_for:g}: allowed: 0 or more seconds")
+        mode = "spawn" if args.rerun else "serve" if serve else "save"
+        sink = RerunSink(mode, path=args.save, address=args.rerun_address or DEFAULT_ADDRESS,
                          if_exists="replace" if args.force else "refuse",
                          hint="pass --force to replace it, or choose another name")
+        if mode == "serve":
+            print("Rerun viewer: open this address in a browser:", file=sys.stderr)
+            print(sink.url, file=sys.stderr, flush=True)
         try:
             log_recording(rec, sink)
         finally:
             sink.close(None)
+        served = sink if mode == "serve" else None
     if args.export:
         folder = Path(args.export_dir) if args.export_dir else rec.path.with_suffix("")
         summary["export"] = [str(p) for p in export_tables(rec, folder, args.export,
@@ -175,6 +197,13 @@ def _run(args) -> int:
         if args.export:
             print(f"exported {len(summary['export'])} tables ({args.export}) to "
                   f"{Path(summary['export'][0]).parent}")
+    if served is not None:
+        from gtm_adaptive.commands.fly import serve_until_interrupted
+
+        try:
+            serve_until_interrupted(args.serve_for)
+        finally:
+            served.stop()
     return code
 
 

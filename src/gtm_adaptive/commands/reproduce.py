@@ -23,6 +23,7 @@ from gtm_adaptive.commands._common import (
     figure_options,
     os_errors_as_user_errors,
     output_folder,
+    plain_text,
     sigterm_as_interrupt,
 )
 from gtm_adaptive.commands.delay_margin import check_workers
@@ -33,7 +34,7 @@ def add_parser(sub) -> None:
     p = sub.add_parser(
         "reproduce",
         help="run the paper's experiments and write DIR/report.md with every figure",
-        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        description=plain_text(__doc__.split("\n\n", 1)[1]) if __doc__ else None,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--out", required=True, metavar="DIR",

@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import sys
 
+from gtm_adaptive.commands._common import plain_text
 from gtm_adaptive.errors import UserError
 
 #: Document -> (what it is, where the shipped copy lives under the scenarios folder).
@@ -51,7 +52,7 @@ def shipped_path(document: str):
 
 def add_parser(sub) -> None:
     p = sub.add_parser("schema", help="print the JSON Schema of scenario or campaign files (for editors)",
-                       description=__doc__.split("\n\n")[0])
+                       description=plain_text(__doc__.split("\n\n")[0]))
     p.add_argument("document", nargs="?", default="scenario", choices=list(DOCUMENTS),
                    help="which file's schema (default: scenario)")
     p.add_argument("--write", action="store_true",

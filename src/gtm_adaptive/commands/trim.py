@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 
-from gtm_adaptive.commands._common import print_json
+from gtm_adaptive.commands._common import plain_text, print_json
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.plant.damage import DEFAULT_CASE, case_names
 
@@ -91,7 +91,7 @@ def damage_from_args(args: argparse.Namespace):
 
 def add_parser(sub) -> None:
     p = sub.add_parser("trim", help="trim the aircraft at a flight condition",
-                       description=__doc__.split("\n\n")[0])
+                       description=plain_text(__doc__.split("\n\n")[0]))
     add_condition_arguments(p)
     p.set_defaults(func=run)
 

@@ -179,6 +179,9 @@ def test_a_case_whose_worker_dies_is_retried_once_alone(tmp_path, client):
     assert rows[2]["case.status"] == "failed" and "died again" in rows[2]["case.error"]
     assert rows[0]["case.status"] == rows[3]["case.status"] == "ok"
     assert result.retried == 4 and result.failed == 1  # both batches were split
+    # the workers that died are named in the run's result and notes, not passed over
+    assert len(result.workers_left) >= 2 and len(set(result.workers_left)) == len(
+        result.workers_left)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -368,6 +371,8 @@ def test_unreachable_scheduler_is_refused(tmp_path, capsys, monkeypatch):
                  "tcp://127.0.0.1:9", "--quiet"]) == 2
     err = capsys.readouterr().err
     assert "--scheduler tcp://127.0.0.1:9" in err and "Traceback" not in err
+    # refused before the folder is written: no campaign.json or campaign.toml left behind
+    assert not any(p.name.startswith("campaign") for p in (tmp_path / "o").iterdir())
 
 
 def test_a_full_disk_stops_the_run_with_a_message_and_a_resume_finishes(tmp_path, client,

@@ -33,7 +33,7 @@ import logging
 import math
 import os
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from gtm_adaptive import paths
@@ -78,6 +78,8 @@ class RunResult:
     failed: int = 0
     departed: int = 0
     retried: int = 0        # cases submitted again after their worker died
+    workers_left: list = field(default_factory=list)    # workers that left during the run
+    workers_joined: list = field(default_factory=list)  # ... and that joined (restarted)
     tasks: int = 0
     workers: int = 0
     elapsed_s: float = 0.0  # from the first submit to the last result
@@ -530,6 +532,7 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
     pending: dict = {}
     spans: dict = {}  # worker -> (start, end) of its cases, for the gaps between them
     t0 = time.perf_counter()
+    watch = _WorkerWatch(client, out.note)
 
     def submit(group: list[Case], attempt: int) -> None:
         fut = client.submit(task, [payload(c, campaign, attempt, log_folder=log_folder,
@@ -591,6 +594,7 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
                 rows = [_failed_row(c, f"{what}: {type(exc).__name__}: {exc}", attempt)
                         for c in group]
             record(rows)
+            watch.check(result)
             if progress:
                 progress(result.skipped + result.ok + result.failed, result.failed,
                          result.total)
@@ -602,6 +606,7 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
         result.lost = f"{type(exc).__name__}: {exc}"
     finally:
         result.elapsed_s = time.perf_counter() - t0
+        watch.check(result, force=True)
         for worker_spans in spans.values():
             worker_spans.sort()
             result.gap_s += sum(max(0.0, b[0] - a[1])
@@ -619,6 +624,39 @@ def run(campaign: Campaign, out_dir: str | Path, client, *, resume: bool = False
         except CampaignError as exc:
             out.note(f"the run was not recorded in runs.json: {exc}")
     return result
+
+
+class _WorkerWatch:
+    """Notices workers that leave the cluster or join it during a run (a worker killed and
+    restarted by its nanny, one added to an existing cluster), at most once a second, and says
+    so through ``note``."""
+
+    def __init__(self, client, note, every_s: float = 1.0) -> None:
+        self.client, self.note, self.every_s = client, note, every_s
+        self.known = self._workers()
+        self.last = time.monotonic()
+
+    def _workers(self) -> set[str] | None:
+        try:
+            return set(self.client.scheduler_info().get("workers", {}))
+        except Exception:  # noqa: BLE001 - a lost scheduler is the run's own error to report
+            return None
+
+    def check(self, result: RunResult, force: bool = False) -> None:
+        if self.known is None or (not force and time.monotonic() - self.last < self.every_s):
+            return
+        self.last = time.monotonic()
+        now = self._workers()
+        if now is None:
+            return
+        for w in sorted(self.known - now):
+            result.workers_left.append(w)
+            self.note(f"worker {w} left the cluster; the case it was running, if any, is run "
+                      "again")
+        for w in sorted(now - self.known):
+            result.workers_joined.append(w)
+            self.note(f"worker {w} joined the cluster")
+        self.known = now
 
 
 def _append_run(out: Folder, started: float, result: RunResult) -> None:

@@ -24,6 +24,7 @@ interrupted (every finished case is kept).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import sys
 import time
@@ -181,26 +182,30 @@ def run(args) -> int:
     finally:
         progress.close()
     out = Folder(output_folder(args.out, "--out"), note=_note)
-    with table.hold_folder(out):  # one campaign at a time into a folder
+    with table.hold_folder(out), sigterm_as_interrupt(), contextlib.ExitStack() as stack:
+        dashboard = args.dashboard_address or None
+        client = None
+        if scheduler:  # reached before the folder is written: one that is not leaves nothing
+            client = stack.enter_context(engine.open_client(scheduler, None, dashboard))
         _, done = engine.prepare(campaign, out, args.resume)  # refuses a folder not its own
         todo = sum(c.id not in done for c in cases)
-        # no more worker processes than there are cases to run
-        workers = None if scheduler else max(1, min(args.workers or default_workers(), todo))
+        if client is None:  # no more worker processes than there are cases to run
+            workers = max(1, min(args.workers or default_workers(), todo))
+            client = stack.enter_context(engine.open_client(None, workers, dashboard))
         progress = CaseProgress(f"campaign {campaign.name}", enabled=not args.quiet)
-        with sigterm_as_interrupt(), engine.open_client(scheduler, workers,
-                                                        args.dashboard_address or None) as client:
-            link = engine.dashboard_link(client)
-            if not args.quiet:
-                where = f"scheduler {scheduler}" if scheduler else "a local cluster"
-                print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
-                      f"({engine.parallelism(client)} workers)", file=sys.stderr)
-                if link:
-                    print(f"Dask dashboard: {link}", file=sys.stderr, flush=True)
-            try:
-                result = engine.run(campaign, out, client, resume=args.resume,
-                                    batch_size=args.batch_size, progress=progress)
-            finally:
-                progress.close()
+        link = engine.dashboard_link(client)
+        if not args.quiet:
+            where = f"scheduler {scheduler}" if scheduler else "a local cluster"
+            print(f"campaign {campaign.name}: {len(cases)} cases on {where} "
+                  f"({engine.parallelism(client)} workers)", file=sys.stderr)
+            if link:
+                print(f"Dask dashboard: {link}", file=sys.stderr, flush=True)
+        try:
+            result = engine.run(campaign, out, client, resume=args.resume,
+                                batch_size=args.batch_size, progress=progress)
+        finally:
+            progress.close()
+        stack.close()  # the cluster ends before the report is drawn
         report = None
         if not args.no_report and result.results and not result.error:
             from gtm_adaptive.campaign.report import write_report
@@ -240,6 +245,10 @@ def _summary_text(name: str, d: dict) -> str:
                          f"outside cases {100 * idle:.1f} % (with the last tasks' imbalance)")
     if d["retried"]:
         lines.append(f"  {d['retried']} cases were run again after their worker died")
+    if d.get("workers_left") or d.get("workers_joined"):
+        lines.append(f"  workers during the run: {len(d.get('workers_left', []))} left, "
+                     f"{len(d.get('workers_joined', []))} joined (a worker that died and was "
+                     "restarted counts in both)")
     if d["results"]:
         lines.append(f"  table: {d['results']}")
     if d["report"]:

@@ -227,7 +227,12 @@ def run(args) -> int:
         print(f"gtm-adaptive campaign: the cluster was lost ({result.lost}); the finished "
               f"cases are kept in {out} (--resume continues)", file=sys.stderr)
         return 1
-    return 1 if result.failed else 0
+    if result.failed:
+        print(f"gtm-adaptive campaign: {result.failed} of {result.submitted} cases failed: a "
+              "result, not a crash (exit 1); their rows' case_error says why, and the report "
+              "lists them", file=sys.stderr)
+        return 1
+    return 0
 
 
 def _summary_text(name: str, d: dict) -> str:

@@ -66,8 +66,8 @@ def test_campaign_report_writes_its_figure_in_each_format(tmp_path, capsys, fmt)
 
 @pytest.mark.parametrize("fmt", ["pdf", "svg"])
 def test_reproduce_writes_its_figures_in_each_format(tmp_path, capsys, monkeypatch, fmt):
-    import gtm_adaptive.reproduce.studies as studies
     from gtm_adaptive.plots import pyplot, save
+    from gtm_adaptive.reproduce import studies
     from gtm_adaptive.reproduce.study import Study
 
     def draw(result, out):

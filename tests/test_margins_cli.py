@@ -16,17 +16,22 @@ def run_json(capsys, *argv):
 
 
 def test_json_has_the_limit_and_the_rows(capsys):
+    from gtm_adaptive.scenario import default_scenario_path, load_scenario
+
     out = run_json(capsys)
+    # without --alpha0: the default scenario's basis_scale^2, the alpha0 its flight measures
+    a0 = load_scenario(default_scenario_path()).adaptation.basis_scale ** 2
     assert out["pm_max_deg"] == pytest.approx(65.53, abs=0.1)
-    assert out["abscissa"] == "gamma" and out["alpha0"] == pytest.approx(0.37)
+    assert out["abscissa"] == "gamma" and out["alpha0"] == pytest.approx(a0)
+    assert "basis_scale" in out["alpha0_source"]
     assert out["target"]["pm_deg"] == pytest.approx(45.0)
     assert out["target"]["gamma_alpha0"] == pytest.approx(57.4, abs=0.5)
-    assert out["target"]["gamma"] == pytest.approx(out["target"]["gamma_alpha0"] / 0.37)
+    assert out["target"]["gamma"] == pytest.approx(out["target"]["gamma_alpha0"] / a0)
     rows = out["rows"]
     assert len(rows) >= 5
     gains = out["gains"]
     for r in rows:
-        m = blsa.ideal_margins(gains["kp"], gains["ki"], r["gamma"] * 0.37, gains["p12"],
+        m = blsa.ideal_margins(gains["kp"], gains["ki"], r["gamma"] * a0, gains["p12"],
                                gains["p22"])
         assert r["pm_deg"] == pytest.approx(m.pm_deg)
         assert r["tdm_s"] == pytest.approx(m.tdm_s)

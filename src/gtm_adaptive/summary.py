@@ -72,7 +72,14 @@ def verdict_of(data: FlightData, status: dict, dt: float, disturbed: bool) -> di
                 "reason": "disturbed air: the criterion compares with the same seed's flight "
                           "without added delay; `gtm-adaptive delay-margin` flies and judges "
                           "both"}
-    v = outcome.judge(data, status.get("status", ""), dt, reason=status.get("reason", ""))
+    kind = status.get("status", "")
+    if kind != "departed" and (dt <= 0 or data.n < max(1, round(outcome.WINDOW_S / dt))):
+        length = max(data.n - 1, 0) * max(dt, 0.0)
+        return {"kind": "undecided", "stable": False,
+                "reason": f"a flight of {length:.1f} s is too short to judge (at least "
+                          f"{2 * outcome.MIN_TAIL_S:g} s)", "growth_per_s": math.nan,
+                "judged_s": length}
+    v = outcome.judge(data, kind, dt, reason=status.get("reason", ""))
     reason = v.reason
     if v.kind == "undecided":
         reason += (f" (delay-margin flies an undecided flight on, up to {outcome.CAP_S:g} s; "

@@ -224,6 +224,15 @@ def _values(r: PaperFigures) -> dict[str, tuple[str, str]]:
                    if r.fix_hi is not None else "")
     pm_a, pm_f = finite_range(r.pm_adj) or {}, finite_range(r.pm_fix) or {}
     at_td = [*base, delay_override(r.td)]
+
+    def judged(run) -> list[str]:
+        """``duration_s`` of the flight's verdict when the criterion flew it on (undecided at
+        its own end): the length at which ``fly --json`` gives the same verdict."""
+        v = run.verdict
+        if v is None or v.judged_s <= run.status.get("t_end_s", 0.0) + 1e-6:
+            return []
+        return [f"duration_s={math.ceil(v.judged_s - 1e-6):g}"]
+
     ratio_2f = ratio_text(r.dm_adj.tolerated_delay_s, r.dm_fix.tolerated_delay_s, ".2f")
     return {
         "Fig 2": ((f"at the flight's α₀ = {a0:.3f}: Γ = 50 φm {r50.pm_deg:.1f}°, TDM "
@@ -259,13 +268,13 @@ def _values(r: PaperFigures) -> dict[str, tuple[str, str]]:
                          command("delay-margin", FIXED, base, "--json")),
         "Fig 11": ((f"adjusted Γ with {r.td:.3f} s: {r.adj_td.outcome}, tail RMS error "
                     f"{r.adj_td.tail_rms_dps:.3g} deg/s"),
-                   command("fly", ADJUSTED, at_td, "--json")),
+                   command("fly", ADJUSTED, [*at_td, *judged(r.adj_td)], "--json")),
         "Fig 12": ("adjusted: max |u_ad| " + ", ".join(
                        f"{a} {r.adj_td.summary['max_uad'][a]:.3g}" for a in AXES) + " rad/s²",
                    command("fly", ADJUSTED, at_td, "--json")),
         "Fig 13": ((f"adjusted Γ at {r.td:.3f} s: {r.adj_td.outcome}; fixed Γ at {r.td:.3f} s: "
                     f"{r.fix_td.outcome}{fix_hi_text}"),
-                   command("fly", FIXED, at_td, "--json")),
+                   command("fly", FIXED, [*at_td, *judged(r.fix_td)], "--json")),
     }
 
 

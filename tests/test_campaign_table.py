@@ -115,3 +115,11 @@ def test_a_part_of_the_older_dotted_layout_is_read_as_todays(tmp_path):
     assert t.column("case_id").to_pylist() == ["a", "b"]
     assert t.column("delay_margin_probes").to_pylist()[0][0]["stable"] is True
     assert t.schema.field("case_started").type == pa.timestamp("us", tz="UTC")
+
+
+def test_report_metrics_take_the_json_path_or_the_tables_name():
+    from gtm_adaptive.campaign.report import metrics_of
+
+    rows = [{"case.status": "ok", "fly.rms_error_dps.q": 1.0}]
+    for name in ("fly.rms_error_dps.q", "fly_rms_error_dps_q"):
+        assert metrics_of({"report": {"metrics": [name]}}, rows) == ["fly.rms_error_dps.q"]

@@ -91,7 +91,8 @@ MARGINS: tuple[Key, ...] = (
 )
 
 REPORT: tuple[Key, ...] = (
-    strings((), "The table's columns drawn in report.md.", name="metrics"),
+    strings((), "The table's columns drawn in report.md, by JSON path (fly.rms_error_dps.q) "
+            "or by the table's name (fly_rms_error_dps_q).", name="metrics"),
 )
 
 AXIS: tuple[Key, ...] = (

@@ -109,6 +109,10 @@ def metrics_of(spec: dict, rows: list[dict]) -> list[str]:
     names = set().union(*(r.keys() for r in rows)) if rows else set()
     chosen = spec.get("report", {}).get("metrics")
     if chosen:
+        from gtm_adaptive.campaign.columns import column_name
+
+        by_name = {column_name(k): k for k in names}  # the table's name of a path is taken too
+        chosen = [m if m in names else by_name.get(m, m) for m in chosen]
         for i, m in enumerate(chosen):
             if m not in names:
                 numeric = sorted(k for k in names if any(_num(r.get(k)) for r in rows)

@@ -30,7 +30,8 @@ A campaign file is TOML::
     axis = "q"                            # default: the scenario's first tuner axis
 
     [report]
-    metrics = ["delay_margin.tolerated_delay_s"]   # columns drawn (default: by measure)
+    metrics = ["delay_margin.tolerated_delay_s"]   # columns drawn, by JSON path or by the
+                                                   # table's name (default: by measure)
 
 A **grid** is every combination of the axes' values, the first axis varying slowest. **random**
 draws each axis independently, ``n`` times; **latin_hypercube** splits each axis into ``n``

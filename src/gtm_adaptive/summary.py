@@ -188,7 +188,7 @@ def format_summary(s: dict, name: str = "") -> str:
         damage = (f"damage {dmg['case']} at {dmg['time_s']:g} s, severity {dmg['severity']:g}"
                   if dmg else "no damage")
         law = ("no adaptation (baseline controller alone)" if f["adaptation"] == "off"
-               else f"law {f['law']} ({f['adaptation']} gain)")
+               else f"law {f['law']} ({f['adaptation']})")
         lines.append(f"{law}, {damage}")
     lines.append(f"{'axis':<6}{'rms err':>10}{'max err':>10}{'max|u_ad|':>11}{'Gamma end':>11}"
                  + (f"{'saturated':>11}" if "saturated_s" in s else ""))

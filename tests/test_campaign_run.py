@@ -103,7 +103,10 @@ def test_campaign_row_equals_fly_json_of_the_same_scenario(measured, capsys):
         assert main(["fly", str(BASE), *args, "--json", "--no-log", "--quiet"]) == 0
         alone = json.loads(capsys.readouterr().out)
         alone.pop("logs")
-        expected = flatten(alone, "fly")
+        # the JSON's note of its non-finite values is print_json's; a column without a value
+        # in any row is left out of the table (no column of the null type)
+        expected = {k: v for k, v in flatten(alone, "fly").items()
+                    if not k.startswith("fly.non_finite.") and (v is not None or k in r)}
         got = {k: v for k, v in r.items() if k.startswith("fly.")}
         assert got == {**{k: None for k in got}, **expected}
         assert r["fly.rms_error_dps.q"] > 0 and r["fly.status"] == "completed"

@@ -23,6 +23,7 @@ are gathered with one that has values.
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 import json
 import re
 from dataclasses import fields
@@ -50,7 +51,12 @@ PATH_UNITS = {"fly.max_uad": "rad/s^2", "case.started": "UTC"}
 
 
 def unit_of(path: str) -> str | None:
-    """The unit of a column, from its path (None: a count, a ratio, text)."""
+    """The unit of a column: the one its measure declares
+    (:attr:`gtm_adaptive.campaign.measure.Measure.columns`), else read from its path (None: a
+    count, a ratio, text)."""
+    declared = _measure_units(path.partition(".")[0]).get(path)
+    if declared is not None:
+        return declared or None
     for prefix, unit in PATH_UNITS.items():
         if path == prefix or path.startswith(prefix + "."):
             return unit
@@ -59,6 +65,16 @@ def unit_of(path: str) -> str | None:
             if part.endswith(suffix) and len(part) > len(suffix):
                 return unit
     return None
+
+
+@functools.lru_cache(maxsize=64)
+def _measure_units(name: str) -> dict:
+    from gtm_adaptive.campaign.measure import MEASURES
+
+    try:
+        return dict(MEASURES.get(name).columns) if name in MEASURES else {}
+    except Exception:  # noqa: BLE001 - a plugin that does not load: the path's suffix says it
+        return {}
 
 
 CASE = {

@@ -170,7 +170,13 @@ def test_a_campaign_measures_with_the_plugin_on_dask_workers(plugin, tmp_path):
     assert r.returncode == 0, r.stderr
     import pyarrow.parquet as pq
 
-    rows = pq.read_table(out / "results.parquet").to_pylist()
+    from gtm_adaptive.campaign.columns import plain_rows
+
+    table = pq.read_table(out / "results.parquet")
+    # a plugin's measure columns are named and given units as the package's are
+    meta = table.schema.field("peak_rate_peak_dps").metadata
+    assert meta[b"path"] == b"peak_rate.peak_dps" and meta[b"unit"] == b"deg/s"
+    rows = plain_rows(table)  # keyed by JSON path
     assert [r["adaptation.law"] for r in rows] == ["mrac", "leaky"]
     assert all(r["case.status"] == "ok" for r in rows), [r["case.error"] for r in rows]
     import tomllib

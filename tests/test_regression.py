@@ -1,4 +1,5 @@
-"""Bit-identical flights: the shipped scenarios' logs and summaries against stored digests.
+"""Bit-identical flights: the shipped scenarios' logged values and summaries against stored
+digests.
 
 The digests are produced by ``python tools/regression_digests.py --write`` and regenerated only
 on purpose (a change meant to change flights says so in its commit). Refactoring the flight
@@ -40,5 +41,5 @@ def test_flight_is_bit_identical(name):
 
     got = _tool().flight_digests(scenarios_dir() / name)
     assert got == STORED_DIGESTS[name], (
-        f"{name}: the flight changed (status/steps/log payloads/summary). If that is meant, "
+        f"{name}: the flight changed (status/steps/log values/summary). If that is meant, "
         "regenerate with `python tools/regression_digests.py --write` and say why in the commit")

@@ -1,4 +1,4 @@
-"""Digests of the shipped scenarios' flights: the log payloads and the summary of each.
+"""Digests of the shipped scenarios' flights: the values of the log and the summary of each.
 
 The regression test (``tests/test_regression.py``) flies every shipped scenario and compares
 these digests with ``tests/data/regression_digests.json``. A change that is meant to change
@@ -23,19 +23,30 @@ HERE = Path(__file__).resolve().parent
 STORED = HERE.parent / "tests" / "data" / "regression_digests.json"
 
 
-def payload_digest(log_path: str | Path) -> str:
-    """SHA-256 over every message of an MCAP log (topic, log time, sequence, data) in file
-    order: equal for two logs of the same flight, whatever their metadata and attachments."""
-    from mcap.reader import make_reader
+def values_digest(log_path: str | Path) -> str:
+    """SHA-256 over every value a log reads back (:func:`gtm_adaptive.flightlog.read_flight`):
+    the step channels' times and rows, bit for bit, the tuner windows and the events. Equal for
+    two logs of the same flight, whatever their encoding, time base, metadata and attachments,
+    so a change of the log's format leaves it alone and a change of the flight does not."""
+    import numpy as np
 
+    from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS
+    from gtm_adaptive.flightlog import read_flight
+
+    rec = read_flight(log_path)
+    data = rec.data
     h = hashlib.sha256()
-    with open(log_path, "rb") as fh:
-        for _schema, channel, message in make_reader(fh).iter_messages(log_time_order=False):
-            h.update(channel.topic.encode())
-            h.update(message.log_time.to_bytes(8, "little"))
-            h.update(message.sequence.to_bytes(4, "little"))
-            h.update(len(message.data).to_bytes(4, "little"))
-            h.update(message.data)
+    h.update(np.ascontiguousarray(data.times(), dtype="<f8").tobytes())
+    for spec in STEP_CHANNELS:
+        h.update(json.dumps([spec.topic, *spec.fields]).encode())
+        h.update(np.ascontiguousarray(data.arrays[spec.topic][: data.n], dtype="<f8").tobytes())
+    for axis in sorted(rec.windows):
+        for row in rec.windows[axis]:
+            h.update(axis.encode())
+            h.update(np.array([row["t_s"], *(row[f] for f in TUNER_FIELDS)], "<f8").tobytes())
+    for t, kind, detail in rec.events:
+        h.update(np.array([t], "<f8").tobytes())
+        h.update(json.dumps([kind, detail], sort_keys=True, allow_nan=True).encode())
     return h.hexdigest()
 
 
@@ -45,7 +56,7 @@ def flight_digests(scenario_path: Path) -> dict[str, str]:
     Returns
     -------
     dict
-        ``payloads``: :func:`payload_digest` of the log; ``summary``: SHA-256 of the summary
+        ``log_values``: :func:`values_digest` of the log; ``summary``: SHA-256 of the summary
         as canonical JSON; ``steps`` and ``status`` as text, so that a mismatch is readable.
     """
     from gtm_adaptive.flight import Flight
@@ -58,11 +69,11 @@ def flight_digests(scenario_path: Path) -> dict[str, str]:
         log = Path(tmp) / "flight.mcap"
         flight = Flight(sc, sinks=[McapSink(log, background=False)])
         status = flight.run()
-        payloads = payload_digest(log)
+        values = values_digest(log)
     summary = summarize(flight.data, status.as_dict(), flight.delta_max, flight.dt)
     text = json.dumps(summary, sort_keys=True, allow_nan=True)
     return {"status": status.status, "steps": str(status.steps),
-            "payloads": payloads, "summary": hashlib.sha256(text.encode()).hexdigest()}
+            "log_values": values, "summary": hashlib.sha256(text.encode()).hexdigest()}
 
 
 def all_digests() -> dict[str, dict[str, str]]:

@@ -22,7 +22,6 @@ from mcap.writer import Writer
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, FlightData
 from gtm_adaptive.flightlog import PROFILE, FlightLogError, McapSink, read_flight
-from gtm_adaptive.flightlog.encoding import RowEncoder
 from gtm_adaptive.flightlog.format import MAGIC
 from gtm_adaptive.flightlog.writer_process import RING_ROWS
 
@@ -48,7 +47,7 @@ def synthetic_flight(seed: int = 0) -> FlightData:
                                                                                       shape)
     fcc = data.arrays["/fcc"]
     fcc[5, 0] = np.nan
-    fcc[7, 1] = np.inf  # JSON has no infinity: read back as NaN
+    fcc[7, 1] = np.inf
     fcc[9, :] = np.nan
     fcc[11, 2] = -0.0
     fcc[13, 3] = 5e-324
@@ -69,9 +68,9 @@ def windows_for(seed: int = 1) -> list[tuple[str, float, dict[str, float]]]:
     return out
 
 
-def write_flight(path: Path, data: FlightData, *, use_orjson: bool | None = None,
-                 close: bool = True, background: bool = True) -> McapSink:
-    sink = McapSink(path, use_orjson=use_orjson, background=background)
+def write_flight(path: Path, data: FlightData, *, close: bool = True,
+                 background: bool = True) -> McapSink:
+    sink = McapSink(path, background=background)
     assert sink.background == background
     sink.open(data, scenario_resolved=RESOLVED, scenario_name="synthetic",
               scenario_text=SCENARIO_TEXT, scenario_filename="scenarios/synthetic.toml",
@@ -96,9 +95,9 @@ def write_flight(path: Path, data: FlightData, *, use_orjson: bool | None = None
 
 
 def _bits(a: np.ndarray) -> np.ndarray:
-    """Bit patterns, with every NaN the same (JSON null -> NaN) and inf written as null."""
-    b = np.where(np.isfinite(a), a, np.nan)
-    return b.view(np.int64)
+    """Bit patterns (the protobuf messages carry every double as its bits, NaN and inf
+    too)."""
+    return np.ascontiguousarray(a).view(np.int64)
 
 
 @pytest.fixture(scope="module")
@@ -124,7 +123,7 @@ def test_round_trip_every_step_bit_identical(log_path: Path, flight: FlightData)
         assert got.shape == (N, len(spec.fields))
         assert np.array_equal(_bits(got), _bits(flight.arrays[spec.topic])), spec.topic
     fcc = rec.data.arrays["/fcc"]
-    assert np.isnan(fcc[7, 1]) and np.isnan(fcc[9]).all()
+    assert fcc[7, 1] == np.inf and np.isnan(fcc[9]).all()
     assert np.signbit(fcc[11, 2]) and fcc[11, 2] == 0.0
 
 
@@ -159,7 +158,11 @@ def test_round_trip_windows_events_metadata(log_path: Path) -> None:
     assert rec.metadata["flight"]["status"] == "completed"
 
 
-def test_messages_are_standard_json_with_sim_time(log_path: Path) -> None:
+def test_messages_are_protobuf_with_the_wall_clock_as_time_base(log_path: Path) -> None:
+    """Step and tuner channels in protobuf that the ``protobuf`` library decodes with the
+    file's own schema; log time = the wall-clock start + the simulation time in every
+    message."""
+    from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
     from mcap.reader import make_reader
 
     with open(log_path, "rb") as fh:
@@ -168,51 +171,54 @@ def test_messages_are_standard_json_with_sim_time(log_path: Path) -> None:
         summary = reader.get_summary()
         assert header.profile == PROFILE
         topics = {c.topic: c for c in summary.channels.values()}
-        assert {"/aircraft", "/fcc", "/adaptive", "/tuner/p", "/tuner/q", "/events"} <= set(
-            topics)
-        for c in topics.values():
-            assert c.message_encoding == "json"
-            assert summary.schemas[c.schema_id].encoding == "jsonschema"
+        assert {"/aircraft", "/fcc", "/adaptive", "/tuner/p", "/tuner/q", "/events", "/tf",
+                "/scene", "/log"} <= set(topics)
+        for topic, c in topics.items():
+            schema = summary.schemas[c.schema_id]
+            if topic == "/events":
+                assert (c.message_encoding, schema.encoding) == ("json", "jsonschema")
+            else:
+                assert c.message_encoding == schema.encoding == "protobuf"
         counts = summary.statistics.channel_message_counts
         for spec in STEP_CHANNELS:
             assert counts[topics[spec.topic].id] == N
-        assert summary.statistics.chunk_count >= (N // BATCH)
+        assert summary.statistics.chunk_count >= N // (2 * BATCH)
         atts = list(reader.iter_attachments())
         assert [(a.name, a.media_type) for a in atts] == [("synthetic.toml", "application/toml")]
+        base = int(next(m for m in reader.iter_metadata() if m.name == "time").metadata[
+            "base_ns"])
+        assert abs(base - time.time_ns()) < 3600e9  # the wall clock when the flight started
+        schema = summary.schemas[topics["/fcc"].schema_id]
+        pool = descriptor_pool.DescriptorPool()
+        for f in descriptor_pb2.FileDescriptorSet.FromString(schema.data).file:
+            pool.Add(f)
+        cls = message_factory.GetMessageClass(pool.FindMessageTypeByName(schema.name))
+        assert [f.name for f in cls.DESCRIPTOR.fields] == ["t_s", *STEP_CHANNELS[1].fields]
         seen = 0
-        for _, channel, msg in reader.iter_messages(topics=["/fcc"]):
-            # strict JSON parse: NaN / Infinity literals would raise
-            d = json.loads(msg.data, parse_constant=lambda c: pytest.fail(f"literal {c}"))
-            assert msg.log_time == msg.publish_time == round(d["t_s"] * 1e9)
+        for _, _, msg in reader.iter_messages(topics=["/fcc"]):
+            d = cls.FromString(msg.data)
+            assert msg.log_time == msg.publish_time == base + round(d.t_s * 1e9)
+            assert msg.sequence == seen
             seen += 1
         assert seen == N
 
 
-def test_both_number_formatters_give_the_same_values() -> None:
+def test_double_layout_round_trip_bit_for_bit() -> None:
+    from gtm_adaptive.flightlog import wire
+
     rng = np.random.default_rng(3)
-    block = rng.standard_normal((500, 8)) * 10.0 ** rng.integers(-300, 300, (500, 8))
+    block = rng.standard_normal((500, 20)) * 10.0 ** rng.integers(-300, 300, (500, 20))
     block[3, 2] = np.nan
     block[4, 1] = -0.0
-    fields = [f"f{i}" for i in range(7)]
-    fast = RowEncoder(fields, use_orjson=True).encode(block)
-    slow = RowEncoder(fields, use_orjson=False).encode(block)
-    for a, b in zip(fast, slow):
-        da, db = json.loads(a), json.loads(b)
-        assert list(da) == list(db) == ["t_s", *fields]
-        va = np.array([np.nan if v is None else v for v in da.values()])
-        vb = np.array([np.nan if v is None else v for v in db.values()])
-        assert np.array_equal(va.view(np.int64), vb.view(np.int64)) or (
-            np.isnan(va).any() and np.array_equal(va, vb, equal_nan=True))
-
-
-def test_round_trip_without_orjson(tmp_path: Path, flight: FlightData) -> None:
-    path = tmp_path / "plain.mcap"
-    write_flight(path, flight, use_orjson=False)
-    rec = read_flight(path)
-    assert rec.data.n == N
-    for spec in STEP_CHANNELS:
-        assert np.array_equal(_bits(rec.data.arrays[spec.topic]),
-                              _bits(flight.arrays[spec.topic]))
+    block[5, 17] = -np.inf
+    layout = wire.DoubleLayout([f"f{i}" for i in range(20)])  # keys of one and two bytes
+    raw = layout.encode(block)
+    msgs = [raw[i * layout.size:(i + 1) * layout.size] for i in range(500)]
+    assert np.array_equal(layout.decode(msgs).view(np.int64), block.view(np.int64))
+    with pytest.raises(ValueError, match="message 7 has"):
+        layout.decode(msgs[:7] + [msgs[7][:-1]])
+    with pytest.raises(ValueError, match="message 2 does not hold"):
+        layout.decode(msgs[:2] + [b"\x00" + msgs[2][1:]])
 
 
 def test_truncated_file_reads_whole_chunks(tmp_path: Path, log_path: Path,
@@ -240,15 +246,19 @@ def test_truncated_file_reads_whole_chunks(tmp_path: Path, log_path: Path,
 
 
 def test_unfinished_log_without_footer(tmp_path: Path, flight: FlightData) -> None:
-    """An in-process writer killed after its last flush: every flushed row is on disk."""
+    """An in-process writer killed after its last flush: every row handed over is on disk,
+    and at most the last second's rows (still gathering for a chunk) are not."""
     path = tmp_path / "killed.mcap"
     sink = write_flight(path, flight, close=False, background=False)
     snapshot = tmp_path / "snapshot.mcap"
     snapshot.write_bytes(path.read_bytes())  # what a hard kill would leave
+    written = sink.steps_written
     sink.close(STATUS)
     rec = read_flight(snapshot)
     assert rec.truncated and rec.status is None
-    assert rec.data.n == N
+    from gtm_adaptive.flightlog.sink import HANDOVER_S
+
+    assert rec.data.n == written and 0 < N - written <= HANDOVER_S * RATE + 1
     assert "not finalised" in rec.warnings[0]
 
 
@@ -427,9 +437,9 @@ def test_background_and_in_process_modes_write_the_same_bytes(
     write_flight(a, flight, background=True)
     write_flight(b, flight, background=False)
     assert a.read_bytes() == b.read_bytes()
-    # without orjson too, and with one long batch cut into one-second chunks
+    # with one long batch cut into one-second chunks
     for bg, name in ((True, "p2.mcap"), (False, "i2.mcap")):
-        sink = open_sink(tmp_path / name, flight, use_orjson=False, background=bg)
+        sink = open_sink(tmp_path / name, flight, background=bg)
         sink.window("p", 3.0, dict.fromkeys(TUNER_FIELDS, 0.5))
         sink.event(2.0, "damage", {"severity": 0.25})
         sink.flush(flight, 0, 900)

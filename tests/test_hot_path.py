@@ -5,7 +5,6 @@ writer against the mcap library's writer."""
 from __future__ import annotations
 
 import io
-import json
 import math
 from types import SimpleNamespace
 
@@ -24,9 +23,8 @@ from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
 from gtm_adaptive.flight import RowStore
-from gtm_adaptive.flightdata import FCC, FlightData
+from gtm_adaptive.flightdata import FCC, STEP_CHANNELS, FlightData
 from gtm_adaptive.flightlog.chunks import ChunkedWriter
-from gtm_adaptive.flightlog.encoding import RowEncoder, StepEncoder
 from gtm_adaptive.outcome import Limits
 
 DT = 1 / 120
@@ -199,21 +197,13 @@ def test_row_store_writes_the_row():
     assert np.array_equal(a.view(np.int64), b.view(np.int64))  # bit for bit, NaN and -0.0 too
 
 
-def test_batch_encoding_equals_row_by_row():
-    pytest.importorskip("orjson")
-    rng = np.random.default_rng(9)
-    block = rng.normal(size=(37, 5)) * 10.0 ** rng.integers(-20, 20, size=(37, 5))
-    block[3, 2] = math.nan
-    enc = RowEncoder(("a", "b", "c", "d"), use_orjson=True)
-    slow = RowEncoder(("a", "b", "c", "d"), use_orjson=False)
-    assert enc.encode(block) == [enc.encode(block[i:i + 1])[0] for i in range(37)]
-    # the two formatters write different text for the same doubles
-    assert [json.loads(m) for m in enc.encode(block)] == [json.loads(m)
-                                                          for m in slow.encode(block)]
+def test_step_records_of_a_batch_equal_message_by_message_encoding():
+    """The packed records of a batch: per step, each step channel's message in its layout and
+    the transform, with MCAP heads whose lengths, channels, sequences and times are right."""
+    from gtm_adaptive.flightlog import wire
+    from gtm_adaptive.flightlog.encoding import HEAD, StepRecords
+    from gtm_adaptive.flightlog.format import message_fields
 
-
-def test_step_messages_of_a_batch_equal_the_channel_encoders():
-    pytest.importorskip("orjson")
     rng = np.random.default_rng(11)
     data = FlightData(130)
     data.t[:] = np.arange(130) / 120
@@ -221,12 +211,23 @@ def test_step_messages_of_a_batch_equal_the_channel_encoders():
         a[:] = rng.normal(size=a.shape)
     data.arrays[FCC.topic][7, 4] = math.nan
     data.n = 130
-    steps = StepEncoder()
-    per_channel = [enc.encode(np.concatenate((data.t[5:125, None],
-                                              data.arrays[topic][5:125]), axis=1))
-                   for enc, topic in zip(steps.encoders, steps.topics)]
-    want = [m for row in zip(*per_channel) for m in row]
-    assert steps.encode(data.t, data.arrays, 5, 125) == want
+    base = 1_767_225_600_987_654_321
+    enc = StepRecords([3, 4, 5], 9, base)
+    batch = enc.encode(data.t, data.arrays, 5, 125, 105)
+    assert batch.per_row == len(STEP_CHANNELS) + 1 and len(batch.data) == 120 * batch.width
+    msgs = list(batch.messages())
+    assert len(msgs) == 120 * batch.per_row
+    for i in range(120):
+        ns = base + round(data.t[5 + i] * 1e9)
+        for c, spec in enumerate(STEP_CHANNELS):
+            cid, lt, payload = msgs[i * batch.per_row + c]
+            row = np.concatenate(([data.t[5 + i]], data.arrays[spec.topic][5 + i]))
+            assert (cid, lt) == (3 + c, ns)
+            assert payload == wire.DoubleLayout(message_fields(spec)).encode(row[None])
+            head = np.frombuffer(batch.data, HEAD, 1, batch.offsets[i * batch.per_row + c])[0]
+            assert head["sequence"] == 105 + i and head["publish_time"] == ns
+            assert head["length"] == HEAD.itemsize - 9 + len(payload)
+        assert msgs[i * batch.per_row + batch.per_row - 1][:2] == (9, ns)
 
 
 class _LibraryCompression:
@@ -268,7 +269,7 @@ def test_chunked_writer_writes_what_the_library_writer_writes():
     write(Writer(lib, chunk_size=32 * 1024 * 1024, compression=CompressionType.ZSTD), False)
     rng.bit_generator.state = state
     ours = io.BytesIO()
-    w = ChunkedWriter(ours)
+    w = ChunkedWriter(ours, frame_checksum=False)  # the library writer's CRC-32 of a chunk
     w._zstd = _LibraryCompression
     write(w, True)
     assert ours.getvalue() == lib.getvalue()

@@ -40,9 +40,10 @@ AIRCRAFT = ChannelSpec(
         "aileron_left_rad", "aileron_right_rad", "spoiler_left_rad", "spoiler_right_rad",
         "elevator_rad", "stabilizer_rad", "rudder_rad", "throttle_norm",
         "damage_norm",
+        "latitude_rad", "longitude_rad",
     ),
     "Aircraft state from JSBSim: body rates, aerodynamic angles, attitude, airspeed, altitude, "
-    "surface positions, throttle and damage state",
+    "surface positions, throttle, damage state, geodetic latitude and longitude",
 )
 
 FCC = ChannelSpec(

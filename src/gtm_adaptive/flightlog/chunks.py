@@ -49,9 +49,17 @@ from mcap.records import (
 
 from gtm_adaptive.flightdata import CHANNELS, STEP_CHANNELS, tuner_spec
 from gtm_adaptive.flightlog.encoding import (
-    RowEncoder,
-    StepEncoder,
+    EVENT_LEVELS,
+    HEAD,
+    HEAD_AFTER_LENGTH,
+    LOST_PARTS,
+    MESSAGE_OPCODE,
+    StepRecords,
     event_message,
+    event_text,
+    log_message,
+    scene_message,
+    window_log,
     window_message,
 )
 from gtm_adaptive.flightlog.format import (
@@ -59,30 +67,40 @@ from gtm_adaptive.flightlog.format import (
     EVENT_SCHEMA,
     EVENTS_TOPIC,
     FLIGHT_RECORD,
+    FRAMES_RECORD,
     LIBRARY,
+    LOG_TOPIC,
     MAGIC,
     PROFILE,
     SCENARIO_MEDIA_TYPE,
     SCENARIO_RECORD,
+    SCENE_TOPIC,
+    STEP_ENCODING,
+    TF_TOPIC,
+    TIME_RECORD,
     VERSIONS_RECORD,
     channels_metadata,
     check_axis,
     check_kind,
-    json_schema,
+    frames_metadata,
     log_time_ns,
+    plain,
+    proto_schema,
+    time_metadata,
     versions,
 )
+from gtm_adaptive.flightlog.foxglove_schemas import SCHEMAS as FOXGLOVE_SCHEMAS
 
 MAX_CHUNK_S = 1.0
 """Longest stretch of flight held in one chunk, s (a larger batch is cut into several chunks)."""
 
+COMPRESSION_LEVEL = -10
+"""zstd level of the chunks: one of zstd's fast levels (``tools/logcost.py`` measures them)."""
+
 CHUNK_SIZE_CAP = 32 * 1024 * 1024
 """Writer chunk size, bytes: only a safety cap, chunks end at every flush."""
 
-_MESSAGE_HEAD_DTYPE = np.dtype([("opcode", "u1"), ("length", "<u8"), ("channel", "<u2"),
-                                ("sequence", "<u4"), ("log_time", "<u8"),
-                                ("publish_time", "<u8")])  # a message record's head, packed
-_MESSAGE_HEAD_SIZE = _MESSAGE_HEAD_DTYPE.itemsize
+_MESSAGE_HEAD = struct.Struct("<BQHIQQ")  # a message record's head (encoding.HEAD)
 _INDEX_HEAD = struct.Struct("<BQHI")  # opcode, record length, channel, entries length
 _FOOTER_HEAD = struct.Struct("<BQQQ")
 
@@ -93,7 +111,10 @@ class ChunkedWriter:
     It writes the layout of :class:`mcap.writer.Writer` with its defaults (chunk, message,
     attachment and metadata indexes, statistics, repeated schemas and channels, summary
     offsets, CRCs of the chunks and of the summary), built from :mod:`mcap.records`; only the
-    messages and their indexes are packed here, a chunk at a time.
+    messages and their indexes are packed here, a chunk at a time. By default a chunk's data
+    is checked by its zstd frame's checksum (XXH64) instead of the chunk record's CRC-32, which
+    is then 0 ("not computed", as MCAP allows): every zstd decoder checks it, at a tenth of the
+    cost.
 
     Parameters
     ----------
@@ -103,6 +124,9 @@ class ChunkedWriter:
         A chunk also ends when it grows beyond this many bytes.
     compression_level : int
         zstd level of the chunks.
+    frame_checksum : bool
+        Check each chunk by its zstd frame's checksum (default), or by the chunk's CRC-32 (as
+        the library writer does).
 
     Notes
     -----
@@ -111,11 +135,15 @@ class ChunkedWriter:
     """
 
     def __init__(self, stream, *, chunk_size: int = CHUNK_SIZE_CAP,
-                 compression_level: int = 1) -> None:
+                 compression_level: int = COMPRESSION_LEVEL,
+                 frame_checksum: bool = True) -> None:
         self._stream = stream
         self._rb = RecordBuilder()
         self._chunk_size = chunk_size
-        self._zstd = zstandard.ZstdCompressor(level=compression_level)
+        self._zstd = zstandard.ZstdCompressor(level=compression_level or 0,
+                                              write_checksum=frame_checksum)
+        self._frame_checksum = frame_checksum
+        self._compression = "zstd" if compression_level is not None else ""
         self._schemas: dict[int, Schema] = {}
         self._channels: dict[int, Channel] = {}
         self._chunk_indexes: list[ChunkIndex] = []
@@ -189,7 +217,7 @@ class ChunkedWriter:
 
     def add_message(self, channel_id: int, log_time: int, data: bytes, publish_time: int,
                     sequence: int = 0) -> None:
-        """One message (the bulk path is :meth:`add_messages`)."""
+        """One message (the bulk paths are :meth:`add_messages` and :meth:`add_records`)."""
         self.add_messages([channel_id], [log_time], [data], [publish_time], [sequence])
 
     def add_messages(self, channel_ids: Sequence[int], log_times: Sequence[int],
@@ -200,27 +228,27 @@ class ChunkedWriter:
         m = len(datas)
         if m == 0:
             return
-        heads = np.empty(m, dtype=_MESSAGE_HEAD_DTYPE)
-        sizes = np.fromiter(map(len, datas), dtype=np.int64, count=m)
-        heads["opcode"] = 5
-        heads["length"] = sizes + 22
-        heads["channel"] = channel_ids
-        heads["sequence"] = sequences
-        heads["log_time"] = log_times
-        heads["publish_time"] = publish_times
-        hb = heads.tobytes()
-        h = _MESSAGE_HEAD_SIZE
-        self._parts.extend(itertools.chain.from_iterable(
-            zip([hb[i:i + h] for i in range(0, m * h, h)], datas)))
-        # offsets of the messages in the chunk, for the message indexes
-        offsets = np.empty(m, dtype=np.int64)
-        offsets[0] = self._size
-        np.cumsum(sizes[:-1] + h, out=offsets[1:])
-        offsets[1:] += self._size
-        self._size = int(offsets[-1] + h + sizes[-1])
-        self._batches.append((heads["channel"], heads["log_time"], offsets))
-        t = heads["log_time"]
-        lo, hi = int(t.min()), int(t.max())
+        heads = [_MESSAGE_HEAD.pack(MESSAGE_OPCODE, HEAD_AFTER_LENGTH + len(d), c, q, t, p)
+                 for c, t, d, p, q in zip(channel_ids, log_times, datas, publish_times,
+                                          sequences)]
+        sizes = np.fromiter(map(len, datas), dtype=np.int64, count=m) + HEAD.itemsize
+        offsets = np.zeros(m, dtype=np.int64)
+        np.cumsum(sizes[:-1], out=offsets[1:])
+        self.add_records(b"".join(itertools.chain.from_iterable(zip(heads, datas))),
+                         np.asarray(channel_ids, dtype=np.int64),
+                         np.asarray(log_times, dtype=np.int64), offsets)
+
+    def add_records(self, data: bytes, channels: np.ndarray, log_times: np.ndarray,
+                    offsets: np.ndarray) -> None:
+        """Append packed message records (``data``; record ``j`` of channel ``channels[j]``
+        at ``log_times[j]`` starts at byte ``offsets[j]``) to the chunk in progress."""
+        m = len(offsets)
+        if m == 0:
+            return
+        self._parts.append(data)
+        self._batches.append((channels, log_times, offsets + self._size))
+        self._size += len(data)
+        lo, hi = int(log_times.min()), int(log_times.max())
         if self._chunk_messages == 0 or lo < self._chunk_start:
             self._chunk_start = lo
         self._chunk_end = max(self._chunk_end, hi)
@@ -240,40 +268,53 @@ class ChunkedWriter:
         if self._chunk_messages == 0:
             return
         raw = b"".join(self._parts)
-        data = self._zstd.compress(raw)
-        chunk = Chunk(compression="zstd", data=data, message_start_time=self._chunk_start,
-                      message_end_time=self._chunk_end, uncompressed_crc=zlib.crc32(raw),
+        compression = self._compression
+        data = self._zstd.compress(raw) if compression else raw
+        # the MCAP CRC of the chunk, or 0 (none) when the zstd frame carries its own checksum
+        crc = 0 if self._frame_checksum and compression else zlib.crc32(raw)
+        chunk = Chunk(compression=compression, data=data, message_start_time=self._chunk_start,
+                      message_end_time=self._chunk_end, uncompressed_crc=crc,
                       uncompressed_size=len(raw))
         stream = self._stream
         start = stream.tell()
         rec = self._record(chunk)
         stream.write(rec)
         index_start = start + len(rec)
-        cids = np.concatenate([b[0] for b in self._batches])
-        times = np.concatenate([b[1] for b in self._batches])
-        offs = np.concatenate([b[2] for b in self._batches])
+        batches = self._batches
+        if len(batches) == 1:
+            cids, times, offs = batches[0]
+        else:
+            cids = np.concatenate([b[0] for b in batches])
+            times = np.concatenate([b[1] for b in batches])
+            offs = np.concatenate([b[2] for b in batches])
+        # the message indexes: entries by channel, each channel's in file order, the channels
+        # in the order of their first message in the chunk
+        order = np.argsort(cids, kind="stable")
+        entries = np.empty((len(order), 2), dtype="<u8")
+        entries[:, 0] = times[order]
+        entries[:, 1] = offs[order]
+        grouped = cids[order]
+        edges = [0, *(np.flatnonzero(grouped[1:] != grouped[:-1]) + 1).tolist(), len(order)]
+        firsts = order[edges[:-1]].tolist()  # stable: the first of a group is its earliest
+        groups = sorted(zip(firsts, edges[:-1], edges[1:]))
+        grouped = grouped.tolist()
         offsets = {}
         pieces = []
         pos = index_start
-        # channels in the order of their first message in the chunk, entries in file order
-        _, first = np.unique(cids, return_index=True)
-        for cid in cids[np.sort(first)].tolist():
-            sel = cids == cid
-            entries = np.empty((int(sel.sum()), 2), dtype="<u8")
-            entries[:, 0] = times[sel]
-            entries[:, 1] = offs[sel]
-            counts = self._counts
-            counts[cid] = counts.get(cid, 0) + len(entries)
+        counts = self._counts
+        for _, a, b in groups:
+            cid = grouped[a]
+            counts[cid] = counts.get(cid, 0) + (b - a)
             offsets[cid] = pos
-            n = 16 * len(entries)
+            n = 16 * (b - a)
             pieces.append(_INDEX_HEAD.pack(Opcode.MESSAGE_INDEX, 6 + n, cid, n))
-            pieces.append(entries.tobytes())
+            pieces.append(entries[a:b].tobytes())
             pos += _INDEX_HEAD.size + n
         stream.write(b"".join(pieces))
         self._chunk_indexes.append(ChunkIndex(
             message_start_time=self._chunk_start, message_end_time=self._chunk_end,
             chunk_start_offset=start, chunk_length=len(rec), message_index_offsets=offsets,
-            message_index_length=pos - index_start, compression="zstd",
+            message_index_length=pos - index_start, compression=compression,
             compressed_size=len(data), uncompressed_size=len(raw)))
         self._new_chunk()
 
@@ -349,24 +390,24 @@ class LogWriter:
     ----------
     stream : binary file
         Where the file goes, at its start (left open: the caller closes it).
-    use_orjson : bool, optional
-        Force (True) or avoid (False) the ``orjson`` number formatter; default: use it when
-        installed.
 
     Notes
     -----
-    State: the MCAP writer, the channel ids, the windows and events waiting for the rows they
-    come after, and :attr:`next_step`, the index of the first step not yet written.
+    State: the MCAP writer, the channel ids, the step records' encoder (with the world frame's
+    origin), the windows, events and scene updates waiting for the rows they come after, and
+    :attr:`next_step`, the index of the first step not yet written.
     """
 
-    def __init__(self, stream, *, use_orjson: bool | None = None) -> None:
+    def __init__(self, stream) -> None:
         self._stream = stream
-        self._use_orjson = use_orjson
         self._writer: ChunkedWriter | None = None
-        self._step_ids: list[int] = []
-        self._steps: StepEncoder | None = None
-        self._tuner_ids: dict[str, tuple[int, RowEncoder]] = {}
-        self._event_id = 0
+        self._steps: StepRecords | None = None
+        self._tuner_ids: dict[str, int] = {}
+        self._ids: dict[str, int] = {}
+        self._base_ns = 0
+        self._bounds: tuple[float, float] | None = None
+        self._lost: tuple[str, ...] = ()
+        self._frames_written = False
         self._pending: list[tuple[int, int, bytes]] = []  # (log_time_ns, channel_id, data)
         self.next_step = 0
 
@@ -377,9 +418,10 @@ class LogWriter:
 
     def start(self, *, scenario: Mapping[str, str], tuned_axes: Sequence[str],
               scenario_text: str, scenario_filename: str, create_time_ns: int,
-              topics: Sequence[str] | None = None) -> None:
-        """Write the start of the file: header, schemas, channels, metadata and the scenario
-        attachment.
+              topics: Sequence[str] | None = None, damage_case: str | None = None,
+              tuner_bounds: tuple[float, float] | None = None) -> None:
+        """Write the start of the file: header, schemas, channels, metadata, the scenario
+        attachment, and queue the aircraft's shape.
 
         Parameters
         ----------
@@ -391,33 +433,50 @@ class LogWriter:
         scenario_text, scenario_filename : str
             The attachment.
         create_time_ns : int
-            The attachment's creation time.
+            The wall-clock start of the flight (ns since the epoch): the attachment's creation
+            time and the log time of simulation time 0.
         topics : sequence of str, optional
             The flight's step channels (:attr:`~gtm_adaptive.flightdata.FlightData.channels`,
             by topic); default :data:`~gtm_adaptive.flightdata.STEP_CHANNELS`.
+        damage_case : str, optional
+            The damage case flown (its parts leave the shape at the damage event).
+        tuner_bounds : (float, float), optional
+            ``gamma_min, gamma_max`` of a tuning flight: a window whose gain sits at one gets a
+            log line.
         """
         wanted = set(topics) if topics is not None else {c.topic for c in STEP_CHANNELS}
         channels = [spec for spec in CHANNELS if spec.topic in wanted]
         w = ChunkedWriter(self._stream, chunk_size=CHUNK_SIZE_CAP)
         w.start(profile=PROFILE, library=LIBRARY)
         self._writer = w
+        self._base_ns = base = int(create_time_ns)
+        self._bounds = None if tuner_bounds is None else tuple(map(float, tuner_bounds))
+        self._lost = LOST_PARTS.get(damage_case, ()) if damage_case else ()
+        step_ids = []
         for spec in channels:
-            sid = w.register_schema(spec.topic, "jsonschema", json_schema(spec))
-            self._step_ids.append(w.register_channel(spec.topic, "json", sid))
-        self._steps = StepEncoder(use_orjson=self._use_orjson, channels=channels)
+            name, data = proto_schema(spec)
+            sid = w.register_schema(name, STEP_ENCODING, data)
+            step_ids.append(w.register_channel(spec.topic, STEP_ENCODING, sid))
+        for topic, name in ((TF_TOPIC, "foxglove.FrameTransform"),
+                            (SCENE_TOPIC, "foxglove.SceneUpdate"), (LOG_TOPIC, "foxglove.Log")):
+            sid = w.register_schema(name, "protobuf", FOXGLOVE_SCHEMAS[name])
+            self._ids[topic] = w.register_channel(topic, "protobuf", sid)
+        self._steps = StepRecords(step_ids, self._ids[TF_TOPIC], base, channels=channels)
         for axis in tuned_axes:
-            spec = tuner_spec(axis)
-            sid = w.register_schema(spec.topic, "jsonschema", json_schema(spec))
-            cid = w.register_channel(spec.topic, "json", sid)
-            self._tuner_ids[axis] = (cid, RowEncoder(spec.fields, use_orjson=self._use_orjson))
+            name, data = proto_schema(tuner_spec(axis))
+            sid = w.register_schema(name, STEP_ENCODING, data)
+            self._tuner_ids[axis] = w.register_channel(tuner_spec(axis).topic, STEP_ENCODING,
+                                                       sid)
         sid = w.register_schema(EVENTS_TOPIC, "jsonschema", EVENT_SCHEMA)
-        self._event_id = w.register_channel(EVENTS_TOPIC, "json", sid)
+        self._ids[EVENTS_TOPIC] = w.register_channel(EVENTS_TOPIC, "json", sid)
         w.add_metadata(SCENARIO_RECORD, dict(scenario))
         w.add_metadata(VERSIONS_RECORD, versions())
         w.add_metadata(CHANNELS_RECORD, channels_metadata(tuned_axes, channels))
-        w.add_attachment(create_time=create_time_ns, log_time=0,
+        w.add_metadata(TIME_RECORD, time_metadata(base))
+        w.add_attachment(create_time=base, log_time=base,
                          name=Path(scenario_filename).name or "scenario.toml",
                          media_type=SCENARIO_MEDIA_TYPE, data=scenario_text.encode())
+        self._pending.append((base, self._ids[SCENE_TOPIC], scene_message(base)))
         self._stream.flush()
 
     def rows(self, data: RowSource, start: int, stop: int, first: int | None = None) -> int:
@@ -438,37 +497,37 @@ class LogWriter:
         m = stop - start
         if m <= 0 or self._writer is None:
             return 0
-        msgs = self._steps.encode(data.t, data.arrays, start, stop)
-        ns_array = np.rint(data.t[start:stop] * 1e9).astype(np.int64)
-        ns = ns_array.tolist()
-        t_last = ns[-1]
-        # windows and events up to the last row go in time order between the step messages
+        batch = self._steps.encode(data.t, data.arrays, start, stop, step0)
+        if not self._frames_written:
+            self._frames_written = True
+            lat, lon, h = self._steps.origin
+            self._writer.add_metadata(FRAMES_RECORD, frames_metadata(lat, lon, h))
+        k = batch.per_row
+        ns = batch.log_times[::k]
+        t_last = int(ns[-1])
+        # windows and events up to the last row go in time order between the step messages:
+        # each before the first step later than it
         due = [p for p in self._pending if p[0] <= t_last]
-        if due:
+        w = self._writer
+        if not due:
+            w.add_records(batch.data, batch.channels, batch.log_times, batch.offsets)
+        else:
             self._pending = [p for p in self._pending if p[0] > t_last]
             due.sort(key=lambda p: p[0])
-        ids = self._step_ids
-        k = len(ids)
-        if not due:  # every step's messages, channel after channel
-            times = np.repeat(ns_array, k)
-            self._writer.add_messages(ids * m, times, msgs, times,
-                                      np.repeat(np.arange(step0, step0 + m), k))
-        else:
-            rows = []
-            add = rows.append
-            j = 0
-            for i, n in enumerate(ns):
-                while j < len(due) and due[j][0] < n:
-                    pn, pc, pd = due[j]
-                    add((pc, pn, pd, pn, 0))
-                    j += 1
-                for c, cid in enumerate(ids):
-                    add((cid, n, msgs[i * k + c], n, step0 + i))
-            for pn, pc, pd in due[j:]:
-                add((pc, pn, pd, pn, 0))
-            self._writer.add_messages(*map(list, zip(*rows)))
+            cuts = np.searchsorted(ns, [p[0] for p in due], side="right").tolist()
+            a = 0
+            width = batch.width
+            for cut, (pn, pc, pd) in itertools.chain(zip(cuts, due), [(m, (None, 0, b""))]):
+                if cut > a:
+                    lo, hi = a * width, cut * width
+                    w.add_records(batch.data[lo:hi], batch.channels[a * k:cut * k],
+                                  batch.log_times[a * k:cut * k],
+                                  batch.offsets[a * k:cut * k] - lo)
+                    a = cut
+                if pn is not None:
+                    w.add_message(pc, pn, pd, pn)
         self.next_step = step0 + m
-        self._writer.flush()
+        w.flush()
         return m
 
     def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
@@ -477,15 +536,26 @@ class LogWriter:
         if self._writer is None:
             return
         check_axis(axis, self._tuner_ids)
-        cid, enc = self._tuner_ids[axis]
-        self._pending.append((log_time_ns(t_s), cid, window_message(enc, t_s, record)))
+        ns = log_time_ns(t_s, self._base_ns)
+        self._pending.append((ns, self._tuner_ids[axis], window_message(t_s, record)))
+        line = window_log(axis, t_s, record, self._bounds)
+        if line is not None:
+            self._pending.append((ns, self._ids[LOG_TOPIC],
+                                  log_message(ns, line[0], line[1], f"tuner/{axis}")))
 
     def event(self, t_s: float, kind: str, detail: Mapping[str, object]) -> None:
-        """Queue one flight event."""
+        """Queue one flight event (and its log line; the damage also changes the shape)."""
         if self._writer is None:
             return
         check_kind(kind)
-        self._pending.append((log_time_ns(t_s), self._event_id, event_message(t_s, kind, detail)))
+        detail = plain(dict(detail))  # as the writer process receives it: the same bytes
+        ns = log_time_ns(t_s, self._base_ns)
+        self._pending.append((ns, self._ids[EVENTS_TOPIC], event_message(t_s, kind, detail)))
+        self._pending.append((ns, self._ids[LOG_TOPIC],
+                              log_message(ns, EVENT_LEVELS.get(kind, "info"),
+                                          event_text(kind, detail), "flight")))
+        if kind == "damage" and self._lost:
+            self._pending.append((ns, self._ids[SCENE_TOPIC], scene_message(ns, self._lost)))
 
     def finish(self, flight: Mapping[str, str] | None) -> None:
         """Write what is queued, the ``flight`` metadata record (when given: see

@@ -1,128 +1,332 @@
-"""Rows of flight data to the bytes of JSON messages, by the number rules of
-:mod:`gtm_adaptive.flightlog.format`.
+"""Rows of flight data to the MCAP message records of the log, a batch at a time.
 
-Messages are built per batch: the rows of a batch are turned to JSON numbers in one call
-(``orjson`` when it is installed, else a precomputed ``%``-format template with ``repr``), then
-slotted into a per-channel template. Both give the same values back.
+The messages of a step (one per step channel and the ``world -> aircraft`` transform) are laid
+out as one record of a numpy structured array: the MCAP message heads and the protobuf messages
+(:mod:`gtm_adaptive.flightlog.wire`), with every constant byte written once per batch size. A
+batch is then a few dozen column assignments and one ``tobytes``: no Python work per message.
+:class:`StepRecords` does this; the rare messages (tuner windows, events, the scene, log lines)
+are built one by one by the functions below.
 """
 
 from __future__ import annotations
 
-import itertools
-import math
 from collections.abc import Mapping, Sequence
+from typing import NamedTuple
 
 import numpy as np
 
-from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS, ChannelSpec
-from gtm_adaptive.flightlog.format import json_bytes
+from gtm_adaptive.flightdata import AIRCRAFT, STEP_CHANNELS, TUNER_FIELDS, ChannelSpec
+from gtm_adaptive.flightlog.format import (
+    AIRCRAFT_FRAME,
+    WORLD_FRAME,
+    json_bytes,
+    message_fields,
+)
+from gtm_adaptive.flightlog.frames import FT_M, attitude_quaternion, local_level, world_position
+from gtm_adaptive.flightlog.wire import (
+    FIXED64,
+    LEN,
+    VARINT,
+    DoubleLayout,
+    double,
+    key,
+    message,
+    string,
+    uint,
+)
 
-try:  # optional accelerator: formats a whole batch of doubles in C
-    import orjson
-except ImportError:  # pragma: no cover - exercised by forcing the fallback in the tests
-    orjson = None
+MESSAGE_OPCODE = 5
+HEAD = np.dtype([("opcode", "u1"), ("length", "<u8"), ("channel", "<u2"), ("sequence", "<u4"),
+                 ("log_time", "<u8"), ("publish_time", "<u8")])
+"""The head of an MCAP message record; ``length`` counts the bytes after it, 22 + the data."""
+HEAD_AFTER_LENGTH = HEAD.itemsize - 9  # channel, sequence and the two times
+
+_KEYED = [("key", "u1"), ("v", "<f8")]
+_TF_PREFIX = string(2, WORLD_FRAME) + string(3, AIRCRAFT_FRAME)
+VARINT_WIDTH = 5
+"""Bytes of the transform's timestamp varints: any seconds and nanoseconds below 2**35 (the
+year 3058), each written in exactly five bytes, so that every transform has the same layout.
+A varint longer than it needs is valid protobuf (every byte but the last carries the
+continuation bit); the decoders of Foxglove, Rerun and ``protobuf`` read it."""
+_TRANSFORM = np.dtype([
+    ("prefix", "u1", (len(_TF_PREFIX),)),  # parent and child frame ids (fields 2, 3)
+    ("t_key", "u1"), ("t_len", "u1"), ("t", _KEYED, (3,)),  # translation (field 4)
+    ("r_key", "u1"), ("r_len", "u1"), ("r", _KEYED, (4,)),  # rotation (field 5)
+    ("s_key", "u1"), ("s_len", "u1"),  # timestamp (field 1): seconds, nanoseconds
+    ("sec_key", "u1"), ("sec", "u1", (VARINT_WIDTH,)),
+    ("nsec_key", "u1"), ("nsec", "u1", (VARINT_WIDTH,)),
+])
+"""A ``foxglove.FrameTransform`` (fields in any order are valid protobuf)."""
+_SHIFTS = np.arange(0, 7 * VARINT_WIDTH, 7, dtype=np.int64)
+_CONTINUE = np.array([0x80] * (VARINT_WIDTH - 1) + [0], dtype=np.int64)
+
+_POSITION = [AIRCRAFT.index("longitude_rad"), AIRCRAFT.index("latitude_rad"),
+             AIRCRAFT.index("altitude_ft")]
+_EULER = [AIRCRAFT.index("phi_rad"), AIRCRAFT.index("theta_rad"), AIRCRAFT.index("psi_rad")]
+_FT_M = np.array([1.0, 1.0, FT_M])
 
 
-class RowEncoder:
-    """Turns rows ``(t_s, *fields)`` of one channel into JSON messages, a batch at a time.
+class StepBatch(NamedTuple):
+    """The packed message records of the steps of a batch.
 
-    Parameters
-    ----------
-    fields : sequence of str
-        Field names after ``t_s``.
-    use_orjson : bool, optional
-        Format the numbers with ``orjson`` (default: when it is installed).
+    ``data`` holds ``m`` rows of ``per_row`` records each, ``width`` bytes a row; record ``j``
+    is ``channels[j]``'s, at ``log_times[j]``, from byte ``offsets[j]`` of ``data``.
     """
 
-    def __init__(self, fields: Sequence[str], *, use_orjson: bool | None = None) -> None:
-        names = ("t_s", *fields)
-        self.width = len(names)
-        self.use_orjson = (orjson is not None) if use_orjson is None else use_orjson
-        if self.use_orjson and orjson is None:
-            raise RuntimeError("orjson is not installed")
-        body = ",".join(f'"{name}":%s' for name in names)
-        self._template_s = "{" + body + "}"
-        self._template_b = self._template_s.encode()
-        self.template = self._template_b  # one message, a ``%s`` per number
-        self._template_r = self._template_s.replace("%s", "%r")
-        self._batch_templates: dict[int, bytes] = {}
+    data: bytes
+    width: int
+    channels: np.ndarray
+    log_times: np.ndarray
+    offsets: np.ndarray
+    per_row: int
 
-    def encode(self, block: np.ndarray) -> list[bytes]:
-        """JSON messages of the rows of ``block`` (shape ``(n, width)``, float64)."""
-        if block.shape[0] == 0:
-            return []
-        if self.use_orjson:
-            raw = orjson.dumps(np.ascontiguousarray(block, dtype=np.float64),
-                               option=orjson.OPT_SERIALIZE_NUMPY)
-            # every number of the batch into one template of n messages, split at the newlines
-            # (JSON numbers and the field names hold none)
-            n = block.shape[0]
-            template = self._batch_templates.get(n)
-            if template is None:
-                template = self._batch_templates[n] = b"\n".join([self._template_b] * n)
-            return (template % tuple(raw[2:-2].replace(b"],[", b",").split(b","))).split(b"\n")
-        finite = np.isfinite(block).all(axis=1).tolist()
-        out = []
-        tr, ts = self._template_r, self._template_s
-        for ok, row in zip(finite, block.tolist()):
-            if ok:
-                out.append((tr % tuple(row)).encode())
-            else:
-                out.append((ts % tuple(repr(v) if math.isfinite(v) else "null"
-                                       for v in row)).encode())
-        return out
+    def messages(self):
+        """``(channel, log_time, data)`` of each message (for senders that take them one by
+        one)."""
+        data = self.data
+        for c, t, o in zip(self.channels.tolist(), self.log_times.tolist(),
+                           self.offsets.tolist()):
+            length = int.from_bytes(data[o + 1:o + 9], "little")
+            yield c, t, data[o + 9 + HEAD_AFTER_LENGTH:o + 9 + length]
 
 
-class StepEncoder:
-    """The messages of the step channels (:data:`~gtm_adaptive.flightdata.STEP_CHANNELS`, or
-    a flight's own).
+class StepRecords:
+    """The MCAP message records of every step message of a batch, built at once.
 
     Parameters
     ----------
-    use_orjson : bool, optional
-        As for :class:`RowEncoder`.
+    channel_ids : sequence of int
+        The channel of each of ``channels``.
+    transform_id : int
+        The channel of the ``world -> aircraft`` ``foxglove.FrameTransform``.
+    base_ns : int
+        Log time of simulation time 0.
     channels : sequence of ChannelSpec, optional
-        The channels, in message order (default :data:`~gtm_adaptive.flightdata.STEP_CHANNELS`).
+        The flight's step channels, in message order (default
+        :data:`~gtm_adaptive.flightdata.STEP_CHANNELS`; :attr:`FlightData.channels
+        <gtm_adaptive.flightdata.FlightData.channels>` for a flight with more). The first must
+        be :data:`~gtm_adaptive.flightdata.AIRCRAFT`'s (the transform is made of its rows).
 
     Notes
     -----
-    With ``orjson`` every number of a batch, all channels together, is formatted in one call
-    and slotted into one template of the whole batch.
+    State: the world frame's origin (:attr:`origin`: latitude, longitude in radians and
+    altitude in metres of the first row encoded) and the record buffers, one per batch size.
     """
 
-    def __init__(self, *, use_orjson: bool | None = None,
+    def __init__(self, channel_ids: Sequence[int], transform_id: int, base_ns: int, *,
                  channels: Sequence[ChannelSpec] = STEP_CHANNELS) -> None:
-        self.encoders = [RowEncoder(spec.fields, use_orjson=use_orjson) for spec in channels]
+        if len(channel_ids) != len(channels):
+            raise ValueError(f"{len(channel_ids)} channel ids for {len(channels)} step channels")
         self.topics = [spec.topic for spec in channels]
-        self._template = (b"\n".join(enc.template for enc in self.encoders)
-                          if all(enc.use_orjson for enc in self.encoders) else None)
-        self._batch_templates: dict[int, bytes] = {}
+        self.layouts = [DoubleLayout(message_fields(spec)) for spec in channels]
+        self.ids = np.array([*map(int, channel_ids), int(transform_id)], dtype=np.int64)
+        self.base_ns = int(base_ns)
+        self.origin: tuple[float, float, float] | None = None
+        self._level: tuple[np.ndarray, np.ndarray] | None = None
+        parts = []
+        for i, layout in enumerate(self.layouts):
+            parts += [(f"h{i}", HEAD), (f"p{i}", layout.dtype)]
+        parts += [("ht", HEAD), ("pt", _TRANSFORM)]
+        self.dtype = np.dtype(parts)
+        self.width = self.dtype.itemsize
+        self.starts = np.array([self.dtype.fields[f"h{i}"][1] for i in range(len(self.layouts))]
+                               + [self.dtype.fields["ht"][1]], dtype=np.int64)
+        self._buffers: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
-    def encode(self, t: np.ndarray, arrays: Mapping[str, np.ndarray], start: int,
-               stop: int) -> list[bytes]:
-        """The step messages of rows ``[start, stop)`` of ``t`` and ``arrays`` (per topic),
-        row after row, in channel order."""
-        tcol = t[start:stop, None]
-        if self._template is not None:
-            block = np.concatenate([x for topic in self.topics
-                                    for x in (tcol, arrays[topic][start:stop])], axis=1)
-            raw = orjson.dumps(block.ravel(), option=orjson.OPT_SERIALIZE_NUMPY)
-            m = stop - start
-            template = self._batch_templates.get(m)
-            if template is None:
-                template = self._batch_templates[m] = b"\n".join([self._template] * m)
-            return (template % tuple(raw[1:-1].split(b","))).split(b"\n")
-        per_channel = [enc.encode(np.concatenate((tcol, arrays[topic][start:stop]), axis=1))
-                       for enc, topic in zip(self.encoders, self.topics)]
-        return list(itertools.chain.from_iterable(zip(*per_channel)))
+    def _buffer(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Records for ``m`` rows with their constant bytes written, and the channel and the
+        offset of each record."""
+        got = self._buffers.get(m)
+        if got is not None:
+            return got
+        rec = np.zeros(m, dtype=self.dtype)
+        for i, layout in enumerate(self.layouts):
+            h = rec[f"h{i}"]
+            h["opcode"] = MESSAGE_OPCODE
+            h["length"] = HEAD_AFTER_LENGTH + layout.size
+            h["channel"] = self.ids[i]
+            p = rec[f"p{i}"]
+            p["a"]["key"] = layout.keys_a
+            if layout.nb:
+                p["b"]["key"] = layout.keys_b
+        h = rec["ht"]
+        h["opcode"] = MESSAGE_OPCODE
+        h["length"] = HEAD_AFTER_LENGTH + _TRANSFORM.itemsize
+        h["channel"] = self.ids[-1]
+        p = rec["pt"]
+        p["prefix"] = np.frombuffer(_TF_PREFIX, np.uint8)
+        p["t_key"], p["t_len"] = key(4, LEN)[0], 27
+        p["t"]["key"] = [key(k, FIXED64)[0] for k in (1, 2, 3)]
+        p["r_key"], p["r_len"] = key(5, LEN)[0], 36
+        p["r"]["key"] = [key(k, FIXED64)[0] for k in (1, 2, 3, 4)]
+        p["s_key"], p["s_len"] = key(1, LEN)[0], 2 + 2 * VARINT_WIDTH
+        p["sec_key"] = key(1, VARINT)[0]
+        p["nsec_key"] = key(2, VARINT)[0]
+        offsets = (np.arange(0, m * self.width, self.width)[:, None] + self.starts).ravel()
+        got = self._buffers[m] = rec, np.tile(self.ids, m), offsets
+        return got
+
+    def encode(self, t: np.ndarray, arrays: Mapping[str, np.ndarray], start: int, stop: int,
+               step0: int) -> StepBatch:
+        """The records of rows ``[start, stop)`` of ``t`` and ``arrays`` (per topic), whose
+        first is step ``step0``."""
+        m = stop - start
+        rec, channels, offsets = self._buffer(m)
+        tt = t[start:stop]
+        ns = np.rint(tt * 1e9).astype(np.int64)
+        ns += self.base_ns
+        seq = np.arange(step0, step0 + m)
+        for i, (layout, topic) in enumerate(zip(self.layouts, self.topics)):
+            h = rec[f"h{i}"]
+            h["sequence"] = seq
+            h["log_time"] = ns
+            h["publish_time"] = ns
+            rows = arrays[topic][start:stop]
+            p = rec[f"p{i}"]
+            va = p["a"]["v"]
+            va[:, 0] = tt
+            va[:, 1:] = rows[:, : layout.na - 1]
+            if layout.nb:
+                p["b"]["v"] = rows[:, layout.na - 1:]
+        # the transform of each row
+        ac = arrays[AIRCRAFT.topic][start:stop]
+        where = ac[:, _POSITION] * _FT_M  # longitude, latitude (rad), altitude (m)
+        if self._level is None:
+            lon, lat, h_m = map(float, where[0])
+            self.origin = (lat, lon, h_m)
+            self._level = local_level(lat, lon, h_m)
+        enu = world_position(where, *self._level)
+        quat = attitude_quaternion(ac[:, _EULER])
+        if not np.isfinite(enu.sum() + quat.sum()):  # no NaN for a viewer: origin, identity
+            enu[~np.isfinite(enu)] = 0.0
+            quat[~np.isfinite(quat).all(axis=1)] = (0.0, 0.0, 0.0, 1.0)
+        h = rec["ht"]
+        h["sequence"] = seq
+        h["log_time"] = ns
+        h["publish_time"] = ns
+        p = rec["pt"]
+        p["t"]["v"] = enu
+        p["r"]["v"] = quat
+        parts = np.empty((m, 2, 1), dtype=np.int64)
+        np.divmod(ns, 1_000_000_000, out=(parts[:, 0, 0], parts[:, 1, 0]))
+        varints = parts >> _SHIFTS
+        varints &= 0x7F
+        varints |= _CONTINUE
+        p["sec"] = varints[:, 0]
+        p["nsec"] = varints[:, 1]
+        k = len(self.ids)
+        return StepBatch(data=rec.tobytes(), width=self.width, channels=channels,
+                         log_times=np.repeat(ns, k), offsets=offsets, per_row=k)
 
 
-def window_message(encoder: RowEncoder, t_s: float, record: Mapping[str, float]) -> bytes:
+# -- the rare messages -------------------------------------------------------------------------
+
+WINDOW_LAYOUT = DoubleLayout(("t_s", *TUNER_FIELDS))
+
+
+def window_message(t_s: float, record: Mapping[str, float]) -> bytes:
     """The message of one tuner window (fields :data:`~gtm_adaptive.flightdata.TUNER_FIELDS`)."""
     row = np.array([[t_s, *(float(record[f]) for f in TUNER_FIELDS)]], dtype=np.float64)
-    return encoder.encode(row)[0]
+    return WINDOW_LAYOUT.encode(row)
 
 
 def event_message(t_s: float, kind: str, detail: Mapping[str, object]) -> bytes:
-    """The message of one flight event."""
+    """The JSON message of one flight event."""
     return json_bytes({"t_s": float(t_s), "kind": kind, "detail": dict(detail)})
+
+
+def timestamp(ns: int) -> bytes:
+    """A ``google.protobuf.Timestamp`` of ``ns`` nanoseconds since the epoch."""
+    sec, nsec = divmod(int(ns), 1_000_000_000)
+    return uint(1, sec) + uint(2, nsec)
+
+
+LOG_LEVELS = {"debug": 1, "info": 2, "warning": 3, "error": 4, "fatal": 5}
+EVENT_LEVELS = {"damage": "warning", "departure": "error", "interrupted": "warning",
+                "saturation_start": "info", "saturation_end": "info", "end_of_flight": "info"}
+
+
+def log_message(stamp_ns: int, level: str, text: str, name: str) -> bytes:
+    """A ``foxglove.Log`` line."""
+    return (message(1, timestamp(stamp_ns)) + uint(2, LOG_LEVELS[level])
+            + string(3, text) + string(4, name))
+
+
+def event_text(kind: str, detail: Mapping[str, object]) -> str:
+    """One line of an event for the log panel: its kind and detail."""
+    items = [f"{k} {v:g}" if isinstance(v, float) else f"{k} {v}" for k, v in detail.items()
+             if v not in ("", None)]
+    return kind.replace("_", " ") + (": " + ", ".join(items) if items else "")
+
+
+def window_log(axis: str, t_s: float, record: Mapping[str, float],
+               bounds: tuple[float, float] | None) -> tuple[str, str] | None:
+    """``(level, text)`` of a tuner window worth a log line: its gain at a bound of the tuner
+    (the target margin was not reached with a gain inside them) or no margin estimate; None
+    otherwise."""
+    gamma, pm = float(record["gamma"]), float(record["pm_est_deg"])
+    if not np.isfinite(pm):
+        return "warning", f"tuner {axis}: no margin estimate for the window ending at {t_s:g} s"
+    if bounds is not None and gamma in bounds:
+        which = "gamma_min" if gamma == bounds[0] else "gamma_max"
+        return "warning", (f"tuner {axis}: the gain is held at its bound {which} = {gamma:g} "
+                           f"(phase margin {pm:.1f} deg in the window ending at {t_s:g} s)")
+    return None
+
+
+# -- the aircraft's shape ------------------------------------------------------------------------
+
+#: The parts of the aircraft's shape: centre and size in the aircraft frame (forward, left, up;
+#: m, from the centre of gravity) and colour. A full-scale transport of 38 m span.
+PARTS = {
+    "fuselage": ((1.0, 0.0, 0.0), (40.0, 3.8, 3.8), (0.80, 0.80, 0.84)),
+    "wing_left": ((0.0, 8.1, -0.6), (5.5, 12.3, 0.5), (0.35, 0.55, 0.86)),
+    "wing_left_tip": ((-1.0, 16.6, -0.4), (3.5, 4.8, 0.4), (0.35, 0.55, 0.86)),
+    "wing_right": ((0.0, -8.1, -0.6), (5.5, 12.3, 0.5), (0.35, 0.55, 0.86)),
+    "wing_right_tip": ((-1.0, -16.6, -0.4), (3.5, 4.8, 0.4), (0.35, 0.55, 0.86)),
+    "flap_left": ((-3.4, 6.5, -0.6), (1.3, 6.0, 0.25), (0.55, 0.70, 0.95)),
+    "flap_right": ((-3.4, -6.5, -0.6), (1.3, 6.0, 0.25), (0.55, 0.70, 0.95)),
+    "aileron_left": ((-3.3, 12.5, -0.5), (1.1, 3.5, 0.2), (0.95, 0.60, 0.20)),
+    "aileron_right": ((-3.3, -12.5, -0.5), (1.1, 3.5, 0.2), (0.95, 0.60, 0.20)),
+    "engine_left": ((3.0, 6.0, -2.0), (4.0, 2.0, 2.0), (0.5, 0.5, 0.55)),
+    "engine_right": ((3.0, -6.0, -2.0), (4.0, 2.0, 2.0), (0.5, 0.5, 0.55)),
+    "stabilizer_left": ((-17.0, 3.8, 0.8), (3.5, 6.2, 0.3), (0.35, 0.55, 0.86)),
+    "stabilizer_right": ((-17.0, -3.8, 0.8), (3.5, 6.2, 0.3), (0.35, 0.55, 0.86)),
+    "elevator_left": ((-19.3, 3.8, 0.8), (1.1, 6.2, 0.2), (0.95, 0.60, 0.20)),
+    "elevator_right": ((-19.3, -3.8, 0.8), (1.1, 6.2, 0.2), (0.95, 0.60, 0.20)),
+    "fin": ((-16.5, 0.0, 5.2), (4.5, 0.4, 7.0), (0.35, 0.55, 0.86)),
+    "rudder": ((-19.3, 0.0, 5.2), (1.1, 0.3, 6.6), (0.95, 0.60, 0.20)),
+}
+#: The parts each damage case takes away (cases of :mod:`gtm_adaptive.plant.damage`).
+LOST_PARTS = {
+    "left_wingtip": ("wing_left_tip",),
+    "vertical_tail": ("fin", "rudder"),
+    "rudder": ("rudder",),
+    "left_outboard_flap": ("flap_left",),
+    "left_elevator": ("elevator_left",),
+    "left_stabilizer": ("stabilizer_left", "elevator_left"),
+}
+
+
+def _vector3(number: int, xyz: Sequence[float]) -> bytes:
+    return message(number, b"".join(double(i, v) for i, v in enumerate(xyz, 1)))
+
+
+def scene_message(stamp_ns: int, lost: Sequence[str] = ()) -> bytes:
+    """A ``foxglove.SceneUpdate`` with the aircraft's shape (entity ``aircraft``, locked to
+    the aircraft frame) without the parts ``lost``."""
+    identity = message(2, double(4, 1.0))  # orientation: w = 1
+    cubes = []
+    for name, (centre, size, rgb) in PARTS.items():
+        if name in lost:
+            continue
+        pose = _vector3(1, centre) + identity
+        colour = b"".join(double(i, v) for i, v in enumerate((*rgb, 1.0), 1))
+        cubes.append(message(8, message(1, pose) + _vector3(2, size)
+                                  + message(3, colour)))
+    entity = (message(1, timestamp(stamp_ns)) + string(2, AIRCRAFT_FRAME)
+              + string(3, "aircraft") + uint(5, 1) + b"".join(cubes)
+              + message(6, string(1, "lost") + string(2, ",".join(lost))))
+    return message(2, entity)
+
+

@@ -7,14 +7,31 @@ File layout
 -----------
 - Header profile :data:`PROFILE` (the reader refuses files without it).
 - One channel per per-step channel of :mod:`gtm_adaptive.flightdata` (``/aircraft``, ``/fcc``,
-  ``/adaptive``), one ``/tuner/<axis>`` per tuned axis and :data:`EVENTS_TOPIC`. Schemas are
-  JSON Schema (``jsonschema``), messages JSON (``json``); every message carries ``t_s``
-  (simulation time, s) and its log and publish times are the simulation time in nanoseconds.
-  Step messages carry the step index as their sequence number.
+  ``/adaptive``, ...) and one ``/tuner/<axis>`` per tuned axis, in protobuf (schema encoding
+  ``protobuf``, a ``FileDescriptorSet`` of one proto3 message ``gtm_adaptive.<Name>`` of
+  doubles): field 1 is ``t_s`` (simulation time, s), fields 2, 3, ... the channel's fields in
+  their order, each always written, so that every message of a channel has the same bytes
+  (:mod:`gtm_adaptive.flightlog.wire`). A field is only ever added at the end.
+- Foxglove's well-known messages, in protobuf: :data:`TF_TOPIC` (``foxglove.FrameTransform``,
+  ``world`` -> ``aircraft`` each step, :mod:`gtm_adaptive.flightlog.frames`),
+  :data:`SCENE_TOPIC` (``foxglove.SceneUpdate``: the aircraft's shape at the start, again when
+  it is damaged) and :data:`LOG_TOPIC` (``foxglove.Log``: one line per event and per tuner
+  window whose gain sits at a bound).
+- :data:`EVENTS_TOPIC`: the events as JSON (``jsonschema`` schema, ``json`` encoding), each
+  with its ``detail``.
+- Log and publish times are :data:`TIME_RECORD`'s ``base_ns`` (the wall-clock time the flight
+  started, ns since the Unix epoch) plus the simulation time; every message carries its
+  simulation time itself (``t_s``, or the ``timestamp`` of a Foxglove message, which is its log
+  time). Step messages carry the step index as their sequence number.
 - Metadata records ``scenario`` (the resolved scenario, its name, file name, the tuned axes and
   the phase-margin target), ``versions`` (package, JSBSim, Python, numpy, mcap, source revision,
-  layout version), ``channels`` (fields, units and description of each channel) and, when the
-  flight ends, ``flight`` (its status). The scenario file is attached (``application/toml``).
+  layout version), ``channels`` (fields, units and description of each channel),
+  :data:`TIME_RECORD`, :data:`FRAMES_RECORD` (the world frame's origin, with the first rows)
+  and, when the flight ends, ``flight`` (its status). The scenario file is attached
+  (``application/toml``).
+
+Files of layout version 1 held every channel as JSON, with the simulation time as log time;
+the reader reads both.
 
 The JSON number rules
 ---------------------
@@ -46,6 +63,7 @@ import numpy as np
 from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
 from gtm_adaptive.flightdata import STEP_CHANNELS, ChannelSpec, tuner_spec
+from gtm_adaptive.flightlog.wire import file_descriptor_set
 
 PROFILE = "gtm-adaptive"
 """Header profile of the files this package writes."""
@@ -53,7 +71,7 @@ PROFILE = "gtm-adaptive"
 LIBRARY = f"gtm-adaptive {__version__}"
 """Header library string."""
 
-FORMAT_VERSION = "1"
+FORMAT_VERSION = "2"
 """Layout version of the files, in the ``versions`` metadata."""
 
 MAGIC = b"\x89MCAP0\r\n"
@@ -64,6 +82,15 @@ EVENT_KINDS = (
     "damage", "saturation_start", "saturation_end", "departure", "end_of_flight", "interrupted",
 )
 TUNER_PREFIX = "/tuner/"
+TF_TOPIC = "/tf"
+SCENE_TOPIC = "/scene"
+LOG_TOPIC = "/log"
+WORLD_FRAME = "world"
+AIRCRAFT_FRAME = "aircraft"
+
+STEP_ENCODING = "protobuf"
+"""Message (and schema) encoding of the step and tuner channels."""
+PROTO_PACKAGE = "gtm_adaptive"
 
 NONFINITE_SUFFIX = "_nonfinite"
 """Suffix of the metadata key listing the non-finite numbers of a JSON metadata value."""
@@ -72,6 +99,8 @@ SCENARIO_RECORD = "scenario"
 VERSIONS_RECORD = "versions"
 CHANNELS_RECORD = "channels"
 FLIGHT_RECORD = "flight"
+TIME_RECORD = "time"
+FRAMES_RECORD = "frames"
 SCENARIO_MEDIA_TYPE = "application/toml"
 
 _UNIT_SUFFIXES = (
@@ -94,20 +123,25 @@ def unit_of(field: str) -> str:
     return "1"
 
 
-def json_schema(spec: ChannelSpec) -> bytes:
-    """JSON Schema of a channel's messages: ``t_s`` and every field, numbers (or null)."""
-    props: dict[str, object] = {"t_s": {"type": "number", "description": "simulation time, s"}}
-    for name in spec.fields:
-        props[name] = {"type": ["number", "null"], "description": f"unit: {unit_of(name)}"}
-    schema = {
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": spec.topic,
-        "description": spec.description,
-        "type": "object",
-        "properties": props,
-        "required": ["t_s", *spec.fields],
-    }
-    return json.dumps(schema).encode()
+def message_name(topic: str) -> str:
+    """The protobuf message of a step or tuner channel: ``Aircraft`` for ``/aircraft``,
+    ``TunerWindow`` for every ``/tuner/<axis>``."""
+    if topic.startswith(TUNER_PREFIX):
+        return "TunerWindow"
+    return "".join(part[:1].upper() + part[1:] for part in topic.strip("/").split("/"))
+
+
+def message_fields(spec: ChannelSpec) -> tuple[str, ...]:
+    """The fields of a channel's protobuf message, numbered from 1: ``t_s``, then the
+    channel's."""
+    return ("t_s", *spec.fields)
+
+
+def proto_schema(spec: ChannelSpec) -> tuple[str, bytes]:
+    """Name and ``FileDescriptorSet`` of a step or tuner channel's protobuf schema."""
+    name = message_name(spec.topic)
+    return (f"{PROTO_PACKAGE}.{name}",
+            file_descriptor_set(PROTO_PACKAGE, name, message_fields(spec)))
 
 
 EVENT_SCHEMA = json.dumps({
@@ -137,10 +171,20 @@ def check_kind(kind: str) -> None:
         raise ValueError(f"unknown event kind {kind!r}; allowed: {', '.join(EVENT_KINDS)}")
 
 
-def log_time_ns(t_s: float) -> int:
-    """Simulation time in nanoseconds (MCAP log time; negative or NaN times become 0)."""
+def log_time_ns(t_s: float, base_ns: int = 0) -> int:
+    """MCAP log time of simulation time ``t_s``: ``base_ns`` plus the simulation time in
+    nanoseconds (negative or NaN times count as 0)."""
     t = float(t_s)
-    return round(t * 1e9) if math.isfinite(t) and t > 0 else 0
+    return base_ns + (round(t * 1e9) if math.isfinite(t) and t > 0 else 0)
+
+
+def time_metadata(base_ns: int) -> dict[str, str]:
+    """The :data:`TIME_RECORD` record: the log time of simulation time 0."""
+    import datetime as _dt
+
+    utc = _dt.datetime.fromtimestamp(base_ns / 1e9, tz=_dt.UTC)
+    return {"base_ns": str(base_ns), "base_utc": utc.isoformat(timespec="milliseconds"),
+            "log_time": "base_ns + simulation time (ns); each message holds its simulation time"}
 
 
 # -- the JSON number rules -------------------------------------------------------------------
@@ -312,6 +356,13 @@ def channels_metadata(tuned_axes: Sequence[str],
         for s in specs
     }
     out[EVENTS_TOPIC] = json.dumps({"description": "Flight events", "kinds": list(EVENT_KINDS)})
+    out[TF_TOPIC] = json.dumps({"description": f"foxglove.FrameTransform {WORLD_FRAME} -> "
+                                f"{AIRCRAFT_FRAME} each step: {WORLD_FRAME} east, north, up (m) "
+                                "from the first step, aircraft forward, left, up"})
+    out[SCENE_TOPIC] = json.dumps({"description": "foxglove.SceneUpdate: the aircraft's shape "
+                                   f"in {AIRCRAFT_FRAME}, at the start and when damaged"})
+    out[LOG_TOPIC] = json.dumps({"description": "foxglove.Log: the events, and the tuner "
+                                 "windows whose gain sits at a bound"})
     return out
 
 
@@ -327,6 +378,15 @@ def scenario_metadata(*, scenario_resolved: Mapping[str, object], scenario_name:
     return _ordered(rec, ("name", "resolved_json", "resolved_json" + NONFINITE_SUFFIX,
                           "filename", "tuned_axes", "target_pm_deg",
                           "target_pm_deg" + NONFINITE_SUFFIX))
+
+
+def frames_metadata(lat_rad: float, lon_rad: float, altitude_m: float) -> dict[str, str]:
+    """The :data:`FRAMES_RECORD` record: the origin of the world frame (the first step)."""
+    return {"world": "east, north, up (m), tangent to WGS-84 at the origin",
+            "aircraft": "forward, left, up (m), at the centre of gravity",
+            "origin_latitude_rad": repr(float(lat_rad)),
+            "origin_longitude_rad": repr(float(lon_rad)),
+            "origin_altitude_m": repr(float(altitude_m))}
 
 
 def flight_metadata(status: Mapping[str, object]) -> dict[str, str]:

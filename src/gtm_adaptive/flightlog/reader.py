@@ -57,12 +57,14 @@ from gtm_adaptive.flightlog.format import (
     PROFILE,
     SCENARIO_MEDIA_TYPE,
     SCENARIO_RECORD,
+    STEP_ENCODING,
     TUNER_PREFIX,
     FlightLogError,
     get_json,
     null_paths,
     path_text,
 )
+from gtm_adaptive.flightlog.wire import DoubleLayout
 
 try:
     import orjson
@@ -376,11 +378,23 @@ def _number(path: Path, value: object, where: str, *, null: bool = True) -> floa
         raise _bad(path, f"{where} is a number beyond the range of a double") from None
 
 
+def _protobuf_rows(path: Path, fields: tuple[str, ...], raws: list[bytes], where) -> np.ndarray:
+    """The rows ``(t_s, *fields)`` of protobuf messages in the layout of
+    :mod:`gtm_adaptive.flightlog.wire`; ``where(i)`` names message ``i``."""
+    try:
+        return DoubleLayout(("t_s", *fields)).decode(raws)
+    except ValueError as exc:
+        i = int(str(exc).split()[1])
+        raise _bad(path, f"{where(i)} is not a message of this channel's layout "
+                         f"({str(exc).split(' ', 2)[2]})") from None
+
+
 def _step_rows(path: Path, topic: str, fields: tuple[str, ...],
-               msgs: list[tuple[int, int, bytes]], warnings: list[str]
-               ) -> tuple[np.ndarray, np.ndarray, int]:
+               msgs: list[tuple[int, int, bytes]], warnings: list[str],
+               encoding: str = "json") -> tuple[np.ndarray, np.ndarray, int]:
     """Sequence numbers and values ``(t_s, *fields)`` of a step channel's messages in step
-    order, each step once (null -> NaN); also the number of repeated messages left out."""
+    order, each step once (JSON null -> NaN); also the number of repeated messages left
+    out."""
     msgs = sorted(msgs, key=lambda m: m[0])
     kept: list[tuple[int, int, bytes]] = []
     repeated = 0
@@ -392,6 +406,11 @@ def _step_rows(path: Path, topic: str, fields: tuple[str, ...],
             repeated += 1
             continue
         kept.append(m)
+    seqs = np.array([m[0] for m in kept], dtype=np.int64)
+    if encoding == STEP_ENCODING:
+        vals = _protobuf_rows(path, fields, [m[2] for m in kept],
+                              lambda i: f"the message of step {kept[i][0]} on {topic}")
+        return seqs, vals, repeated
     keys = ("t_s", *fields)
     rows = []
     for seq, _, raw in kept:
@@ -410,7 +429,6 @@ def _step_rows(path: Path, topic: str, fields: tuple[str, ...],
         vals = np.array(rows, dtype=np.float64).reshape(len(rows), len(keys))
     except OverflowError:
         raise _bad(path, f"a value on {topic} is beyond the range of a double") from None
-    seqs = np.array([m[0] for m in kept], dtype=np.int64)
     return seqs, vals, repeated
 
 
@@ -540,7 +558,8 @@ def read_flight(path: str | Path) -> Recording:
         cid = by_topic.get(spec.topic)
         msgs = scan.messages.get(cid, []) if cid is not None else []
         read_counts[spec.topic] = len(msgs)
-        seqs, vals, rep = _step_rows(path, spec.topic, spec.fields, msgs, warnings)
+        encoding = scan.channels[cid].message_encoding if cid is not None else "json"
+        seqs, vals, rep = _step_rows(path, spec.topic, spec.fields, msgs, warnings, encoding)
         seqs_vals[spec.topic] = (seqs, vals)
         repeated = max(repeated, rep)
     counts = {topic: len(s) for topic, (s, _) in seqs_vals.items()}
@@ -584,11 +603,18 @@ def read_flight(path: str | Path) -> Recording:
             if axis not in AXES:
                 raise _bad(path, f"the tuner channel {topic[:40]!r} is not of an axis among "
                                  f"{', '.join(AXES)}")
-            rows = []
-            for i, (_, _, raw) in enumerate(sorted(msgs, key=lambda m: m[1])):
-                d = _json_object(path, raw, f"tuner window {i} on {topic}")
-                rows.append({k: _number(path, d.get(k), f"{k} of tuner window {i} on {topic}",
-                                        null=k != "t_s") for k in ("t_s", *TUNER_FIELDS)})
+            ordered = sorted(msgs, key=lambda m: m[1])
+            if scan.channels[cid].message_encoding == STEP_ENCODING:
+                vals = _protobuf_rows(path, TUNER_FIELDS, [m[2] for m in ordered],
+                                      lambda i, topic=topic: f"tuner window {i} on {topic}")
+                rows = [dict(zip(("t_s", *TUNER_FIELDS), map(float, row))) for row in vals]
+            else:
+                rows = []
+                for i, (_, _, raw) in enumerate(ordered):
+                    d = _json_object(path, raw, f"tuner window {i} on {topic}")
+                    rows.append({k: _number(path, d.get(k),
+                                            f"{k} of tuner window {i} on {topic}",
+                                            null=k != "t_s") for k in ("t_s", *TUNER_FIELDS)})
             windows[axis] = rows
         elif topic == EVENTS_TOPIC:
             for i, (_, _, raw) in enumerate(msgs):

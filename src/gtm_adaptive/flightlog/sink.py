@@ -17,10 +17,11 @@ What a log promises
 - Every step handed to :meth:`McapSink.flush` is written exactly once, also when a flight hands
   the same rows again after an interruption; the hand-over of a batch is never cut in two by
   SIGINT or SIGTERM (they are held for that moment and delivered right after).
-- Every flush ends a chunk and hands it to the operating system (in background mode: as soon as
-  the writer process has written it, normally well within the next batch). A hard kill of the
-  flight's process loses nothing the writer process was handed; a hard kill of both loses about
-  the last batch.
+- Rows are handed over a second of flight at a time (:data:`HANDOVER_S`), each hand-over ends a
+  chunk and hands it to the operating system (in background mode: as soon as the writer
+  process has written it, normally well within the next second). A hard kill of the flight's
+  process loses the rows not yet handed over (at most about a second) and nothing the writer
+  process was handed; a hard kill of both loses about the last second or two.
 
 Where the work is done
 ----------------------
@@ -54,10 +55,34 @@ from gtm_adaptive.flightlog.writer_process import WriterProcess, held_signals
 
 WHAT = "the flight log"
 
+HANDOVER_S = 0.9
+"""Rows are handed to the log's writer once this much flight (s) has gathered, so a chunk holds
+about a second of flight (two of the flight's half-second batches): the per-chunk work (the
+hand-over, the framing, the compression call) is then spread over twice the steps
+(``tools/loopcost.py``). Whatever is left is handed over at :meth:`McapSink.close`."""
+
 
 def _reason(exc: BaseException) -> str:
     return exc.strerror if isinstance(exc, OSError) and exc.strerror else \
         f"{type(exc).__name__}: {exc}"
+
+
+def _view(resolved: Mapping[str, object]) -> dict[str, object]:
+    """What the log's scene and log lines take from the scenario: the damage case flown and a
+    tuning flight's gain bounds."""
+    def table(name: str) -> Mapping:
+        value = resolved.get(name)
+        return value if isinstance(value, Mapping) else {}
+
+    damage, adaptation, tuner = table("damage"), table("adaptation"), table("tuner")
+    bounds = None
+    if adaptation.get("mode") == "tuned":
+        try:
+            bounds = (float(tuner["gamma_min"]), float(tuner["gamma_max"]))
+        except (KeyError, TypeError, ValueError):
+            bounds = None
+    case = damage.get("case") if damage.get("enabled") else None
+    return {"damage_case": case if isinstance(case, str) else None, "tuner_bounds": bounds}
 
 
 class McapSink:
@@ -69,9 +94,6 @@ class McapSink:
         File to write. Checked here, before any flight starts: a path that cannot be written
         raises :class:`~gtm_adaptive.flightlog.format.FlightLogError`; missing folders are
         created. The file itself is taken only by :meth:`open`.
-    use_orjson : bool, optional
-        Force (True) or avoid (False) the ``orjson`` number formatter; default: use it when
-        installed. Both give the same values back.
     background : bool, optional
         Encode, compress and write in a writer process started here (default), so that logging
         costs the flight only a copy of each batch. False: everything in the calling process.
@@ -91,7 +113,7 @@ class McapSink:
     :meth:`flush` or by :meth:`close`, once; the sink then ignores further rows.
     """
 
-    def __init__(self, path: str | os.PathLike[str], *, use_orjson: bool | None = None,
+    def __init__(self, path: str | os.PathLike[str], *,
                  background: bool = True, if_exists: str = "replace", hint: str = "") -> None:
         if if_exists not in paths.IF_EXISTS:
             raise ValueError(f"if_exists={if_exists!r}; allowed: {', '.join(paths.IF_EXISTS)}")
@@ -100,7 +122,6 @@ class McapSink:
         self._hint = hint
         paths.check_writable(self.path, WHAT, FlightLogError,
                              exists_ok=if_exists != "refuse", hint=hint)
-        self._use_orjson = use_orjson
         self._log: LogWriter | None = None  # in-process mode, once open
         self._stream = None
         self._error: str | None = None  # in-process mode: the first failure
@@ -109,12 +130,15 @@ class McapSink:
         self._opened = False
         self._tuned: tuple[str, ...] = ()
         self._next = 0  # the first step not yet handed over
+        self._data: FlightData | None = None  # the flight's rows, from the first flush
+        self._given = 0  # the end of the rows flush was given
+        self._gathering: int | None = None  # the first row gathering for the next hand-over
         self.steps_written = 0
         self.encode_s = 0.0  # time spent in flush(), s (for cost reports)
         self._proc: WriterProcess | None = None
         if background and os.name == "posix":
             try:
-                self._proc = WriterProcess(use_orjson)
+                self._proc = WriterProcess()
             except (OSError, ValueError, subprocess.SubprocessError):
                 self._proc = None  # no writer process: write here
 
@@ -157,7 +181,8 @@ class McapSink:
                     target_pm_deg=target_pm_deg),
                 "tuned_axes": tuple(tuned_axes), "scenario_text": str(scenario_text),
                 "scenario_filename": str(scenario_filename), "create_time_ns": time.time_ns(),
-                "topics": tuple(spec.topic for spec in data.channels)}
+                "topics": tuple(spec.topic for spec in data.channels),
+                **_view(scenario_resolved)}
         with held_signals():
             claim = paths.claim_file(self.path, WHAT, FlightLogError, if_exists=self.if_exists,
                                      hint=self._hint)
@@ -174,7 +199,7 @@ class McapSink:
                 self._proc = None
             try:
                 self._stream = os.fdopen(claim.fd, "wb")
-                self._log = LogWriter(self._stream, use_orjson=self._use_orjson)
+                self._log = LogWriter(self._stream)
                 self._log.start(**args)
             except OSError as exc:
                 claim.remove()  # a start that could not be written: no husk left behind
@@ -191,8 +216,9 @@ class McapSink:
                                      f"{_reason(exc)}") from None
 
     def flush(self, data: FlightData, start: int, stop: int) -> None:
-        """Write rows ``[start, stop)`` of every step channel and end the chunk. Rows already
-        handed over are left out.
+        """Take rows ``[start, stop)`` of every step channel: they are written, a chunk per
+        :data:`HANDOVER_S` of flight, once that much has gathered (the rest at :meth:`close`).
+        Rows already handed over are left out.
 
         Raises
         ------
@@ -201,9 +227,21 @@ class McapSink:
         """
         if not self._opened or self._closed:
             return
+        self._data = data
         start = max(start, self._next)
         if stop <= start:
             return
+        self._given = max(self._given, stop)
+        if self._gathering is None:
+            self._gathering = start
+        start = self._gathering
+        if data.t[stop - 1] - data.t[start] < HANDOVER_S - 1e-9:
+            return  # not a chunk's worth yet (nor NaN times: those wait for close)
+        self._hand_over(data, start, stop)
+
+    def _hand_over(self, data: FlightData, start: int, stop: int) -> None:
+        """Write rows ``[start, stop)`` (not yet handed over) and end the chunk."""
+        self._gathering = None
         t0 = time.perf_counter()
         proc = self._proc
         if proc is None:
@@ -270,8 +308,23 @@ class McapSink:
         """
         if self._closed:
             return
+        data = self._data
+        failed = None
+        start = self._gathering
+        if self._opened and data is not None and start is not None and self._given > start:
+            try:
+                self._hand_over(data, start, self._given)  # the rows still gathering
+            except FlightLogError as exc:  # raised once the file is finished
+                failed = exc
         self._closed = True
         flight = None if status is None else flight_metadata(status)
+        try:
+            self._finish(flight)
+        finally:
+            if failed is not None:
+                raise failed
+
+    def _finish(self, flight: dict[str, str] | None) -> None:
         if self._proc is not None:
             self._proc.close(flight if self._opened else None)
             self._proc.check()

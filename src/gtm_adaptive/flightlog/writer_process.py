@@ -169,8 +169,6 @@ class WriterProcess:
 
     Parameters
     ----------
-    use_orjson : bool or None
-        Passed to the writer's encoder.
     rows : int, optional
         Ring size, rows.
 
@@ -186,7 +184,7 @@ class WriterProcess:
     :meth:`check`.
     """
 
-    def __init__(self, use_orjson: bool | None, *, rows: int = RING_ROWS) -> None:
+    def __init__(self, *, rows: int = RING_ROWS) -> None:
         self.path: Path | None = None
         self.error: str | None = None
         self.reported = False
@@ -210,8 +208,7 @@ class WriterProcess:
             # the writer imports the package from where this process does (as multiprocessing's
             # spawn does: the same sys.path), and nothing of the flight's main script
             cmd = [sys.executable, "-c", _BOOT, json.dumps(sys.path), str(theirs.fileno()),
-                   str(fd), str(rows),
-                   {None: "auto", True: "orjson", False: "plain"}[use_orjson], str(os.getpid())]
+                   str(fd), str(rows), str(os.getpid())]
             # the writer does no linear algebra: no thread pools (faster start and exit)
             env = {**os.environ, **dict.fromkeys(_THREAD_POOLS, "1")}
             self._t0 = time.perf_counter()
@@ -421,12 +418,10 @@ class WriterProcess:
 class _Writer:
     """The writer process's state: the log, the ring, the first error."""
 
-    def __init__(self, conn: Connection, ring: Ring, use_orjson: bool | None,
-                 parent: int) -> None:
+    def __init__(self, conn: Connection, ring: Ring, parent: int) -> None:
         self.conn = conn
         self.ring = ring
         self.parent = parent
-        self.use_orjson = use_orjson
         self.error: str | None = None
         self.stream = None
         self.log: LogWriter | None = None
@@ -467,7 +462,7 @@ class _Writer:
                     self.log.rows(self.ring.view, slot, slot + m, start)
                 elif op == "open":
                     self.ring.layout(msg[1].get("topics", [s.topic for s in STEP_CHANNELS]))
-                    self.log = LogWriter(self.stream, use_orjson=self.use_orjson)
+                    self.log = LogWriter(self.stream)
                     self.log.start(**msg[1])
                 elif op == "window":
                     self.log.window(*msg[1:])
@@ -509,8 +504,8 @@ class _Writer:
 
 
 def main() -> None:
-    """Entry of the writer process: ``sys.path channel ring rows orjson parent`` on the
-    command line."""
+    """Entry of the writer process: ``sys.path channel ring rows parent`` on the command
+    line."""
     for sig in HELD_SIGNALS:
         signal.signal(sig, signal.SIG_IGN)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, HELD_SIGNALS)
@@ -518,12 +513,11 @@ def main() -> None:
         os.nice(WRITER_NICE)
     except OSError:  # pragma: no cover - not allowed here: same priority as the flight
         pass
-    conn_fd, ring_fd, rows, use_orjson, parent = sys.argv[2:7]
+    conn_fd, ring_fd, rows, parent = sys.argv[2:6]
     conn = Connection(int(conn_fd))
     ring = Ring(int(ring_fd), int(rows))
     os.close(int(ring_fd))
-    writer = _Writer(conn, ring, {"auto": None, "orjson": True, "plain": False}[use_orjson],
-                     int(parent))
+    writer = _Writer(conn, ring, int(parent))
     try:
         writer.run()
     finally:

@@ -40,6 +40,8 @@ PROPERTIES = {
     "throttle_norm": "fcs/throttle-pos-norm[0]",
     # the flown case's state property (Sensors); the default case's unless told
     "damage_norm": CASES[DEFAULT_CASE].state_property,
+    "latitude_rad": "position/lat-geod-rad",
+    "longitude_rad": "position/long-gc-rad",
 }
 assert tuple(PROPERTIES) == AIRCRAFT.fields
 

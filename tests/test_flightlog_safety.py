@@ -531,7 +531,7 @@ def test_fuzzed_logs_read_with_a_warning_or_are_refused(tmp_path: Path, real_log
 
 FLIGHTLOG = Path(__file__).resolve().parents[1] / "src" / "gtm_adaptive" / "flightlog"
 LAYERS = ["wire", "frames", "foxglove_schemas", "format", "encoding", "chunks",
-          "writer_process", "sink"]
+          "writer_process", "sink", "foxglove_server"]
 ALLOWED = {name: set(LAYERS[:i]) for i, name in enumerate(LAYERS)} | {
     "reader": {"wire", "format"}}
 

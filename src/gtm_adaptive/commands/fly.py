@@ -65,6 +65,12 @@ def add_parser(sub) -> None:
     p.add_argument("--rerun-address", metavar="IP", default=None,
                    help="address the viewer's servers listen on (--rerun, --rerun-serve; "
                         "default 127.0.0.1, this machine only; 0.0.0.0 for every interface)")
+    p.add_argument("--foxglove", action="store_true",
+                   help="serve the flight live to the Foxglove app over its WebSocket protocol "
+                        "(ws://127.0.0.1:PORT; paced at real time unless --realtime says "
+                        "otherwise; needs pip install 'gtm-adaptive[foxglove]')")
+    p.add_argument("--foxglove-port", type=int, default=None, metavar="PORT",
+                   help="port of --foxglove (default 8765)")
     p.add_argument("--realtime", nargs="?", type=float, const=1.0, default=None,
                    metavar="FACTOR", help="pace the flight at FACTOR x real time (default 1, "
                    f"from {REALTIME_RANGE[0]:g} to {REALTIME_RANGE[1]:g}) instead of as fast as "
@@ -146,6 +152,20 @@ def make_sinks(args, scenario) -> list:
                 print(sink.url, file=sys.stderr, flush=True)
         elif address is not None:
             raise UserError("--rerun-address: only with --rerun or --rerun-serve")
+        port = getattr(args, "foxglove_port", None)
+        if getattr(args, "foxglove", False):
+            from gtm_adaptive.flightlog.foxglove_server import DEFAULT_PORT, FoxgloveServer
+            from gtm_adaptive.viewer.foxglove_layout import LAYOUT_PATH
+
+            port = DEFAULT_PORT if port is None else port
+            if not 0 <= port <= 65535:
+                raise UserError(f"--foxglove-port {port}: allowed: 0 to 65535")
+            server = FoxgloveServer(port=port)
+            sinks.append(server)
+            print(f"Foxglove: open connection {server.url} (Foxglove WebSocket); layout: "
+                  f"{LAYOUT_PATH}", file=sys.stderr, flush=True)
+        elif port is not None:
+            raise UserError("--foxglove-port: only with --foxglove")
     except BaseException:
         close_sinks(sinks, None)
         raise
@@ -190,6 +210,8 @@ def _run(args) -> int:
     from gtm_adaptive.scenario import is_disturbed
     from gtm_adaptive.summary import format_summary, summarize
 
+    if getattr(args, "foxglove", False) and args.realtime is None:
+        args.realtime = 1.0  # a live view: the server keeps no history for a late client
     check_realtime(args.realtime)
     serve_for = getattr(args, "serve_for", None)
     if serve_for is not None and not (math.isfinite(serve_for) and serve_for >= 0):

@@ -67,7 +67,7 @@ def _reason(exc: BaseException) -> str:
         f"{type(exc).__name__}: {exc}"
 
 
-def _view(resolved: Mapping[str, object]) -> dict[str, object]:
+def scenario_view(resolved: Mapping[str, object]) -> dict[str, object]:
     """What the log's scene and log lines take from the scenario: the damage case flown and a
     tuning flight's gain bounds."""
     def table(name: str) -> Mapping:
@@ -182,7 +182,7 @@ class McapSink:
                 "tuned_axes": tuple(tuned_axes), "scenario_text": str(scenario_text),
                 "scenario_filename": str(scenario_filename), "create_time_ns": time.time_ns(),
                 "topics": tuple(spec.topic for spec in data.channels),
-                **_view(scenario_resolved)}
+                **scenario_view(scenario_resolved)}
         with held_signals():
             claim = paths.claim_file(self.path, WHAT, FlightLogError, if_exists=self.if_exists,
                                      hint=self._hint)

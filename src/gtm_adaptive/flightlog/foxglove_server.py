@@ -1,0 +1,173 @@
+"""Live viewing in Foxglove: the flight served over Foxglove's WebSocket protocol.
+
+:class:`FoxgloveServer` is a flight sink (``open/flush/window/event/close``, as
+:class:`~gtm_adaptive.flightlog.sink.McapSink`) that serves the messages of the log, the same
+bytes on the same topics, to the Foxglove app: open a connection to ``ws://127.0.0.1:8765``
+(Foxglove WebSocket) and load the layout ``gtm_adaptive/viewer/foxglove_layout.json``. The
+server is the Foxglove SDK's (``pip install 'gtm-adaptive[foxglove]'``), and listens on
+127.0.0.1 (this machine only) unless told otherwise; it keeps serving after the flight until
+:meth:`FoxgloveServer.stop`. The server keeps no history: a client sees what is sent while it
+is connected, so ``fly --foxglove`` paces the flight at real time unless told otherwise, and the
+shape of the aircraft is sent again with every batch.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+
+from gtm_adaptive.errors import UserError
+from gtm_adaptive.flightdata import STEP_CHANNELS, tuner_spec
+from gtm_adaptive.flightlog.encoding import (
+    EVENT_LEVELS,
+    LOST_PARTS,
+    StepRecords,
+    event_message,
+    event_text,
+    log_message,
+    scene_message,
+    window_log,
+    window_message,
+)
+from gtm_adaptive.flightlog.format import (
+    EVENT_SCHEMA,
+    EVENTS_TOPIC,
+    LOG_TOPIC,
+    SCENE_TOPIC,
+    STEP_ENCODING,
+    TF_TOPIC,
+    log_time_ns,
+    plain,
+    proto_schema,
+)
+from gtm_adaptive.flightlog.foxglove_schemas import SCHEMAS
+from gtm_adaptive.flightlog.sink import scenario_view
+
+DEFAULT_PORT = 8765
+"""Foxglove's usual WebSocket port."""
+DEFAULT_HOST = "127.0.0.1"
+INSTALL_HINT = "pip install 'gtm-adaptive[foxglove]'"
+
+
+class FoxgloveServerError(UserError):
+    """The Foxglove server cannot be started (SDK missing, port taken)."""
+
+
+class FoxgloveServer:
+    """Sink serving a flight live to the Foxglove app.
+
+    Parameters
+    ----------
+    host : str
+        Address to listen on (default 127.0.0.1, this machine only).
+    port : int
+        Port (default 8765; 0 takes a free one, see :attr:`port`).
+
+    Raises
+    ------
+    FoxgloveServerError
+        The Foxglove SDK is not installed or the server cannot listen.
+    """
+
+    mode = "serve"  # ``fly`` keeps serving after the flight, as for Rerun's web viewer
+
+    def __init__(self, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT) -> None:
+        try:
+            import foxglove
+        except ImportError:
+            raise FoxgloveServerError(f"--foxglove needs the Foxglove SDK: {INSTALL_HINT}") \
+                from None
+        self._fox = foxglove
+        self.host = host
+        self._context = foxglove.Context()
+        try:
+            self._server = foxglove.start_server(name="gtm-adaptive", host=host, port=port,
+                                                 context=self._context)
+        except Exception as exc:  # noqa: BLE001 - the SDK raises its own error types
+            raise FoxgloveServerError(f"--foxglove: cannot serve on {host}:{port} ({exc})") \
+                from None
+        self.port = self._server.port
+        self._channels: list = []
+        self._ids: dict[str, int] = {}
+        self._steps: StepRecords | None = None
+        self._base_ns = 0
+        self._bounds: tuple[float, float] | None = None
+        self._lost: tuple[str, ...] = ()
+        self._scene = b""
+        self._tuner: dict[str, int] = {}
+
+    @property
+    def url(self) -> str:
+        return f"ws://{self.host}:{self.port}"
+
+    def _channel(self, topic: str, encoding: str, schema_name: str, data: bytes) -> int:
+        schema = self._fox.Schema(name=schema_name,
+                                  encoding="jsonschema" if encoding == "json" else encoding,
+                                  data=data)
+        self._channels.append(self._fox.Channel(topic, schema=schema, message_encoding=encoding,
+                                                context=self._context))
+        return len(self._channels) - 1
+
+    def open(self, data, *, scenario_resolved: Mapping[str, object], scenario_name: str,
+             scenario_text: str, scenario_filename: str, tuned_axes: Sequence[str],
+             target_pm_deg: float | None) -> None:
+        """Advertise the channels (those of the log)."""
+        view = scenario_view(scenario_resolved)
+        self._bounds = view["tuner_bounds"]
+        self._lost = LOST_PARTS.get(view["damage_case"], ()) if view["damage_case"] else ()
+        self._base_ns = time.time_ns()
+        ids = [self._channel(spec.topic, STEP_ENCODING, *proto_schema(spec))
+               for spec in STEP_CHANNELS]
+        for topic, name in ((TF_TOPIC, "foxglove.FrameTransform"),
+                            (SCENE_TOPIC, "foxglove.SceneUpdate"), (LOG_TOPIC, "foxglove.Log")):
+            self._ids[topic] = self._channel(topic, "protobuf", name, SCHEMAS[name])
+        self._ids[EVENTS_TOPIC] = self._channel(EVENTS_TOPIC, "json", EVENTS_TOPIC, EVENT_SCHEMA)
+        for axis in tuned_axes:
+            self._tuner[axis] = self._channel(tuner_spec(axis).topic, STEP_ENCODING,
+                                              *proto_schema(tuner_spec(axis)))
+        self._steps = StepRecords(ids, self._ids[TF_TOPIC], self._base_ns)
+        self._scene = scene_message(self._base_ns)
+        self._log(SCENE_TOPIC, self._base_ns, self._scene)
+
+    def _log(self, topic: str, ns: int, payload: bytes) -> None:
+        self._channels[self._ids[topic]].log(payload, log_time=ns)
+
+    def flush(self, data, start: int, stop: int) -> None:
+        """Send rows ``[start, stop)`` (and the aircraft's shape again, for late clients)."""
+        if self._steps is None or stop <= start:
+            return
+        batch = self._steps.encode(data.t, data.arrays, start, stop, start)
+        channels = self._channels
+        for cid, ns, payload in batch.messages():
+            channels[cid].log(payload, log_time=ns)
+        self._log(SCENE_TOPIC, int(batch.log_times[0]), self._scene)
+
+    def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
+        if self._steps is None or axis not in self._tuner:
+            return
+        ns = log_time_ns(t_s, self._base_ns)
+        self._channels[self._tuner[axis]].log(window_message(t_s, record), log_time=ns)
+        line = window_log(axis, t_s, record, self._bounds)
+        if line is not None:
+            self._log(LOG_TOPIC, ns, log_message(ns, line[0], line[1], f"tuner/{axis}"))
+
+    def event(self, t_s: float, kind: str, detail: Mapping[str, object]) -> None:
+        if self._steps is None:
+            return
+        detail = plain(dict(detail))
+        ns = log_time_ns(t_s, self._base_ns)
+        self._log(EVENTS_TOPIC, ns, event_message(t_s, kind, detail))
+        self._log(LOG_TOPIC, ns, log_message(ns, EVENT_LEVELS.get(kind, "info"),
+                                             event_text(kind, detail), "flight"))
+        if kind == "damage" and self._lost:
+            self._scene = scene_message(ns, self._lost)
+            self._log(SCENE_TOPIC, ns, self._scene)
+
+    def close(self, status: Mapping[str, object] | None = None) -> None:
+        """The flight is over; the server keeps serving until :meth:`stop`."""
+
+    def stop(self) -> None:
+        """Stop the server."""
+        server, self._server = getattr(self, "_server", None), None
+        if server is not None:
+            server.stop()

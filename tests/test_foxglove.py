@@ -140,7 +140,7 @@ def test_the_stored_schemas_are_the_sdks() -> None:
     pytest.importorskip("foxglove")
     import foxglove_schemas
 
-    version, schemas = foxglove_schemas.sdk_schemas()
+    _, schemas = foxglove_schemas.sdk_schemas()
     from gtm_adaptive.flightlog.foxglove_schemas import SCHEMAS
 
     assert SCHEMAS == schemas, "run python tools/foxglove_schemas.py --write"

@@ -25,19 +25,21 @@ STORED = HERE.parent / "tests" / "data" / "regression_digests.json"
 
 def values_digest(log_path: str | Path) -> str:
     """SHA-256 over every value a log reads back (:func:`gtm_adaptive.flightlog.read_flight`):
-    the step channels' times and rows, bit for bit, the tuner windows and the events. Equal for
-    two logs of the same flight, whatever their encoding, time base, metadata and attachments,
-    so a change of the log's format leaves it alone and a change of the flight does not."""
+    the step channels' times and rows (every channel the flight logged: those of every flight,
+    and ``/measured`` and ``/atmosphere`` when it has them), bit for bit, the tuner windows and
+    the events. Equal for two logs of the same flight, whatever their encoding, time base,
+    metadata and attachments, so a change of the log's format leaves it alone and a change of
+    the flight does not."""
     import numpy as np
 
-    from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS
+    from gtm_adaptive.flightdata import TUNER_FIELDS
     from gtm_adaptive.flightlog import read_flight
 
     rec = read_flight(log_path)
     data = rec.data
     h = hashlib.sha256()
     h.update(np.ascontiguousarray(data.times(), dtype="<f8").tobytes())
-    for spec in STEP_CHANNELS:
+    for spec in data.channels:
         h.update(json.dumps([spec.topic, *spec.fields]).encode())
         h.update(np.ascontiguousarray(data.arrays[spec.topic][: data.n], dtype="<f8").tobytes())
     for axis in sorted(rec.windows):

@@ -17,7 +17,7 @@ import time
 from collections.abc import Mapping, Sequence
 
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.flightdata import STEP_CHANNELS, tuner_spec
+from gtm_adaptive.flightdata import tuner_spec
 from gtm_adaptive.flightlog.encoding import (
     EVENT_LEVELS,
     LOST_PARTS,
@@ -111,13 +111,15 @@ class FoxgloveServer:
     def open(self, data, *, scenario_resolved: Mapping[str, object], scenario_name: str,
              scenario_text: str, scenario_filename: str, tuned_axes: Sequence[str],
              target_pm_deg: float | None) -> None:
-        """Advertise the channels (those of the log)."""
+        """Advertise the channels (those of the log: the flight's step channels,
+        :attr:`~gtm_adaptive.flightdata.FlightData.channels`)."""
         view = scenario_view(scenario_resolved)
         self._bounds = view["tuner_bounds"]
         self._lost = LOST_PARTS.get(view["damage_case"], ()) if view["damage_case"] else ()
         self._base_ns = time.time_ns()
+        channels = tuple(data.channels)
         ids = [self._channel(spec.topic, STEP_ENCODING, *proto_schema(spec))
-               for spec in STEP_CHANNELS]
+               for spec in channels]
         for topic, name in ((TF_TOPIC, "foxglove.FrameTransform"),
                             (SCENE_TOPIC, "foxglove.SceneUpdate"), (LOG_TOPIC, "foxglove.Log")):
             self._ids[topic] = self._channel(topic, "protobuf", name, SCHEMAS[name])
@@ -125,7 +127,7 @@ class FoxgloveServer:
         for axis in tuned_axes:
             self._tuner[axis] = self._channel(tuner_spec(axis).topic, STEP_ENCODING,
                                               *proto_schema(tuner_spec(axis)))
-        self._steps = StepRecords(ids, self._ids[TF_TOPIC], self._base_ns)
+        self._steps = StepRecords(ids, self._ids[TF_TOPIC], self._base_ns, channels=channels)
         self._scene = scene_message(self._base_ns)
         self._log(SCENE_TOPIC, self._base_ns, self._scene)
 

@@ -530,14 +530,14 @@ def test_fuzzed_logs_read_with_a_warning_or_are_refused(tmp_path: Path, real_log
 # -- the package's imports run one way ------------------------------------------------------
 
 FLIGHTLOG = Path(__file__).resolve().parents[1] / "src" / "gtm_adaptive" / "flightlog"
-LAYERS = ["wire", "frames", "foxglove_schemas", "format", "encoding", "chunks",
+LAYERS = ["wire", "frames", "foxglove_schemas", "format", "air", "encoding", "chunks",
           "writer_process", "sink", "foxglove_server"]
 ALLOWED = {name: set(LAYERS[:i]) for i, name in enumerate(LAYERS)} | {
     "reader": {"wire", "format"}}
 
 
 def test_flightlog_imports_run_one_way_and_touch_no_private_member() -> None:
-    """wire, frames, schemas <- format <- encoding <- chunks <- writer process <- sink;
+    """wire, frames, schemas <- format <- air <- encoding <- chunks <- writer process <- sink;
     reader <- wire, format. No module reaches into another's private names."""
     assert {p.stem for p in FLIGHTLOG.glob("*.py")} == {*ALLOWED, "__init__"}
     for name, allowed in ALLOWED.items():

@@ -12,9 +12,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gtm_adaptive.flightdata import AIRCRAFT, STEP_CHANNELS, FlightData
+from gtm_adaptive.flightdata import (
+    AIRCRAFT,
+    ATMOSPHERE,
+    CHANNELS,
+    MEASURED,
+    STEP_CHANNELS,
+    FlightData,
+)
 from gtm_adaptive.flightlog import McapSink
-from gtm_adaptive.flightlog.format import LOG_TOPIC, SCENE_TOPIC, TF_TOPIC
+from gtm_adaptive.flightlog.format import AIR_TOPIC, LOG_TOPIC, SCENE_TOPIC, TF_TOPIC
 
 RATE = 120.0
 N = 361  # 3 s
@@ -23,9 +30,9 @@ RESOLVED = {"damage": {"enabled": True, "case": "left_wingtip"},
             "adaptation": {"mode": "tuned"}, "tuner": {"gamma_min": 1.0, "gamma_max": 1e5}}
 
 
-def flight_data() -> FlightData:
+def flight_data(channels=STEP_CHANNELS) -> FlightData:
     """A level turn: heading turning at 3 deg/s, rolled 20 deg, pitched 3 deg, flying east."""
-    data = FlightData(N)
+    data = FlightData(N, channels=channels)
     data.t[:] = np.arange(N) / RATE
     rng = np.random.default_rng(5)
     for a in data.arrays.values():
@@ -136,6 +143,94 @@ def test_well_known_messages_decode_with_foxglove_schemas(log) -> None:
     assert any(n == "flight" and "end of flight" in t for n, _, t in texts)
 
 
+def disturbed_data() -> FlightData:
+    """The turn in moving air: a steady wind from the west (10 ft/s toward the east), a gust
+    from the second second on (3 ft/s north, 4 ft/s up), turbulence random but for a step
+    straight west and one of NaN."""
+    data = flight_data(CHANNELS)
+    air = data.arrays[ATMOSPHERE.topic]
+    air[:] = 0.0
+    air[:, ATMOSPHERE.index("wind_east_fps")] = 10.0
+    late = data.t >= 1.0
+    air[late, ATMOSPHERE.index("gust_north_fps")] = 3.0
+    air[late, ATMOSPHERE.index("gust_down_fps")] = -4.0
+    turb = [ATMOSPHERE.index(f"turb_{d}_fps") for d in ("north", "east", "down")]
+    air[:, turb] = np.random.default_rng(9).normal(scale=8.0, size=(N, 3))
+    air[50, turb] = (0.0, -5.0, 0.0)  # west: the arrow turned half round from +x
+    air[60, turb] = np.nan
+    return data
+
+
+def test_the_air_is_drawn_as_arrows_of_its_velocities(tmp_path) -> None:
+    """``/air``: one SceneUpdate each step, read with Foxglove's generated class: three arrows
+    above the aircraft in the world frame (east, north, up) pointing the way the air moves,
+    as long as it is fast (1 m per ft/s), a zero or unknown velocity transparent."""
+    from scipy.spatial.transform import Rotation
+
+    from gtm_adaptive.flightlog.air import ABOVE_M, M_PER_FPS
+
+    data = disturbed_data()
+    path = tmp_path / "air.mcap"
+    fly_into(McapSink(path, background=False), data)
+    scene_update = foxglove_class("SceneUpdate")
+    frame_transform = foxglove_class("FrameTransform")
+    airs = messages(path, AIR_TOPIC)
+    tfs = messages(path, TF_TOPIC)
+    assert len(airs) == N and airs[0][0].name == "foxglove.SceneUpdate"
+    air = data.arrays[ATMOSPHERE.topic]
+    for i, ((_, msg), (_, tf)) in enumerate(zip(airs, tfs)):
+        assert msg.log_time == tf.log_time
+        update = scene_update.FromString(msg.data)
+        (entity,) = update.entities
+        assert (entity.frame_id, entity.id) == ("world", "air")
+        assert entity.timestamp.seconds * 10**9 + entity.timestamp.nanos == msg.log_time
+        where = frame_transform.FromString(tf.data).translation
+        assert [a.pose.position.z for a in entity.arrows] == [where.z + ABOVE_M] * 3
+        assert {a.pose.position.x for a in entity.arrows} == {where.x}
+        for arrow, what in zip(entity.arrows, ("wind", "gust", "turb")):
+            ned = air[i, [ATMOSPHERE.index(f"{what}_{d}_fps") for d in ("north", "east", "down")]]
+            enu = np.array([ned[1], ned[0], -ned[2]])
+            speed = float(np.linalg.norm(enu))
+            if not speed > 0:  # still or unknown: nothing drawn
+                assert arrow.color.a == 0.0 and arrow.shaft_length + arrow.head_length == 0.0
+                continue
+            o = arrow.pose.orientation
+            pointing = Rotation.from_quat([o.x, o.y, o.z, o.w]).apply([1.0, 0.0, 0.0])
+            assert np.allclose(pointing, enu / speed, atol=1e-12), (i, what)
+            assert math.isclose(arrow.shaft_length + arrow.head_length, speed * M_PER_FPS,
+                                rel_tol=1e-12)
+            assert arrow.color.a == 1.0 and arrow.shaft_length > 0
+    # the gust arrow appears at 1 s
+    first_gust = next(i for i, (_, m) in enumerate(airs)
+                      if scene_update.FromString(m.data).entities[0].arrows[1].color.a)
+    assert data.t[first_gust] == 1.0
+
+
+def test_a_flight_in_still_air_has_no_air_channel(log) -> None:
+    path, _ = log
+    assert messages(path, AIR_TOPIC) == []
+
+
+def test_the_sdks_mcap_writer_writes_the_same_messages(tmp_path) -> None:
+    """The Foxglove SDK's MCAP writer (kept to measure it, ``tools/loopcost.py``) takes the
+    same messages: its file holds the log's step messages byte for byte, and its arrows."""
+    pytest.importorskip("foxglove")
+    from gtm_adaptive.flightlog.foxglove_server import FoxgloveMcap
+
+    data = disturbed_data()
+    ours, theirs = tmp_path / "ours.mcap", tmp_path / "sdk.mcap"
+    fly_into(McapSink(ours, background=False), data)
+    fly_into(FoxgloveMcap(theirs), data)
+    for topic in (AIRCRAFT.topic, MEASURED.topic, ATMOSPHERE.topic):
+        a = [m.data for _, m in messages(ours, topic)]
+        assert len(a) == N and a == [m.data for _, m in messages(theirs, topic)], topic
+    # the air's arrows alike but for their timestamps (each file's own wall-clock start)
+    scene_update = foxglove_class("SceneUpdate")
+    a, b = ([scene_update.FromString(m.data).entities[0].arrows for _, m in messages(f, AIR_TOPIC)]
+            for f in (ours, theirs))
+    assert len(a) == N and a == b
+
+
 def test_the_stored_schemas_are_the_sdks() -> None:
     pytest.importorskip("foxglove")
     import foxglove_schemas
@@ -151,15 +246,28 @@ def test_the_shipped_layout_is_current_and_names_logged_fields() -> None:
 
     shipped = json.loads(LAYOUT_PATH.read_text())
     assert shipped == layout(), "run python -m gtm_adaptive.viewer.foxglove_layout --write"
-    fields = {spec.topic: set(spec.fields) | {"t_s"} for spec in STEP_CHANNELS}
+    fields = {spec.topic: set(spec.fields) | {"t_s"} for spec in CHANNELS}
     fields["/tuner/q"] = {"alpha0", "gamma", "pm_est_deg", "tdm_est_s"}
     paths = [s["value"] for c in shipped["configById"].values() for s in c.get("paths", [])]
     assert len(paths) > 20
     for p in paths:
         topic, field = p.split(".")[:2]
         assert field in fields[topic], p
+    assert {p.split(".")[0] for p in paths} >= {s.topic for s in CHANNELS}
     kinds = {k.split("!")[0] for k in shipped["configById"]}
     assert {"Plot", "3D", "RosOut"} <= kinds
+    panels = set(shipped["configById"])
+
+    def placed(node) -> set:
+        if isinstance(node, str):
+            return {node} | (placed(shipped["configById"][node]) if node.startswith("Tab!")
+                             else set())
+        if "tabs" in node:
+            return set().union(*(placed(t["layout"]) for t in node["tabs"]))
+        return placed(node["first"]) | placed(node["second"])
+
+    assert placed(shipped["layout"]) == panels  # every panel configured is shown, and no other
+    assert set(shipped["configById"]["3D!attitude"]["topics"]) == {SCENE_TOPIC, AIR_TOPIC}
 
 
 def test_a_websocket_client_receives_a_frame_transform() -> None:

@@ -10,7 +10,11 @@ scenario, the instructions of one step of the whole flight process:
     the same with the MCAP log written by its writer process (the default): the flight's own
     instructions, and the writer process's apart;
 ``log-in-process``
-    the same with the log encoded and written in the flight's process.
+    the same with the log encoded and written in the flight's process;
+``log-foxglove-sdk``
+    the same messages written by the Foxglove SDK's MCAP writer (Rust, in the flight's process
+    and its threads; :class:`gtm_adaptive.flightlog.foxglove_server.FoxgloveMcap`), only when
+    asked for (``--config``).
 
 How: each configuration is flown twice under ``valgrind --tool=callgrind``, for ``--short`` and
 ``--long`` seconds of flight; everything but the extra steps is the same in the two processes,
@@ -25,6 +29,8 @@ Usage (from the repository root)::
     python tools/loopcost.py                        # this checkout
     python tools/loopcost.py --src ../other/src     # another checkout's package, same scenario
     python tools/loopcost.py --json
+    python tools/loopcost.py --scenario turbulence_moderate.toml --config log
+    python tools/loopcost.py --config loop --config log-foxglove-sdk
 """
 
 from __future__ import annotations
@@ -43,6 +49,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = "damaged_metrics_driven.toml"
 THREAD_POOLS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 CONFIGS = ("loop", "log", "log-in-process")
+EXTRA_CONFIGS = ("log-foxglove-sdk",)
 
 #: The flight run under callgrind: argv = config, duration (s), scratch folder, scenario.
 FLY = """
@@ -54,14 +61,18 @@ from gtm_adaptive.scenario import load_scenario
 config, duration, scratch, name = sys.argv[1], sys.argv[2], Path(sys.argv[3]), sys.argv[4]
 scenario = load_scenario(scenarios_dir() / name, [f"duration_s={duration}"])
 sinks = []
-if config != "loop":
+if config == "log-foxglove-sdk":
+    from gtm_adaptive.flightlog.foxglove_server import FoxgloveMcap
+    sinks = [FoxgloveMcap(scratch / "flight.mcap")]
+elif config != "loop":
     from gtm_adaptive.flightlog import McapSink
     sinks = [McapSink(scratch / "flight.mcap", background=(config == "log"))]
 Flight(scenario, sinks=sinks).run()
 """
 
 
-def count(src: Path, config: str, duration_s: float) -> tuple[int, int]:
+def count(src: Path, config: str, duration_s: float,
+          scenario: str = SCENARIO) -> tuple[int, int]:
     """Instructions of the flight process and of its writer process (0 if none)."""
     with tempfile.TemporaryDirectory(prefix="gtm-loopcost-") as tmp:
         out = Path(tmp) / "callgrind.%p.out"
@@ -72,7 +83,7 @@ def count(src: Path, config: str, duration_s: float) -> tuple[int, int]:
         proc = subprocess.run(
             ["valgrind", "--tool=callgrind", "--trace-children=yes",
              f"--callgrind-out-file={out}", sys.executable, str(script), config,
-             str(duration_s), tmp, SCENARIO],
+             str(duration_s), tmp, scenario],
             env=env, capture_output=True, text=True, check=False)
         if proc.returncode != 0:
             raise SystemExit(f"loopcost: the {config} flight failed:\n{proc.stderr[-2000:]}")
@@ -86,27 +97,39 @@ def count(src: Path, config: str, duration_s: float) -> tuple[int, int]:
         return flight, writer
 
 
-def measure(src: Path, short_s: float, long_s: float) -> dict[str, object]:
+def measure(src: Path, short_s: float, long_s: float, scenario: str = SCENARIO,
+            configs=CONFIGS) -> dict[str, object]:
     """Instructions per step of each configuration (see the module docstring)."""
     rate_hz = 120.0
     steps = round((long_s - short_s) * rate_hz)
-    result: dict[str, object] = {"src": str(src), "scenario": SCENARIO, "steps": steps}
-    for config in CONFIGS:
-        f1, w1 = count(src, config, short_s)
-        f2, w2 = count(src, config, long_s)
+    result: dict[str, object] = {"src": str(src), "scenario": scenario, "steps": steps}
+    for config in configs:
+        f1, w1 = count(src, config, short_s, scenario)
+        f2, w2 = count(src, config, long_s, scenario)
         result[config] = {"flight": (f2 - f1) / steps, "writer": (w2 - w1) / steps}
     return result
 
 
+LABELS = {"log": "+ MCAP log (writer process)", "log-in-process": "+ MCAP log in the process",
+          "log-foxglove-sdk": "+ Foxglove SDK's MCAP writer"}
+
+
 def report(r: dict[str, object]) -> str:
-    loop = r["loop"]["flight"]
-    lines = [f"{r['scenario']} from {r['src']}: instructions per step, over {r['steps']} steps",
-             f"  closed loop, no log           {loop:9,.0f}"]
-    log = r["log"]
-    lines.append(f"  + MCAP log (writer process)   {log['flight']:9,.0f}   "
-                 f"(logging {log['flight'] - loop:,.0f}; writer process {log['writer']:,.0f})")
-    sync = r["log-in-process"]["flight"]
-    lines.append(f"  + MCAP log in the process     {sync:9,.0f}   (logging {sync - loop:,.0f})")
+    lines = [f"{r['scenario']} from {r['src']}: instructions per step, over {r['steps']} steps"]
+    loop = r["loop"]["flight"] if "loop" in r else None
+    if loop is not None:
+        lines.append(f"  {'closed loop, no log':<30}{loop:9,.0f}")
+    for config, label in LABELS.items():
+        if config not in r:
+            continue
+        c = r[config]
+        total = c["flight"] + c["writer"]
+        line = f"  {label:<30}{c['flight']:9,.0f}"
+        if loop is not None:
+            line += f"   (logging {total - loop:,.0f} in all"
+            line += f": flight {c['flight'] - loop:,.0f}, writer process {c['writer']:,.0f})" \
+                if c["writer"] else ")"
+        lines.append(line)
     return "\n".join(lines)
 
 
@@ -117,6 +140,10 @@ def main(argv: list[str] | None = None) -> int:
                         "checkout's src)")
     p.add_argument("--short", type=float, default=5.0, help="shorter flight, s (default 5)")
     p.add_argument("--long", type=float, default=15.0, help="longer flight, s (default 15)")
+    p.add_argument("--scenario", default=SCENARIO,
+                   help=f"a shipped scenario's file name (default {SCENARIO})")
+    p.add_argument("--config", action="append", choices=CONFIGS + EXTRA_CONFIGS,
+                   help="a configuration to count (repeat; default: " + ", ".join(CONFIGS) + ")")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     a = p.parse_args(argv)
     if shutil.which("valgrind") is None:
@@ -128,7 +155,11 @@ def main(argv: list[str] | None = None) -> int:
     if not 0 < a.short < a.long:
         print("loopcost: need 0 < --short < --long", file=sys.stderr)
         return 2
-    r = measure(a.src.resolve(), a.short, a.long)
+    if not (a.src.parent / "scenarios" / a.scenario).is_file():
+        print(f"loopcost: --scenario {a.scenario}: not a scenario in "
+              f"{a.src.parent / 'scenarios'}", file=sys.stderr)
+        return 2
+    r = measure(a.src.resolve(), a.short, a.long, a.scenario, tuple(a.config or CONFIGS))
     print(json.dumps(r, indent=2) if a.json else report(r))
     return 0
 

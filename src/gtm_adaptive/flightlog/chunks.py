@@ -47,7 +47,7 @@ from mcap.records import (
     SummaryOffset,
 )
 
-from gtm_adaptive.flightdata import CHANNELS, STEP_CHANNELS, tuner_spec
+from gtm_adaptive.flightdata import ATMOSPHERE, CHANNELS, STEP_CHANNELS, tuner_spec
 from gtm_adaptive.flightlog.encoding import (
     EVENT_LEVELS,
     HEAD,
@@ -63,6 +63,7 @@ from gtm_adaptive.flightlog.encoding import (
     window_message,
 )
 from gtm_adaptive.flightlog.format import (
+    AIR_TOPIC,
     CHANNELS_RECORD,
     EVENT_SCHEMA,
     EVENTS_TOPIC,
@@ -457,11 +458,16 @@ class LogWriter:
             name, data = proto_schema(spec)
             sid = w.register_schema(name, STEP_ENCODING, data)
             step_ids.append(w.register_channel(spec.topic, STEP_ENCODING, sid))
+        schema_ids = {}
         for topic, name in ((TF_TOPIC, "foxglove.FrameTransform"),
                             (SCENE_TOPIC, "foxglove.SceneUpdate"), (LOG_TOPIC, "foxglove.Log")):
-            sid = w.register_schema(name, "protobuf", FOXGLOVE_SCHEMAS[name])
+            sid = schema_ids[name] = w.register_schema(name, "protobuf", FOXGLOVE_SCHEMAS[name])
             self._ids[topic] = w.register_channel(topic, "protobuf", sid)
-        self._steps = StepRecords(step_ids, self._ids[TF_TOPIC], base, channels=channels)
+        air_id = None
+        if ATMOSPHERE in channels:  # the air's arrows, on a channel of their own
+            air_id = w.register_channel(AIR_TOPIC, "protobuf", schema_ids["foxglove.SceneUpdate"])
+        self._steps = StepRecords(step_ids, self._ids[TF_TOPIC], base, channels=channels,
+                                  air_id=air_id)
         for axis in tuned_axes:
             name, data = proto_schema(tuner_spec(axis))
             sid = w.register_schema(name, STEP_ENCODING, data)

@@ -15,7 +15,14 @@ from typing import NamedTuple
 
 import numpy as np
 
-from gtm_adaptive.flightdata import AIRCRAFT, STEP_CHANNELS, TUNER_FIELDS, ChannelSpec
+from gtm_adaptive.flightdata import (
+    AIRCRAFT,
+    ATMOSPHERE,
+    STEP_CHANNELS,
+    TUNER_FIELDS,
+    ChannelSpec,
+)
+from gtm_adaptive.flightlog.air import AirArrows
 from gtm_adaptive.flightlog.format import (
     AIRCRAFT_FRAME,
     WORLD_FRAME,
@@ -26,6 +33,7 @@ from gtm_adaptive.flightlog.frames import FT_M, attitude_quaternion, local_level
 from gtm_adaptive.flightlog.wire import (
     FIXED64,
     LEN,
+    TIMESTAMP_VARINT_WIDTH,
     VARINT,
     DoubleLayout,
     double,
@@ -43,11 +51,7 @@ HEAD_AFTER_LENGTH = HEAD.itemsize - 9  # channel, sequence and the two times
 
 _KEYED = [("key", "u1"), ("v", "<f8")]
 _TF_PREFIX = string(2, WORLD_FRAME) + string(3, AIRCRAFT_FRAME)
-VARINT_WIDTH = 5
-"""Bytes of the transform's timestamp varints: any seconds and nanoseconds below 2**35 (the
-year 3058), each written in exactly five bytes, so that every transform has the same layout.
-A varint longer than it needs is valid protobuf (every byte but the last carries the
-continuation bit); the decoders of Foxglove, Rerun and ``protobuf`` read it."""
+VARINT_WIDTH = TIMESTAMP_VARINT_WIDTH
 _TRANSFORM = np.dtype([
     ("prefix", "u1", (len(_TF_PREFIX),)),  # parent and child frame ids (fields 2, 3)
     ("t_key", "u1"), ("t_len", "u1"), ("t", _KEYED, (3,)),  # translation (field 4)
@@ -106,6 +110,10 @@ class StepRecords:
         :data:`~gtm_adaptive.flightdata.STEP_CHANNELS`; :attr:`FlightData.channels
         <gtm_adaptive.flightdata.FlightData.channels>` for a flight with more). The first must
         be :data:`~gtm_adaptive.flightdata.AIRCRAFT`'s (the transform is made of its rows).
+    air_id : int, optional
+        The channel of the air's arrows (:mod:`gtm_adaptive.flightlog.air`), a
+        ``foxglove.SceneUpdate`` each step; only for ``channels`` with
+        :data:`~gtm_adaptive.flightdata.ATMOSPHERE`.
 
     Notes
     -----
@@ -114,12 +122,17 @@ class StepRecords:
     """
 
     def __init__(self, channel_ids: Sequence[int], transform_id: int, base_ns: int, *,
-                 channels: Sequence[ChannelSpec] = STEP_CHANNELS) -> None:
+                 channels: Sequence[ChannelSpec] = STEP_CHANNELS,
+                 air_id: int | None = None) -> None:
         if len(channel_ids) != len(channels):
             raise ValueError(f"{len(channel_ids)} channel ids for {len(channels)} step channels")
+        if air_id is not None and ATMOSPHERE not in channels:
+            raise ValueError(f"the air's arrows need the {ATMOSPHERE.topic} channel")
         self.topics = [spec.topic for spec in channels]
         self.layouts = [DoubleLayout(message_fields(spec)) for spec in channels]
-        self.ids = np.array([*map(int, channel_ids), int(transform_id)], dtype=np.int64)
+        self.air = AirArrows() if air_id is not None else None
+        extra = [int(air_id)] if air_id is not None else []
+        self.ids = np.array([*map(int, channel_ids), int(transform_id), *extra], dtype=np.int64)
         self.base_ns = int(base_ns)
         self.origin: tuple[float, float, float] | None = None
         self._level: tuple[np.ndarray, np.ndarray] | None = None
@@ -127,10 +140,13 @@ class StepRecords:
         for i, layout in enumerate(self.layouts):
             parts += [(f"h{i}", HEAD), (f"p{i}", layout.dtype)]
         parts += [("ht", HEAD), ("pt", _TRANSFORM)]
+        if self.air is not None:
+            parts += [("ha", HEAD), ("pa", self.air.dtype)]
         self.dtype = np.dtype(parts)
         self.width = self.dtype.itemsize
-        self.starts = np.array([self.dtype.fields[f"h{i}"][1] for i in range(len(self.layouts))]
-                               + [self.dtype.fields["ht"][1]], dtype=np.int64)
+        heads = [f"h{i}" for i in range(len(self.layouts))] + ["ht"]
+        heads += ["ha"] if self.air is not None else []
+        self.starts = np.array([self.dtype.fields[h][1] for h in heads], dtype=np.int64)
         self._buffers: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
     def _buffer(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -152,7 +168,15 @@ class StepRecords:
         h = rec["ht"]
         h["opcode"] = MESSAGE_OPCODE
         h["length"] = HEAD_AFTER_LENGTH + _TRANSFORM.itemsize
-        h["channel"] = self.ids[-1]
+        h["channel"] = self.ids[len(self.layouts)]
+        if self.air is not None:
+            h = rec["ha"]
+            h["opcode"] = MESSAGE_OPCODE
+            h["length"] = HEAD_AFTER_LENGTH + self.air.size
+            h["channel"] = self.ids[-1]
+            at = self.dtype.fields["pa"][1]
+            rec.view(np.uint8).reshape(m, self.width)[:, at:at + self.air.size] = \
+                np.frombuffer(self.air.template, np.uint8)
         p = rec["pt"]
         p["prefix"] = np.frombuffer(_TF_PREFIX, np.uint8)
         p["t_key"], p["t_len"] = key(4, LEN)[0], 27
@@ -214,6 +238,13 @@ class StepRecords:
         varints |= _CONTINUE
         p["sec"] = varints[:, 0]
         p["nsec"] = varints[:, 1]
+        if self.air is not None:
+            h = rec["ha"]
+            h["sequence"] = seq
+            h["log_time"] = ns
+            h["publish_time"] = ns
+            self.air.fill(rec["pa"], varints[:, 0], varints[:, 1], enu,
+                          arrays[ATMOSPHERE.topic][start:stop])
         k = len(self.ids)
         return StepBatch(data=rec.tobytes(), width=self.width, channels=channels,
                          log_times=np.repeat(ns, k), offsets=offsets, per_row=k)

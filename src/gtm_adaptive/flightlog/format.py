@@ -15,8 +15,10 @@ File layout
 - Foxglove's well-known messages, in protobuf: :data:`TF_TOPIC` (``foxglove.FrameTransform``,
   ``world`` -> ``aircraft`` each step, :mod:`gtm_adaptive.flightlog.frames`),
   :data:`SCENE_TOPIC` (``foxglove.SceneUpdate``: the aircraft's shape at the start, again when
-  it is damaged) and :data:`LOG_TOPIC` (``foxglove.Log``: one line per event and per tuner
-  window whose gain sits at a bound).
+  it is damaged), :data:`LOG_TOPIC` (``foxglove.Log``: one line per event and per tuner
+  window whose gain sits at a bound) and, for a flight not in still air, :data:`AIR_TOPIC`
+  (``foxglove.SceneUpdate`` each step: the wind, gust and turbulence as arrows,
+  :mod:`gtm_adaptive.flightlog.air`).
 - :data:`EVENTS_TOPIC`: the events as JSON (``jsonschema`` schema, ``json`` encoding), each
   with its ``detail``.
 - Log and publish times are :data:`TIME_RECORD`'s ``base_ns`` (the wall-clock time the flight
@@ -62,7 +64,7 @@ import numpy as np
 
 from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.flightdata import STEP_CHANNELS, ChannelSpec, tuner_spec
+from gtm_adaptive.flightdata import ATMOSPHERE, STEP_CHANNELS, ChannelSpec, tuner_spec
 from gtm_adaptive.flightlog.wire import file_descriptor_set
 
 PROFILE = "gtm-adaptive"
@@ -85,6 +87,7 @@ TUNER_PREFIX = "/tuner/"
 TF_TOPIC = "/tf"
 SCENE_TOPIC = "/scene"
 LOG_TOPIC = "/log"
+AIR_TOPIC = "/air"
 WORLD_FRAME = "world"
 AIRCRAFT_FRAME = "aircraft"
 
@@ -363,6 +366,10 @@ def channels_metadata(tuned_axes: Sequence[str],
                                    f"in {AIRCRAFT_FRAME}, at the start and when damaged"})
     out[LOG_TOPIC] = json.dumps({"description": "foxglove.Log: the events, and the tuner "
                                  "windows whose gain sits at a bound"})
+    if ATMOSPHERE in channels:
+        out[AIR_TOPIC] = json.dumps({"description": "foxglove.SceneUpdate each step: the wind, "
+                                     "gust and turbulence velocities as arrows above the "
+                                     f"aircraft in {WORLD_FRAME}, as long as they are fast"})
     return out
 
 

@@ -17,7 +17,7 @@ import time
 from collections.abc import Mapping, Sequence
 
 from gtm_adaptive.errors import UserError
-from gtm_adaptive.flightdata import tuner_spec
+from gtm_adaptive.flightdata import ATMOSPHERE, tuner_spec
 from gtm_adaptive.flightlog.encoding import (
     EVENT_LEVELS,
     LOST_PARTS,
@@ -30,6 +30,7 @@ from gtm_adaptive.flightlog.encoding import (
     window_message,
 )
 from gtm_adaptive.flightlog.format import (
+    AIR_TOPIC,
     EVENT_SCHEMA,
     EVENTS_TOPIC,
     LOG_TOPIC,
@@ -53,40 +54,24 @@ class FoxgloveServerError(UserError):
     """The Foxglove server cannot be started (SDK missing, port taken)."""
 
 
-class FoxgloveServer:
-    """Sink serving a flight live to the Foxglove app.
+def _sdk(what: str):
+    """The Foxglove SDK's module, or the error naming what needs it."""
+    try:
+        import foxglove
+    except ImportError:
+        raise FoxgloveServerError(f"{what} needs the Foxglove SDK: {INSTALL_HINT}") from None
+    return foxglove
 
-    Parameters
-    ----------
-    host : str
-        Address to listen on (default 127.0.0.1, this machine only).
-    port : int
-        Port (default 8765; 0 takes a free one, see :attr:`port`).
 
-    Raises
-    ------
-    FoxgloveServerError
-        The Foxglove SDK is not installed or the server cannot listen.
-    """
+class _ContextSink:
+    """The messages of the log (the same bytes on the same topics) logged to a Foxglove SDK
+    context, whose sinks (a WebSocket server, an MCAP writer) take them."""
 
-    mode = "serve"  # ``fly`` keeps serving after the flight, as for Rerun's web viewer
+    resend_scene = True  # the aircraft's shape again with every batch, for late clients
 
-    def __init__(self, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT) -> None:
-        try:
-            import foxglove
-        except ImportError:
-            raise FoxgloveServerError(f"--foxglove needs the Foxglove SDK: {INSTALL_HINT}") \
-                from None
+    def __init__(self, foxglove) -> None:
         self._fox = foxglove
-        self.host = host
         self._context = foxglove.Context()
-        try:
-            self._server = foxglove.start_server(name="gtm-adaptive", host=host, port=port,
-                                                 context=self._context)
-        except Exception as exc:  # noqa: BLE001 - the SDK raises its own error types
-            raise FoxgloveServerError(f"--foxglove: cannot serve on {host}:{port} ({exc})") \
-                from None
-        self.port = self._server.port
         self._channels: list = []
         self._ids: dict[str, int] = {}
         self._steps: StepRecords | None = None
@@ -95,10 +80,6 @@ class FoxgloveServer:
         self._lost: tuple[str, ...] = ()
         self._scene = b""
         self._tuner: dict[str, int] = {}
-
-    @property
-    def url(self) -> str:
-        return f"ws://{self.host}:{self.port}"
 
     def _channel(self, topic: str, encoding: str, schema_name: str, data: bytes) -> int:
         schema = self._fox.Schema(name=schema_name,
@@ -123,11 +104,16 @@ class FoxgloveServer:
         for topic, name in ((TF_TOPIC, "foxglove.FrameTransform"),
                             (SCENE_TOPIC, "foxglove.SceneUpdate"), (LOG_TOPIC, "foxglove.Log")):
             self._ids[topic] = self._channel(topic, "protobuf", name, SCHEMAS[name])
+        air_id = None
+        if ATMOSPHERE in channels:
+            air_id = self._channel(AIR_TOPIC, "protobuf", "foxglove.SceneUpdate",
+                                   SCHEMAS["foxglove.SceneUpdate"])
         self._ids[EVENTS_TOPIC] = self._channel(EVENTS_TOPIC, "json", EVENTS_TOPIC, EVENT_SCHEMA)
         for axis in tuned_axes:
             self._tuner[axis] = self._channel(tuner_spec(axis).topic, STEP_ENCODING,
                                               *proto_schema(tuner_spec(axis)))
-        self._steps = StepRecords(ids, self._ids[TF_TOPIC], self._base_ns, channels=channels)
+        self._steps = StepRecords(ids, self._ids[TF_TOPIC], self._base_ns, channels=channels,
+                                  air_id=air_id)
         self._scene = scene_message(self._base_ns)
         self._log(SCENE_TOPIC, self._base_ns, self._scene)
 
@@ -135,14 +121,16 @@ class FoxgloveServer:
         self._channels[self._ids[topic]].log(payload, log_time=ns)
 
     def flush(self, data, start: int, stop: int) -> None:
-        """Send rows ``[start, stop)`` (and the aircraft's shape again, for late clients)."""
+        """Send rows ``[start, stop)`` (and the aircraft's shape again, for late clients, when
+        :attr:`resend_scene`)."""
         if self._steps is None or stop <= start:
             return
         batch = self._steps.encode(data.t, data.arrays, start, stop, start)
         channels = self._channels
         for cid, ns, payload in batch.messages():
             channels[cid].log(payload, log_time=ns)
-        self._log(SCENE_TOPIC, int(batch.log_times[0]), self._scene)
+        if self.resend_scene:
+            self._log(SCENE_TOPIC, int(batch.log_times[0]), self._scene)
 
     def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
         if self._steps is None or axis not in self._tuner:
@@ -165,6 +153,40 @@ class FoxgloveServer:
             self._scene = scene_message(ns, self._lost)
             self._log(SCENE_TOPIC, ns, self._scene)
 
+
+class FoxgloveServer(_ContextSink):
+    """Sink serving a flight live to the Foxglove app.
+
+    Parameters
+    ----------
+    host : str
+        Address to listen on (default 127.0.0.1, this machine only).
+    port : int
+        Port (default 8765; 0 takes a free one, see :attr:`port`).
+
+    Raises
+    ------
+    FoxgloveServerError
+        The Foxglove SDK is not installed or the server cannot listen.
+    """
+
+    mode = "serve"  # ``fly`` keeps serving after the flight, as for Rerun's web viewer
+
+    def __init__(self, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT) -> None:
+        super().__init__(_sdk("--foxglove"))
+        self.host = host
+        try:
+            self._server = self._fox.start_server(name="gtm-adaptive", host=host, port=port,
+                                                  context=self._context)
+        except Exception as exc:  # noqa: BLE001 - the SDK raises its own error types
+            raise FoxgloveServerError(f"--foxglove: cannot serve on {host}:{port} ({exc})") \
+                from None
+        self.port = self._server.port
+
+    @property
+    def url(self) -> str:
+        return f"ws://{self.host}:{self.port}"
+
     def close(self, status: Mapping[str, object] | None = None) -> None:
         """The flight is over; the server keeps serving until :meth:`stop`."""
 
@@ -173,3 +195,33 @@ class FoxgloveServer:
         server, self._server = getattr(self, "_server", None), None
         if server is not None:
             server.stop()
+
+
+class FoxgloveMcap(_ContextSink):
+    """Sink writing the log's messages to an MCAP file with the Foxglove SDK's writer (Rust).
+
+    Not what ``fly`` writes: the log's own writer (:mod:`gtm_adaptive.flightlog.chunks`) costs
+    less a step (``tools/loopcost.py --config log-foxglove-sdk``), and this file holds the
+    messages only (no metadata, attachment or status). Kept to measure the two against each
+    other.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file (replaced if it exists).
+    compression_level : int, optional
+        zstd level (0: the SDK's default).
+    """
+
+    resend_scene = False
+
+    def __init__(self, path, *, compression_level: int = 0) -> None:
+        super().__init__(_sdk("the Foxglove SDK's MCAP writer"))
+        options = self._fox.mcap.MCAPWriteOptions(compression_level=compression_level)
+        self._writer = self._fox.open_mcap(path, allow_overwrite=True, context=self._context,
+                                           writer_options=options)
+
+    def close(self, status: Mapping[str, object] | None = None) -> None:
+        writer, self._writer = self._writer, None
+        if writer is not None:
+            writer.close()

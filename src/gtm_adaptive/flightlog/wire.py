@@ -28,6 +28,13 @@ import numpy as np
 VARINT, FIXED64, LEN = 0, 1, 2
 """Wire types."""
 
+TIMESTAMP_VARINT_WIDTH = 5
+"""Bytes of the timestamp varints of the messages written each step (the transform, the air's
+arrows): any seconds and nanoseconds below 2**35 (the year 3058), each written in exactly five
+bytes, so that every such message has the same layout. A varint longer than it needs is valid
+protobuf (every byte but the last carries the continuation bit); the decoders of Foxglove,
+Rerun and ``protobuf`` read it."""
+
 _DOUBLE = struct.Struct("<d")
 
 

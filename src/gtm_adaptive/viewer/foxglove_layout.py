@@ -1,11 +1,14 @@
 """The Foxglove layout of a flight: the panels of the Rerun blueprint (:mod:`.blueprint`).
 
 The layout is shipped as ``foxglove_layout.json`` beside this module; in Foxglove, *Layouts ->
-Import from file*. Tracking on the left (rate command, reference and actual per axis; the
-tracking errors), adaptation in the middle (u_ad, surfaces, Gamma, alpha0), margins and the 3D
-view on the right (phase- and time-delay-margin estimates; the aircraft's shape in the
-``aircraft`` frame, followed; tabs with the attitude angles and the log of events). Angles and
-rates are plotted in degrees (Foxglove's ``@degrees`` path modifier on the radian fields).
+Import from file*. Tracking on the left (rate command, reference and actual per axis, and what
+the FCC measured when the flight logs it; the tracking errors), adaptation in the middle (u_ad,
+surfaces, Gamma, alpha0), margins and the 3D view on the right (phase- and time-delay-margin
+estimates; the aircraft's shape in the ``aircraft`` frame, followed, with the air's arrows
+``/air``; tabs with the attitude angles, the air (turbulence, gust and wind velocities, the
+turbulence rates) and the log of events). A panel of a channel the flight does not log (the
+air of a flight in still air) stays empty. Angles and rates are plotted in degrees (Foxglove's
+``@degrees`` path modifier on the radian fields).
 
 ``python -m gtm_adaptive.viewer.foxglove_layout --write`` regenerates the file.
 """
@@ -23,6 +26,7 @@ LAYOUT_PATH = Path(__file__).with_name("foxglove_layout.json")
 TUNED_AXIS = "q"  # the tuner's axis in the shipped scenarios
 COLOURS = {"p": "#e65050", "q": "#50b450", "r": "#5078e6"}
 AXIS_NAMES = {"p": "roll rate p", "q": "pitch rate q", "r": "yaw rate r"}
+DIRECTION_COLOURS = {"north": "#e65050", "east": "#50b450", "down": "#5078e6"}
 
 
 def _series(path: str, label: str, colour: str | None = None, degrees: bool = True) -> dict:
@@ -57,7 +61,8 @@ def layout() -> dict:
         cfg[pid] = _plot(f"{AXIS_NAMES[a]}: command, reference, actual (deg/s)", [
             _series(f"/fcc.cmd_{a}_rad_s", "command", "#969696"),
             _series(f"/fcc.ref_{a}_rad_s", "reference", "#3c78e6"),
-            _series(f"/aircraft.{a}_rad_s", "actual", "#f58c1e")])
+            _series(f"/aircraft.{a}_rad_s", "actual", "#f58c1e"),
+            _series(f"/measured.{a}_rad_s", "measured", "#b4b4b4")])
         tracking.append(pid)
     cfg["Plot!error"] = _plot("tracking error omega_m - omega (deg/s)", [
         _series(f"/fcc.err_{a}_rad_s", a, COLOURS[a]) for a in AXES])
@@ -78,13 +83,21 @@ def layout() -> dict:
         _series(f"/tuner/{TUNED_AXIS}.tdm_est_s", TUNED_AXIS, degrees=False)])
     cfg["Plot!attitude"] = _plot("alpha, beta, phi, theta (deg)", [
         _series(f"/aircraft.{f}_rad", f) for f in ("alpha", "beta", "phi", "theta")])
+    cfg["Plot!air_velocity"] = _plot(
+        "air velocity: turbulence, gust, wind (ft/s, north-east-down)",
+        [_series(f"/atmosphere.{what}_{d}_fps", f"{label} {d}", DIRECTION_COLOURS[d],
+                 degrees=False)
+         for what, label in (("turb", "turbulence"), ("gust", "gust"), ("wind", "wind"))
+         for d in ("north", "east", "down")])
+    cfg["Plot!air_rates"] = _plot("turbulence rates (deg/s)", [
+        _series(f"/atmosphere.{a}_turb_rad_s", a, COLOURS[a]) for a in AXES])
     cfg["3D!attitude"] = {
         "foxglovePanelTitle": "aircraft", "followTf": "aircraft", "followMode": "follow-pose",
         "cameraState": {"distance": 90, "perspective": True, "phi": 65, "thetaOffset": 200,
                         "target": [0, 0, 0], "targetOffset": [0, 0, 0],
                         "targetOrientation": [0, 0, 0, 1], "fovy": 45, "near": 0.5,
                         "far": 20000},
-        "scene": {"enableStats": False}, "topics": {"/scene": {"visible": True}},
+        "scene": {"enableStats": False}, "topics": {"/scene": {"visible": True}, "/air": {"visible": True}},
         "transforms": {"frame:world": {"visible": True}, "frame:aircraft": {"visible": True}},
         "layers": {"grid": {"layerId": "foxglove.Grid", "visible": True, "frameId": "world",
                             "size": 4000, "divisions": 40, "lineWidth": 1,
@@ -95,6 +108,7 @@ def layout() -> dict:
                             "minLogLevel": 1, "searchTerms": []}
     cfg["Tab!more"] = {"activeTabIdx": 0, "tabs": [
         {"title": "attitude", "layout": "Plot!attitude"},
+        {"title": "air", "layout": _column(["Plot!air_velocity", "Plot!air_rates"])},
         {"title": "events", "layout": "RosOut!events"}]}
     adaptation = ["Plot!uad", "Plot!surfaces", "Plot!gamma", "Plot!alpha0"]
     margins = ["Plot!pm", "Plot!tdm", "3D!attitude", "Tab!more"]

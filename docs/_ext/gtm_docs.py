@@ -234,19 +234,35 @@ def scenario_keys() -> str:
 @generator("log-channels")
 def log_channels() -> str:
     """The channels of a flight log: topic, description, fields and units."""
-    from gtm_adaptive.flightdata import STEP_CHANNELS, tuner_spec
+    from gtm_adaptive.flightdata import CHANNELS, OPTIONAL_CHANNELS, tuner_spec
     from gtm_adaptive.flightlog import format as fmt
 
     out = []
-    for spec in (*STEP_CHANNELS, tuner_spec("<axis>")):
+    for spec in (*CHANNELS, tuner_spec("<axis>")):
         rate = "one message per tuner window" if spec.topic.startswith(fmt.TUNER_PREFIX) \
             else "one message per step"
-        out += [f"## `{spec.topic}`", "", f"{spec.description}; {rate}.", "",
+        if spec in OPTIONAL_CHANNELS:
+            rate += ", in the flights that have it"
+        out += [f"## `{spec.topic}`", "", f"{spec.description}; {rate} (protobuf "
+                f"`{fmt.proto_schema(spec)[0]}`, doubles).", "",
                 _table(("field", "unit"), [("`t_s`", "s (simulation time)")]
                        + [(f"`{f}`", fmt.unit_of(f)) for f in spec.fields]), ""]
     out += [f"## `{fmt.EVENTS_TOPIC}`", "",
-            "One message per event: `t_s`, `kind` and `detail` (an object). The kinds:", "",
+            "One JSON message per event: `t_s`, `kind` and `detail` (an object). The kinds:", "",
             ", ".join(f"`{k}`" for k in fmt.EVENT_KINDS) + ".", "",
+            "## Foxglove's messages", "",
+            _table(("topic", "what"), [
+                (f"`{fmt.TF_TOPIC}`", f"`foxglove.FrameTransform` `{fmt.WORLD_FRAME}` -> "
+                                      f"`{fmt.AIRCRAFT_FRAME}` each step: `{fmt.WORLD_FRAME}` "
+                                      "east, north, up (m) from the first step; "
+                                      f"`{fmt.AIRCRAFT_FRAME}` forward, left, up"),
+                (f"`{fmt.SCENE_TOPIC}`", "`foxglove.SceneUpdate`: the aircraft's shape, at the "
+                                         "start and without the lost parts at the damage"),
+                (f"`{fmt.LOG_TOPIC}`", "`foxglove.Log`: the events, and each tuner window "
+                                       "whose gain sits at a bound"),
+                (f"`{fmt.AIR_TOPIC}`", "`foxglove.SceneUpdate` each step, when the air is not "
+                                       "still: wind, gust and turbulence as arrows above the "
+                                       "aircraft (1 m per ft/s)")]), "",
             "## Metadata records and attachment", "",
             _table(("record", "what"), [
                 (f"`{fmt.SCENARIO_RECORD}`", ("the resolved scenario (every default filled in), "
@@ -256,6 +272,10 @@ def log_channels() -> str:
                                               "mcap, the source revision and the layout "
                                               "version")),
                 (f"`{fmt.CHANNELS_RECORD}`", "fields, units and description of each channel"),
+                (f"`{fmt.TIME_RECORD}`", "the wall-clock start, the log time of simulation "
+                                         "time 0"),
+                (f"`{fmt.FRAMES_RECORD}`", f"the origin of `{fmt.WORLD_FRAME}` (latitude, "
+                                           "longitude, altitude of the first step)"),
                 (f"`{fmt.FLIGHT_RECORD}`", "the flight's status, written when it ends"),
                 (f"attachment `{fmt.SCENARIO_MEDIA_TYPE}`", "the scenario file flown")]), ""]
     return "\n".join(out)

@@ -156,18 +156,18 @@ def disturbed_data() -> FlightData:
     air[late, ATMOSPHERE.index("gust_down_fps")] = -4.0
     turb = [ATMOSPHERE.index(f"turb_{d}_fps") for d in ("north", "east", "down")]
     air[:, turb] = np.random.default_rng(9).normal(scale=8.0, size=(N, 3))
-    air[50, turb] = (0.0, -5.0, 0.0)  # west: the arrow turned half round from +x
+    air[52, turb] = (0.0, -5.0, 0.0)  # west: the arrow turned half round from +x
     air[60, turb] = np.nan
     return data
 
 
 def test_the_air_is_drawn_as_arrows_of_its_velocities(tmp_path) -> None:
-    """``/air``: one SceneUpdate each step, read with Foxglove's generated class: three arrows
-    above the aircraft in the world frame (east, north, up) pointing the way the air moves,
-    as long as it is fast (1 m per ft/s), a zero or unknown velocity transparent."""
+    """``/air``: a SceneUpdate every EVERY steps, read with Foxglove's generated class: three
+    arrows above the aircraft in the world frame (east, north, up) pointing the way the air
+    moves, as long as it is fast (1 m per ft/s), a zero or unknown velocity transparent."""
     from scipy.spatial.transform import Rotation
 
-    from gtm_adaptive.flightlog.air import ABOVE_M, M_PER_FPS
+    from gtm_adaptive.flightlog.air import ABOVE_M, EVERY, M_PER_FPS
 
     data = disturbed_data()
     path = tmp_path / "air.mcap"
@@ -176,10 +176,13 @@ def test_the_air_is_drawn_as_arrows_of_its_velocities(tmp_path) -> None:
     frame_transform = foxglove_class("FrameTransform")
     airs = messages(path, AIR_TOPIC)
     tfs = messages(path, TF_TOPIC)
-    assert len(airs) == N and airs[0][0].name == "foxglove.SceneUpdate"
+    steps = range(0, N, EVERY)
+    assert len(airs) == len(steps) and airs[0][0].name == "foxglove.SceneUpdate"
+    assert 1 < EVERY and 52 in steps and 60 in steps
     air = data.arrays[ATMOSPHERE.topic]
-    for i, ((_, msg), (_, tf)) in enumerate(zip(airs, tfs)):
-        assert msg.log_time == tf.log_time
+    for i, (_, msg) in zip(steps, airs):
+        tf = tfs[i][1]
+        assert msg.log_time == tf.log_time and msg.sequence == i
         update = scene_update.FromString(msg.data)
         (entity,) = update.entities
         assert (entity.frame_id, entity.id) == ("world", "air")
@@ -201,7 +204,7 @@ def test_the_air_is_drawn_as_arrows_of_its_velocities(tmp_path) -> None:
                                 rel_tol=1e-12)
             assert arrow.color.a == 1.0 and arrow.shaft_length > 0
     # the gust arrow appears at 1 s
-    first_gust = next(i for i, (_, m) in enumerate(airs)
+    first_gust = next(i for i, (_, m) in zip(steps, airs)
                       if scene_update.FromString(m.data).entities[0].arrows[1].color.a)
     assert data.t[first_gust] == 1.0
 
@@ -215,6 +218,7 @@ def test_the_sdks_mcap_writer_writes_the_same_messages(tmp_path) -> None:
     """The Foxglove SDK's MCAP writer (kept to measure it, ``tools/loopcost.py``) takes the
     same messages: its file holds the log's step messages byte for byte, and its arrows."""
     pytest.importorskip("foxglove")
+    from gtm_adaptive.flightlog.air import EVERY
     from gtm_adaptive.flightlog.foxglove_server import FoxgloveMcap
 
     data = disturbed_data()
@@ -228,7 +232,7 @@ def test_the_sdks_mcap_writer_writes_the_same_messages(tmp_path) -> None:
     scene_update = foxglove_class("SceneUpdate")
     a, b = ([scene_update.FromString(m.data).entities[0].arrows for _, m in messages(f, AIR_TOPIC)]
             for f in (ours, theirs))
-    assert len(a) == N and a == b
+    assert len(a) == len(range(0, N, EVERY)) and a == b
 
 
 def test_the_stored_schemas_are_the_sdks() -> None:

@@ -1,6 +1,6 @@
 """The air the aircraft flies in, as arrows Foxglove's 3D panel draws: a ``foxglove.SceneUpdate``
-each step on :data:`~gtm_adaptive.flightlog.format.AIR_TOPIC`, for flights that log
-:data:`~gtm_adaptive.flightdata.ATMOSPHERE`.
+every :data:`EVERY` steps on :data:`~gtm_adaptive.flightlog.format.AIR_TOPIC`, for flights that
+log :data:`~gtm_adaptive.flightdata.ATMOSPHERE`.
 
 One entity ``air`` in the ``world`` frame with three arrows from a point :data:`ABOVE_M` above
 the aircraft: the steady wind, the 1 - cos gust and the turbulence velocity, each
@@ -31,6 +31,12 @@ from gtm_adaptive.flightlog.wire import (
     string,
 )
 
+EVERY = 4
+"""The arrows are written at the steps whose index this divides: 30 Hz at the shipped 120 Hz,
+smooth to the eye. Every step, the arrows would be the largest message of a step, costing a
+disturbed flight's log 9,400 instructions a step where one in four costs 5,400
+(``tools/loopcost.py --scenario turbulence_moderate.toml``); ``/atmosphere`` keeps every
+step."""
 M_PER_FPS = 1.0
 """Length of an arrow, metres per ft/s (the aircraft is 40 m long: 8 ft/s of moderate
 turbulence is a fifth of it)."""

@@ -532,6 +532,9 @@ class LogWriter:
                     a = cut
                 if pn is not None:
                     w.add_message(pc, pn, pd, pn)
+        tail = batch.tail
+        if len(tail.channels):  # the messages not written every step, in the same chunk
+            w.add_records(tail.data, tail.channels, tail.log_times, tail.offsets)
         self.next_step = step0 + m
         w.flush()
         return m

@@ -22,6 +22,7 @@ from gtm_adaptive.flightdata import (
     TUNER_FIELDS,
     ChannelSpec,
 )
+from gtm_adaptive.flightlog.air import EVERY as AIR_EVERY
 from gtm_adaptive.flightlog.air import AirArrows
 from gtm_adaptive.flightlog.format import (
     AIRCRAFT_FRAME,
@@ -70,19 +71,14 @@ _EULER = [AIRCRAFT.index("phi_rad"), AIRCRAFT.index("theta_rad"), AIRCRAFT.index
 _FT_M = np.array([1.0, 1.0, FT_M])
 
 
-class StepBatch(NamedTuple):
-    """The packed message records of the steps of a batch.
-
-    ``data`` holds ``m`` rows of ``per_row`` records each, ``width`` bytes a row; record ``j``
-    is ``channels[j]``'s, at ``log_times[j]``, from byte ``offsets[j]`` of ``data``.
-    """
+class Records(NamedTuple):
+    """Packed message records: record ``j`` is ``channels[j]``'s, at ``log_times[j]``, from
+    byte ``offsets[j]`` of ``data``."""
 
     data: bytes
-    width: int
     channels: np.ndarray
     log_times: np.ndarray
     offsets: np.ndarray
-    per_row: int
 
     def messages(self):
         """``(channel, log_time, data)`` of each message (for senders that take them one by
@@ -92,6 +88,33 @@ class StepBatch(NamedTuple):
                            self.offsets.tolist()):
             length = int.from_bytes(data[o + 1:o + 9], "little")
             yield c, t, data[o + 9 + HEAD_AFTER_LENGTH:o + 9 + length]
+
+
+NO_RECORDS = Records(b"", np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int64))
+
+
+class StepBatch(NamedTuple):
+    """The packed message records of the steps of a batch.
+
+    ``data`` holds ``m`` rows of ``per_row`` records each, ``width`` bytes a row; record ``j``
+    is ``channels[j]``'s, at ``log_times[j]``, from byte ``offsets[j]`` of ``data``. ``tail``
+    holds the messages of the batch not written every step (the air's arrows), to go in the
+    same chunk after the rows.
+    """
+
+    data: bytes
+    width: int
+    channels: np.ndarray
+    log_times: np.ndarray
+    offsets: np.ndarray
+    per_row: int
+    tail: Records = NO_RECORDS
+
+    def messages(self):
+        """``(channel, log_time, data)`` of each message, the tail's last (for senders that
+        take them one by one)."""
+        yield from Records(self.data, self.channels, self.log_times, self.offsets).messages()
+        yield from self.tail.messages()
 
 
 class StepRecords:
@@ -112,7 +135,8 @@ class StepRecords:
         be :data:`~gtm_adaptive.flightdata.AIRCRAFT`'s (the transform is made of its rows).
     air_id : int, optional
         The channel of the air's arrows (:mod:`gtm_adaptive.flightlog.air`), a
-        ``foxglove.SceneUpdate`` each step; only for ``channels`` with
+        ``foxglove.SceneUpdate`` every :data:`~gtm_adaptive.flightlog.air.EVERY` steps (the
+        steps whose index it divides); only for ``channels`` with
         :data:`~gtm_adaptive.flightdata.ATMOSPHERE`.
 
     Notes
@@ -131,8 +155,8 @@ class StepRecords:
         self.topics = [spec.topic for spec in channels]
         self.layouts = [DoubleLayout(message_fields(spec)) for spec in channels]
         self.air = AirArrows() if air_id is not None else None
-        extra = [int(air_id)] if air_id is not None else []
-        self.ids = np.array([*map(int, channel_ids), int(transform_id), *extra], dtype=np.int64)
+        self.air_id = None if air_id is None else int(air_id)
+        self.ids = np.array([*map(int, channel_ids), int(transform_id)], dtype=np.int64)
         self.base_ns = int(base_ns)
         self.origin: tuple[float, float, float] | None = None
         self._level: tuple[np.ndarray, np.ndarray] | None = None
@@ -140,13 +164,13 @@ class StepRecords:
         for i, layout in enumerate(self.layouts):
             parts += [(f"h{i}", HEAD), (f"p{i}", layout.dtype)]
         parts += [("ht", HEAD), ("pt", _TRANSFORM)]
-        if self.air is not None:
-            parts += [("ha", HEAD), ("pa", self.air.dtype)]
         self.dtype = np.dtype(parts)
         self.width = self.dtype.itemsize
         heads = [f"h{i}" for i in range(len(self.layouts))] + ["ht"]
-        heads += ["ha"] if self.air is not None else []
         self.starts = np.array([self.dtype.fields[h][1] for h in heads], dtype=np.int64)
+        if self.air is not None:
+            self.air_dtype = np.dtype([("h", HEAD), ("p", self.air.dtype)])
+            self._air_buffers: dict[int, np.ndarray] = {}
         self._buffers: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
     def _buffer(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -168,15 +192,7 @@ class StepRecords:
         h = rec["ht"]
         h["opcode"] = MESSAGE_OPCODE
         h["length"] = HEAD_AFTER_LENGTH + _TRANSFORM.itemsize
-        h["channel"] = self.ids[len(self.layouts)]
-        if self.air is not None:
-            h = rec["ha"]
-            h["opcode"] = MESSAGE_OPCODE
-            h["length"] = HEAD_AFTER_LENGTH + self.air.size
-            h["channel"] = self.ids[-1]
-            at = self.dtype.fields["pa"][1]
-            rec.view(np.uint8).reshape(m, self.width)[:, at:at + self.air.size] = \
-                np.frombuffer(self.air.template, np.uint8)
+        h["channel"] = self.ids[-1]
         p = rec["pt"]
         p["prefix"] = np.frombuffer(_TF_PREFIX, np.uint8)
         p["t_key"], p["t_len"] = key(4, LEN)[0], 27
@@ -238,16 +254,38 @@ class StepRecords:
         varints |= _CONTINUE
         p["sec"] = varints[:, 0]
         p["nsec"] = varints[:, 1]
-        if self.air is not None:
-            h = rec["ha"]
-            h["sequence"] = seq
-            h["log_time"] = ns
-            h["publish_time"] = ns
-            self.air.fill(rec["pa"], varints[:, 0], varints[:, 1], enu,
-                          arrays[ATMOSPHERE.topic][start:stop])
         k = len(self.ids)
+        tail = NO_RECORDS
+        if self.air is not None:
+            rows = np.flatnonzero(seq % AIR_EVERY == 0)
+            if rows.size:
+                tail = self._air(rows, seq, ns, varints, enu,
+                                 arrays[ATMOSPHERE.topic][start:stop])
         return StepBatch(data=rec.tobytes(), width=self.width, channels=channels,
-                         log_times=np.repeat(ns, k), offsets=offsets, per_row=k)
+                         log_times=np.repeat(ns, k), offsets=offsets, per_row=k, tail=tail)
+
+    def _air(self, rows: np.ndarray, seq: np.ndarray, ns: np.ndarray, varints: np.ndarray,
+             enu: np.ndarray, air: np.ndarray) -> Records:
+        """The records of the air's arrows at rows ``rows`` of a batch."""
+        n = len(rows)
+        rec = self._air_buffers.get(n)
+        if rec is None:
+            rec = self._air_buffers[n] = np.zeros(n, dtype=self.air_dtype)
+            h = rec["h"]
+            h["opcode"] = MESSAGE_OPCODE
+            h["length"] = HEAD_AFTER_LENGTH + self.air.size
+            h["channel"] = self.air_id
+            at = self.air_dtype.fields["p"][1]
+            rec.view(np.uint8).reshape(n, self.air_dtype.itemsize)[:, at:] = \
+                np.frombuffer(self.air.template, np.uint8)
+        h = rec["h"]
+        h["sequence"] = seq[rows]
+        t = ns[rows]
+        h["log_time"] = t
+        h["publish_time"] = t
+        self.air.fill(rec["p"], varints[rows, 0], varints[rows, 1], enu[rows], air[rows])
+        return Records(rec.tobytes(), np.full(n, self.air_id, dtype=np.int64), t,
+                       np.arange(0, n * self.air_dtype.itemsize, self.air_dtype.itemsize))
 
 
 # -- the rare messages -------------------------------------------------------------------------

@@ -96,7 +96,8 @@ MAX_CHUNK_S = 1.0
 """Longest stretch of flight held in one chunk, s (a larger batch is cut into several chunks)."""
 
 COMPRESSION_LEVEL = -10
-"""zstd level of the chunks: one of zstd's fast levels (``tools/logcost.py`` measures them)."""
+"""zstd level of the chunks: one of zstd's fast levels (``tools/loopcost.py`` counts the log's
+instructions a step with it)."""
 
 CHUNK_SIZE_CAP = 32 * 1024 * 1024
 """Writer chunk size, bytes: only a safety cap, chunks end at every flush."""

@@ -200,10 +200,13 @@ class FoxgloveServer(_ContextSink):
 class FoxgloveMcap(_ContextSink):
     """Sink writing the log's messages to an MCAP file with the Foxglove SDK's writer (Rust).
 
-    Not what ``fly`` writes: the log's own writer (:mod:`gtm_adaptive.flightlog.chunks`) costs
-    less a step (``tools/loopcost.py --config log-foxglove-sdk``), and this file holds the
-    messages only (no metadata, attachment or status). Kept to measure the two against each
-    other.
+    Not what ``fly`` writes: on the default scenario the SDK's writer added 98,200
+    instructions a step to the flight (its Rust writer and threads included; a Python call per
+    message), the log's own writer (:mod:`gtm_adaptive.flightlog.chunks`) 23,600 in the
+    flight's process or 25,700 with its writer process, both processes together
+    (``tools/loopcost.py --config loop --config log --config log-in-process --config
+    log-foxglove-sdk``). This file holds the messages only (no metadata, attachment or
+    status); kept to measure the two against each other.
 
     Parameters
     ----------

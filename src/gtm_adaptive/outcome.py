@@ -65,6 +65,7 @@ EXTEND_S = 10.0
 #: ... up to this length (s); a flight longer than this is judged at its own end.
 CAP_S = 120.0
 
+#: The criterion in words, as every delay-margin result and the documentation state it.
 CRITERION = (f"stable = settled: no departure, the growth rate of the RMS tracking error's "
              f"envelope ({WINDOW_S:g} s windows, fit over the last half of the flight, 95 % "
              f"interval) below {FLAT_PER_S:.4f}/s (doubling slower than once a minute), and its "

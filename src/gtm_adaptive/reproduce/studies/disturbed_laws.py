@@ -132,10 +132,27 @@ def draw(s: DisturbedStudy, out: Path) -> dict[str, str]:
 
 # -- the section -----------------------------------------------------------------------------------
 
-def _ranking(s: DisturbedStudy, tuning: str, air: str) -> list[str]:
-    cells = [s.cell(law, tuning, air) for law in s.laws]
-    return [c.law for c in sorted((c for c in cells if c is not None),
-                                  key=lambda c: (-c.median_s, c.law))]
+#: A weight norm that grows by less than this fraction of MRAC's growth counts as bounded
+#: better than MRAC's (closer is the same, within what one realisation of the air gives).
+WEIGHT_MARGIN = 0.9
+
+
+def _ranking(s: DisturbedStudy, tuning: str, air: str) -> list[tuple[str, ...]]:
+    """The laws by median tolerated delay, largest first; laws of the same delay (the search
+    steps in whole FCC steps, so ties are common) in one group."""
+    cells = sorted((c for c in (s.cell(law, tuning, air) for law in s.laws) if c is not None),
+                   key=lambda c: (-c.median_s, c.law))
+    groups: list[list] = []
+    for c in cells:
+        if groups and abs(groups[-1][0].median_s - c.median_s) < 1e-9:
+            groups[-1].append(c)
+        else:
+            groups.append([c])
+    return [tuple(c.law for c in g) for g in groups]
+
+
+def _ranking_text(groups: list[tuple[str, ...]]) -> str:
+    return " > ".join(" = ".join(g) for g in groups)
 
 
 def _ratio(a: float, b: float) -> str:
@@ -180,29 +197,53 @@ def write(s: DisturbedStudy, figures: dict[str, str]) -> dict[str, list[str]]:
             f"above 2 Hz; metrics-driven, {fmt(te, '.3f')} deg/s and {fmt(tu, '.4f')} rad/s² "
             f"(ratios {_ratio(te, fe)} and {_ratio(tu, fu)}): "
             + ("the metrics-driven gain passes less of the noise to the actuators, as the "
-               "paper's argument against high gain expects." if less else
-               "the metrics-driven gain does not pass less of the noise to the actuators here."))
+               "paper's argument against high gain expects" if less else
+               "the metrics-driven gain does not pass less of the noise to the actuators here")
+            + ("; but most of the elevator's activity is not u_ad's: the instruments' noise "
+               "and the turbulence reach it through the loop's other paths (the PI, the "
+               "inversion), which the adaptive gain does not set, so the surface rate changes "
+               "far less than u_ad's high-frequency content." if less and te > 0.8 * fe
+               else "."))
+        L.append("")
+    for tuning in TUNINGS:
+        cells = [c for c in s.cells if c.air == "turbulent" and c.tuning == tuning]
+        if not cells:
+            continue
+        worst = max(cells, key=lambda c: c.figure("uad_hf_rms", "q"))
+        calm = min(cells, key=lambda c: c.figure("uad_hf_rms", "q"))
+        L.append(
+            f"With {TUNINGS[tuning][2]} in turbulence, {worst.law} passes the most noise "
+            f"({fmt(worst.figure('uad_hf_rms', 'q'), '.4f')} rad/s² of u_ad above 2 Hz, the "
+            f"elevator at {fmt(worst.figure('rms_surface_rate_deg_s', 'elevator'), '.1f')} "
+            f"deg/s RMS) and {calm.law} the least "
+            f"({fmt(calm.figure('uad_hf_rms', 'q'), '.4f')} rad/s², "
+            f"{fmt(calm.figure('rms_surface_rate_deg_s', 'elevator'), '.1f')} deg/s).")
         L.append("")
     drift = {c.law: c.figure("wnorm_growth", "q") for c in s.cells
              if c.air == "turbulent" and c.tuning == "fixed"}
     if "mrac" in drift:
-        others = {law: g for law, g in drift.items() if law != "mrac" and math.isfinite(g)}
-        below = sorted(law for law, g in others.items() if g < drift["mrac"])
-        L.append(
-            "**Weights under persistent disturbance.** From the scenario's end to the end of the "
-            f"flight flown on, the pitch weights' norm of fixed-gain MRAC grows by a factor of "
-            f"{fmt(drift['mrac'], '.3f')}; "
-            + ", ".join(f"{law} {fmt(g, '.3f')}" for law, g in sorted(others.items()))
-            + (f". The modifications whose weights grow less than MRAC's: "
-               f"{', '.join(below) if below else 'none'}." if others else ".")
-            + " A factor near 1 is a norm that stays bounded over that time; a law without "
-              "weights (L1) has none.")
+        mods = {law: g for law, g in drift.items()
+                if law not in ("mrac", "l1") and math.isfinite(g)}
+        below = sorted(law for law, g in mods.items() if g < WEIGHT_MARGIN * drift["mrac"])
+        same = sorted(law for law, g in mods.items() if law not in below)
+        text = ("**Weights under persistent disturbance.** From the scenario's end to the end of "
+                "the flight flown on (in turbulence, fixed gain), the norm of the pitch weights "
+                f"of MRAC grows by a factor of {fmt(drift['mrac'], '.3f')}; "
+                + ", ".join(f"{law} {fmt(g, '.3f')}" for law, g in sorted(mods.items())))
+        if "l1" in drift:
+            text += f" (L1's estimates: {fmt(drift['l1'], '.3f')})"
+        text += (f". Held well below MRAC's growth (under {WEIGHT_MARGIN:g} of it): "
+                 f"{', '.join(below) if below else 'none'}"
+                 + (f"; drifting as MRAC's does: {', '.join(same)}" if same else "")
+                 + ". A factor near 1 is a norm that stays bounded over that time.")
+        L.append(text)
         L.append("")
     for tuning in TUNINGS:
         still, turb = _ranking(s, tuning, "still"), _ranking(s, tuning, "turbulent")
+        same = [set(g) for g in still] == [set(g) for g in turb]
         L.append(f"**Ranking by tolerated delay, {TUNINGS[tuning][2]}.** Still air: "
-                 f"{' > '.join(still)}; turbulence: {' > '.join(turb)}: "
-                 + ("the ranking holds." if still == turb else "the ranking changes."))
+                 f"{_ranking_text(still)}; turbulence: {_ranking_text(turb)}: "
+                 + ("the ranking holds." if same else "the ranking changes."))
         L.append("")
     tol = [c.median_s for c in s.cells if c.air == "turbulent"]
     still_tol = [c.median_s for c in s.cells if c.air == "still"]

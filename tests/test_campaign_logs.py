@@ -11,7 +11,7 @@ from pathlib import Path
 
 import campaign_support as support
 from campaign_support import rows_of
-from regression_digests import payload_digest
+from regression_digests import values_digest as payload_digest
 
 from gtm_adaptive.campaign import engine, logs
 from gtm_adaptive.campaign.measures import run_batch

@@ -84,3 +84,12 @@ from gtm_adaptive.blsa.offnominal import (
 )
 
 __all__ = ["BLSAError", "Margins", "UnreachableMarginError", "crosscheck_with_control", "gamma_alpha0_on_phase_curve", "gamma_alpha0_on_unit_gain_curve", "ideal_margins", "ideal_open_loop", "l1_margins", "l1_open_loop", "loop_margins", "loop_open_loop", "lyapunov_p", "margins_table", "max_phase_margin", "offnominal_margins", "offnominal_open_loop", "pi_gains", "single_crossover", "solve_gamma_alpha0"]
+
+# The package's names are its own: documented and cross-referenced as gtm_adaptive.blsa.<name>
+# (the modules under it are how the code is split, not what a caller names), and pickled by
+# that path, which the package provides.
+for _name in __all__:
+    _obj = globals()[_name]
+    if getattr(_obj, "__module__", "").startswith(__name__ + "."):
+        _obj.__module__ = __name__
+del _name, _obj

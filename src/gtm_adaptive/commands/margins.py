@@ -264,7 +264,7 @@ def _run_law(args, scenario, g, law: str) -> int:
         raise UserError("--alpha0 and --gamma-alpha0 exclude each other: the table is against "
                         "Gamma at one alpha0, or against the product Gamma*alpha0")
     if la.filtered or args.gamma_alpha0:
-        alpha0 = None
+        alpha0, args.alpha0_source = None, None
     else:
         alpha0, args.alpha0_source = ((args.alpha0, "--alpha0") if args.alpha0 is not None
                                       else default_alpha0(scenario))

@@ -92,7 +92,7 @@ def _main(argv: list[str] | None) -> int:
 #: The library's errors that are bad input, by the class' dotted name (its module is not
 #: imported to look): the command line prints their one-line message and exits with code 2, as
 #: for a :class:`~gtm_adaptive.errors.UserError` (whose ``exit_code`` says).
-INPUT_ERRORS = ("gtm_adaptive.blsa.loops.BLSAError", "gtm_adaptive.margins.MarginsError",
+INPUT_ERRORS = ("gtm_adaptive.blsa.BLSAError", "gtm_adaptive.margins.MarginsError",
                 "gtm_adaptive.mimo.MIMOError")
 
 

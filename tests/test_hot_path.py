@@ -1,6 +1,7 @@
-"""Invariants the fast per-step path relies on: the fused FCC step against its blocks and the
-paper's equations, the float-based loop helpers against their array forms, and the bulk MCAP
-writer against the mcap library's writer."""
+"""Invariants the per-step path relies on: the FCC's step (its blocks' and law's kernels,
+compiled) against its blocks and the paper's equations, the compiled kernels against the same
+kernels run as Python, the loop helpers against their array forms, and the bulk MCAP writer
+against the mcap library's writer."""
 
 from __future__ import annotations
 
@@ -8,11 +9,13 @@ import io
 import math
 from types import SimpleNamespace
 
+import law_equations
 import numpy as np
 import pytest
 import zstandard
 from mcap.writer import CompressionType, Writer
 
+from gtm_adaptive import jit
 from gtm_adaptive.delay import TransportDelay
 from gtm_adaptive.fcc.basis import RatesAnglesBasis
 from gtm_adaptive.fcc.computer import FCCParameters, FlightControlComputer
@@ -22,7 +25,7 @@ from gtm_adaptive.fcc.laws.mrac import MRAC
 from gtm_adaptive.fcc.loop import LoopConstants
 from gtm_adaptive.fcc.pi import PIController
 from gtm_adaptive.fcc.reference_model import ReferenceModel
-from gtm_adaptive.flight import RowStore
+from gtm_adaptive.flight import record_step
 from gtm_adaptive.flightdata import FCC, STEP_CHANNELS, FlightData
 from gtm_adaptive.flightlog.chunks import ChunkedWriter
 from gtm_adaptive.outcome import Limits
@@ -58,25 +61,31 @@ def inputs(rng, n):
     return cmd, omega, sigma
 
 
-def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma):
-    """Eqs 20-23 evaluated with numpy arrays, straight from the paper, and the adaptive law's own
-    equation (its ``reference_update``)."""
+def rates_angles(p: FCCParameters, model, om, sg):
+    """The basis of eq 7 with numpy (:mod:`gtm_adaptive.fcc.basis`)."""
+    return p.basis_scale * np.concatenate(
+        ([1.0], p.basis_state_scale * om, p.basis_state_scale * (sg[:3] - model.sigma_trim[:3])))
+
+
+def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma, basis=rates_angles):
+    """Eqs 20-23 evaluated with numpy arrays, straight from the paper, and the adaptive law's
+    equation (``tests/law_equations.py``)."""
     w = np.array(p.reference_bandwidth)
     decay = np.exp(-w * p.dt)
     kp, ki = np.array(p.kp), np.array(p.ki)
     gamma = np.zeros(3) if p.adaptation == "off" else np.array(p.gamma)
     loops = LoopConstants.from_gains(p.kp, p.ki, p.lyapunov_q)
-    law = law_module(p.law).LAW(7, loops, gamma, p.dt, p.weight_limit, dict(p.law_settings))
+    n_basis = len(basis(p, model, omega[0], sigma[0]))
+    law = law_module(p.law).LAW(n_basis, loops, gamma, p.dt, p.weight_limit,
+                                dict(p.law_settings))
     b_inv = np.linalg.inv(model.B)
-    omega_m, z, weights = np.zeros(3), np.zeros(3), np.zeros((7, 3))
+    omega_m, z, weights = np.zeros(3), np.zeros(3), np.zeros((n_basis, 3))
     out = []
     for c, om, sg in zip(cmd, omega, sigma):
         e = omega_m - om
         omega_m_dot = w * (c - omega_m)                                    # eq 20
         u_e = kp * e + ki * z                                              # eq 21
-        beta = p.basis_scale * np.concatenate(
-            ([1.0], p.basis_state_scale * om,
-             p.basis_state_scale * (sg[:3] - model.sigma_trim[:3])))
+        beta = basis(p, model, om, sg)
         u_ad = weights.T @ beta                                            # eq 7
         acc_d = omega_m_dot + u_e - u_ad                                   # eq 22
         delta = model.delta_trim_rad + b_inv @ (acc_d - model.A1 @ om
@@ -85,7 +94,7 @@ def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma):
         delta = np.clip(delta, -delta_max, delta_max)
         out.append(np.concatenate((c, omega_m, e, u_e, u_ad, delta, gamma,
                                    np.linalg.norm(weights, axis=0), [beta @ beta])))
-        weights = law.reference_update(weights, beta, z, e, gamma)            # e.g. eq 10
+        weights = law_equations.update(law, weights, beta, z, e, gamma)       # e.g. eq 10
         z = z + np.where(sat, 0.0, e * p.dt)
         omega_m = c + (omega_m - c) * decay
     return np.array(out)
@@ -187,14 +196,21 @@ def test_limits_fast_test_agrees_with_the_reasons():
     assert not lim.exceeded([0.0] * 9 + [1500.0] + [0.0] * 10)
 
 
-def test_row_store_writes_the_row():
-    a = np.full((4, 5), np.nan)
-    store = RowStore(a)
-    values = (1.0, -0.0, math.nan, 1e-300, math.pi)
-    store.pack(a, 2 * store.row_bytes, *values)
-    b = np.full((4, 5), np.nan)
-    b[2] = values
-    assert np.array_equal(a.view(np.int64), b.view(np.int64))  # bit for bit, NaN and -0.0 too
+@pytest.mark.parametrize("form", ["python", "compiled"])
+def test_the_loop_records_the_rows_bit_for_bit(form):
+    record = record_step if form == "python" else jit.compiled(record_step)
+    times, aircraft, fcc, adaptive = (np.full(4, np.nan), np.full((4, 5), np.nan),
+                                      np.full((4, 21), np.nan), np.full((4, 7), np.nan))
+    values = np.array([1.0, -0.0, math.nan, 1e-300, math.pi, 7.0])  # the row may be longer
+    out = np.arange(25.0) * -1e-310                                    # subnormal, -0.0
+    delayed = np.array([-0.0, math.inf, 2.5])
+    record(2, 0.25, values, out, delayed, times, aircraft, fcc, adaptive)
+    want = np.full((4, 5), np.nan)
+    want[2] = values[:5]
+    assert np.array_equal(aircraft.view(np.int64), want.view(np.int64))   # NaN and -0.0 too
+    assert np.array_equal(fcc[2].view(np.int64), np.concatenate((out[:18], delayed)).view(np.int64))
+    assert np.array_equal(adaptive[2].view(np.int64), out[18:].view(np.int64))
+    assert times[2] == 0.25 and np.isnan(times[[0, 1, 3]]).all()
 
 
 def test_step_records_of_a_batch_equal_message_by_message_encoding():

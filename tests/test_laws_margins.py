@@ -214,7 +214,7 @@ def test_emod_stepped_limit_takes_the_largest_error_of_the_window():
     for e in (0.01, -0.05, 0.02):
         w, _ = lw.fused_update(w, (0.6,) + (0.0,) * 6, (0.0, e, 0.0), (0.0, 0.0, 0.0),
                                (100.0,) * 3)
-    peak = abs(-0.05 * lw.p22_t[1])
+    peak = abs(-0.05 * lw.p22[1])
     assert lw.stepped_limit(1, 0.36) == pytest.approx(2.0 / (lw.dt * 10.0 * peak))
     lw.start_window(1)
     assert lw.stepped_limit(1, 0.36) == math.inf

@@ -37,11 +37,10 @@ def test_held_at_its_trim_it_stays_there_and_the_damage_moves_it_as_jsbsim_does(
     jsb = JSBSimAircraft(dt=dt, condition=CONDITION, damage=dmg, damage_time_s=0.5)
     rows = {}
     for name, plant in (("linear", lin), ("jsbsim", jsb)):
-        values, _, _ = plant.reset()
+        out = [plant.reset()[:len(AIRCRAFT.fields)].copy()]  # the row is refilled each step
         trim = np.array(assembly.nominal_model(load_scenario(SCENARIO)).delta_trim_rad)
-        out = [values]
         for _ in range(n):
-            out.append(plant.step(trim)[0])
+            out.append(plant.step(trim)[:len(AIRCRAFT.fields)].copy())
         rows[name] = np.array(out)
     p = AIRCRAFT.index("p_rad_s")
     before = rows["linear"][:k_dmg]

@@ -119,8 +119,10 @@ def test_the_linear_plant_flies_about_the_trim_rates(turn):
     from gtm_adaptive.plant.linear import LinearRatePlant
 
     plant = LinearRatePlant(turn, 1.0 / 120.0, 100.0)
-    values, omega, _ = plant.reset()
-    assert omega == tuple(turn.omega_trim.tolist()) and values[:3] == list(omega)
+    row = plant.reset()
+    omega = plant.omega
+    assert omega == tuple(turn.omega_trim.tolist()) and row[:3].tolist() == list(omega)
     for _ in range(50):  # at the trim command it stays at the trim rates
-        values, omega, _ = plant.step(turn.delta_trim_rad)
-    np.testing.assert_allclose(omega, turn.omega_trim, atol=1e-9)
+        row = plant.step(turn.delta_trim_rad)
+    np.testing.assert_allclose(plant.omega, turn.omega_trim, atol=1e-9)
+    np.testing.assert_allclose(row[:3], turn.omega_trim, atol=1e-9)

@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from gtm_adaptive.jit import kernel
+
 MAX_DELAY_S = 1.0
 
 
@@ -35,6 +37,32 @@ def delay_steps(delay_s: float, dt: float, *, exact: bool) -> float:
     return steps
 
 
+@kernel
+def delay_push(u, buffer, state, out):
+    """Push this step's command ``u`` into the ring ``buffer`` (rows: steps); ``out`` written
+    with the command that reaches the aircraft now.
+
+    ``state = [k, n, frac, 1 - frac]``: the steps pushed so far and the delay of ``n + frac``
+    steps; ``k`` advances by one.
+    """
+    size = buffer.shape[0]
+    k = int(state[0])
+    n = int(state[1])
+    frac = state[2]
+    for i in range(u.shape[0]):
+        buffer[k % size, i] = u[i]
+    older = (k - n) % size
+    if frac != 0.0:
+        keep = state[3]
+        oldest = (k - n - 1) % size
+        for i in range(u.shape[0]):
+            out[i] = buffer[older, i] * keep + frac * buffer[oldest, i]
+    else:
+        for i in range(u.shape[0]):
+            out[i] = buffer[older, i]
+    state[0] = k + 1
+
+
 class TransportDelay:
     """Ring buffer delaying a command vector by a (possibly fractional) number of steps.
 
@@ -47,42 +75,41 @@ class TransportDelay:
 
     Attributes
     ----------
-    value : tuple of float
-        Output: the delayed command of the current step (``out`` is it as an array).
+    buffer : ndarray, shape (n + 2, len(initial))
+        State: the last commands, a ring.
+    state : ndarray, shape (4,)
+        State and parameters of :func:`delay_push`.
+    out : ndarray
+        Output: the delayed command of the current step; ``value`` is it as a tuple.
     """
 
     def __init__(self, steps: float, initial) -> None:
-        initial = tuple(np.asarray(initial, dtype=float).tolist())
+        initial = np.array(initial, dtype=float)
         self.n = math.floor(steps)
         self.frac = float(steps - self.n)
-        self._keep = 1.0 - self.frac
-        size = self.n + 2
-        self._buf = [initial] * size
-        self._size = size
-        self._k = 0
-        self.value = initial
+        self.initial = initial
+        self.buffer = np.empty((self.n + 2, initial.size))
+        self.state = np.array([0.0, self.n, self.frac, 1.0 - self.frac])
+        self.out = initial.copy()
+        self.reset()
+
+    def reset(self) -> None:
+        """Empty: the initial command everywhere."""
+        self.buffer[:] = self.initial
+        self.state[0] = 0.0
+        self.out[:] = self.initial
 
     @property
-    def out(self) -> np.ndarray:
-        return np.array(self.value)
+    def value(self) -> tuple[float, ...]:
+        return tuple(self.out.tolist())
 
     def push(self, u) -> tuple[float, ...]:
         """Push this step's command (a sequence of floats); returns the command that reaches
         the aircraft now."""
-        size = self._size
-        k = self._k
-        buf = self._buf
-        buf[k % size] = u
-        older = buf[(k - self.n) % size]
-        if self.frac:
-            oldest = buf[(k - self.n - 1) % size]
-            keep, f = self._keep, self.frac
-            self.value = tuple(a * keep + f * b for a, b in zip(older, oldest))
-        else:
-            self.value = tuple(older)
-        self._k = k + 1
+        delay_push(np.asarray(u, dtype=float), self.buffer, self.state, self.out)
         return self.value
 
     def step(self, u) -> np.ndarray:
         """:meth:`push`, the delayed command returned as an array."""
-        return np.array(self.push(tuple(np.asarray(u, dtype=float).tolist())))
+        self.push(u)
+        return self.out.copy()

@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive import paths
+from gtm_adaptive import jit, paths
 from gtm_adaptive.assembly import PLANTS
 from gtm_adaptive.flightdata import FCC
 from gtm_adaptive.flightlog import FlightLogError
@@ -408,6 +408,9 @@ class _Bisection:
 
 def _run(searches: list[_Bisection], workers: int, progress) -> None:
     """Fly the searches' rounds together: each round's probes of every search in one map."""
+    # many flights: their kernels are compiled from the first (gtm_adaptive.jit, "auto"), in
+    # this process and in the workers forked from it
+    jit.plan(sum(CUTS * b.rounds * (b.scenario.n_steps + 1) for b in searches))
     pool = _pool(workers)
     total = max(b.rounds for b in searches)
     plans = [(b, b.plan()) for b in searches]

@@ -2,18 +2,24 @@
 
 Per step ``k`` at time ``t_k``::
 
-    plant    -> values, omega, sigma   (the aircraft row and the measurements at t_k)
-    FCC      -> delta_cmd              (from the rate command omega_c(t_k))
+    plant    -> row                    (the aircraft row at t_k, its measured columns)
+    FCC      -> delta_cmd              (from the rate command omega_c(t_k) and the measurement)
     delay    -> delta                  (delta_cmd of step k - n reaches the plant)
-    plant.step(delta)                  -> the measurement at t_(k+1)
+    plant.step(delta)                  -> the row at t_(k+1)
 
 The plant is the JSBSim aircraft (its sensors, actuators and FDM), the linear rate model, or a
 recorded flight (:mod:`gtm_adaptive.plant`); the FCC is the scenario's
-(:mod:`gtm_adaptive.assembly` builds both). Row ``k`` of the flight data holds the state at
-``t_k``, the FCC's signals and the command the plant received at ``t_k``; a flight whose FCC
-reads something else than the truth (instruments, noise) also logs what it read
-(``/measured``), and a plant with channels of its own (the disturbance) logs their rows.
-Sinks (MCAP, Rerun) receive finished rows in batches.
+(:mod:`gtm_adaptive.assembly` builds both). Everything of a step but the plant's own is one
+compiled kernel, :func:`loop_step` (the measurement, the FCC's step, the delay, the rows of the
+flight data, the departure limits; :mod:`gtm_adaptive.jit`); the Python around it acts on the
+flags it returns (events, the tuners' windows, the end of the flight).
+
+Row ``k`` of the flight data holds the state at ``t_k``, the FCC's signals and the command the
+plant received at ``t_k``; a flight whose FCC reads something else than the truth (instruments,
+noise) also logs what it read (``/measured``), and a plant with channels of its own (the
+disturbance) logs their rows, made of its row by
+:func:`~gtm_adaptive.plant.sensors.channel_row`. Sinks (MCAP, Rerun) receive finished rows in
+batches.
 
 The shape follows gymnasium: :meth:`Flight.reset` puts the aircraft at the trim, :meth:`Flight.step`
 advances one step and returns the status, :meth:`Flight.run` flies to the end.
@@ -25,38 +31,118 @@ SIGTERM); in every case the sinks get every finished step and are closed.
 
 from __future__ import annotations
 
-import struct
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from gtm_adaptive import assembly
-from gtm_adaptive.fcc.controller import OUT_ADAPTIVE, OUT_COMMAND, OUT_FCC
-from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, MEASURED, FlightData
-from gtm_adaptive.outcome import FlightStatus, Limits
+from gtm_adaptive import assembly, jit
+from gtm_adaptive.delay import delay_push
+from gtm_adaptive.fcc.computer import family_step
+from gtm_adaptive.fcc.controller import COL_COMMAND, FCC_COLUMNS, OUT_FIELD, share
+from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
+from gtm_adaptive.flightdata import MEASURED as MEASURED_CHANNEL
+from gtm_adaptive.jit import Layout, bind, kernel, matrix, matrix_row, vector
+from gtm_adaptive.outcome import FlightStatus, Limits, limits_exceeded
+from gtm_adaptive.plant.sensors import MEASURED, channel_row, measure
 
 DELAYED = slice(FCC.index("delta_a_rad"), FCC.index("delta_r_rad") + 1)
 DAMAGE = AIRCRAFT.index("damage_norm")
 BATCH_S = 0.5  # sinks receive rows every half second of flight
 SURFACES = ("aileron", "elevator", "rudder")
 
+#: The loop's memory: the measurement, the delay, the rate commands and noise of the flight.
+MEMORY = Layout("Loop", (
+    ("meas", len(MEASURED)), ("source", len(MEASURED)), ("noise", ("noise_steps", len(MEASURED))),
+    ("commands", ("steps", 3)), ("limits", 7),
+    ("delay_buffer", ("delay_size", 3)), ("delay_state", 4), ("delayed", 3),
+    ("flags", 2),  # the saturated axes' bits of the last step; 1.0 once the damage is reported
+))
+F = MEMORY.fields
 
-class RowStore:
-    """Writes one row of floats per step into a preallocated C-contiguous float64 array.
+#: Bits of a step's flags: what the Python side of the loop acts on (the step's saturated axes
+#: are in the bits from :data:`SAT_SHIFT` on).
+WINDOW, SATURATION, DAMAGED, DEPARTED = 1, 2, 4, 8
+SAT_SHIFT = 4
 
-    A row of ``n`` floats goes into the array's memory in one call (``struct.pack_into``), which
-    is several times faster than assigning a sequence to a numpy row.
+#: The controller step :func:`loop_step` calls; :func:`gtm_adaptive.jit.bind` binds the flown
+#: FCC's (this is the default).
+controller_step = family_step
+
+
+@kernel
+def record_step(k, t, row, out, delayed, times, aircraft, fcc, adaptive):
+    """Row ``k`` of the flight data: the time, the aircraft row (the first columns of the plant's
+    row), the controller's output and the delayed command (``/fcc``), its adaptive part."""
+    times[k] = t
+    for i in range(aircraft.shape[1]):
+        aircraft[k, i] = row[i]
+    for i in range(FCC_COLUMNS):
+        fcc[k, i] = out[i]
+    for i in range(fcc.shape[1] - FCC_COLUMNS):
+        fcc[k, FCC_COLUMNS + i] = delayed[i]
+    for i in range(adaptive.shape[1]):
+        adaptive[k, i] = out[FCC_COLUMNS + i]
+
+
+@kernel
+def loop_step(k, t, row, mem, ctl, times, aircraft, fcc, adaptive, measured, terms, extra):
+    """One step of the closed loop after the plant's: measure, compute, delay, record, check.
+
+    Parameters
+    ----------
+    k : int
+        The step.
+    t : float
+        Its time (s).
+    row : array
+        The plant's row of the step (the truth first).
+    mem : array
+        The loop's memory (:data:`MEMORY`).
+    ctl : array
+        The controller's memory (its step is ``controller_step``).
+    times, aircraft, fcc, adaptive : array
+        The flight data's time column and channels; row ``k`` is written.
+    measured : array
+        The ``/measured`` channel (row ``k`` written: what the FCC read), or no rows when the
+        flight does not log it.
+    terms, extra : array
+        The plant's own channel: its :func:`~gtm_adaptive.plant.sensors.channel_row` table and
+        its rows (row ``k`` written), or no rows.
+
+    Returns
+    -------
+    flags : int
+        :data:`WINDOW`, :data:`SATURATION` (a change), :data:`DAMAGED` (the first step the damage
+        shows), :data:`DEPARTED` (a departure limit crossed), and the saturated axes in the bits
+        from :data:`SAT_SHIFT`.
+    delta_a, delta_e, delta_r : float
+        The delayed surface command that reaches the plant now (rad).
     """
-
-    def __init__(self, array: np.ndarray) -> None:
-        if array.dtype != np.float64 or not array.flags.c_contiguous or array.ndim != 2:
-            raise ValueError("a row store needs a C-contiguous 2-D float64 array")
-        self.array = array
-        self.row_bytes = array.shape[1] * 8
-        self.pack = struct.Struct(f"={array.shape[1]}d").pack_into
-
-    def put(self, k: int, *values: float) -> None:
-        self.pack(self.array, k * self.row_bytes, *values)
+    meas = vector(mem, F.meas)
+    measure(row, vector(mem, F.source), matrix(mem, F.noise), k, meas)
+    code = controller_step(matrix_row(mem, F.commands, k), meas[0:3], meas[3:7], ctl)
+    out = vector(ctl, OUT_FIELD)
+    delayed = vector(mem, F.delayed)
+    delay_push(out[COL_COMMAND:COL_COMMAND + 3], matrix(mem, F.delay_buffer),
+               vector(mem, F.delay_state), delayed)
+    record_step(k, t, row, out, delayed, times, aircraft, fcc, adaptive)
+    if measured.shape[0] > 0:
+        for i in range(meas.shape[0]):
+            measured[k, i] = meas[i]
+    if extra.shape[0] > 0:
+        channel_row(row, terms, extra[k])
+    flags = code & WINDOW
+    sat = code >> 1
+    last = vector(mem, F.flags)
+    if sat != int(last[0]):
+        flags |= SATURATION
+        last[0] = sat
+    if last[1] == 0.0 and row[DAMAGE] > 0.0:
+        flags |= DAMAGED
+        last[1] = 1.0
+    if limits_exceeded(row, vector(mem, F.limits)):
+        flags |= DEPARTED
+    return flags | (sat << SAT_SHIFT), delayed[0], delayed[1], delayed[2]
 
 
 @dataclass
@@ -104,12 +190,14 @@ class Flight:
             self.plant = assembly.make_plant(sc, self.plant)
         self._measured = not getattr(self.plant, "measures_truth", True)
         self._plant_channels = tuple(getattr(self.plant, "channels", ()))
-        self.channels = ((MEASURED,) if self._measured else ()) + self._plant_channels
+        if len(self._plant_channels) > 1:
+            raise ValueError(f"plant {self.plant.name}: a flight logs at most one channel of the "
+                             f"plant's own, got {len(self._plant_channels)}")
+        self.channels = ((MEASURED_CHANNEL,) if self._measured else ()) + self._plant_channels
         self.data = FlightData(self.n_steps + 1, self.channels)
         self.model = assembly.nominal_model(sc)
         t = np.arange(self.n_steps + 1) * self.dt
         self.commands = np.ascontiguousarray(sc.commands.rate_command_array(t))
-        self._command_rows = [tuple(c) for c in self.commands.tolist()]
         self.fcc = None
 
     @property
@@ -128,7 +216,7 @@ class Flight:
         sc = self.scenario
         self.data = FlightData(self.n_steps + 1, self.channels)
         self.status = FlightStatus()
-        self._meas = self.plant.reset()
+        self._row = self.plant.reset()
         self._plant_step = self.plant.step
         if self.controller is None:
             self.fcc = assembly.make_controller(sc, self.model, self.plant.delta_max,
@@ -140,13 +228,7 @@ class Flight:
         self.k = 0
         self._flushed = 0
         self._sat = (False, False, False)
-        self._damaged = False
-        self._rows = (self.data.arrays[AIRCRAFT.topic], self.data.arrays[FCC.topic],
-                      self.data.arrays[ADAPTIVE.topic])
-        self._stores = tuple(RowStore(a) for a in self._rows)
-        self._puts = tuple((st.array, st.pack, st.row_bytes) for st in self._stores)
-        self._more = tuple((s.array, s.pack, s.row_bytes) for s in (
-            RowStore(self.data.arrays[c.topic]) for c in self.channels))
+        self._memory()
         tuned = tuple(axis for axis, _, _ in self.fcc.tuners)
         for sink in self.sinks:
             sink.open(self.data, scenario_resolved=sc.resolved(), scenario_name=sc.name,
@@ -156,34 +238,54 @@ class Flight:
                                      if self.params.adaptation == "tuned" else None))
         return self.data
 
+    def _memory(self) -> None:
+        """The loop's memory for this flight and its compiled step (after the reset)."""
+        measurement = self.plant.measurement
+        self.mem = MEMORY.allocate(noise_steps=len(measurement.noise), steps=len(self.commands),
+                                   delay_size=len(self.delay.buffer))
+        v = self.memory = MEMORY.views(self.mem)
+        v.source[:] = measurement.source
+        v.noise[:] = measurement.noise
+        v.commands[:] = self.commands
+        v.limits[:] = self.limits.vector
+        share(self.delay, buffer=v.delay_buffer, state=v.delay_state, out=v.delayed)
+        step = bind(loop_step, controller_step=self.fcc.kernel)
+        arrays = self.data.arrays
+        args = (self._row, self.mem, self.fcc.mem)
+        self.compiled = jit.plan(self.n_steps + 1)
+        if self.compiled:
+            self._step = jit.compiled(step)
+        else:
+            self._step = jit.interpreted(step)
+            args = jit.views(*args)
+        measured = (arrays[MEASURED_CHANNEL.topic] if self._measured
+                    else np.zeros((0, len(MEASURED))))
+        if self._plant_channels:
+            terms = np.ascontiguousarray(self.plant.channel_terms[0])
+            extra = arrays[self._plant_channels[0].topic]
+        else:
+            terms, extra = np.zeros((0, 1)), np.zeros((0, 1))
+        self._args = args + (self.data.t, arrays[AIRCRAFT.topic], arrays[FCC.topic],
+                             arrays[ADAPTIVE.topic], measured, terms, extra)
+
     def step(self) -> FlightStatus:
         """Fly one step; returns the status (``running`` until the flight ends)."""
         k = self.k
-        data = self.data
-        fcc = self.fcc
-        (ac, ac_put, ac_bytes), (fc, fc_put, fc_bytes), (ad, ad_put, ad_bytes) = self._puts
         t = k * self.dt
-        data.t[k] = t
-        values, omega, sigma = self._meas
-        ac_put(ac, k * ac_bytes, *values)
-        if self._more:
-            self._log_more(k, omega, sigma)
-        out = fcc.compute(self._command_rows[k], omega, sigma)
-        delta = self.delay.push(out[OUT_COMMAND])
-        fc_put(fc, k * fc_bytes, *out[OUT_FCC], *delta)
-        ad_put(ad, k * ad_bytes, *out[OUT_ADAPTIVE])
-        data.n = k + 1
-        if fcc.sat != self._sat or (not self._damaged and values[DAMAGE] > 0.0):
-            self._events(t, values)
-        if fcc.windows:
-            self._windows(t, fcc.windows)
-        if self.limits.exceeded(values):
-            reason = self.limits.check(values)
-            if reason:
-                return self._finish("departed", t, reason)
+        flags, da, de, dr = self._step(k, t, *self._args)
+        self.data.n = k + 1
+        if flags:
+            if flags & (SATURATION | DAMAGED):
+                self._events(t, flags)
+            if flags & WINDOW:
+                self._windows(t, self.fcc.close_windows())
+            if flags & DEPARTED:
+                reason = self.limits.check(self._row)
+                if reason:
+                    return self._finish("departed", t, reason)
         if k >= self.n_steps:
             return self._finish("completed", t, "")
-        self._meas = self._plant_step(delta)
+        self._plant_step((da, de, dr))
         self.k = k = k + 1
         if k - self._flushed >= self.batch:
             self._flush()
@@ -229,23 +331,12 @@ class Flight:
         return self.status
 
     # -- internals -----------------------------------------------------------------------------
-    def _log_more(self, k: int, omega, sigma) -> None:
-        """The step's rows of the flight's further channels: the measurement the FCC read, and
-        the plant's own channels (in :attr:`channels` order)."""
-        more = iter(self._more)
-        if self._measured:
-            array, put, nbytes = next(more)
-            put(array, k * nbytes, *omega, *sigma)
-        for (array, put, nbytes), row in zip(more, self.plant.rows):
-            put(array, k * nbytes, *row)
-
-    def _events(self, t: float, values) -> None:
-        """Damage and saturation start/end events of the step (aircraft row ``values``)."""
-        if not self._damaged and values[DAMAGE] > 0.0:
-            self._damaged = True
-            self._event(t, "damage", {"severity": float(values[DAMAGE])})
-        sat = self.fcc.sat
-        if sat != self._sat:
+    def _events(self, t: float, flags: int) -> None:
+        """Damage and saturation start/end events of the step."""
+        if flags & DAMAGED:
+            self._event(t, "damage", {"severity": float(self._row[DAMAGE])})
+        if flags & SATURATION:
+            sat = tuple(bool(flags >> (SAT_SHIFT + j) & 1) for j in range(3))
             for j in range(3):
                 if sat[j] != self._sat[j]:
                     kind = "saturation_start" if sat[j] else "saturation_end"

@@ -44,6 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gtm_adaptive.flightdata import FCC
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.stats import finite_median
 
 #: Window of one envelope sample (s).
@@ -111,20 +112,17 @@ class Limits:
         return cls(lim.max_rate_rad_s, lim.max_bank_rad, lim.max_pitch_rad, lim.max_alpha_rad,
                    lim.min_alpha_rad, lim.max_beta_rad, lim.min_altitude_ft)
 
+    @property
+    def vector(self) -> np.ndarray:
+        """The bounds in the order :func:`limits_exceeded` reads them."""
+        return np.array([self.max_rate, self.max_bank, self.max_pitch, self.max_alpha,
+                         self.min_alpha, self.max_beta, self.min_altitude_ft])
+
     def exceeded(self, v) -> bool:
         """Whether the aircraft row ``v`` (a sequence of floats) is outside the bounds or not
-        finite; the fast test of every step (:meth:`check` gives the reason).
-
-        Every bound is a chained comparison, false for NaN, so a NaN fails it too.
-        """
-        p, q, r, alpha, beta, phi, theta, _, _, alt = v[0:10]
-        m = self.max_rate
-        b = self.max_bank
-        t = self.max_pitch
-        s = self.max_beta
-        return not (-m <= p <= m and -m <= q <= m and -m <= r <= m and -b <= phi <= b
-                    and -t <= theta <= t and self.min_alpha <= alpha <= self.max_alpha
-                    and -s <= beta <= s and self.min_altitude_ft <= alt < math.inf)
+        finite; the fast test of every step (:func:`limits_exceeded`; :meth:`check` gives the
+        reason)."""
+        return bool(limits_exceeded(np.asarray(v, dtype=float), self.vector))
 
     def check(self, row) -> str:
         """Reason for departure, or ``""`` while inside the bounds."""
@@ -148,6 +146,27 @@ class Limits:
         if alt < self.min_altitude_ft:
             return f"altitude {alt:.0f} ft below {self.min_altitude_ft:.0f} ft"
         return ""
+
+
+@kernel
+def limits_exceeded(row, limits):
+    """Whether the aircraft row is outside the departure ``limits`` (:attr:`Limits.vector`) or
+    not finite. Every bound is a chained comparison, false for NaN, so a NaN fails it too."""
+    p = row[0]
+    q = row[1]
+    r = row[2]
+    alpha = row[3]
+    beta = row[4]
+    phi = row[5]
+    theta = row[6]
+    alt = row[9]
+    m = limits[0]
+    b = limits[1]
+    t = limits[2]
+    s = limits[5]
+    return not (-m <= p <= m and -m <= q <= m and -m <= r <= m and -b <= phi <= b
+                and -t <= theta <= t and limits[4] <= alpha <= limits[3]
+                and -s <= beta <= s and limits[6] <= alt < math.inf)
 
 
 @dataclass(frozen=True)

@@ -13,19 +13,22 @@ flight, those of the turn in a turning trim): ``omega`` above is the sensed rate
 so the reference model follows ``omega_c`` as a change of rate from the trim (the command the
 aircraft flies is ``omega_c + omega*``), the inversion works on ``omega - omega*`` and the basis
 takes the rates as deviations; the logged command and reference are ``omega_c + omega*`` and
-``omega_m + omega*``. Then the states advance over the step: the reference model (exact for a held command), the PI
-integral (Euler, held on saturated axes), the weights (the adaptive law of ``adaptation.law``,
-:mod:`gtm_adaptive.fcc.laws`; MRAC's eq 10 by default) and the metrics tuner, which at the end of
-each window sets the adaptive gain of its axis for the next window.
+``omega_m + omega*``. Then the states advance over the step: the reference model (exact for a
+held command), the PI integral (Euler, held on saturated axes), the weights (the adaptive law of
+``adaptation.law``, :mod:`gtm_adaptive.fcc.laws`; MRAC's eq 10 by default) and the metrics
+tuner, which at the end of each window sets the adaptive gain of its axis for the next window.
 
-The FCC is three axes of a few dozen multiply-adds: :meth:`FlightControlComputer.compute` does
-them on plain Python floats, one fused pass over the blocks' parameters and states (the blocks
-keep them, and their own ``output``/``advance`` methods compute the same equations one block at
-a time); the law's weight update is its own fused function, called once per step. Every sum runs
-left to right in IEEE double precision, so a flight is reproduced bit for bit on any machine.
+The step is the kernel :func:`family_step`, which calls the blocks' own kernels
+(:mod:`~gtm_adaptive.fcc.reference_model`, :mod:`~gtm_adaptive.fcc.pi`,
+:mod:`~gtm_adaptive.fcc.basis`, :mod:`~gtm_adaptive.fcc.inversion`) and the law's ``update``,
+bound to it per law and basis (:func:`gtm_adaptive.jit.bind`), for any basis size. The flight
+compiles it with numba (:mod:`gtm_adaptive.jit`); the blocks' classes run the same kernels on
+their own arrays, and in an FCC those arrays are the FCC's memory (one buffer, :data:`MEMORY`).
+Every sum runs left to right in IEEE double precision, without fused multiply-adds, so a flight
+is reproduced bit for bit on any machine, compiled or not.
 
-This is one :class:`~gtm_adaptive.fcc.controller.Controller`; an FCC of another structure (an L1
-adaptive controller) is another class with the same interface.
+This is one :class:`~gtm_adaptive.fcc.controller.Controller`; an FCC of another structure (an
+L1 adaptive controller) is another class with the same interface.
 """
 
 from __future__ import annotations
@@ -34,21 +37,31 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gtm_adaptive.fcc.basis import make_basis
+from gtm_adaptive.fcc.basis import make_basis, rates_angles
 from gtm_adaptive.fcc.controller import (
-    OUT_ADAPTIVE,
+    COL_CMD,
+    COL_COMMAND,
+    COL_ERR,
+    COL_GAIN,
+    COL_REF,
+    COL_UAD,
+    COL_UE,
+    COL_WNORM,
     OUT_BETA_SQ,
-    OUT_COMMAND,
-    OUT_ERROR,
-    OUT_FCC,
     OUTPUT_SIZE,
+    WINDOW_ENDED,
+    CompiledController,
+    share,
 )
-from gtm_adaptive.fcc.inversion import DynamicInversion, trim_rates
+from gtm_adaptive.fcc.inversion import DynamicInversion, inversion_output, trim_rates
 from gtm_adaptive.fcc.laws import law_module
+from gtm_adaptive.fcc.laws.base import adaptive_output, clip_columns, error_projection
+from gtm_adaptive.fcc.laws.mrac import update as mrac_update
 from gtm_adaptive.fcc.loop import LoopConstants
-from gtm_adaptive.fcc.pi import PIController
-from gtm_adaptive.fcc.reference_model import ReferenceModel
-from gtm_adaptive.fcc.tuner import make_tuners
+from gtm_adaptive.fcc.pi import PIController, pi_advance, pi_output
+from gtm_adaptive.fcc.reference_model import ReferenceModel, reference_advance, reference_output
+from gtm_adaptive.fcc.tuner import make_tuners, window_add
+from gtm_adaptive.jit import Layout, bind, kernel, matrix, scalar, vector
 
 
 @dataclass(frozen=True)
@@ -107,7 +120,112 @@ class FCCParameters:
     law_settings: tuple[tuple[str, float], ...] = ()
 
 
-class FlightControlComputer:
+#: The FCC's memory: parameters, states and this step's signals, one named field each
+#: (``n_basis`` the basis size; ``n_settings``, ``n_state`` the law's numbers).
+MEMORY = Layout("FlightControlComputer", (
+    # outputs (the first two fields of every controller)
+    ("out", OUTPUT_SIZE), ("sat", 3),
+    # parameters
+    ("bandwidth", 3), ("decay", 3), ("kp", 3), ("ki", 3), ("p12", 3), ("p22", 3),
+    ("omega_trim", 3), ("sigma_trim", 4), ("delta_trim", 3), ("delta_max", 3),
+    ("a1", (3, 3)), ("a2", (3, 4)), ("b_inv", (3, 3)),
+    ("dt", 1), ("scale", 1), ("state_scale", 1), ("weight_limit", 1), ("adaptive", 1),
+    ("window_steps", 1), ("law_settings", "n_settings"),
+    # states
+    ("m", 3), ("z", 3), ("w", ("n_basis", 3)), ("gamma", 3), ("norms", 3),
+    ("law_state", "n_state"), ("window", 2),
+    # signals of the step
+    ("cmd", 3), ("m_dot", 3), ("e", 3), ("ue", 3), ("beta", "n_basis"), ("uad", 3), ("v", 3),
+    ("x", 3), ("delta", 3), ("epb", 3),
+))
+F = MEMORY.fields
+
+#: The kernels :func:`family_step` calls by these names; :func:`gtm_adaptive.jit.bind` binds
+#: the flown law's update and basis (these are the defaults).
+law_update = mrac_update
+basis = rates_angles
+
+
+@kernel
+def family_step(omega_c, omega, sigma, mem):
+    """One step of the FCC with an adaptive law of the MRAC family (the module docstring).
+
+    Parameters
+    ----------
+    omega_c : array, shape (3,)
+        Rate command (rad/s).
+    omega, sigma : array, shape (3,) and (4,)
+        Sensed body rates, and alpha, beta, phi (rad) and throttle (norm).
+    mem : array
+        The FCC's memory (:data:`MEMORY`): its ``out`` and ``sat`` are written, its states
+        advanced over the step.
+
+    Returns
+    -------
+    int
+        :data:`~gtm_adaptive.fcc.controller.WINDOW_ENDED` if the step filled the tuners' window,
+        and the saturated axes in bits 1-3.
+    """
+    out = vector(mem, F.out)
+    omega_trim = vector(mem, F.omega_trim)
+    sigma_trim = vector(mem, F.sigma_trim)
+    cmd = vector(mem, F.cmd)
+    m = vector(mem, F.m)
+    m_dot = vector(mem, F.m_dot)
+    e = vector(mem, F.e)
+    z = vector(mem, F.z)
+    ue = vector(mem, F.ue)
+    beta = vector(mem, F.beta)
+    w = matrix(mem, F.w)
+    uad = vector(mem, F.uad)
+    v = vector(mem, F.v)
+    delta = vector(mem, F.delta)
+    sat = vector(mem, F.sat)
+    gamma = vector(mem, F.gamma)
+    norms = vector(mem, F.norms)
+    # -- outputs of the current step -------------------------------------------------------------
+    for j in range(3):
+        cmd[j] = omega_c[j] + omega_trim[j]      # the command flown, logged
+        e[j] = m[j] - (omega[j] - omega_trim[j])  # omega_e = omega_m - omega, about the trim
+    reference_output(omega_c, m, vector(mem, F.bandwidth), m_dot)                  # eq 20
+    pi_output(e, z, vector(mem, F.kp), vector(mem, F.ki), ue)                      # eq 21
+    beta_sq = basis(omega, sigma, omega_trim, sigma_trim, scalar(mem, F.scale),
+                    scalar(mem, F.state_scale), beta)
+    adaptive_output(w, beta, uad)                                                  # eq 7
+    for j in range(3):
+        v[j] = (m_dot[j] + ue[j]) - uad[j]                                         # eq 22
+    bits = inversion_output(v, omega, sigma, matrix(mem, F.a1), matrix(mem, F.a2),
+                            matrix(mem, F.b_inv), omega_trim, sigma_trim,
+                            vector(mem, F.delta_trim), vector(mem, F.delta_max),
+                            vector(mem, F.x), delta, sat)                          # eq 23
+    for j in range(3):
+        out[COL_CMD + j] = cmd[j]
+        out[COL_REF + j] = m[j] + omega_trim[j]
+        out[COL_ERR + j] = e[j]
+        out[COL_UE + j] = ue[j]
+        out[COL_UAD + j] = uad[j]
+        out[COL_COMMAND + j] = delta[j]
+        out[COL_GAIN + j] = gamma[j]
+        out[COL_WNORM + j] = norms[j]
+    out[OUT_BETA_SQ] = beta_sq
+    # -- states over the step (the adaptive law uses this step's z before it advances) ----------
+    dt = scalar(mem, F.dt)
+    if scalar(mem, F.adaptive) != 0.0:
+        epb = vector(mem, F.epb)
+        error_projection(z, e, vector(mem, F.p12), vector(mem, F.p22), epb)
+        law_update(w, beta, epb, uad, gamma, dt, vector(mem, F.law_settings),
+                   vector(mem, F.law_state))
+        clip_columns(w, scalar(mem, F.weight_limit), norms)
+    pi_advance(e, sat, dt, z)                    # PI integral, held on saturated axes
+    reference_advance(omega_c, m, vector(mem, F.decay))
+    code = bits << 1
+    steps = scalar(mem, F.window_steps)
+    if steps > 0.0 and window_add(vector(mem, F.window), beta_sq, steps):
+        code |= WINDOW_ENDED
+    return code
+
+
+class FlightControlComputer(CompiledController):
     """Reference model, PI, dynamic inversion, MRAC and the metrics tuner, stepped together.
 
     Parameters
@@ -115,7 +233,8 @@ class FlightControlComputer:
     params : FCCParameters
     model : RateModel-like
         The nominal linear model with attributes ``A1``, ``A2``, ``B``, ``sigma_trim``,
-        ``delta_trim_rad`` and ``omega_trim`` (taken as zero if it has none).
+        ``delta_trim_rad`` and, optionally, ``omega_trim`` (the trim's body rates, rad/s; zero
+        when absent).
     delta_max : array_like, shape (3,)
         Command limits (rad).
 
@@ -133,58 +252,55 @@ class FlightControlComputer:
         The last step's ``beta' beta``.
     windows : list of (axis, record)
         Tuner windows that ended during the last step (usually empty).
+    kernel : function
+        The step, :func:`family_step` bound to the law's update and the basis.
+    mem, v : ndarray, namedtuple
+        The FCC's memory (:data:`MEMORY`) and its fields as views; the blocks (``ref``, ``pi``,
+        ``inversion``, ``basis``, ``law``) work on these views.
     """
 
     def __init__(self, params: FCCParameters, model, delta_max) -> None:
+        super().__init__()
         self.params = params
         dt = params.dt
+        self.omega_trim = omega_trim = trim_rates(model)
         self.ref = ReferenceModel(params.reference_bandwidth, dt)
         self.pi = PIController(params.kp, params.ki, dt)
-        self.omega_trim = trim_rates(model)
         self.inversion = DynamicInversion(model.A1, model.A2, model.B, model.sigma_trim,
-                                          model.delta_trim_rad, delta_max, self.omega_trim)
+                                          model.delta_trim_rad, delta_max, omega_trim)
         self.basis = make_basis(params.basis, params.basis_scale, model.sigma_trim,
-                                params.basis_state_scale)
+                                params.basis_state_scale, omega_trim)
         self.loops = loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
         self.p12 = np.array(loops.column("p12"))
         self.p22 = np.array(loops.column("p22"))
         gamma = np.zeros(3) if params.adaptation == "off" else np.array(params.gamma, float)
         self.adaptive = params.adaptation != "off"
         law_class = law_module(params.law).LAW
-        self.law = law_class(self.basis.size, loops, gamma, dt, params.weight_limit,
-                             dict(params.law_settings))
-        self.tuners, self.followers = make_tuners(params, self.law.analysis,
-                                                  lambda j: gamma[j])
-        self.windows: list[tuple[str, object]] = []
-        self.out: tuple[float, ...] = (0.0,) * OUTPUT_SIZE
-        self.sat = (False, False, False)
-        self._constants()
+        self.law = law = law_class(self.basis.size, loops, gamma, dt, params.weight_limit,
+                                   dict(params.law_settings))
+        self.tuners, self.followers = make_tuners(params, law.analysis, lambda j: gamma[j])
+        self.kernel = bind(family_step, law_update=law.update, basis=self.basis.kernel)
+        self.mem = MEMORY.allocate(n_basis=self.basis.size, n_settings=len(law.update_vector),
+                                   n_state=law.state_size)
+        self.v = v = MEMORY.views(self.mem)
+        share(self.ref, bandwidth=v.bandwidth, decay=v.decay, m=v.m, m_dot=v.m_dot)
+        share(self.pi, kp=v.kp, ki=v.ki, z=v.z, ue=v.ue)
+        inv = self.inversion
+        share(inv, a1=v.a1, a2=v.a2, b_inv=v.b_inv, omega_trim=v.omega_trim,
+              sigma_trim=v.sigma_trim, delta_trim=v.delta_trim, delta_max=v.delta_max, x=v.x,
+              delta=v.delta, sat_flags=v.sat)
+        share(self.basis, beta=v.beta, omega_trim=v.omega_trim, sigma_trim=v.sigma_trim)
+        share(law, W=v.w, gamma=v.gamma, norm=v.norms, u_ad=v.uad, state=v.law_state,
+              update_vector=v.law_settings, p12=v.p12, p22=v.p22)
+        v.dt[0] = dt
+        v.scale[0] = self.basis.scale
+        v.state_scale[0] = self.basis.state_scale
+        v.weight_limit[0] = law.weight_limit
+        v.adaptive[0] = 1.0 if self.adaptive else 0.0
+        v.window_steps[0] = params.window_steps if self.tuners else 0
 
-    def _constants(self) -> None:
-        """The blocks' parameters as flat tuples of floats, in the order :meth:`compute` uses."""
-        ref, pi, inv, basis = self.ref, self.pi, self.inversion, self.basis
-        self._c_ref = ref.bandwidth + ref.decay
-        self._c_pi = pi.kp_t + pi.ki_t + (pi.dt,)
-        self._c_basis = (basis.scale, basis.scale * basis.state_scale) + basis.angles_trim
-        self._c_inv = (sum(inv.a1_rows, ()) + sum(inv.a2_rows, ()) + sum(inv.b_inv_rows, ())
-                       + inv.sigma_trim_t + inv.delta_trim_t + inv.delta_max_t)
-        self._update = self.law.fused_update
-
-    @property
-    def delta_cmd(self) -> np.ndarray:
-        return np.array(self.out[OUT_COMMAND])
-
-    @property
-    def saturated(self) -> np.ndarray:
-        return np.array(self.sat, dtype=bool)
-
-    @property
-    def omega_e(self) -> np.ndarray:
-        return np.array(self.out[OUT_ERROR])
-
-    @property
-    def beta_sq(self) -> float:
-        return self.out[OUT_BETA_SQ]
+    def set_gain(self, axis: int, gain: float) -> None:
+        self.law.gamma[axis] = gain
 
     def reset(self) -> None:
         self.ref.reset()
@@ -193,137 +309,7 @@ class FlightControlComputer:
         self.law.gamma[:] = [0.0] * 3 if not self.adaptive else list(self.params.gamma)
         for _, _, tuner in self.tuners:
             tuner.reset()
-        self.out = (0.0,) * OUTPUT_SIZE
-        self.sat = (False, False, False)
-
-    def step(self, omega_c, omega, sigma, fcc_row: np.ndarray,
-             adaptive_row: np.ndarray) -> np.ndarray:
-        """:meth:`compute`, with the step's signals written into log rows.
-
-        The signals go into ``fcc_row`` and ``adaptive_row`` (layouts of ``flightdata.FCC`` and
-        ``flightdata.ADAPTIVE``; the delayed command, columns 18:21 of the FCC row, is the
-        caller's). Returns the surface command (rad) as an array.
-        """
-        out = self.compute(omega_c, omega, sigma)
-        fcc_row[OUT_FCC] = out[OUT_FCC]
-        adaptive_row[:] = out[OUT_ADAPTIVE]
-        return np.array(out[OUT_COMMAND])
-
-    def compute(self, omega_c, omega, sigma) -> tuple[float, ...]:
-        """Compute this step's surface command and advance the FCC's states over the step.
-
-        Parameters
-        ----------
-        omega_c : sequence of 3 float
-            Rate command (rad/s).
-        omega : sequence of 3 float
-            Sensed body rates p, q, r (rad/s).
-        sigma : sequence of 4 float
-            Sensed alpha, beta, phi (rad) and throttle (norm).
-
-        Returns
-        -------
-        tuple of float
-            :attr:`out`; the surface command is ``out[OUT_COMMAND]``. The gain and weight norms in it
-            are the ones in effect during the step; :attr:`sat` holds the saturation flags.
-        """
-        ref, pi, inv, law, basis = self.ref, self.pi, self.inversion, self.law, self.basis
-        cp, cq, cr = omega_c
-        # rates as deviations from the trim's (exact in straight flight: x - 0.0 == x)
-        tp, tq, tr = self.omega_trim
-        p, q, r = omega
-        p = p - tp
-        q = q - tq
-        r = r - tr
-        al, be, ph, th = sigma
-        # -- outputs of the current step ---------------------------------------------------------
-        # tracking error omega_e = omega_m - omega
-        mp, mq, mr = ref.m
-        ep = mp - p
-        eq = mq - q
-        er = mr - r
-        # reference model (eq 20): omega_m_dot = w (omega_c - omega_m)
-        wp, wq, wr, dcp, dcq, dcr = self._c_ref
-        mdp = (cp - mp) * wp
-        mdq = (cq - mq) * wq
-        mdr = (cr - mr) * wr
-        # PI (eq 21): u_e = kp omega_e + ki z
-        kpp, kpq, kpr, kip, kiq, kir, dt = self._c_pi
-        zp, zq, zr = pi.state
-        uep = kpp * ep + kip * zp
-        ueq = kpq * eq + kiq * zq
-        uer = kpr * er + kir * zr
-        pi.ue = (uep, ueq, uer)
-        # basis (eq 7): beta = s [1, k p, k q, k r, k (alpha - alpha*), k (beta - beta*), ...]
-        s, sk, alt, bet, pht = self._c_basis
-        b1 = p * sk
-        b2 = q * sk
-        b3 = r * sk
-        b4 = (al - alt) * sk
-        b5 = (be - bet) * sk
-        b6 = (ph - pht) * sk
-        basis.values = (s, b1, b2, b3, b4, b5, b6)
-        beta_sq = s * s + b1 * b1 + b2 * b2 + b3 * b3 + b4 * b4 + b5 * b5 + b6 * b6
-        # MRAC output (eq 7): u_ad = W' beta
-        (w0p, w0q, w0r, w1p, w1q, w1r, w2p, w2q, w2r, w3p, w3q, w3r, w4p, w4q, w4r,
-         w5p, w5q, w5r, w6p, w6q, w6r) = w = law.weights
-        uap = s * w0p + b1 * w1p + b2 * w2p + b3 * w3p + b4 * w4p + b5 * w5p + b6 * w6p
-        uaq = s * w0q + b1 * w1q + b2 * w2q + b3 * w3q + b4 * w4q + b5 * w5q + b6 * w6q
-        uar = s * w0r + b1 * w1r + b2 * w2r + b3 * w3r + b4 * w4r + b5 * w5r + b6 * w6r
-        law.uad = (uap, uaq, uar)
-        # desired acceleration (eq 22) and dynamic inversion (eq 23)
-        (a11, a12, a13, a21, a22, a23, a31, a32, a33,
-         c11, c12, c13, c14, c21, c22, c23, c24, c31, c32, c33, c34,
-         n11, n12, n13, n21, n22, n23, n31, n32, n33,
-         sa0, sb0, sp0, st0, dp0, dq0, dr0, xp, xq, xr) = self._c_inv
-        da = al - sa0
-        db = be - sb0
-        dh = ph - sp0
-        dt_ = th - st0
-        vp = (mdp + uep - uap) - ((a11 * p + a12 * q + a13 * r)
-                                  + (c11 * da + c12 * db + c13 * dh + c14 * dt_))
-        vq = (mdq + ueq - uaq) - ((a21 * p + a22 * q + a23 * r)
-                                  + (c21 * da + c22 * db + c23 * dh + c24 * dt_))
-        vr = (mdr + uer - uar) - ((a31 * p + a32 * q + a33 * r)
-                                  + (c31 * da + c32 * db + c33 * dh + c34 * dt_))
-        dp = (n11 * vp + n12 * vq + n13 * vr) + dp0
-        dq = (n21 * vp + n22 * vq + n23 * vr) + dq0
-        dr = (n31 * vp + n32 * vq + n33 * vr) + dr0
-        sat_p = abs(dp) >= xp
-        sat_q = abs(dq) >= xq
-        sat_r = abs(dr) >= xr
-        if sat_p or sat_q or sat_r:
-            dp = min(max(dp, -xp), xp)
-            dq = min(max(dq, -xq), xq)
-            dr = min(max(dr, -xr), xr)
-        inv.out = (dp, dq, dr)
-        inv.sat = self.sat = (sat_p, sat_q, sat_r)
-        gamma = law.gamma
-        gp, gq, gr = gamma
-        norms = law.norms
-        self.out = out = (cp + tp, cq + tq, cr + tr, mp + tp, mq + tq, mr + tr, ep, eq, er,
-                          uep, ueq, uer, uap, uaq, uar, dp, dq, dr, gp, gq, gr, *norms, beta_sq)
-        # -- states over the step (the adaptive law uses this step's z before it advances) ------
-        if self.adaptive:
-            law.weights, law.norms = self._update(w, basis.values, (ep, eq, er), (zp, zq, zr),
-                                                  gamma)
-        # PI integral (Euler), held on saturated axes
-        pi.state = (zp if sat_p else zp + ep * dt, zq if sat_q else zq + eq * dt,
-                    zr if sat_r else zr + er * dt)
-        # reference model, exact for the command held over the step
-        ref.m = ((mp - cp) * dcp + cp, (mq - cq) * dcq + cq, (mr - cr) * dcr + cr)
-        ref.m_dot = (mdp, mdq, mdr)
-        # metrics tuner: at the end of a window it sets the gain for the next one
-        windows = self.windows
-        if windows:
-            windows.clear()
-        for axis, j, tuner in self.tuners:
-            if tuner.update(beta_sq):
-                gamma[j] = tuner.gamma
-                windows.append((axis, tuner.last))
-        if windows and self.followers:
-            g = min(tuner.gamma for _, _, tuner in self.tuners)
-            for j in self.followers:
-                gamma[j] = g
-        return out
-
+        self.v.out[:] = 0.0
+        self.v.sat[:] = 0.0
+        self.v.window[:] = 0.0
+        self.windows.clear()

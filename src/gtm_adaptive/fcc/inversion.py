@@ -5,29 +5,80 @@ the surface command that yields the desired acceleration ``omega_dot_d`` is::
 
     delta = delta_trim + B*^-1 (omega_dot_d - A1* (omega - omega_trim) - A2* (sigma - sigma_trim))
 
-``omega_trim`` is zero in straight flight and the turn's rates in a turning trim. Surfaces
-saturate at ``delta_max``.
+``omega_trim`` is the trim's body rates: zero in straight and level flight, the steady rates of
+a turn or a climb otherwise. Surfaces saturate at ``delta_max``.
 
-The matrices are held as rows of plain floats and every product is summed left to right in
-IEEE double precision (no fused multiply-add), so the result is the same on every machine.
+The equation is the kernel :func:`inversion_output` (every product summed left to right in
+IEEE double precision, no fused multiply-add, so the result is the same on every machine);
+:class:`DynamicInversion` runs it on its own arrays.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from gtm_adaptive.jit import kernel
 
-def trim_rates(model) -> tuple[float, float, float]:
+
+def trim_rates(model) -> np.ndarray:
     """The trim rates ``omega*`` (rad/s) of a nominal model: its ``omega_trim``, or zeros."""
     rates = getattr(model, "omega_trim", None)
     if rates is None:
-        return (0.0, 0.0, 0.0)
-    p, q, r = (float(v) for v in np.asarray(rates, dtype=float).reshape(3))
-    return (p, q, r)
+        return np.zeros(3)
+    return np.array(rates, dtype=float).reshape(3)
 
 
-def _rows(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
-    return tuple(tuple(row) for row in m.tolist())
+@kernel
+def inversion_output(omega_dot_d, omega, sigma, a1, a2, b_inv, omega_trim, sigma_trim,
+                     delta_trim, delta_max, x, delta, saturated):
+    """The clipped command for the desired acceleration ``omega_dot_d`` (eq 23).
+
+    Parameters
+    ----------
+    omega_dot_d : array, shape (3,)
+        Desired angular acceleration (rad/s^2).
+    omega, sigma : array, shape (3,) and (4,)
+        Measured body rates and ``[alpha, beta, phi, throttle]``.
+    a1, a2, b_inv : array, shape (3, 3), (3, 4), (3, 3)
+        A1*, A2* and B*^-1 of the nominal model.
+    omega_trim, sigma_trim, delta_trim : array
+        The trim the model is linearised at.
+    delta_max : array, shape (3,)
+        Command limits (rad).
+    x : array, shape (3,)
+        Scratch: ``omega_dot_d - A1* (omega - omega_trim) - A2* (sigma - sigma_trim)``.
+    delta, saturated : array, shape (3,)
+        Outputs, written: the command clipped to ``[-delta_max, delta_max]`` (rad), and 1.0 on
+        the axes at their limit, 0.0 elsewhere.
+
+    Returns
+    -------
+    int
+        The saturated axes as bits: 1 roll, 2 pitch, 4 yaw.
+    """
+    for i in range(3):
+        rates = a1[i, 0] * (omega[0] - omega_trim[0])
+        for j in range(1, 3):
+            rates += a1[i, j] * (omega[j] - omega_trim[j])
+        trim_state = a2[i, 0] * (sigma[0] - sigma_trim[0])
+        for j in range(1, 4):
+            trim_state += a2[i, j] * (sigma[j] - sigma_trim[j])
+        x[i] = omega_dot_d[i] - (rates + trim_state)
+    bits = 0
+    for i in range(3):
+        d = b_inv[i, 0] * x[0]
+        for j in range(1, 3):
+            d += b_inv[i, j] * x[j]
+        d = d + delta_trim[i]
+        limit = delta_max[i]
+        if abs(d) >= limit:
+            bits |= 1 << i
+            saturated[i] = 1.0
+            d = limit if d > 0.0 else -limit
+        else:
+            saturated[i] = 0.0
+        delta[i] = d
+    return bits
 
 
 class DynamicInversion:
@@ -48,18 +99,16 @@ class DynamicInversion:
     delta_max : ndarray, shape (3,)
         Command limits (rad); the output is clipped to ``[-delta_max, delta_max]``.
     omega_trim : ndarray, shape (3,), optional
-        Body rates at the trim (rad/s); default zero.
+        Body rates at the trim (rad/s); zero (level flight) unless given.
 
     Attributes
     ----------
-    a1_rows, a2_rows, b_inv_rows : tuple of tuples of float
-        Parameters: A1*, A2* and B*^-1 by rows.
-    sigma_trim_t, delta_trim_t, delta_max_t, omega_trim_t : tuple of float
-        Parameters: the trim and the limits.
-    out : tuple of 3 float
-        Output: the (clipped) command; ``delta`` is it as an array.
-    sat : tuple of 3 bool
-        Output: which axes hit their limit this step; ``saturated`` is it as an array.
+    a1, a2, b_inv, sigma_trim, delta_trim, delta_max, omega_trim : ndarray
+        Parameters.
+    delta : ndarray, shape (3,)
+        Output: the (clipped) command.
+    saturated : ndarray of bool, shape (3,)
+        Output: which axes hit their limit this step; ``sat`` is it as a tuple.
     """
 
     def __init__(self, a1, a2, b, sigma_trim, delta_trim, delta_max, omega_trim=None) -> None:
@@ -72,53 +121,28 @@ class DynamicInversion:
             raise ValueError("nominal control matrix B* is singular: cannot invert")
         self.a1 = a1
         self.a2 = a2
+        self.b = b
         self.b_inv = np.linalg.inv(b)
-        self.a1_rows = _rows(self.a1)
-        self.a2_rows = _rows(self.a2)
-        self.b_inv_rows = _rows(self.b_inv)
-        self.sigma_trim_t = tuple(np.array(sigma_trim, dtype=float).tolist())
-        self.delta_trim_t = tuple(np.array(delta_trim, dtype=float).tolist())
-        self.delta_max_t = tuple(np.array(delta_max, dtype=float).tolist())
-        self.omega_trim_t = ((0.0, 0.0, 0.0) if omega_trim is None
-                             else tuple(np.array(omega_trim, dtype=float).reshape(3).tolist()))
-        self.out = self.delta_trim_t
-        self.sat = (False, False, False)
-
-    @property
-    def sigma_trim(self) -> np.ndarray:
-        return np.array(self.sigma_trim_t)
-
-    @property
-    def delta_trim(self) -> np.ndarray:
-        return np.array(self.delta_trim_t)
-
-    @property
-    def delta_max(self) -> np.ndarray:
-        return np.array(self.delta_max_t)
-
-    @property
-    def delta(self) -> np.ndarray:
-        return np.array(self.out)
+        self.sigma_trim = np.array(sigma_trim, dtype=float)
+        self.delta_trim = np.array(delta_trim, dtype=float)
+        self.delta_max = np.array(delta_max, dtype=float)
+        self.omega_trim = np.zeros(3) if omega_trim is None else np.array(omega_trim, float)
+        self.x = np.zeros(3)
+        self.delta = self.delta_trim.copy()
+        self.sat_flags = np.zeros(3)
 
     @property
     def saturated(self) -> np.ndarray:
-        return np.array(self.sat, dtype=bool)
+        return self.sat_flags != 0.0
+
+    @property
+    def sat(self) -> tuple[bool, bool, bool]:
+        return tuple(bool(s) for s in self.sat_flags)
 
     def output(self, omega_dot_d, omega, sigma) -> tuple[float, float, float]:
         """The clipped command for the desired acceleration ``omega_dot_d``."""
-        omega = [float(x) - t for x, t in zip(omega, self.omega_trim_t)]
-        dsig = [float(s) - t for s, t in zip(sigma, self.sigma_trim_t)]
-        x = [float(d) - (_dot(a1, omega) + _dot(a2, dsig))
-             for d, a1, a2 in zip(omega_dot_d, self.a1_rows, self.a2_rows)]
-        delta = [_dot(bi, x) + d0 for bi, d0 in zip(self.b_inv_rows, self.delta_trim_t)]
-        self.sat = tuple(abs(d) >= m for d, m in zip(delta, self.delta_max_t))
-        self.out = tuple(min(max(d, -m), m) for d, m in zip(delta, self.delta_max_t))
-        return self.out
-
-
-def _dot(a, b) -> float:
-    """``sum(a_i b_i)`` summed left to right."""
-    s = a[0] * b[0]
-    for x, y in zip(a[1:], b[1:]):
-        s += x * y
-    return s
+        inversion_output(np.asarray(omega_dot_d, dtype=float), np.asarray(omega, dtype=float),
+                         np.asarray(sigma, dtype=float), self.a1, self.a2, self.b_inv,
+                         self.omega_trim, self.sigma_trim, self.delta_trim, self.delta_max,
+                         self.x, self.delta, self.sat_flags)
+        return tuple(self.delta.tolist())

@@ -4,13 +4,31 @@
 its value while that axis' control surface is saturated. The integral ``z`` is also the first half
 of the adaptive law's error vector ``e = [z, omega_e]`` (eq 24).
 
-State and signals are plain Python floats, one per axis; the array attributes are copies for
-inspection.
+The equations are the kernels :func:`pi_output` and :func:`pi_advance`; :class:`PIController`
+runs them on its own arrays.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from gtm_adaptive.jit import kernel
+
+
+@kernel
+def pi_output(omega_e, z, kp, ki, u_e):
+    """``u_e = kp omega_e + ki z`` for the current step (``u_e`` written)."""
+    for j in range(3):
+        u_e[j] = kp[j] * omega_e[j] + ki[j] * z[j]
+
+
+@kernel
+def pi_advance(omega_e, saturated, dt, z):
+    """Integrate the error over the step (forward Euler), except on the axes whose surface is
+    saturated (``saturated[j]`` nonzero): anti-windup."""
+    for j in range(3):
+        if not saturated[j]:
+            z[j] = z[j] + omega_e[j] * dt
 
 
 class PIController:
@@ -26,53 +44,43 @@ class PIController:
 
     Attributes
     ----------
-    kp_t, ki_t : tuple of 3 float
-        Parameters: the gains (``kp``, ``ki`` are them as arrays).
-    state : tuple of 3 float
-        State: integral of the tracking error (rad); ``z`` is it as an array.
-    ue : tuple of 3 float
-        Output: the PI acceleration command (rad/s²); ``u_e`` is it as an array.
+    kp, ki : ndarray, shape (3,)
+        Parameters: the gains.
+    z : ndarray, shape (3,)
+        State: integral of the tracking error (rad); ``state`` is it as a tuple.
+    ue : ndarray, shape (3,)
+        Output: the PI acceleration command (rad/s²); ``u_e`` is a copy.
     """
 
     def __init__(self, kp, ki, dt: float) -> None:
-        kp = np.asarray(kp, dtype=float)
-        ki = np.asarray(ki, dtype=float)
+        kp = np.array(kp, dtype=float)
+        ki = np.array(ki, dtype=float)
         if kp.shape != (3,) or ki.shape != (3,):
             raise ValueError("PI gains must be three numbers each")
-        self.kp_t = tuple(kp.tolist())
-        self.ki_t = tuple(ki.tolist())
+        self.kp = kp
+        self.ki = ki
         self.dt = float(dt)
-        self.state = (0.0, 0.0, 0.0)
-        self.ue = (0.0, 0.0, 0.0)
+        self.z = np.zeros(3)
+        self.ue = np.zeros(3)
 
     @property
-    def kp(self) -> np.ndarray:
-        return np.array(self.kp_t)
-
-    @property
-    def ki(self) -> np.ndarray:
-        return np.array(self.ki_t)
-
-    @property
-    def z(self) -> np.ndarray:
-        return np.array(self.state)
+    def state(self) -> tuple[float, float, float]:
+        return tuple(self.z.tolist())
 
     @property
     def u_e(self) -> np.ndarray:
-        return np.array(self.ue)
+        return self.ue.copy()
 
     def reset(self) -> None:
-        self.state = (0.0, 0.0, 0.0)
-        self.ue = (0.0, 0.0, 0.0)
+        self.z[:] = 0.0
+        self.ue[:] = 0.0
 
     def output(self, omega_e) -> tuple[float, float, float]:
         """``u_e = kp * omega_e + ki * z`` for the current step."""
-        self.ue = tuple(kp * e + ki * z
-                        for kp, e, ki, z in zip(self.kp_t, omega_e, self.ki_t, self.state))
-        return self.ue
+        pi_output(np.asarray(omega_e, dtype=float), self.z, self.kp, self.ki, self.ue)
+        return tuple(self.ue.tolist())
 
     def advance(self, omega_e, saturated) -> None:
         """Integrate the error over the step, except on saturated axes (anti-windup)."""
-        dt = self.dt
-        self.state = tuple(z if s else z + e * dt
-                           for z, e, s in zip(self.state, omega_e, saturated))
+        pi_advance(np.asarray(omega_e, dtype=float), np.asarray(saturated, dtype=bool), self.dt,
+                   self.z)

@@ -3,13 +3,43 @@
 Per axis ``i``: ``d(omega_m)/dt = w_i (omega_c - omega_m)``, i.e. ``A_m = -diag(w)`` and
 ``B_m = -A_m`` so that ``omega_m`` follows ``omega_c`` with unit DC gain.
 
-The state and signals are plain Python floats, one per axis (the FCC's hot path works on three
-floats, not on arrays); the array attributes are views for inspection.
+The equations are the kernels :func:`reference_output` and :func:`reference_advance`
+(:mod:`gtm_adaptive.jit`): the FCC's compiled step calls them, and :class:`ReferenceModel` runs
+them on its own arrays.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from gtm_adaptive.jit import kernel
+
+
+@kernel
+def reference_output(omega_c, m, bandwidth, m_dot):
+    """Output of eq 20 for the current step: ``m_dot = w (omega_c - omega_m)``.
+
+    Parameters
+    ----------
+    omega_c : array, shape (3,)
+        The command (rad/s).
+    m : array, shape (3,)
+        State: the reference rate ``omega_m`` (rad/s).
+    bandwidth : array, shape (3,)
+        ``w`` (rad/s).
+    m_dot : array, shape (3,)
+        Output, written: the reference acceleration (rad/s^2).
+    """
+    for j in range(3):
+        m_dot[j] = (omega_c[j] - m[j]) * bandwidth[j]
+
+
+@kernel
+def reference_advance(omega_c, m, decay):
+    """The state one step on, exact for the command held over the step:
+    ``omega_m(k+1) = omega_c + (omega_m(k) - omega_c) exp(-w dt)`` (``decay = exp(-w dt)``)."""
+    for j in range(3):
+        m[j] = (m[j] - omega_c[j]) * decay[j] + omega_c[j]
 
 
 class ReferenceModel:
@@ -27,44 +57,43 @@ class ReferenceModel:
 
     Attributes
     ----------
-    bandwidth, decay : tuple of 3 float
+    bandwidth, decay : ndarray, shape (3,)
         Parameters: ``w`` and ``exp(-w dt)``.
-    m : tuple of 3 float
+    m : ndarray, shape (3,)
         State: reference rate at the current step (rad/s).
-    m_dot : tuple of 3 float
+    m_dot : ndarray, shape (3,)
         Output: reference acceleration at the current step (rad/s²).
     omega_m, omega_m_dot : ndarray, shape (3,)
-        ``m`` and ``m_dot`` as arrays (copies).
+        ``m`` and ``m_dot`` (copies).
     """
 
     def __init__(self, bandwidth_rad_s, dt: float) -> None:
-        bw = np.asarray(bandwidth_rad_s, dtype=float).copy()
+        bw = np.array(bandwidth_rad_s, dtype=float)
         if bw.shape != (3,) or np.any(bw <= 0):
             raise ValueError("reference model bandwidths must be three positive numbers")
-        self.bandwidth = tuple(bw.tolist())
-        self.decay = tuple(np.exp(-bw * dt).tolist())
-        self.m = (0.0, 0.0, 0.0)
-        self.m_dot = (0.0, 0.0, 0.0)
+        self.bandwidth = bw
+        self.decay = np.exp(-bw * dt)
+        self.m = np.zeros(3)
+        self.m_dot = np.zeros(3)
 
     @property
     def omega_m(self) -> np.ndarray:
-        return np.array(self.m)
+        return self.m.copy()
 
     @property
     def omega_m_dot(self) -> np.ndarray:
-        return np.array(self.m_dot)
+        return self.m_dot.copy()
 
     def reset(self, omega0=None) -> None:
         """Start at ``omega0`` (default zero)."""
-        self.m = (0.0, 0.0, 0.0) if omega0 is None else tuple(float(x) for x in omega0)
-        self.m_dot = (0.0, 0.0, 0.0)
+        self.m[:] = 0.0 if omega0 is None else np.asarray(omega0, dtype=float)
+        self.m_dot[:] = 0.0
 
     def output(self, omega_c) -> tuple[float, float, float]:
         """``m_dot = w (omega_c - omega_m)`` for the current step's command."""
-        self.m_dot = tuple((c - m) * w for c, m, w in zip(omega_c, self.m, self.bandwidth))
-        return self.m_dot
+        reference_output(np.asarray(omega_c, dtype=float), self.m, self.bandwidth, self.m_dot)
+        return tuple(self.m_dot.tolist())
 
     def advance(self, omega_c) -> None:
         """Move the state to the next step, the command held over the step."""
-        # omega_m(k+1) = omega_c + (omega_m(k) - omega_c) * exp(-w dt)
-        self.m = tuple((m - c) * d + c for m, c, d in zip(self.m, omega_c, self.decay))
+        reference_advance(np.asarray(omega_c, dtype=float), self.m, self.decay)

@@ -40,8 +40,11 @@ reports nan margins. The first window uses ``gamma_init``.
 fixed-gain flights report the same per-window margin estimates (the paper's Fig 7 compares
 the two).
 
-``update`` is on the hot path (once per step): it adds one float and counts; the analysis runs
-once per window (a few microseconds).
+The per-step part, adding one float and counting, is the kernel :func:`window_add`, which the
+FCC's compiled step runs (one window for all its tuners, which share ``beta_sq`` and the window
+length); at a window's end the FCC calls each tuner's :meth:`~MetricsTuner.end_window` with the
+window's ``alpha0``, and the analysis runs there, once per window (a few microseconds).
+:meth:`~MetricsTuner.update` does both for one tuner.
 """
 
 from __future__ import annotations
@@ -50,10 +53,14 @@ import math
 import operator
 from typing import NamedTuple
 
+import numpy as np
+
 from gtm_adaptive import blsa
 from gtm_adaptive.errors import ScenarioError, UserError
+from gtm_adaptive.jit import kernel
 
-__all__ = ["FixedGain", "MetricsTuner", "WindowRecord", "make_tuners", "window_steps_for"]
+__all__ = ["FixedGain", "MetricsTuner", "WindowRecord", "make_tuners", "window_add",
+           "window_steps_for"]
 
 AXIS_INDEX = {"p": 0, "q": 1, "r": 2}
 
@@ -129,6 +136,15 @@ def window_steps_for(window_s: float, dt_s: float) -> int:
     return n
 
 
+@kernel
+def window_add(window, value, steps):
+    """Add one step's ``value`` to the window ``[sum, count]``; True when it holds ``steps``
+    values (the window is then full; the caller takes its mean and empties it)."""
+    window[0] += value
+    window[1] += 1.0
+    return window[1] >= steps
+
+
 def _check_window(window_steps: int) -> int:
     try:
         n = operator.index(window_steps)
@@ -158,16 +174,14 @@ class _WindowedGain:
         self.last: WindowRecord | None = None
         self._margins = analysis.margins
         self._end_window = getattr(analysis, "end_window", None)
-        self._sum = 0.0
-        self._count = 0
+        self._window = np.zeros(2)
         self._index = 0
 
     def reset(self) -> None:
         """Back to the state before the first step (``gamma = gamma_init``, no record)."""
         self.gamma = self.gamma_init
         self.last = None
-        self._sum = 0.0
-        self._count = 0
+        self._window[:] = 0.0
         self._index = 0
 
     def _next_gamma(self, alpha0: float) -> float:  # pragma: no cover - overridden
@@ -187,13 +201,17 @@ class _WindowedGain:
             True when this step ended a window: ``last`` then holds its record and ``gamma``
             is the gain for the next window.
         """
-        self._sum += beta_sq
-        self._count += 1
-        if self._count < self.window_steps:
+        if not window_add(self._window, beta_sq, self.window_steps):
             return False
-        alpha0 = self._sum / self._count
-        self._sum = 0.0
-        self._count = 0
+        alpha0 = float(self._window[0] / self._window[1])
+        self._window[:] = 0.0
+        self.end_window(alpha0)
+        return True
+
+    def end_window(self, alpha0: float) -> WindowRecord:
+        """End a window whose mean of ``beta' beta`` was ``alpha0``: its margins (from the gain
+        that was in effect), the gain of the next window, the window's record (also
+        :attr:`last`)."""
         gamma = self.gamma
         g = gamma * alpha0
         if math.isfinite(g) and g >= 0.0:
@@ -207,7 +225,7 @@ class _WindowedGain:
         self.last = WindowRecord(alpha0, gamma, g, pm, tdm, wg, gamma_next, self._index)
         self._index += 1
         self.gamma = gamma_next
-        return True
+        return self.last
 
 
 class MetricsTuner(_WindowedGain):

@@ -12,23 +12,24 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import numpy as np
+
 from gtm_adaptive.flightdata import ATMOSPHERE
 from gtm_adaptive.plant import atmosphere as air
 from gtm_adaptive.plant import damage as damage_cases
 from gtm_adaptive.plant.actuators import Actuators
-from gtm_adaptive.plant.base import Measured
 from gtm_adaptive.plant.instruments import MEASURED, SIGNALS, Instruments
 from gtm_adaptive.plant.model import FlightCondition, load_fdm
-from gtm_adaptive.plant.sensors import Measurement, Sensors
+from gtm_adaptive.plant.sensors import TRUTH_SOURCE, Measurement, Sensors
 from gtm_adaptive.plant.trim import trim
 
-
-def _disturbance_row(v: list[float]) -> list[float]:
-    """The :data:`~gtm_adaptive.flightdata.ATMOSPHERE` row of the values of
-    :data:`~gtm_adaptive.plant.atmosphere.READ`: the 1 - cos gust is the total wind less the
-    wind and the turbulence."""
-    wn, we, wd, tn, te, td, un, ue, ud, p, q, r = v
-    return [wn, we, wd, tn - wn - un, te - we - ue, td - wd - ud, un, ue, ud, p, q, r]
+#: The :data:`~gtm_adaptive.flightdata.ATMOSPHERE` row of the values of
+#: :data:`~gtm_adaptive.plant.atmosphere.READ` (``wn, we, wd, tn, te, td, un, ue, ud, p, q, r``:
+#: the wind, the total wind, the turbulence and its rates), as terms of
+#: :func:`~gtm_adaptive.plant.sensors.channel_row`: the 1 - cos gust is the total wind less the
+#: wind and the turbulence.
+DISTURBANCE_TERMS = ((1,), (2,), (3,), (4, -1, -7), (5, -2, -8), (6, -3, -9), (7,), (8,), (9,),
+                     (10,), (11,), (12,))
 
 
 class JSBSimAircraft:
@@ -67,7 +68,12 @@ class JSBSimAircraft:
         :mod:`~gtm_adaptive.plant.actuators`).
     channels : tuple of ChannelSpec
         Its step channels beyond the aircraft row (the disturbance's, when the air is not
-        still); :attr:`rows` holds their rows of the current step.
+        still); :attr:`channel_terms` makes their rows of :attr:`row`
+        (:func:`~gtm_adaptive.plant.sensors.channel_row`).
+    row : ndarray
+        The row of the current step (the sensors' row, filled in place each step).
+    measurement : Measurement
+        The FCC's measurements of the row.
     measures_truth : bool
         Whether the FCC's measurement is the truth row (no instruments, no noise).
     """
@@ -88,14 +94,15 @@ class JSBSimAircraft:
         self.instruments = instruments
         self.channels = () if self.atmosphere.still else (ATMOSPHERE,)
         self.measures_truth = instruments is None and not self.measurement.noisy
-        self.rows: list[list[float]] = []
+        self.channel_terms: tuple = ()
+        self.row = None
         self.fdm = None
         self.trim = None
         self.delta_max = None
 
-    def reset(self) -> Measured:
-        """Load, arm the damage, trim, put the aircraft in its air; the measurement of the
-        trimmed aircraft."""
+    def reset(self) -> np.ndarray:
+        """Load, arm the damage, trim, put the aircraft in its air; the row of the trimmed
+        aircraft."""
         self.fdm = fdm = load_fdm(self.dt)
         for name, value in self.properties.items():
             fdm[name] = value
@@ -114,10 +121,13 @@ class JSBSimAircraft:
         case = self.damage.case if self.damage is not None else damage_cases.get_case(
             damage_cases.DEFAULT_CASE)
         self.sensors = Sensors(
-            fdm, self.measurement, damage_property=case.state_property,
+            fdm, damage_property=case.state_property,
             measured=([MEASURED[s] for s in SIGNALS] if self.instruments is not None else None),
-            logged=((air.READ, _disturbance_row),) if self.channels else ())
-        self.rows = self.sensors.rows
+            logged=((air.READ, DISTURBANCE_TERMS),) if self.channels else ())
+        self.measurement.source = np.array(self.sensors.measured_source or TRUTH_SOURCE,
+                                           dtype=float)
+        self.channel_terms = self.sensors.channel_terms
+        self.row = self.sensors.row
         self.actuators = Actuators(fdm)
         self.delta_max = self.actuators.delta_max
         self._write = self.actuators.write
@@ -130,13 +140,13 @@ class JSBSimAircraft:
             self.__dict__.pop("step", None)
         return self._sample()
 
-    def step(self, delta) -> Measured:
-        """Write ``delta`` (rad), run one JSBSim step, read the sensors."""
+    def step(self, delta) -> np.ndarray:
+        """Write ``delta`` (rad), run one JSBSim step, read the sensors into :attr:`row`."""
         self._write(delta)
         self._run()
         return self._sample()
 
-    def _step_scheduled(self, delta) -> Measured:
+    def _step_scheduled(self, delta) -> np.ndarray:
         """:meth:`step` with the atmosphere's writes of this step (a gust's start, a ramp)."""
         writes = self._schedule.get(self._k)
         if writes is not None:

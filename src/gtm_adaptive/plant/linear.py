@@ -23,7 +23,8 @@ discretised once with a matrix exponential.
 
 The state's rates are deviations from the trim's (``omega_trim``, zero in straight flight, those
 of the turn in a turning trim), as eq 19's are. As a plant (:class:`gtm_adaptive.plant.base.Plant`)
-it gives the aircraft log row of each step: the rates, trim rates added; alpha, beta, bank, pitch, speed, altitude and throttle held at the
+it gives the aircraft log row of each step: the rates, trim rates added; alpha, beta, bank,
+pitch, speed, altitude and throttle held at the
 nominal trim; the surfaces from its three actuators, mapped as the aircraft mixes them for the
 ailerons (left = delta_a, right = -delta_a; it has no roll spoilers, logged as 0) and the
 stabilizer at its trim; ``damage_norm`` the severity from the damage on.
@@ -34,10 +35,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg import expm
 
 from gtm_adaptive.flightdata import AIRCRAFT
-from gtm_adaptive.plant.base import Measured
 from gtm_adaptive.plant.sensors import Measurement
 
 _AILERON_LEFT = AIRCRAFT.index("aileron_left_rad")
@@ -53,6 +52,8 @@ def _discretise(model, sigma0, bandwidth: float, dt: float, moment=None,
 
     ``moment`` (rad/s^2, shape (3,)) is a constant angular acceleration added to the model's.
     """
+    from scipy.linalg import expm  # here: scipy.linalg is imported only when a linear plant flies
+
     m = np.zeros((10, 10))
     m[0:3, 0:3] = model.A1
     m[0:3, 3:6] = model.B
@@ -114,7 +115,7 @@ class LinearRatePlant:
         self.severity = float(severity)
         self.measurement = measurement or Measurement()
         self.measures_truth = not self.measurement.noisy
-        self.channels, self.rows = (), []
+        self.channels, self.channel_terms = (), ()
         self._template = _row_template(nominal, self.trim)
         sigma0 = nominal.sigma_trim
         self.sigma = tuple(float(v) for v in sigma0)
@@ -136,28 +137,28 @@ class LinearRatePlant:
         self.damage_step = (round(damage_time_s / dt) if damaged is not None else None)
         self.reset()
 
-    def reset(self) -> Measured:
-        """Trimmed: the trim rates, actuators at the nominal trim; the measurement at t = 0."""
+    def reset(self) -> np.ndarray:
+        """Trimmed: the trim rates, actuators at the nominal trim; the row at t = 0."""
         self.k = 0
         self.x = np.concatenate((np.zeros(3), self.delta_trim))
         self.omega = tuple(self.omega_trim) if self.omega_trim else (0.0, 0.0, 0.0)
-        self._measure = self.measurement.measure
-        return self._measure(self._row())
+        self.row = np.zeros(len(AIRCRAFT.fields))
+        return self._row()
 
-    def step(self, delta) -> Measured:
-        """Hold the command ``delta`` (rad, clipped to the limits) over one step; the
-        measurement at its end (the rates are also in :attr:`omega`)."""
+    def step(self, delta) -> np.ndarray:
+        """Hold the command ``delta`` (rad, clipped to the limits) over one step; the row at
+        its end (the rates are also in :attr:`omega`)."""
         d = np.clip(np.asarray(delta, dtype=float), -self.delta_max, self.delta_max)
         damaged = self.damage_step is not None and self.k >= self.damage_step
         phi, gam, c = self._damaged if damaged else self._nominal
         self.x = phi @ self.x + gam @ d + c
         self.k += 1
         row = self._row()
-        self.omega = (row[0], row[1], row[2])
-        return self._measure(row)
+        self.omega = (float(row[0]), float(row[1]), float(row[2]))
+        return row
 
-    def _row(self) -> list[float]:
-        """The aircraft log row of the current state."""
+    def _row(self) -> np.ndarray:
+        """The aircraft log row of the current state, into :attr:`row`."""
         row = list(self._template)
         x = self.x.tolist()
         row[0:3] = x[0:3]
@@ -169,7 +170,8 @@ class LinearRatePlant:
         row[_RUDDER] = x[5]
         if self.damage_step is not None and self.k >= self.damage_step:
             row[_DAMAGE] = self.severity
-        return row
+        self.row[:] = row
+        return self.row
 
 
 def _row_template(nominal, trim) -> list[float]:

@@ -27,10 +27,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg import expm
 
 from gtm_adaptive.flightdata import AIRCRAFT
-from gtm_adaptive.plant.base import Measured
 from gtm_adaptive.plant.linear_model import SURFACE_INPUTS, FullModel
 from gtm_adaptive.plant.sensors import Measurement
 
@@ -72,6 +70,8 @@ def _discretise(model: FullModel, nominal: FullModel, bandwidth: float, dt: floa
     m[n:n + 3, n:n + 3] = -bandwidth * np.eye(3)
     m[n:n + 3, n + 3:n + 6] = bandwidth * np.eye(3)
     m[:n, n + 6] = _offset(model, nominal) - bs @ delta0
+    from scipy.linalg import expm  # here: scipy.linalg is imported only when this plant flies
+
     e = expm(m * dt)
     k = n + 3
     return e[:k, :k].copy(), e[:k, k:k + 3].copy(), e[:k, n + 6].copy()
@@ -119,6 +119,8 @@ class LinearFullPlant:
         self.trim = nominal.trim
         self.severity = float(severity)
         self.measurement = measurement or Measurement()
+        self.measures_truth = not self.measurement.noisy
+        self.channels, self.channel_terms = (), ()
         self.delta_max = np.asarray(nominal.command_scale_rad, dtype=float)
         s = [nominal.input_index(u) for u in SURFACE_INPUTS]
         self.delta_trim = np.asarray(nominal.u0[s], dtype=float)
@@ -145,15 +147,15 @@ class LinearFullPlant:
             row[_MACH] = t.mach
         return row
 
-    def reset(self) -> Measured:
+    def reset(self) -> np.ndarray:
         """At the trim: no deviation, the actuators at the trim commands."""
         self.k = 0
         self.z = np.concatenate((np.zeros(self._n), self.delta_trim))
         self.omega = (0.0, 0.0, 0.0)
-        self._measure = self.measurement.measure
-        return self._measure(self._row())
+        self.row = np.zeros(len(AIRCRAFT.fields))
+        return self._row()
 
-    def step(self, delta) -> Measured:
+    def step(self, delta) -> np.ndarray:
         """Hold ``delta`` (rad, clipped to the limits) over one step; the measurement at its
         end."""
         d = np.clip(np.asarray(delta, dtype=float), -self.delta_max, self.delta_max)
@@ -162,10 +164,10 @@ class LinearFullPlant:
         self.z = phi @ self.z + gam @ d + c
         self.k += 1
         row = self._row()
-        self.omega = (row[0], row[1], row[2])
-        return self._measure(row)
+        self.omega = (float(row[0]), float(row[1]), float(row[2]))
+        return row
 
-    def _row(self) -> list[float]:
+    def _row(self) -> np.ndarray:
         row = list(self._template)
         x = (self.z[:self._n] + self._x0).tolist()
         for f, i in self._fields:
@@ -178,4 +180,5 @@ class LinearFullPlant:
         row[_RUDDER] = a[2]
         if self.damage_step is not None and self.k >= self.damage_step:
             row[_DAMAGE] = self.severity
-        return row
+        self.row[:] = row
+        return self.row

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from gtm_adaptive.plant.base import Measured
-from gtm_adaptive.plant.sensors import Measurement
+from gtm_adaptive.flightdata import AIRCRAFT
+from gtm_adaptive.plant.sensors import MEASURED, Measurement
 
 
 class RecordedPlant:
@@ -29,12 +29,15 @@ class RecordedPlant:
         The FCC's measurements (the recorded scenario's noise); default: exact.
     measured : ndarray, shape (n, len(MEASURED.fields)), optional
         The recorded measurements (channel ``/measured``): the FCC is given these, as recorded,
-        instead of a measurement of the aircraft rows.
+        instead of a measurement of the aircraft rows (they follow the aircraft row in
+        :attr:`row`, and the measurement's ``source`` is set to them).
 
     Attributes
     ----------
     k : int
         The row the last measurement came from. After the last row the plant keeps giving it.
+    row : ndarray
+        The current row: the aircraft row, then the recorded measurement if there is one.
     """
 
     name = "recorded"
@@ -42,16 +45,21 @@ class RecordedPlant:
 
     def __init__(self, rows, delta_max, measurement: Measurement | None = None,
                  measured=None) -> None:
-        self._rows = np.asarray(rows, dtype=float).tolist()
-        if not self._rows:
+        rows = np.array(rows, dtype=float)
+        if not len(rows):
             raise ValueError("a recorded plant needs at least one recorded row")
         self.delta_max = np.asarray(delta_max, dtype=float)
         self.measurement = measurement or Measurement()
-        self._measured = None if measured is None else np.asarray(measured, float).tolist()
-        if self._measured is not None and len(self._measured) != len(self._rows):
-            raise ValueError("the recorded measurements and aircraft rows differ in length")
-        self.measures_truth = self._measured is None and not self.measurement.noisy
-        self.channels, self.rows = (), []
+        self.measures_truth = measured is None and not self.measurement.noisy
+        if measured is not None:
+            measured = np.asarray(measured, dtype=float)
+            if len(measured) != len(rows):
+                raise ValueError("the recorded measurements and aircraft rows differ in length")
+            width = len(AIRCRAFT.fields)
+            rows = np.hstack((rows[:, :width], measured))
+            self.measurement.source = np.arange(width, width + len(MEASURED), dtype=float)
+        self._rows = rows
+        self.channels, self.channel_terms = (), ()
         self.k = 0
 
     @property
@@ -59,15 +67,12 @@ class RecordedPlant:
         """Number of recorded rows."""
         return len(self._rows)
 
-    def reset(self) -> Measured:
+    def reset(self) -> np.ndarray:
         self.k = 0
-        self._measure = self.measurement.measure if self._measured is None else self._recorded
-        return self._measure(list(self._rows[0]))
+        self.row = self._rows[0].copy()
+        return self.row
 
-    def step(self, delta) -> Measured:
+    def step(self, delta) -> np.ndarray:
         self.k = min(self.k + 1, len(self._rows) - 1)
-        return self._measure(list(self._rows[self.k]))
-
-    def _recorded(self, row: list[float]) -> Measured:
-        p, q, r, a, b, ph, th = self._measured[self.k]
-        return row, (p, q, r), (a, b, ph, th)
+        self.row[:] = self._rows[self.k]
+        return self.row

@@ -2,14 +2,31 @@
 the MRAC family, and the BLSA analysis of one axis against the adaptive gain.
 
 A law declares its scenario keys (``PARAMETERS``, the table ``[adaptation.<law>]``) as
-:class:`gtm_adaptive.parameters.Key`, the one declaration type of every parameter."""
+:class:`gtm_adaptive.parameters.Key`, the one declaration type of every parameter.
+
+A law of the MRAC family is its module's ``update`` kernel (:mod:`gtm_adaptive.jit`), the
+step of its weights::
+
+    update(W, beta, epb, u_ad, gamma, dt, settings, state)
+
+``W`` (n_basis, 3) is changed in place from the weights of this step to those of the next;
+``beta`` (n_basis) is the basis, ``epb`` (3) ``e' P b = P12 z + P22 omega_e`` per axis,
+``u_ad`` (3) the adaptive signal ``W' beta`` of this step, ``gamma`` (3) the gains, ``dt`` the
+step, ``settings`` the numbers of :meth:`AdaptiveLaw.update_settings` and ``state`` the law's
+own :attr:`AdaptiveLaw.state_size` numbers (e-modification's window sums). The FCC's compiled
+step calls it (then the norm clip, :func:`clip_columns`), and so does
+:meth:`AdaptiveLaw.fused_update`: one source for the flight and the tests.
+"""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from gtm_adaptive.errors import ScenarioError
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.parameters import resolve
 
 
@@ -55,16 +72,51 @@ class LinearEquivalent:
     leakage: float = 0.0
 
 
+@kernel
+def adaptive_output(W, beta, u_ad):
+    """``u_ad = W' beta`` (eq 7), each column's sum left to right (``u_ad`` written)."""
+    n = W.shape[0]
+    for j in range(3):
+        acc = beta[0] * W[0, j]
+        for i in range(1, n):
+            acc += beta[i] * W[i, j]
+        u_ad[j] = acc
+
+
+@kernel
+def error_projection(z, omega_e, p12, p22, epb):
+    """``e' P b = P12 z + P22 omega_e`` per axis (``epb`` written), with ``e = [z, omega_e]``."""
+    for j in range(3):
+        epb[j] = p12[j] * z[j] + p22[j] * omega_e[j]
+
+
+@kernel
+def clip_columns(W, limit, norms):
+    """Each weight column whose norm exceeds ``limit`` scaled back onto it (the hard clip of
+    ``adaptation.weight_limit``); ``norms`` written with the columns' norms (sums left to right).
+    """
+    n = W.shape[0]
+    for j in range(3):
+        acc = 0.0
+        for i in range(n):
+            acc += W[i, j] * W[i, j]
+        norm = math.sqrt(acc)
+        if norm > limit:
+            f = limit / norm
+            for i in range(n):
+                W[i, j] = W[i, j] * f
+            norm = limit
+        norms[j] = norm
+
+
 class AdaptiveLaw:
     """The adaptive element of the MRAC family: weights ``W`` and ``u_ad = W' beta`` (eq 7).
 
     A law of the family differs from another only in how ``W`` changes over a step and in its
-    linear equivalent; a subclass defines
+    linear equivalent; a subclass sets
 
-    - :meth:`fused_update`: the step's new weights and their column norms, on plain floats (the
-      hot path, one call per FCC step; sums left to right so a flight is bit-identical anywhere);
-    - :meth:`reference_update`: the same update written as the law's equation with numpy arrays
-      (the test oracle of :meth:`fused_update`);
+    - :attr:`update`: its module's ``update`` kernel (the module docstring gives its signature),
+      and :meth:`update_settings`, the numbers it reads, and :attr:`state_size`;
     - :meth:`linear_equivalent`: its BLSA linear equivalent over a window.
 
     Parameters
@@ -85,71 +137,103 @@ class AdaptiveLaw:
 
     Attributes
     ----------
-    weights : tuple of float, length 3 n_basis
-        State: ``W`` row-major (``W[i, j]`` at ``3 i + j``); ``w`` is it as an array.
-    gamma : list of 3 float
+    W : ndarray, shape (n_basis, 3)
+        State: the weights, one column per axis; ``weights`` is it row-major as a tuple
+        (``W[i, j]`` at ``3 i + j``), ``w`` a copy.
+    gamma : ndarray, shape (3,)
         Parameter that the metrics tuner changes between windows.
-    norms : tuple of 3 float
-        Output of the last update: the norm of each weight column.
-    uad : tuple of 3 float
-        Output: the adaptive signal (rad/s^2).
+    norm : ndarray, shape (3,)
+        Output of the last update: the norm of each weight column; ``norms`` is it as a tuple.
+    u_ad : ndarray, shape (3,)
+        Output: the adaptive signal (rad/s^2); ``uad`` is it as a tuple.
+    state : ndarray, shape (state_size,)
+        State of the law's own (none but for e-modification).
+    p12, p22 : ndarray, shape (3,)
+        The Lyapunov entries of ``e' P b``.
+
+    In an FCC these arrays are the FCC's own memory (they are shared, not copied).
     """
 
     name = ""
     #: The law's scenario keys (its module's :data:`PARAMETERS`).
     parameters: tuple = ()
+    #: Numbers of the law's own state the update keeps.
+    state_size = 0
+    #: The per-step update: a kernel ``update(W, beta, epb, u_ad, gamma, dt, settings, state)``.
+    update = None
 
     def __init__(self, n_basis: int, loops, gamma, dt: float, weight_limit: float,
                  settings=None) -> None:
         self.n_basis = int(n_basis)
         self.loops = loops
-        self.gamma = [float(g) for g in gamma]
+        self.gamma = np.array(gamma, dtype=float)
         self.dt = float(dt)
         self.weight_limit = float(weight_limit)
         self.settings = resolve_settings(self.name, self.parameters, settings)
+        self.p12 = np.array(loops.column("p12"))
+        self.p22 = np.array(loops.column("p22"))
+        self.W = np.zeros((self.n_basis, 3))
+        self.norm = np.zeros(3)
+        self.u_ad = np.zeros(3)
+        self.state = np.zeros(self.state_size)
+        self.configure()
+        self.update_vector = np.array(self.update_settings(), dtype=float)
         self.reset()
 
-    @property
-    def w(self):
-        import numpy as np
+    def configure(self) -> None:
+        """Derive the law's own constants from :attr:`settings` (called once, before
+        :meth:`update_settings`)."""
 
-        return np.array(self.weights).reshape(self.n_basis, 3)
+    def update_settings(self) -> tuple[float, ...]:
+        """The numbers the update kernel reads as ``settings`` (default: the law's scenario
+        keys in the order of :data:`PARAMETERS`)."""
+        return tuple(self.settings[p.name] for p in self.parameters)
+
+    @property
+    def weights(self) -> tuple[float, ...]:
+        return tuple(self.W.ravel().tolist())
+
+    @property
+    def w(self) -> np.ndarray:
+        return self.W.copy()
+
+    @property
+    def norms(self) -> tuple[float, float, float]:
+        return tuple(self.norm.tolist())
+
+    @property
+    def uad(self) -> tuple[float, float, float]:
+        return tuple(self.u_ad.tolist())
 
     def reset(self) -> None:
-        """Weights to zero."""
-        self.weights = (0.0,) * (3 * self.n_basis)
-        self.uad = (0.0, 0.0, 0.0)
-        self.norms = (0.0, 0.0, 0.0)
+        """Weights (and the law's own state) to zero."""
+        self.W[:] = 0.0
+        self.norm[:] = 0.0
+        self.u_ad[:] = 0.0
+        self.state[:] = 0.0
 
     def output(self, beta) -> tuple[float, float, float]:
-        """``u_ad = W' beta`` for the current step (summed left to right)."""
-        w = self.weights
-        beta = [float(b) for b in beta]
-        out = []
-        for j in range(3):
-            acc = beta[0] * w[j]
-            for i in range(1, len(beta)):
-                acc += beta[i] * w[3 * i + j]
-            out.append(acc)
-        self.uad = tuple(out)
+        """``u_ad = W' beta`` for the current step."""
+        adaptive_output(self.W, np.asarray(beta, dtype=float), self.u_ad)
         return self.uad
 
     def advance(self, beta, z, omega_e) -> None:
-        """Move the weights over the step (the slow, readable path: :meth:`fused_update`)."""
-        self.weights, self.norms = self.fused_update(
-            self.weights, tuple(float(b) for b in beta), tuple(omega_e), tuple(z), self.gamma)
+        """Move the weights over the step (:meth:`fused_update` on the law's own weights)."""
+        w, norms = self.fused_update(self.weights, beta, omega_e, z, self.gamma)
+        self.W[:] = np.reshape(w, self.W.shape)
+        self.norm[:] = norms
 
-    # -- what a law defines ------------------------------------------------------------------
-    def fused_update(self, w, beta, e, z, gamma):  # pragma: no cover - abstract
-        """New weights and column norms after one step.
+    def fused_update(self, w, beta, e, z, gamma):
+        """New weights and column norms after one step: the law's :attr:`update` kernel, then
+        the norm clip (the law's own state, if any, advances too).
 
         Parameters
         ----------
-        w : tuple of float
+        w : sequence of float
             The weights now (row-major).
-        beta : tuple of float
+        beta : sequence of float
             The basis at this step.
-        e, z : tuple of 3 float
+        e, z : sequence of 3 float
             The tracking error ``omega_e`` and the PI integral ``z`` per axis.
         gamma : sequence of 3 float
             The adaptive gains in effect.
@@ -158,12 +242,16 @@ class AdaptiveLaw:
         -------
         weights, norms : tuple of float
         """
-        raise NotImplementedError
-
-    def reference_update(self, W, beta, z, e, gamma):  # pragma: no cover - abstract
-        """The update of :meth:`fused_update` as the law's equation on numpy arrays:
-        ``W (n_basis, 3)`` to the weights one step later."""
-        raise NotImplementedError
+        W = np.array(w, dtype=float).reshape(self.n_basis, 3)
+        beta = np.asarray(beta, dtype=float)
+        epb, u_ad, norms = np.zeros(3), np.zeros(3), np.zeros(3)
+        error_projection(np.asarray(z, dtype=float), np.asarray(e, dtype=float), self.p12,
+                         self.p22, epb)
+        adaptive_output(W, beta, u_ad)
+        self.update(W, beta, epb, u_ad, np.asarray(gamma, dtype=float), self.dt,
+                    self.update_vector, self.state)
+        clip_columns(W, self.weight_limit, norms)
+        return tuple(W.ravel().tolist()), tuple(norms.tolist())
 
     def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
         """The BLSA linear equivalent on ``axis`` over a window with gain ``gamma`` and
@@ -365,51 +453,3 @@ class AxisAnalysis:
             else:
                 b = m
         return math.exp(a)
-
-
-# -- helpers of the laws' fused updates (plain floats; W row-major, W[i, j] at 3 i + j) ----------
-def columns(w: tuple) -> tuple[tuple, tuple, tuple]:
-    """The three weight columns ``W[:, j]`` of the row-major weights."""
-    return w[0::3], w[1::3], w[2::3]
-
-
-def interleave(cp, cq, cr) -> tuple:
-    """Row-major weights from the three columns (inverse of :func:`columns`)."""
-    out = []
-    for x in zip(cp, cq, cr):
-        out.extend(x)
-    return tuple(out)
-
-
-def column_norm(col) -> float:
-    """Euclidean norm of one column, summed left to right."""
-    acc = 0.0
-    for x in col:
-        acc += x * x
-    return math.sqrt(acc)
-
-
-def clipped(cols, limit: float) -> tuple[tuple, tuple]:
-    """Row-major weights and column norms, each column scaled back onto ``limit`` if its norm
-    exceeds it (the hard clip of ``adaptation.weight_limit``)."""
-    out_cols, norms = [], []
-    for col in cols:
-        n = column_norm(col)
-        if n > limit:
-            f = limit / n
-            col = tuple(x * f for x in col)
-            n = limit
-        out_cols.append(col)
-        norms.append(n)
-    return interleave(*out_cols), tuple(norms)
-
-
-def clip_array(W, limit: float):
-    """:func:`clipped` on a numpy ``W (n_basis, 3)`` (the oracles' form)."""
-    import numpy as np
-
-    W = np.array(W, dtype=float)
-    norms = np.linalg.norm(W, axis=0)
-    over = norms > limit
-    W[:, over] *= limit / norms[over]
-    return W

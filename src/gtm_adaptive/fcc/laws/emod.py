@@ -56,16 +56,8 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from gtm_adaptive.fcc.laws.base import (
-    AdaptiveLaw,
-    AxisAnalysis,
-    LinearEquivalent,
-    clip_array,
-    clipped,
-    columns,
-)
+from gtm_adaptive.fcc.laws.base import AdaptiveLaw, AxisAnalysis, LinearEquivalent
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.parameters import Key
 
 NAME = "emod"
@@ -82,6 +74,31 @@ PARAMETERS = (
 )
 
 
+@kernel
+def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+    """One Euler step: ``W(k+1) = W(k) (1 - dt Gamma mu |a|) - dt Gamma beta a`` per axis
+    (``settings = [mu, norm]``, ``norm`` 1.0 for the norm over the axes, 0.0 for each axis'
+    own ``|a_j|``); accounts ``|a|_j`` in the window's sums (``state[0:3]``), counts
+    (``state[3:6]``) and peaks (``state[6:9]``)."""
+    mu = settings[0]
+    norm_all = settings[1] != 0.0
+    size_all = 0.0
+    if norm_all:
+        size_all = math.sqrt(epb[0] * epb[0] + epb[1] * epb[1] + epb[2] * epb[2])
+    n = W.shape[0]
+    for j in range(3):
+        a = epb[j]
+        m = size_all if norm_all else abs(a)
+        state[j] += m
+        state[3 + j] += 1.0
+        state[6 + j] = max(state[6 + j], m)
+        k = gamma[j] * -dt
+        f = 1.0 + (k * mu) * m
+        ka = a * k
+        for i in range(n):
+            W[i, j] = W[i, j] * f + beta[i] * ka
+
+
 class EModification(AdaptiveLaw):
     """e-modification with forward Euler and the optional norm clip (module docstring).
 
@@ -89,80 +106,56 @@ class EModification(AdaptiveLaw):
 
     Attributes
     ----------
-    abs_epb_sum : list of 3 float
-        State: the sum of ``|a|_j`` over the updates of the current window, per axis.
-    abs_epb_max : list of 3 float
-        State: the largest ``|a|_j`` of those updates.
-    abs_epb_count : list of 3 int
+    abs_epb_sum : ndarray, shape (3,)
+        State: the sum of ``|a|_j`` over the updates of the current window, per axis (a view
+        of :attr:`state`).
+    abs_epb_count : ndarray, shape (3,)
         State: the number of those updates.
+    abs_epb_max : ndarray, shape (3,)
+        State: the largest ``|a|_j`` of those updates.
     """
 
     name = NAME
     parameters = PARAMETERS
+    state_size = 9
+    update = staticmethod(update)
 
-    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
-        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+    def configure(self) -> None:
         self.mu = self.settings["mu"]
         self.norm_all = self.settings["norm"] == "all"
-        self.p12_t = loops.column("p12")
-        self.p22_t = loops.column("p22")
 
-    def reset(self) -> None:
-        super().reset()
-        self.abs_epb_sum = [0.0, 0.0, 0.0]
-        self.abs_epb_max = [0.0, 0.0, 0.0]
-        self.abs_epb_count = [0, 0, 0]
+    def update_settings(self) -> tuple[float, ...]:
+        return (self.mu, 1.0 if self.norm_all else 0.0)
 
-    def fused_update(self, w, beta, e, z, gamma):
-        """One Euler step of the law on plain floats, then the clip; accounts ``|a|_j``."""
-        mdt, mu = -self.dt, self.mu
-        sums, peaks, counts = self.abs_epb_sum, self.abs_epb_max, self.abs_epb_count
-        p12, p22 = self.p12_t, self.p22_t
-        a3 = (p12[0] * z[0] + p22[0] * e[0], p12[1] * z[1] + p22[1] * e[1],
-              p12[2] * z[2] + p22[2] * e[2])
-        if self.norm_all:
-            size = math.sqrt(a3[0] * a3[0] + a3[1] * a3[1] + a3[2] * a3[2])
-            sizes = (size, size, size)
-        else:
-            sizes = (abs(a3[0]), abs(a3[1]), abs(a3[2]))
-        out = []
-        for j, (col, a, m, g) in enumerate(zip(columns(w), a3, sizes, gamma)):
-            sums[j] += m
-            peaks[j] = max(peaks[j], m)
-            counts[j] += 1
-            k = g * mdt
-            f = 1.0 + (k * mu) * m
-            ka = a * k
-            out.append(tuple(x * f + b * ka for x, b in zip(col, beta)))
-        return clipped(out, self.weight_limit)
+    @property
+    def abs_epb_sum(self):
+        return self.state[0:3]
 
-    def reference_update(self, W, beta, z, e, gamma):
-        """``W - dt (beta a' + mu W diag|a|) Gamma`` with numpy (``|a|`` each axis' own or the
-        norm over the axes), then the clip."""
-        W = np.asarray(W, dtype=float)
-        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
-        size = np.full(3, np.linalg.norm(a)) if self.norm_all else np.abs(a)
-        g = np.asarray(gamma, dtype=float)
-        W = W - self.dt * (np.outer(beta, a) + self.mu * W * size) * g
-        return clip_array(W, self.weight_limit)
+    @property
+    def abs_epb_count(self):
+        return self.state[3:6]
+
+    @property
+    def abs_epb_max(self):
+        return self.state[6:9]
 
     def window_mean_abs_epb(self, axis: int) -> float:
         """The mean ``|a|_j`` over the current window's updates (0 before the first)."""
-        n = self.abs_epb_count[axis]
-        return self.abs_epb_sum[axis] / n if n else 0.0
+        n = float(self.state[3 + axis])
+        return float(self.state[axis]) / n if n else 0.0
 
     def start_window(self, axis: int) -> None:
         """Start a new mean (and peak) of ``|a|_j`` on ``axis``."""
-        self.abs_epb_sum[axis] = 0.0
-        self.abs_epb_max[axis] = 0.0
-        self.abs_epb_count[axis] = 0
+        self.state[axis] = 0.0
+        self.state[3 + axis] = 0.0
+        self.state[6 + axis] = 0.0
 
     STEPPED_LIMIT = "dt Gamma mu |e'Pb| < 2"
 
     def stepped_limit(self, axis: int, alpha0: float) -> float:
         """``Gamma < 2 / (dt mu max|a|_j)`` with the largest ``|a|_j`` of the current window
         (inf before any error, or with ``mu = 0``)."""
-        m = self.mu * self.abs_epb_max[axis]
+        m = self.mu * float(self.state[6 + axis])
         return 2.0 / (self.dt * m) if m > 0.0 else math.inf
 
     def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:

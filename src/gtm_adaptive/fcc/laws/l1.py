@@ -75,15 +75,28 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from gtm_adaptive.fcc.controller import OUTPUT_SIZE
-from gtm_adaptive.fcc.inversion import DynamicInversion, trim_rates
+from gtm_adaptive.fcc.controller import (
+    COL_CMD,
+    COL_COMMAND,
+    COL_ERR,
+    COL_GAIN,
+    COL_REF,
+    COL_UAD,
+    COL_UE,
+    COL_WNORM,
+    OUT_BETA_SQ,
+    OUTPUT_SIZE,
+    WINDOW_ENDED,
+    CompiledController,
+    share,
+)
+from gtm_adaptive.fcc.inversion import DynamicInversion, inversion_output, trim_rates
 from gtm_adaptive.fcc.laws.base import AxisAnalysis, resolve_settings
 from gtm_adaptive.fcc.loop import LoopConstants
-from gtm_adaptive.fcc.pi import PIController
-from gtm_adaptive.fcc.reference_model import ReferenceModel
-from gtm_adaptive.fcc.tuner import make_tuners
+from gtm_adaptive.fcc.pi import PIController, pi_advance, pi_output
+from gtm_adaptive.fcc.reference_model import ReferenceModel, reference_advance, reference_output
+from gtm_adaptive.fcc.tuner import make_tuners, window_add
+from gtm_adaptive.jit import Layout, kernel, matrix, scalar, vector
 from gtm_adaptive.parameters import Key
 
 NAME = "l1"
@@ -120,7 +133,129 @@ def analysis(loops, axis: int, settings=None) -> L1Analysis:
     return L1Analysis(owner, axis)
 
 
-class L1Controller:
+#: The L1 FCC's memory: parameters, states and this step's signals.
+MEMORY = Layout("L1Controller", (
+    # outputs (the first two fields of every controller)
+    ("out", OUTPUT_SIZE), ("sat", 3),
+    # parameters
+    ("bandwidth", 3), ("decay", 3), ("kp", 3), ("ki", 3),
+    ("omega_trim", 3), ("sigma_trim", 4), ("delta_trim", 3), ("delta_max", 3),
+    ("a1", (3, 3)), ("a2", (3, 4)), ("b_inv", (3, 3)), ("b", (3, 3)),
+    ("dt", 1), ("adaptive", 1), ("window_steps", 1), ("sample_steps", 1),
+    ("pred_a", 1), ("pred_decay", 1), ("pred_phi", 1), ("adapt_gain", 1),
+    ("omega_c", 3), ("filter_decay", 3),
+    # states
+    ("m", 3), ("z", 3), ("omega_hat", 3), ("sigma_hat", 3), ("uad", 3), ("k", 1),
+    ("started", 1), ("window", 2),
+    # signals of the step
+    ("cmd", 3), ("m_dot", 3), ("e", 3), ("ue", 3), ("v", 3), ("x", 3), ("delta", 3),
+    ("x_tilde", 3), ("dev", 3),
+))
+F = MEMORY.fields
+
+
+@kernel
+def nominal_acceleration(delta, omega, sigma, a1, a2, b, omega_trim, sigma_trim, delta_trim,
+                         acc):
+    """``A1* (omega - omega*) + A2* (sigma - sigma*) + B* (delta - delta*)``: the acceleration
+    the nominal model gives for the (clipped) command (``acc`` written)."""
+    for i in range(3):
+        rates = a1[i, 0] * (omega[0] - omega_trim[0])
+        for j in range(1, 3):
+            rates += a1[i, j] * (omega[j] - omega_trim[j])
+        trim_state = a2[i, 0] * (sigma[0] - sigma_trim[0])
+        for j in range(1, 4):
+            trim_state += a2[i, j] * (sigma[j] - sigma_trim[j])
+        surfaces = b[i, 0] * (delta[0] - delta_trim[0])
+        for j in range(1, 3):
+            surfaces += b[i, j] * (delta[j] - delta_trim[j])
+        acc[i] = (rates + trim_state) + surfaces
+
+
+@kernel
+def l1_step(omega_c, omega, sigma, mem):
+    """One step of the L1 FCC (the module docstring); the signature and the returned code of
+    :func:`gtm_adaptive.fcc.computer.family_step`, on :data:`MEMORY`."""
+    out = vector(mem, F.out)
+    omega_trim = vector(mem, F.omega_trim)
+    sigma_trim = vector(mem, F.sigma_trim)
+    cmd = vector(mem, F.cmd)
+    m = vector(mem, F.m)
+    m_dot = vector(mem, F.m_dot)
+    e = vector(mem, F.e)
+    z = vector(mem, F.z)
+    ue = vector(mem, F.ue)
+    uad = vector(mem, F.uad)
+    v = vector(mem, F.v)
+    delta = vector(mem, F.delta)
+    sat = vector(mem, F.sat)
+    omega_hat = vector(mem, F.omega_hat)
+    sigma_hat = vector(mem, F.sigma_hat)
+    x_tilde = vector(mem, F.x_tilde)
+    gains = vector(mem, F.omega_c)
+    # -- outputs of the current step -------------------------------------------------------------
+    dev = vector(mem, F.dev)
+    for j in range(3):
+        cmd[j] = omega_c[j] + omega_trim[j]      # the command flown, logged
+        dev[j] = omega[j] - omega_trim[j]        # the rates about the trim's
+        e[j] = m[j] - dev[j]
+    reference_output(omega_c, m, vector(mem, F.bandwidth), m_dot)                  # eq 20
+    pi_output(e, z, vector(mem, F.kp), vector(mem, F.ki), ue)                      # eq 21
+    for j in range(3):
+        v[j] = (m_dot[j] + ue[j]) - uad[j]                                         # eq 22
+    bits = inversion_output(v, omega, sigma, matrix(mem, F.a1), matrix(mem, F.a2),
+                            matrix(mem, F.b_inv), omega_trim, sigma_trim,
+                            vector(mem, F.delta_trim), vector(mem, F.delta_max),
+                            vector(mem, F.x), delta, sat)                          # eq 23
+    started = vector(mem, F.started)
+    if started[0] == 0.0:                        # the predictor starts at the first measurement
+        for j in range(3):
+            omega_hat[j] = dev[j]
+        started[0] = 1.0
+    for j in range(3):
+        x_tilde[j] = omega_hat[j] - dev[j]
+    xt_sq = x_tilde[0] * x_tilde[0] + x_tilde[1] * x_tilde[1] + x_tilde[2] * x_tilde[2]
+    adaptive = scalar(mem, F.adaptive) != 0.0
+    k = vector(mem, F.k)
+    if adaptive and int(k[0]) % int(scalar(mem, F.sample_steps)) == 0:
+        g = scalar(mem, F.adapt_gain)            # sigma_hat = -Phi(T_s)^-1 e^{a T_s} x_tilde
+        for j in range(3):
+            sigma_hat[j] = g * x_tilde[j]
+    for j in range(3):
+        out[COL_CMD + j] = cmd[j]
+        out[COL_REF + j] = m[j] + omega_trim[j]
+        out[COL_ERR + j] = e[j]
+        out[COL_UE + j] = ue[j]
+        out[COL_UAD + j] = uad[j]
+        out[COL_COMMAND + j] = delta[j]
+        out[COL_GAIN + j] = gains[j]
+        out[COL_WNORM + j] = abs(sigma_hat[j])
+    out[OUT_BETA_SQ] = xt_sq
+    # -- states over the step --------------------------------------------------------------------
+    if adaptive:
+        if bits:                                 # the acceleration the clipped command gives
+            nominal_acceleration(delta, omega, sigma, matrix(mem, F.a1), matrix(mem, F.a2),
+                                 matrix(mem, F.b), omega_trim, sigma_trim,
+                                 vector(mem, F.delta_trim), v)
+        a = scalar(mem, F.pred_a)
+        dec = scalar(mem, F.pred_decay)
+        phi = scalar(mem, F.pred_phi)
+        fd = vector(mem, F.filter_decay)
+        for j in range(3):
+            omega_hat[j] = dec * omega_hat[j] + phi * ((v[j] + sigma_hat[j]) - a * dev[j])
+        for j in range(3):                       # u_ad = C(s) sigma_hat, exact for a held input
+            uad[j] = fd[j] * uad[j] + (1.0 - fd[j]) * sigma_hat[j]
+    pi_advance(e, sat, scalar(mem, F.dt), z)
+    reference_advance(omega_c, m, vector(mem, F.decay))
+    k[0] += 1.0
+    code = bits << 1
+    steps = scalar(mem, F.window_steps)
+    if steps > 0.0 and window_add(vector(mem, F.window), 1.0, steps):
+        code |= WINDOW_ENDED
+    return code
+
+
+class L1Controller(CompiledController):
     """Reference model, PI, the L1 adaptive element and dynamic inversion (module docstring).
 
     It has the :class:`~gtm_adaptive.fcc.controller.Controller` interface.
@@ -130,7 +265,8 @@ class L1Controller:
     params : FCCParameters
         ``law_settings`` holds the keys of :data:`PARAMETERS` (defaults for those not given).
     model : RateModel-like
-        The nominal linear model (``A1``, ``A2``, ``B``, ``sigma_trim``, ``delta_trim_rad``).
+        The nominal linear model (``A1``, ``A2``, ``B``, ``sigma_trim``, ``delta_trim_rad``,
+        optionally ``omega_trim``).
     delta_max : array_like, shape (3,)
         Command limits (rad).
 
@@ -140,128 +276,88 @@ class L1Controller:
         Parameter (set by the tuner between windows): the filter bandwidth per axis (rad/s).
     omega_hat, sigma_hat, uad : tuple of 3 float
         State: the predictor, the held estimate and the filter output.
-    out, sat, windows, tuners :
-        As :class:`~gtm_adaptive.fcc.controller.Controller`.
+    out, sat, windows, tuners, kernel, mem, v :
+        As :class:`~gtm_adaptive.fcc.controller.Controller`; the step is :func:`l1_step`.
     """
 
     name = NAME
+    kernel = staticmethod(l1_step)
 
     def __init__(self, params, model, delta_max) -> None:
+        super().__init__()
         self.params = params
         dt = self.dt = float(params.dt)
         self.settings = s = resolve_settings(NAME, PARAMETERS, dict(params.law_settings))
+        # rates as deviations from the trim's, as in FlightControlComputer
+        self.omega_trim = omega_trim = trim_rates(model)
         self.ref = ReferenceModel(params.reference_bandwidth, dt)
         self.pi = PIController(params.kp, params.ki, dt)
         self.inversion = DynamicInversion(model.A1, model.A2, model.B, model.sigma_trim,
-                                          model.delta_trim_rad, delta_max)
-        self.b_rows = tuple(tuple(r) for r in np.asarray(model.B, dtype=float).tolist())
-        # rates as deviations from the trim's, as in FlightControlComputer
-        self.omega_trim = trim_rates(model)
+                                          model.delta_trim_rad, delta_max, omega_trim)
         self.loops = LoopConstants.from_gains(params.kp, params.ki, params.lyapunov_q)
         self.adaptive = params.adaptation != "off"
         a = -s["predictor_pole_rad_s"]
         self.sample_steps = max(1, round(s["sample_time_s"] / dt)) if s["sample_time_s"] else 1
         ts = self.sample_steps * dt
-        self.pred_decay = math.exp(a * dt)
-        self.pred_phi = math.expm1(a * dt) / a
-        self.pred_a = a
-        # sigma_hat = -Phi(T_s)^-1 e^{a T_s} x_tilde
-        self.adapt_gain = -math.exp(a * ts) / (math.expm1(a * ts) / a)
         self.omega_c0 = s["omega_c_rad_s"]
         self.tuners, self.followers = make_tuners(params, lambda j: L1Analysis(self, j),
                                                   lambda j: self.omega_c0)
-        self.windows: list[tuple[str, object]] = []
+        self.mem = MEMORY.allocate()
+        self.v = v = MEMORY.views(self.mem)
+        share(self.ref, bandwidth=v.bandwidth, decay=v.decay, m=v.m, m_dot=v.m_dot)
+        share(self.pi, kp=v.kp, ki=v.ki, z=v.z, ue=v.ue)
+        share(self.inversion, a1=v.a1, a2=v.a2, b_inv=v.b_inv, b=v.b, omega_trim=v.omega_trim,
+              sigma_trim=v.sigma_trim, delta_trim=v.delta_trim, delta_max=v.delta_max, x=v.x,
+              delta=v.delta, sat_flags=v.sat)
+        v.dt[0] = dt
+        v.adaptive[0] = 1.0 if self.adaptive else 0.0
+        v.window_steps[0] = params.window_steps if self.tuners else 0
+        v.sample_steps[0] = self.sample_steps
+        v.pred_a[0] = a
+        v.pred_decay[0] = math.exp(a * dt)
+        v.pred_phi[0] = math.expm1(a * dt) / a
+        # sigma_hat = -Phi(T_s)^-1 e^{a T_s} x_tilde
+        v.adapt_gain[0] = -math.exp(a * ts) / (math.expm1(a * ts) / a)
         self.reset()
+
+    @property
+    def omega_c(self) -> list[float]:
+        return self.v.omega_c.tolist()
+
+    @property
+    def omega_hat(self) -> tuple[float, float, float] | None:
+        return tuple(self.v.omega_hat.tolist()) if self.v.started[0] else None
+
+    @property
+    def sigma_hat(self) -> tuple[float, float, float]:
+        return tuple(self.v.sigma_hat.tolist())
+
+    @property
+    def uad(self) -> tuple[float, float, float]:
+        return tuple(self.v.uad.tolist())
 
     def analysis(self, axis: int) -> L1Analysis:
         """The margins of ``L0`` on ``axis`` against ``omega_c``."""
         return L1Analysis(self, axis)
 
     def reset(self) -> None:
+        v = self.v
         self.ref.reset()
         self.pi.reset()
-        self.omega_c = [self.omega_c0 if self.adaptive else 0.0] * 3
-        self._filter_decay = [math.exp(-w * self.dt) for w in self.omega_c]
-        self.omega_hat = None
-        self.sigma_hat = (0.0, 0.0, 0.0)
-        self.uad = (0.0, 0.0, 0.0)
-        self._k = 0
+        for j in range(3):
+            self.set_omega_c(j, self.omega_c0 if self.adaptive else 0.0)
+        for field in (v.omega_hat, v.sigma_hat, v.uad, v.k, v.started, v.window, v.out, v.sat):
+            field[:] = 0.0
         for _, _, tuner in self.tuners:
             tuner.reset()
-        self.out: tuple[float, ...] = (0.0,) * OUTPUT_SIZE
-        self.sat = (False, False, False)
         self.windows.clear()
 
     def set_omega_c(self, axis: int, omega_c: float) -> None:
         """Set the filter bandwidth of ``axis`` (rad/s), from the next step on."""
-        self.omega_c[axis] = float(omega_c)
-        self._filter_decay[axis] = math.exp(-float(omega_c) * self.dt)
+        self.v.omega_c[axis] = float(omega_c)
+        self.v.filter_decay[axis] = math.exp(-float(omega_c) * self.dt)
 
-    def compute(self, omega_c, omega, sigma) -> tuple[float, ...]:
-        """This step's output (:mod:`gtm_adaptive.fcc.controller` layout) from the rate command,
-        the sensed rates and ``sigma``; advances the states over the step."""
-        ref, pi, inv = self.ref, self.pi, self.inversion
-        tp, tq, tr = self.omega_trim
-        omega = (float(omega[0]) - tp, float(omega[1]) - tq, float(omega[2]) - tr)
-        cmd = tuple(float(x) for x in omega_c)
-        m = ref.m
-        e = tuple(mj - wj for mj, wj in zip(m, omega))
-        m_dot = ref.output(cmd)
-        u_e = pi.output(e)
-        uad = self.uad
-        v = tuple(a + b - u for a, b, u in zip(m_dot, u_e, uad))
-        delta = inv.output(v, omega, sigma)
-        self.sat = sat = inv.sat
-        if self.omega_hat is None:
-            self.omega_hat = omega
-        x_tilde = tuple(h - w for h, w in zip(self.omega_hat, omega))
-        xt_sq = x_tilde[0] * x_tilde[0] + x_tilde[1] * x_tilde[1] + x_tilde[2] * x_tilde[2]
-        if self.adaptive and self._k % self.sample_steps == 0:
-            g = self.adapt_gain
-            self.sigma_hat = tuple(g * x for x in x_tilde)
-        sh = self.sigma_hat
-        gains = tuple(self.omega_c)
-        self.out = out = (cmd[0] + tp, cmd[1] + tq, cmd[2] + tr, m[0] + tp, m[1] + tq,
-                          m[2] + tr, *e, *u_e, *uad, *delta, *gains,
-                          abs(sh[0]), abs(sh[1]), abs(sh[2]), xt_sq)
-        # -- states over the step ----------------------------------------------------------------
-        if self.adaptive:
-            if sat[0] or sat[1] or sat[2]:
-                v = self._applied(delta, omega, sigma)
-            a, dec, phi = self.pred_a, self.pred_decay, self.pred_phi
-            self.omega_hat = tuple(dec * h + phi * ((vj + s) - a * w)
-                                   for h, vj, s, w in zip(self.omega_hat, v, sh, omega))
-            self.uad = tuple(d * u + (1.0 - d) * s
-                             for d, u, s in zip(self._filter_decay, uad, sh))
-        pi.advance(e, sat)
-        ref.advance(cmd)
-        self._k += 1
-        windows = self.windows
-        if windows:
-            windows.clear()
-        for axis, j, tuner in self.tuners:
-            if tuner.update(1.0):
-                self.set_omega_c(j, tuner.gamma)
-                windows.append((axis, tuner.last))
-        if windows and self.followers:
-            wc = min(tuner.gamma for _, _, tuner in self.tuners)
-            for j in self.followers:
-                self.set_omega_c(j, wc)
-        return out
-
-    def _applied(self, delta, omega, sigma) -> tuple[float, float, float]:
-        """``A1* omega + A2* (sigma - sigma*) + B* (delta - delta*)``: the acceleration the
-        nominal model gives for the (clipped) command."""
-        inv = self.inversion
-        dsig = [float(x) - t for x, t in zip(sigma, inv.sigma_trim_t)]
-        dd = [d - d0 for d, d0 in zip(delta, inv.delta_trim_t)]
-        out = []
-        for a1, a2, b in zip(inv.a1_rows, inv.a2_rows, self.b_rows):
-            acc = a1[0] * omega[0] + a1[1] * omega[1] + a1[2] * omega[2]
-            acc += a2[0] * dsig[0] + a2[1] * dsig[1] + a2[2] * dsig[2] + a2[3] * dsig[3]
-            acc += b[0] * dd[0] + b[1] * dd[1] + b[2] * dd[2]
-            out.append(acc)
-        return tuple(out)
+    set_gain = set_omega_c
 
 
 class L1Analysis(AxisAnalysis):

@@ -46,16 +46,8 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from gtm_adaptive.fcc.laws.base import (
-    AdaptiveLaw,
-    AxisAnalysis,
-    LinearEquivalent,
-    clip_array,
-    clipped,
-    columns,
-)
+from gtm_adaptive.fcc.laws.base import AdaptiveLaw, AxisAnalysis, LinearEquivalent
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.parameters import Key
 
 NAME = "ocm"
@@ -72,6 +64,17 @@ def ocm_constant(axis_loop) -> float:
     return -axis_loop.p12 / axis_loop.ki
 
 
+@kernel
+def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+    """One Euler step: ``W += -dt Gamma beta (a - nu c u_ad)`` per axis, with
+    ``settings = nu c`` per axis."""
+    n = W.shape[0]
+    for j in range(3):
+        k = (epb[j] - settings[j] * u_ad[j]) * (gamma[j] * -dt)
+        for i in range(n):
+            W[i, j] = W[i, j] + beta[i] * k
+
+
 class OptimalControlModification(AdaptiveLaw):
     """The optimal control modification with forward Euler and the optional norm clip.
 
@@ -85,36 +88,14 @@ class OptimalControlModification(AdaptiveLaw):
 
     name = NAME
     parameters = PARAMETERS
+    update = staticmethod(update)
 
-    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
-        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+    def configure(self) -> None:
         self.nu = self.settings["nu"]
-        self.p12_t = loops.column("p12")
-        self.p22_t = loops.column("p22")
-        self.c = tuple(ocm_constant(a) for a in loops)
-        self._nu_c = tuple(self.nu * c for c in self.c)
+        self.c = tuple(ocm_constant(a) for a in self.loops)
 
-    def fused_update(self, w, beta, e, z, gamma):
-        """One Euler step of the law on plain floats, then the clip."""
-        mdt = -self.dt
-        out = []
-        for col, p12, zj, p22, ej, g, nuc in zip(columns(w), self.p12_t, z, self.p22_t, e,
-                                                 gamma, self._nu_c):
-            u = beta[0] * col[0]
-            for b, x in zip(beta[1:], col[1:]):
-                u += b * x
-            k = ((p12 * zj + p22 * ej) - nuc * u) * (g * mdt)
-            out.append(tuple(x + b * k for x, b in zip(col, beta)))
-        return clipped(out, self.weight_limit)
-
-    def reference_update(self, W, beta, z, e, gamma):
-        """``W - dt beta (Gamma (a - nu c u_ad))'`` with ``u_ad = W' beta``, then the clip."""
-        W = np.asarray(W, dtype=float)
-        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
-        u_ad = W.T @ np.asarray(beta)
-        W = W - self.dt * np.outer(beta, np.asarray(gamma) * (a - self.nu * np.asarray(self.c)
-                                                              * u_ad))
-        return clip_array(W, self.weight_limit)
+    def update_settings(self) -> tuple[float, ...]:
+        return tuple(self.nu * c for c in self.c)
 
     def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
         """``g = Gamma alpha0``, ``lambda = nu g |c|``."""

@@ -41,17 +41,10 @@ equation", *IEEE Transactions on Automatic Control* 37(6), 1992; E. Lavretsky an
 from __future__ import annotations
 
 import math
-from math import sqrt
 
-import numpy as np
-
-from gtm_adaptive.fcc.laws.base import (
-    AdaptiveLaw,
-    clip_array,
-    clipped,
-    columns,
-)
+from gtm_adaptive.fcc.laws.base import AdaptiveLaw
 from gtm_adaptive.fcc.laws.mrac import MRACAnalysis
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.parameters import Key
 
 NAME = "projection"
@@ -66,6 +59,42 @@ PARAMETERS = (
 )
 
 
+@kernel
+def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+    """One Euler step of the projected update per axis, scaled back onto the bound if it left
+    it. ``settings = [(1 + eps) / (eps W_max^2), 1 / eps, W_max^2, W_max]``, so that
+    ``f(W) = settings[0] |W|^2 - settings[1]``."""
+    fa = settings[0]
+    fb = settings[1]
+    b2 = settings[2]
+    bound = settings[3]
+    n = W.shape[0]
+    for j in range(3):
+        a = epb[j]
+        g = gamma[j]
+        ka = a * (g * -dt)                        # dt Gamma y = beta ka, with y = -beta a
+        n2 = 0.0
+        wb = 0.0
+        for i in range(n):
+            n2 += W[i, j] * W[i, j]
+            wb += W[i, j] * beta[i]
+        f = fa * n2 - fb
+        if f > 0.0 and -a * wb > 0.0:             # outward, in the band: W' y > 0
+            rk = (f * (-a * wb) / n2) * (g * dt)  # dt Gamma f (W' y / |W|^2)
+            for i in range(n):
+                W[i, j] = W[i, j] + (beta[i] * ka - rk * W[i, j])
+        else:
+            for i in range(n):
+                W[i, j] = W[i, j] + beta[i] * ka
+        m2 = 0.0
+        for i in range(n):
+            m2 += W[i, j] * W[i, j]
+        if m2 > b2:                               # a step that left {f <= 1}
+            r = bound / math.sqrt(m2)
+            for i in range(n):
+                W[i, j] = W[i, j] * r
+
+
 class Projection(AdaptiveLaw):
     """MRAC with the smooth projection, forward Euler and the optional norm clip.
 
@@ -74,66 +103,19 @@ class Projection(AdaptiveLaw):
 
     name = NAME
     parameters = PARAMETERS
+    update = staticmethod(update)
 
-    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
-        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+    def configure(self) -> None:
         self.bound = self.settings["bound"]
         self.epsilon = self.settings["epsilon"]
-        self.p12_t = loops.column("p12")
-        self.p22_t = loops.column("p22")
         b2 = self.bound * self.bound
         # f(W) = (1 + eps) / (eps W_max^2) |W|^2 - 1 / eps
         self._f_a = (1.0 + self.epsilon) / (self.epsilon * b2)
         self._f_b = 1.0 / self.epsilon
         self._b2 = b2
 
-    def fused_update(self, w, beta, e, z, gamma):
-        """One Euler step of the projected update on plain floats, kept inside the bound, then
-        the clip."""
-        mdt, fa, fb, b2, bound = -self.dt, self._f_a, self._f_b, self._b2, self.bound
-        out = []
-        for col, p12, zj, p22, ej, g in zip(columns(w), self.p12_t, z, self.p22_t, e, gamma):
-            a = p12 * zj + p22 * ej
-            ka = a * (g * mdt)                            # dt Gamma y = beta ka
-            # y = -beta a; the step is dt Gamma Proj(W, y)
-            n2 = 0.0
-            wb = 0.0
-            for x, b in zip(col, beta):
-                n2 += x * x
-                wb += x * b
-            f = fa * n2 - fb
-            if f > 0.0 and -a * wb > 0.0:                 # outward, in the band: W' y > 0
-                rk = (f * (-a * wb) / n2) * (g * -mdt)    # dt Gamma f (W' y / |W|^2)
-                new = tuple(x + (b * ka - rk * x) for x, b in zip(col, beta))
-            else:
-                new = tuple(x + b * ka for x, b in zip(col, beta))
-            m2 = 0.0
-            for x in new:
-                m2 += x * x
-            if m2 > b2:                                   # a step that left {f <= 1}
-                r = bound / sqrt(m2)
-                new = tuple(x * r for x in new)
-            out.append(new)
-        return clipped(out, self.weight_limit)
-
-    def reference_update(self, W, beta, z, e, gamma):
-        """The projection of the module docstring with numpy, one column at a time."""
-        W = np.array(W, dtype=float)
-        beta = np.asarray(beta, dtype=float)
-        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
-        b2 = self.bound ** 2
-        new = W.copy()
-        for j in range(3):
-            wj = W[:, j]
-            y = -beta * a[j]
-            f = ((1.0 + self.epsilon) * (wj @ wj) - b2) / (self.epsilon * b2)
-            grad = 2.0 * (1.0 + self.epsilon) * wj / (self.epsilon * b2)
-            if f > 0.0 and y @ grad > 0.0:
-                y = y - f * grad * (grad @ y) / (grad @ grad)
-            wj = wj + self.dt * gamma[j] * y
-            n = np.linalg.norm(wj)
-            new[:, j] = wj * (self.bound / n) if n > self.bound else wj
-        return clip_array(new, self.weight_limit)
+    def update_settings(self) -> tuple[float, ...]:
+        return (self._f_a, self._f_b, self._b2, self.bound)
 
     def analysis(self, axis: int) -> MRACAnalysis:
         """MRAC's closed-form analysis: inside the bound the law is MRAC."""

@@ -47,15 +47,8 @@ Sources: P. A. Ioannou and P. V. Kokotovic, *Adaptive Systems with Reduced Model
 
 from __future__ import annotations
 
-import numpy as np
-
-from gtm_adaptive.fcc.laws.base import (
-    AdaptiveLaw,
-    LinearEquivalent,
-    clip_array,
-    clipped,
-    columns,
-)
+from gtm_adaptive.fcc.laws.base import AdaptiveLaw, LinearEquivalent
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.parameters import Key
 
 NAME = "sigma"
@@ -66,6 +59,20 @@ PARAMETERS = (
 )
 
 
+@kernel
+def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+    """One Euler step: ``W(k+1) = W(k) (1 - dt Gamma sigma) - dt Gamma beta a`` per axis
+    (``settings = [sigma]``)."""
+    sigma = settings[0]
+    n = W.shape[0]
+    for j in range(3):
+        k = gamma[j] * -dt
+        f = 1.0 + k * sigma
+        ka = epb[j] * k
+        for i in range(n):
+            W[i, j] = W[i, j] * f + beta[i] * ka
+
+
 class SigmaModification(AdaptiveLaw):
     """sigma-modification with forward Euler and the optional norm clip (module docstring).
 
@@ -74,31 +81,10 @@ class SigmaModification(AdaptiveLaw):
 
     name = NAME
     parameters = PARAMETERS
+    update = staticmethod(update)
 
-    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
-        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+    def configure(self) -> None:
         self.sigma = self.settings["sigma"]
-        self.p12_t = loops.column("p12")
-        self.p22_t = loops.column("p22")
-
-    def fused_update(self, w, beta, e, z, gamma):
-        """One Euler step of the law on plain floats, then the clip."""
-        mdt, sigma = -self.dt, self.sigma
-        out = []
-        for col, p12, zj, p22, ej, g in zip(columns(w), self.p12_t, z, self.p22_t, e, gamma):
-            k = g * mdt
-            f = 1.0 + k * sigma
-            a = (p12 * zj + p22 * ej) * k
-            out.append(tuple(x * f + b * a for x, b in zip(col, beta)))
-        return clipped(out, self.weight_limit)
-
-    def reference_update(self, W, beta, z, e, gamma):
-        """``W - dt (beta a' + sigma W) Gamma`` with numpy, then the clip."""
-        W = np.asarray(W, dtype=float)
-        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * np.asarray(e)
-        g = np.asarray(gamma, dtype=float)
-        W = W - self.dt * (np.outer(beta, a) + self.sigma * W) * g
-        return clip_array(W, self.weight_limit)
 
     def linear_equivalent(self, axis: int, gamma: float, alpha0: float) -> LinearEquivalent:
         """``g = Gamma alpha0``, ``lambda = sigma Gamma``."""

@@ -121,6 +121,27 @@ def _imported_after(code: str) -> list[str]:
     return eval(out.strip().splitlines()[-1])
 
 
+def test_help_imports_no_command_and_no_numpy():
+    assert _imported_after("from gtm_adaptive.cli import main\n"
+                           "try:\n    main(['--help'])\nexcept SystemExit:\n    pass") == []
+
+
+def test_a_command_imports_its_own_module_only():
+    got = _imported_after("from gtm_adaptive.cli import main\n"
+                          "try:\n    main(['trim', '--help'])\nexcept SystemExit:\n    pass")
+    assert [m for m in got if m.startswith("gtm_adaptive.commands.")] == [
+        "gtm_adaptive.commands._common", "gtm_adaptive.commands.trim"]
+
+
 def test_the_scripting_api_imports_no_scipy_nor_numba():
     got = _imported_after("from gtm_adaptive import Flight")
     assert "numpy" in got and not {"scipy", "scipy.linalg", "numba"} & set(got)
+
+
+def test_help_lists_each_command_with_its_own_help_line():
+    from gtm_adaptive.cli import COMMANDS, build_parser
+
+    for name, line in COMMANDS.items():
+        sub = next(a for a in build_parser(name)._actions if a.dest == "command")
+        helps = {a.dest: a.help for a in sub._choices_actions}
+        assert helps[name] == line, name

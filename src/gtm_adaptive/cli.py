@@ -2,6 +2,8 @@
 
 Each subcommand lives in its own module under :mod:`gtm_adaptive.commands` and provides
 ``add_parser(subparsers)`` (registering itself, with ``func`` set to its ``run(args) -> int``).
+Only the module of the command that runs is imported: ``gtm-adaptive --help`` lists the
+commands from :data:`COMMANDS` without importing any (a test keeps the two lines alike).
 
 Exit codes: 0 success (a flight that completed), 1 a flight that departed (a result, not a
 crash), 2 bad input (a scenario, a flag, a file), 130 interrupted by Ctrl-C or SIGTERM.
@@ -18,12 +20,36 @@ import threading
 from gtm_adaptive._version import __version__
 from gtm_adaptive.errors import UserError
 
-# Subcommand modules, in the order ``--help`` lists them.
-COMMANDS = ("fly", "trim", "linearize", "modes", "margins", "replay", "delay_margin",
-            "reproduce", "campaign", "campaign_report", "schema")
+#: The subcommands, in the order ``--help`` lists them, with the line it gives each (the same
+#: line the command's module registers). ``delay-margin`` is the module ``delay_margin``.
+COMMANDS = {
+    "fly": "fly a scenario (default: the damaged metrics-driven case)",
+    "trim": "trim the aircraft at a flight condition",
+    "linearize": "linear model at a trim: the rate model of eq 19 (A1, A2, B), or --full the "
+                 "rigid aircraft's",
+    "modes": "the aircraft's modes and handling-quality levels, per damage case (and over a "
+             "sweep of conditions)",
+    "margins": "BLSA phase and time-delay margins against the adaptive gain (Figs 2 and 4)",
+    "replay": "summarise, view or re-fly a recorded flight (.mcap)",
+    "delay-margin": "largest added transport delay the nonlinear flight tolerates (Fig 10)",
+    "reproduce": "run the paper's experiments and write DIR/report.md with every figure",
+    "campaign": "sweeps and Monte Carlo over many flights, on a Dask cluster",
+    "campaign-report": "rebuild a campaign's report.md from its table",
+    "schema": "print the JSON Schema of scenario files (for editors)",
+}
 
 
-def build_parser() -> argparse.ArgumentParser:
+def command_of(argv: list[str] | None) -> str | None:
+    """The subcommand ``argv`` names (its first word that is not an option), if any."""
+    for word in argv or []:
+        if not word.startswith("-"):
+            return word if word in COMMANDS else None
+    return None
+
+
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser; only ``command``'s module is imported and adds its arguments (the other
+    commands are listed by name and help line)."""
     parser = argparse.ArgumentParser(
         prog="gtm-adaptive",
         description="Fly a damaged GTM-like twin-jet in JSBSim with a metrics-driven adaptive "
@@ -31,14 +57,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"gtm-adaptive {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMANDS:
-        try:
-            module = importlib.import_module(f"gtm_adaptive.commands.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name == f"gtm_adaptive.commands.{name}":
-                continue  # not written yet
-            raise
-        module.add_parser(sub)
+    for name, help_line in COMMANDS.items():
+        if name == command:
+            module = importlib.import_module(f"gtm_adaptive.commands.{name.replace('-', '_')}")
+            module.add_parser(sub)
+        else:
+            sub.add_parser(name, help=help_line, add_help=False)
     return parser
 
 
@@ -65,7 +89,9 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _main(argv: list[str] | None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = command_of(argv)
+    parser = build_parser(command)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         # No subcommand: the usage, not a flight (`gtm-adaptive fly` flies the default)

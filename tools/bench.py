@@ -22,12 +22,18 @@ Measures, on the same aircraft, step and damaged scenario (``damaged_metrics_dri
     time over its wall time) tells a machine shared with other jobs: below 100 % the workers
     waited for a core.
 
-Only the stepping is timed (loading and trimming the aircraft, and the start of the log's writer
-process, reported on its own, are not); a flight's time includes closing its sinks (for the
+The flight's kernels are compiled (``GTM_ADAPTIVE_JIT=1`` unless set otherwise; the cache of
+:mod:`gtm_adaptive.jit` is warmed by the first flight). Only the stepping is timed (loading and
+trimming the aircraft, and the start of the log's writer process, reported on its own, are
+not); a flight's time includes closing its sinks (for the
 writer process: until it has finished the file and exited). Repetitions of (a)-(d) are interleaved, so that a slow spell of a shared
 machine hits every measure alike, and the median of each is reported. The FCC's own cost is
 timed by stepping a fresh :class:`~gtm_adaptive.fcc.computer.FlightControlComputer` over the
-sensed signals of the closed-loop flight.
+sensed signals of the closed-loop flight (the compiled FCC step alone).
+
+``--delay-margins`` runs the shipped campaign of 1,008 delay-margin searches
+(``scenarios/campaigns/delay_margins.toml``) on a local cluster and reports its wall time and
+cases per second.
 
 Usage::
 
@@ -35,6 +41,7 @@ Usage::
     python tools/bench.py --quick    # a short smoke run
     python tools/bench.py --json     # one JSON object
     python tools/bench.py --campaign # only (f), the campaign throughput
+    python tools/bench.py --delay-margins   # only the 1,008 delay-margin searches (minutes)
 """
 
 from __future__ import annotations
@@ -51,6 +58,9 @@ from pathlib import Path
 
 import numpy as np
 
+os.environ.setdefault("GTM_ADAPTIVE_JIT", "1")
+
+from gtm_adaptive import jit
 from gtm_adaptive.fcc.computer import FlightControlComputer
 from gtm_adaptive.flight import DELAYED, Flight
 from gtm_adaptive.flightdata import AIRCRAFT, FCC
@@ -117,21 +127,23 @@ def bare(scenario, commands_norm: list[tuple[float, float, float]]) -> float:
 
 
 def fcc_alone(flight: Flight, reps: int = 3) -> float:
-    """Median wall time (s) per step of the FCC alone (:meth:`FlightControlComputer.compute`,
-    as the flight calls it) over the sensed signals of ``flight``."""
+    """Median wall time (s) per step of the FCC alone (its compiled step, the kernel the flight
+    calls, on the FCC's memory) over the sensed signals of ``flight``."""
     data = flight.data
     n = data.n
     ac = data.arrays[AIRCRAFT.topic][:n]
-    omegas = [tuple(r) for r in ac[:, 0:3].tolist()]
-    sigmas = [tuple(r) for r in ac[:, list(SIGMA_INDEX)].tolist()]
-    commands = [tuple(c) for c in flight.commands[:n].tolist()]
+    omegas = list(np.ascontiguousarray(ac[:, 0:3]))
+    sigmas = list(np.ascontiguousarray(ac[:, list(SIGMA_INDEX)]))
+    commands = list(np.ascontiguousarray(flight.commands[:n]))
     times = []
     for _ in range(reps):
         fcc = FlightControlComputer(flight.params, flight.model, flight.delta_max)
-        compute = fcc.compute
+        step, mem = jit.compiled(fcc.kernel), fcc.mem
+        step(commands[0], omegas[0], sigmas[0], mem)
+        fcc.reset()
         t0 = time.perf_counter()
         for c, o, s in zip(commands, omegas, sigmas):
-            compute(c, o, s)
+            step(c, o, s, mem)
         times.append((time.perf_counter() - t0) / n)
     return statistics.median(times)
 
@@ -194,6 +206,44 @@ def run_campaign(reps: int, n_cases: int = 48, duration_s: float = 40.0) -> dict
                                                out["campaign_scheduling_cost_2w"]) < 0.05,
     }
     return out
+
+
+DELAY_MARGINS = "campaigns/delay_margins.toml"
+
+
+def run_delay_margins(workers: int = 2) -> dict[str, object]:
+    """The shipped campaign of delay-margin searches on a local cluster: wall time from the
+    command's start to its last result (the cluster's start included), and cases per second."""
+    from gtm_adaptive.campaign import engine
+    from gtm_adaptive.campaign.spec import load_campaign
+
+    t0 = time.perf_counter()
+    campaign = load_campaign(scenarios_dir() / DELAY_MARGINS)
+    with tempfile.TemporaryDirectory(prefix="gtm-bench-dm-") as tmp, \
+            engine.open_client(workers=workers, dashboard_address=None) as client:
+        r = engine.run(campaign, tmp, client)
+    wall = time.perf_counter() - t0
+    return {"delay_margins_campaign": DELAY_MARGINS, "delay_margins_cases": r.submitted,
+            "delay_margins_ok": r.ok, "delay_margins_failed": r.failed,
+            "delay_margins_workers": workers, "delay_margins_wall_s": wall,
+            "delay_margins_elapsed_s": r.elapsed_s,
+            "delay_margins_cases_per_s": r.submitted / wall,
+            "delay_margins_cpu_share": r.cpu_s / r.case_s if r.case_s else None,
+            "delay_margins_load": os.getloadavg()[0],
+            "delay_margins_targets": {"1,000 searches in under 600 s": r.submitted >= 1000
+                                      and wall < 600.0}}
+
+
+def delay_margins_table(r: dict[str, object]) -> str:
+    share = r["delay_margins_cpu_share"]
+    return (f"delay-margin campaign {r['delay_margins_campaign']}: {r['delay_margins_cases']} "
+            f"searches ({r['delay_margins_ok']} measured, {r['delay_margins_failed']} failed) on "
+            f"{r['delay_margins_workers']} workers in {r['delay_margins_wall_s']:.0f} s wall "
+            f"({r['delay_margins_elapsed_s']:.0f} s from the first submit): "
+            f"{r['delay_margins_cases_per_s']:.2f} cases/s; a case's CPU share "
+            f"{100 * share:.0f} %; 1-minute load average at the end "
+            f"{r['delay_margins_load']:.1f}; target (1,000 in under 600 s): "
+            + ("yes" if r["delay_margins_targets"]["1,000 searches in under 600 s"] else "NO"))
 
 
 def campaign_table(r: dict[str, object]) -> str:
@@ -328,13 +378,19 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-campaign", action="store_true", help="skip (f)")
     p.add_argument("--campaign", action="store_true", help="run only (f), the campaign "
                    "throughput with 1 and 2 workers")
+    p.add_argument("--delay-margins", action="store_true",
+                   help=f"run only the shipped campaign of delay-margin searches ({DELAY_MARGINS})"
+                        " on 2 workers")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     args = p.parse_args(argv)
     duration = args.duration or (10.0 if args.quick else 60.0)
     reps = args.reps or (2 if args.quick else 5)
     campaign_reps = args.reps or (1 if args.quick else 3)
     campaign_cases = 16 if args.quick else 48
-    if args.campaign:
+    if args.delay_margins:
+        r = {**run_delay_margins(), "machine": machine()}
+        text = delay_margins_table(r)
+    elif args.campaign:
         r = {**run_campaign(campaign_reps, campaign_cases), "machine": machine()}
         text = campaign_table(r)
     else:

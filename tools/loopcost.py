@@ -21,6 +21,16 @@ How: each configuration is flown twice under ``valgrind --tool=callgrind``, for 
 so the difference of their counts divided by the extra steps is the cost of one step (start-up,
 trim and the first windows cancel). BLAS thread pools are held to one thread
 (``OPENBLAS_NUM_THREADS=1`` and the like), whose idle spinning would otherwise be counted.
+The flight's kernels are compiled (``GTM_ADAPTIVE_JIT=1``; ``--python`` counts them run as
+Python), and the flight is flown once natively first, so that their compiled code is in the
+on-disk cache (:mod:`gtm_adaptive.jit`) before valgrind runs.
+
+``--marks`` counts in one process per configuration instead: valgrind runs the start-up
+uninstrumented (``--instr-atstart=no``, several times faster: loading numba's compiled code
+under full instrumentation takes many minutes) and a tiny helper library, compiled here with the
+system's C compiler and valgrind's ``callgrind.h``, switches instrumentation on for the steps
+from ``--short`` to ``--long`` seconds and off after them, so the count is of those steps alone
+(the writer process is not counted: its start is never instrumented).
 About 1,000 instructions a step move between two runs of the same process (libc's ``strncmp``,
 which depends on the memory layout; see ``tools/stepcost.py``).
 
@@ -28,6 +38,7 @@ Usage (from the repository root)::
 
     python tools/loopcost.py                        # this checkout
     python tools/loopcost.py --src ../other/src     # another checkout's package, same scenario
+    python tools/loopcost.py --marks --config loop  # one process, the steps alone (faster)
     python tools/loopcost.py --json
     python tools/loopcost.py --scenario turbulence_moderate.toml --config log
     python tools/loopcost.py --config loop --config log-foxglove-sdk
@@ -71,13 +82,103 @@ Flight(scenario, sinks=sinks).run()
 """
 
 
-def count(src: Path, config: str, duration_s: float,
-          scenario: str = SCENARIO) -> tuple[int, int]:
+#: The flight of ``--marks``: argv = config, short (s), long (s), scratch, scenario, helper.
+FLY_MARKED = """
+import ctypes, sys
+from pathlib import Path
+from gtm_adaptive.flight import Flight
+from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.scenario import load_scenario
+config, short, long_, scratch, name = (sys.argv[1], float(sys.argv[2]), float(sys.argv[3]),
+                                       Path(sys.argv[4]), sys.argv[5])
+marks = ctypes.CDLL(sys.argv[6])
+scenario = load_scenario(scenarios_dir() / name, [f"duration_s={long_ + 1.0}"])
+sinks = []
+if config == "log-foxglove-sdk":
+    from gtm_adaptive.flightlog.foxglove_server import FoxgloveMcap
+    sinks = [FoxgloveMcap(scratch / "flight.mcap")]
+elif config != "loop":
+    from gtm_adaptive.flightlog import McapSink
+    sinks = [McapSink(scratch / "flight.mcap", background=(config == "log"))]
+flight = Flight(scenario, sinks=sinks)
+flight.reset()
+n1, n2 = round(short * scenario.rate_hz), round(long_ * scenario.rate_hz)
+step = flight.step
+while flight.k < n1:
+    step()
+marks.gtm_start()
+while flight.k < n2:
+    step()
+marks.gtm_stop()
+while flight.status.status == "running":
+    step()
+"""
+
+#: The helper of ``--marks``: callgrind's client requests as two C functions.
+MARKS_C = """
+#include <valgrind/callgrind.h>
+void gtm_start(void) { CALLGRIND_ZERO_STATS; CALLGRIND_START_INSTRUMENTATION; }
+void gtm_stop(void) { CALLGRIND_STOP_INSTRUMENTATION; }
+"""
+
+
+def _env(src: Path, jit: str) -> dict[str, str]:
+    return {**os.environ, **dict.fromkeys(THREAD_POOLS, "1"), "GTM_ADAPTIVE_JIT": jit,
+            "PYTHONPATH": os.pathsep.join([str(src), os.environ.get("PYTHONPATH", "")])}
+
+
+def warm(src: Path, jit: str, scenario: str = SCENARIO) -> None:
+    """Fly the loop once natively, so that the compiled kernels are cached."""
+    with tempfile.TemporaryDirectory(prefix="gtm-loopcost-") as tmp:
+        script = Path(tmp) / "fly.py"
+        script.write_text(FLY)
+        proc = subprocess.run([sys.executable, str(script), "loop", "3.0", tmp, scenario],
+                              env=_env(src, jit), capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            raise SystemExit(f"loopcost: the warm-up flight failed:\n{proc.stderr[-2000:]}")
+
+
+def marks_library(folder: Path) -> Path:
+    """Compile the ``--marks`` helper into ``folder``."""
+    src, lib = folder / "marks.c", folder / "libgtmmarks.so"
+    src.write_text(MARKS_C)
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        raise SystemExit("loopcost --marks: needs a C compiler (cc) and valgrind's headers")
+    proc = subprocess.run([cc, "-O1", "-shared", "-fPIC", "-o", str(lib), str(src)],
+                          capture_output=True, text=True, check=False)
+    if proc.returncode != 0:
+        raise SystemExit(f"loopcost --marks: the helper did not compile:\n{proc.stderr[-1000:]}")
+    return lib
+
+
+def count_marked(src: Path, config: str, short_s: float, long_s: float, jit: str,
+                 scenario: str = SCENARIO) -> int:
+    """Instructions of the flight process over the steps from ``short_s`` to ``long_s``."""
+    with tempfile.TemporaryDirectory(prefix="gtm-loopcost-") as tmp:
+        lib = marks_library(Path(tmp))
+        script = Path(tmp) / "fly.py"
+        script.write_text(FLY_MARKED)
+        proc = subprocess.run(
+            ["valgrind", "--tool=callgrind", "--instr-atstart=no",
+             f"--callgrind-out-file={Path(tmp) / 'callgrind.%p.out'}", sys.executable,
+             str(script), config, str(short_s), str(long_s), tmp, scenario, str(lib)],
+            env=_env(src, jit), capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            raise SystemExit(f"loopcost: the {config} flight failed:\n{proc.stderr[-2000:]}")
+        counts = [int(n.replace(",", "")) for n in
+                  re.findall(r"==\d+== Collected : ([\d,]+)", proc.stderr)]
+        if not counts:
+            raise SystemExit("loopcost: valgrind reported no count")
+        return counts[0]
+
+
+def count(src: Path, config: str, duration_s: float, scenario: str = SCENARIO,
+          jit: str = "1") -> tuple[int, int]:
     """Instructions of the flight process and of its writer process (0 if none)."""
     with tempfile.TemporaryDirectory(prefix="gtm-loopcost-") as tmp:
         out = Path(tmp) / "callgrind.%p.out"
-        env = {**os.environ, **dict.fromkeys(THREAD_POOLS, "1"),
-               "PYTHONPATH": os.pathsep.join([str(src), os.environ.get("PYTHONPATH", "")])}
+        env = _env(src, jit)
         script = Path(tmp) / "fly.py"
         script.write_text(FLY)
         proc = subprocess.run(
@@ -98,14 +199,20 @@ def count(src: Path, config: str, duration_s: float,
 
 
 def measure(src: Path, short_s: float, long_s: float, scenario: str = SCENARIO,
-            configs=CONFIGS) -> dict[str, object]:
+            configs=CONFIGS, jit: str = "1", marks: bool = False) -> dict[str, object]:
     """Instructions per step of each configuration (see the module docstring)."""
     rate_hz = 120.0
     steps = round((long_s - short_s) * rate_hz)
-    result: dict[str, object] = {"src": str(src), "scenario": scenario, "steps": steps}
+    result: dict[str, object] = {"src": str(src), "scenario": scenario, "steps": steps,
+                                 "jit": jit, "marks": marks}
+    warm(src, jit, scenario)
     for config in configs:
-        f1, w1 = count(src, config, short_s, scenario)
-        f2, w2 = count(src, config, long_s, scenario)
+        if marks:
+            n = count_marked(src, config, short_s, long_s, jit, scenario)
+            result[config] = {"flight": n / steps, "writer": 0.0}
+            continue
+        f1, w1 = count(src, config, short_s, scenario, jit)
+        f2, w2 = count(src, config, long_s, scenario, jit)
         result[config] = {"flight": (f2 - f1) / steps, "writer": (w2 - w1) / steps}
     return result
 
@@ -115,7 +222,10 @@ LABELS = {"log": "+ MCAP log (writer process)", "log-in-process": "+ MCAP log in
 
 
 def report(r: dict[str, object]) -> str:
-    lines = [f"{r['scenario']} from {r['src']}: instructions per step, over {r['steps']} steps"]
+    kernels = "compiled" if r.get("jit", "1") == "1" else "run as Python"
+    marks = "; --marks: the flight process alone" if r.get("marks") else ""
+    lines = [(f"{r['scenario']} from {r['src']}: instructions per step, over {r['steps']} "
+              f"steps (kernels {kernels}{marks})")]
     loop = r["loop"]["flight"] if "loop" in r else None
     if loop is not None:
         lines.append(f"  {'closed loop, no log':<30}{loop:9,.0f}")
@@ -144,6 +254,11 @@ def main(argv: list[str] | None = None) -> int:
                    help=f"a shipped scenario's file name (default {SCENARIO})")
     p.add_argument("--config", action="append", choices=CONFIGS + EXTRA_CONFIGS,
                    help="a configuration to count (repeat; default: " + ", ".join(CONFIGS) + ")")
+    p.add_argument("--python", action="store_true",
+                   help="count the kernels run as Python (GTM_ADAPTIVE_JIT=0), not compiled")
+    p.add_argument("--marks", action="store_true",
+                   help="count the steps alone in one process per configuration, the start-up "
+                        "uninstrumented (needs cc and valgrind's headers; no writer count)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     a = p.parse_args(argv)
     if shutil.which("valgrind") is None:
@@ -159,7 +274,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"loopcost: --scenario {a.scenario}: not a scenario in "
               f"{a.src.parent / 'scenarios'}", file=sys.stderr)
         return 2
-    r = measure(a.src.resolve(), a.short, a.long, a.scenario, tuple(a.config or CONFIGS))
+    r = measure(a.src.resolve(), a.short, a.long, a.scenario, tuple(a.config or CONFIGS),
+                "0" if a.python else "1", a.marks)
     print(json.dumps(r, indent=2) if a.json else report(r))
     return 0
 

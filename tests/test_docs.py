@@ -282,7 +282,7 @@ def test_the_how_to_law_matches_its_equation(monkeypatch):
     for _ in range(200):
         beta = rng.normal(0, 0.5, 7)
         e, z = rng.normal(0, 0.02, 3), rng.normal(0, 0.05, 3)
-        want = law.reference_update(W, beta, z, e, [800.0] * 3)
+        want = law_module.equation(law, W, beta, z, e, [800.0] * 3)
         got, norms = law.fused_update(tuple(W.ravel()), tuple(beta), tuple(e), tuple(z),
                                       [800.0] * 3)
         assert np.allclose(np.array(got).reshape(7, 3), want, rtol=1e-12, atol=1e-15)

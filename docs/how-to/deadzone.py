@@ -20,7 +20,8 @@ import math
 
 import numpy as np
 
-from gtm_adaptive.fcc.laws.base import AdaptiveLaw, clip_array, clipped, columns
+from gtm_adaptive.fcc.laws.base import AdaptiveLaw
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.parameters import Key
 
 NAME = "deadzone"
@@ -31,38 +32,46 @@ PARAMETERS = (
 )
 
 
+@kernel
+def update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state):
+    """One forward-Euler step of the law, in place (``settings = [width_rad_s]``); the FCC
+    clips the weights' norms after it."""
+    width = settings[0]
+    n = W.shape[0]
+    for j in range(3):
+        if abs(e[j]) <= width:
+            continue                              # inside the zone: the weights hold
+        k = (epb[j] * gamma[j]) * -dt
+        for i in range(n):
+            W[i, j] = W[i, j] + beta[i] * k
+
+
 class DeadZone(AdaptiveLaw):
     """MRAC's forward-Euler update, held on each axis whose rate error is inside the zone."""
 
     name = NAME
     parameters = PARAMETERS
+    update = staticmethod(update)
 
-    def __init__(self, n_basis, loops, gamma, dt, weight_limit, settings=None) -> None:
-        super().__init__(n_basis, loops, gamma, dt, weight_limit, settings)
+    def configure(self) -> None:
         self.width_rad_s = math.radians(self.settings["width_deg_s"])  # the FCC works in rad/s
-        self.p12_t = loops.column("p12")
-        self.p22_t = loops.column("p22")
 
-    def fused_update(self, w, beta, e, z, gamma):
-        """One step of the law on plain floats (the hot path), then the clip."""
-        mdt, width = -self.dt, self.width_rad_s
-        out = []
-        for col, p12, zj, p22, ej, g in zip(columns(w), self.p12_t, z, self.p22_t, e, gamma):
-            if abs(ej) <= width:
-                out.append(col)
-                continue
-            a = ((p12 * zj + p22 * ej) * g) * mdt
-            out.append(tuple(x + b * a for x, b in zip(col, beta)))
-        return clipped(out, self.weight_limit)
+    def update_settings(self) -> tuple[float, ...]:
+        return (self.width_rad_s,)
 
-    def reference_update(self, W, beta, z, e, gamma):
-        """The same step as the law's equation with numpy (the test oracle)."""
-        W = np.asarray(W, dtype=float)
-        e = np.asarray(e, dtype=float)
-        a = np.asarray(self.p12_t) * np.asarray(z) + np.asarray(self.p22_t) * e
-        adapting = np.abs(e) > self.width_rad_s
-        W = W - self.dt * np.outer(beta, np.asarray(gamma) * a * adapting)
-        return clip_array(W, self.weight_limit)
+
+def equation(law, W, beta, z, e, gamma):
+    """The same step as the law's equation with numpy, then the clip: the test oracle of
+    :func:`update`."""
+    W = np.asarray(W, dtype=float)
+    e = np.asarray(e, dtype=float)
+    a = law.p12 * np.asarray(z) + law.p22 * e
+    adapting = np.abs(e) > law.width_rad_s
+    W = W - law.dt * np.outer(beta, np.asarray(gamma) * a * adapting)
+    norms = np.linalg.norm(W, axis=0)
+    over = norms > law.weight_limit
+    W[:, over] *= law.weight_limit / norms[over]
+    return W
 
 
 LAW = DeadZone

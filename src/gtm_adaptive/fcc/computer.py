@@ -213,7 +213,7 @@ def family_step(omega_c, omega, sigma, mem):
     if scalar(mem, F.adaptive) != 0.0:
         epb = vector(mem, F.epb)
         error_projection(z, e, vector(mem, F.p12), vector(mem, F.p22), epb)
-        law_update(w, beta, epb, uad, gamma, dt, vector(mem, F.law_settings),
+        law_update(w, beta, z, e, epb, uad, gamma, dt, vector(mem, F.law_settings),
                    vector(mem, F.law_state))
         clip_columns(w, scalar(mem, F.weight_limit), norms)
     pi_advance(e, sat, dt, z)                    # PI integral, held on saturated axes

@@ -7,10 +7,11 @@ A law declares its scenario keys (``PARAMETERS``, the table ``[adaptation.<law>]
 A law of the MRAC family is its module's ``update`` kernel (:mod:`gtm_adaptive.jit`), the
 step of its weights::
 
-    update(W, beta, epb, u_ad, gamma, dt, settings, state)
+    update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state)
 
 ``W`` (n_basis, 3) is changed in place from the weights of this step to those of the next;
-``beta`` (n_basis) is the basis, ``epb`` (3) ``e' P b = P12 z + P22 omega_e`` per axis,
+``beta`` (n_basis) is the basis, ``z`` and ``e`` (3) the PI integral and the tracking error
+``omega_e`` of this step, ``epb`` (3) ``e' P b = P12 z + P22 omega_e`` per axis,
 ``u_ad`` (3) the adaptive signal ``W' beta`` of this step, ``gamma`` (3) the gains, ``dt`` the
 step, ``settings`` the numbers of :meth:`AdaptiveLaw.update_settings` and ``state`` the law's
 own :attr:`AdaptiveLaw.state_size` numbers (e-modification's window sums). The FCC's compiled
@@ -159,7 +160,7 @@ class AdaptiveLaw:
     parameters: tuple = ()
     #: Numbers of the law's own state the update keeps.
     state_size = 0
-    #: The per-step update: a kernel ``update(W, beta, epb, u_ad, gamma, dt, settings, state)``.
+    #: The per-step update: a kernel ``update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state)``.
     update = None
 
     def __init__(self, n_basis: int, loops, gamma, dt: float, weight_limit: float,
@@ -245,10 +246,11 @@ class AdaptiveLaw:
         W = np.array(w, dtype=float).reshape(self.n_basis, 3)
         beta = np.asarray(beta, dtype=float)
         epb, u_ad, norms = np.zeros(3), np.zeros(3), np.zeros(3)
-        error_projection(np.asarray(z, dtype=float), np.asarray(e, dtype=float), self.p12,
-                         self.p22, epb)
+        z = np.asarray(z, dtype=float)
+        e = np.asarray(e, dtype=float)
+        error_projection(z, e, self.p12, self.p22, epb)
         adaptive_output(W, beta, u_ad)
-        self.update(W, beta, epb, u_ad, np.asarray(gamma, dtype=float), self.dt,
+        self.update(W, beta, z, e, epb, u_ad, np.asarray(gamma, dtype=float), self.dt,
                     self.update_vector, self.state)
         clip_columns(W, self.weight_limit, norms)
         return tuple(W.ravel().tolist()), tuple(norms.tolist())

@@ -75,7 +75,7 @@ PARAMETERS = (
 
 
 @kernel
-def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+def update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state):
     """One Euler step: ``W(k+1) = W(k) (1 - dt Gamma mu |a|) - dt Gamma beta a`` per axis
     (``settings = [mu, norm]``, ``norm`` 1.0 for the norm over the axes, 0.0 for each axis'
     own ``|a_j|``); accounts ``|a|_j`` in the window's sums (``state[0:3]``), counts

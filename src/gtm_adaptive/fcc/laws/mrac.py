@@ -35,7 +35,7 @@ PARAMETERS: tuple = ()
 
 
 @kernel
-def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+def update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state):
     """Eq 10 over one step: ``W += -dt Gamma beta (P12 z + P22 omega_e)``, per axis."""
     n = W.shape[0]
     for j in range(3):

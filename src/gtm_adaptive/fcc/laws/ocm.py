@@ -65,7 +65,7 @@ def ocm_constant(axis_loop) -> float:
 
 
 @kernel
-def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+def update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state):
     """One Euler step: ``W += -dt Gamma beta (a - nu c u_ad)`` per axis, with
     ``settings = nu c`` per axis."""
     n = W.shape[0]

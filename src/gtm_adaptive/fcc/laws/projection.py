@@ -60,7 +60,7 @@ PARAMETERS = (
 
 
 @kernel
-def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+def update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state):
     """One Euler step of the projected update per axis, scaled back onto the bound if it left
     it. ``settings = [(1 + eps) / (eps W_max^2), 1 / eps, W_max^2, W_max]``, so that
     ``f(W) = settings[0] |W|^2 - settings[1]``."""

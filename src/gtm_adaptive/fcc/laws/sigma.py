@@ -60,7 +60,7 @@ PARAMETERS = (
 
 
 @kernel
-def update(W, beta, epb, u_ad, gamma, dt, settings, state):
+def update(W, beta, z, e, epb, u_ad, gamma, dt, settings, state):
     """One Euler step: ``W(k+1) = W(k) (1 - dt Gamma sigma) - dt Gamma beta a`` per axis
     (``settings = [sigma]``)."""
     sigma = settings[0]

@@ -35,7 +35,7 @@ COMMANDS = {
     "reproduce": "run the paper's experiments and write DIR/report.md with every figure",
     "campaign": "sweeps and Monte Carlo over many flights, on a Dask cluster",
     "campaign-report": "rebuild a campaign's report.md from its table",
-    "schema": "print the JSON Schema of scenario files (for editors)",
+    "schema": "print the JSON Schema of scenario or campaign files (for editors)",
 }
 
 

@@ -33,7 +33,8 @@ into eq 31 leaves the cubic in ``w``::
 
 which, for ``0 < phi < 90 deg``, has exactly one positive root (one sign change, Descartes).
 So each target phase margin belongs to exactly one pair ``(w_g, g)``; ``g >= 0`` requires
-``w_g >= sqrt(k_i / cos(phi))``. The root is found by ``scipy.optimize.brentq`` on the bracket
+``w_g >= sqrt(k_i / cos(phi))``. The root is found by Brent's method (scipy's ``brentq``) on
+the bracket
 ``[sqrt(k_i / cos phi), 2 max(1, (|P12 cos phi - P22 k_p| + k_i P12) / (P22 sin phi))]``, where
 ``f`` is negative at the left end exactly when the target is reachable and provably positive at
 the right end. The margin at ``g = 0`` (eq 30 with ``Gamma alpha0 -> 0``, i.e.

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gtm_adaptive.roots import brentq
+
 __all__ = ["BLSAError", "Margins", "UnreachableMarginError", "gamma_alpha0_on_phase_curve", "gamma_alpha0_on_unit_gain_curve", "ideal_margins", "ideal_open_loop", "loop_margins", "loop_open_loop", "lyapunov_p", "margins_table", "max_phase_margin", "pi_gains", "single_crossover", "solve_gamma_alpha0"]
 
 
@@ -452,12 +454,11 @@ def solve_gamma_alpha0(target_pm_deg: float, kp: float, ki: float, p12: float,
     Notes
     -----
     Eliminating ``g`` leaves ``f(w) = P22 sin(phi) w^3 + (P12 cos(phi) - P22 k_p) w^2
-    - k_i P12`` with one positive root, found by ``scipy.optimize.brentq`` on the bracket
+    - k_i P12`` with one positive root, found by Brent's method (:func:`gtm_adaptive.roots.brentq`,
+    scipy's ``brentq`` to the last bit, without importing scipy) on the bracket
     documented in the module docstring; then ``g = (w^2 cos(phi) - k_i) / P22``. The solution is
     unique and needs no initial guess; the cost is some 20 microseconds.
     """
-    from scipy.optimize import brentq
-
     kp, ki, p12, p22 = _check_loop(kp, ki, p12, p22)
     limit = _ideal_margins(kp, ki, 0.0, p12, p22)
     try:

@@ -28,6 +28,7 @@ from gtm_adaptive.plant.linear import LinearRatePlant
 from gtm_adaptive.plant.linear_full import LinearFullPlant
 from gtm_adaptive.plant.linear_model import linearize_full
 from gtm_adaptive.plant.sensors import Measurement
+from gtm_adaptive.plant.stored import stored
 from gtm_adaptive.registry import Registry, path_of
 
 __all__ = ["PLANTS", "PlantEntry", "atmosphere_of", "damage_of", "damaged_model", "fcc_parameters",
@@ -98,8 +99,9 @@ _MODELS: dict = {}
 def rate_model(condition: FlightCondition, damage: Damage | None = None):
     """The linear rate model of the aircraft trimmed at ``condition`` with ``damage`` (cached)."""
     key = (condition, damage)
-    if key not in _MODELS:
-        _MODELS[key] = linearize(condition, damage=damage)
+    if key not in _MODELS:  # and on disk, between processes (gtm_adaptive.plant.stored)
+        _MODELS[key] = stored("rate-model", lambda: linearize(condition, damage=damage),
+                              condition, damage)
     return _MODELS[key]
 
 

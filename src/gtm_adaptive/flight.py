@@ -38,11 +38,19 @@ import numpy as np
 from gtm_adaptive import assembly, jit
 from gtm_adaptive.delay import delay_push
 from gtm_adaptive.fcc.computer import family_step
-from gtm_adaptive.fcc.controller import COL_COMMAND, FCC_COLUMNS, OUT_FIELD, share
+from gtm_adaptive.fcc.controller import (
+    COL_COMMAND,
+    FCC_COLUMNS,
+    OUT_FIELD,
+    WINDOW_ENDED,
+    CompiledController,
+    share,
+)
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES, FCC, FlightData
 from gtm_adaptive.flightdata import MEASURED as MEASURED_CHANNEL
-from gtm_adaptive.jit import Layout, bind, kernel, matrix, matrix_row, vector
+from gtm_adaptive.jit import Layout, bind, kernel, matrix, matrix_row, scalar, vector
 from gtm_adaptive.outcome import FlightStatus, Limits, limits_exceeded
+from gtm_adaptive.plant.actuators import normalised
 from gtm_adaptive.plant.sensors import MEASURED, channel_row, measure
 
 DELAYED = slice(FCC.index("delta_a_rad"), FCC.index("delta_r_rad") + 1)
@@ -56,6 +64,7 @@ MEMORY = Layout("Loop", (
     ("commands", ("steps", 3)), ("limits", 7),
     ("delay_buffer", ("delay_size", 3)), ("delay_state", 4), ("delayed", 3),
     ("flags", 2),  # the saturated axes' bits of the last step; 1.0 once the damage is reported
+    ("inv_scale", 3), ("normalise", 1), ("plant_command", 3),
 ))
 F = MEMORY.fields
 
@@ -116,12 +125,29 @@ def loop_step(k, t, row, mem, ctl, times, aircraft, fcc, adaptive, measured, ter
         shows), :data:`DEPARTED` (a departure limit crossed), and the saturated axes in the bits
         from :data:`SAT_SHIFT`.
     delta_a, delta_e, delta_r : float
-        The delayed surface command that reaches the plant now (rad).
+        The delayed surface command that reaches the plant now: in rad, or, when the memory's
+        ``normalise`` is set, as the aircraft's normalised inputs (:func:`normalised`).
     """
     meas = vector(mem, F.meas)
     measure(row, vector(mem, F.source), matrix(mem, F.noise), k, meas)
     code = controller_step(matrix_row(mem, F.commands, k), meas[0:3], meas[3:7], ctl)
-    out = vector(ctl, OUT_FIELD)
+    return loop_record(k, t, row, mem, vector(ctl, OUT_FIELD), code, times, aircraft, fcc,
+                       adaptive, measured, terms, extra)
+
+
+@kernel
+def loop_measure(k, row, mem):
+    """The measurement of step ``k`` into the loop's memory (the first part of
+    :func:`loop_step`, for a controller that is not a kernel)."""
+    measure(row, vector(mem, F.source), matrix(mem, F.noise), k, vector(mem, F.meas))
+
+
+@kernel
+def loop_record(k, t, row, mem, out, code, times, aircraft, fcc, adaptive, measured, terms,
+                extra):
+    """The rest of :func:`loop_step` once the controller gave its output ``out`` and ``code``
+    (:mod:`gtm_adaptive.fcc.controller`): delay, record, check; returns what it returns."""
+    meas = vector(mem, F.meas)
     delayed = vector(mem, F.delayed)
     delay_push(out[COL_COMMAND:COL_COMMAND + 3], matrix(mem, F.delay_buffer),
                vector(mem, F.delay_state), delayed)
@@ -142,7 +168,11 @@ def loop_step(k, t, row, mem, ctl, times, aircraft, fcc, adaptive, measured, ter
         last[1] = 1.0
     if limits_exceeded(row, vector(mem, F.limits)):
         flags |= DEPARTED
-    return flags | (sat << SAT_SHIFT), delayed[0], delayed[1], delayed[2]
+    command = delayed
+    if scalar(mem, F.normalise) != 0.0:
+        command = vector(mem, F.plant_command)
+        normalised(delayed, vector(mem, F.inv_scale), command)
+    return flags | (sat << SAT_SHIFT), command[0], command[1], command[2]
 
 
 @dataclass
@@ -217,7 +247,6 @@ class Flight:
         self.data = FlightData(self.n_steps + 1, self.channels)
         self.status = FlightStatus()
         self._row = self.plant.reset()
-        self._plant_step = self.plant.step
         if self.controller is None:
             self.fcc = assembly.make_controller(sc, self.model, self.plant.delta_max,
                                                 self.params)
@@ -248,16 +277,30 @@ class Flight:
         v.noise[:] = measurement.noise
         v.commands[:] = self.commands
         v.limits[:] = self.limits.vector
-        share(self.delay, buffer=v.delay_buffer, state=v.delay_state, out=v.delayed)
-        step = bind(loop_step, controller_step=self.fcc.kernel)
-        arrays = self.data.arrays
-        args = (self._row, self.mem, self.fcc.mem)
-        self.compiled = jit.plan(self.n_steps + 1)
-        if self.compiled:
-            self._step = jit.compiled(step)
+        self._plant_step = getattr(self.plant, "step_normalised", None)
+        if self._plant_step is not None:  # the kernel gives the aircraft's own inputs
+            v.normalise[0] = 1.0
+            v.inv_scale[:] = 1.0 / np.asarray(self.plant.delta_max, dtype=float)
         else:
-            self._step = jit.interpreted(step)
-            args = jit.views(*args)
+            self._plant_step = self._step_plant
+        share(self.delay, buffer=v.delay_buffer, state=v.delay_state, out=v.delayed)
+        arrays = self.data.arrays
+        # a controller of this package steps inside the loop's kernel; another (any object with
+        # the Controller interface) is called between the loop's two halves
+        self._foreign = not (isinstance(self.fcc, CompiledController)
+                             and type(self.fcc).compute is CompiledController.compute)
+        self.compiled = jit.plan(self.n_steps + 1) and not self._foreign
+        if self._foreign:
+            self._measure = jit.interpreted(loop_measure)
+            self._record = jit.interpreted(loop_record)
+            self._step = self._foreign_step
+            args = jit.views(self._row, self.mem)
+        elif self.compiled:
+            self._step = jit.compiled(bind(loop_step, controller_step=self.fcc.kernel))
+            args = (self._row, self.mem, self.fcc.mem)
+        else:
+            self._step = jit.interpreted(bind(loop_step, controller_step=self.fcc.kernel))
+            args = jit.views(self._row, self.mem, self.fcc.mem)
         measured = (arrays[MEASURED_CHANNEL.topic] if self._measured
                     else np.zeros((0, len(MEASURED))))
         if self._plant_channels:
@@ -278,14 +321,15 @@ class Flight:
             if flags & (SATURATION | DAMAGED):
                 self._events(t, flags)
             if flags & WINDOW:
-                self._windows(t, self.fcc.close_windows())
+                self._windows(t, self.fcc.windows if self._foreign
+                              else self.fcc.close_windows())
             if flags & DEPARTED:
                 reason = self.limits.check(self._row)
                 if reason:
                     return self._finish("departed", t, reason)
         if k >= self.n_steps:
             return self._finish("completed", t, "")
-        self._plant_step((da, de, dr))
+        self._plant_step(da, de, dr)
         self.k = k = k + 1
         if k - self._flushed >= self.batch:
             self._flush()
@@ -331,6 +375,24 @@ class Flight:
         return self.status
 
     # -- internals -----------------------------------------------------------------------------
+    def _foreign_step(self, k, t, row, mem, *data):
+        """:func:`loop_step` around a controller that is not a kernel: its ``compute`` between
+        :func:`loop_measure` and :func:`loop_record`."""
+        self._measure(k, row, mem)
+        m = self.memory.meas.tolist()
+        ctl = self.fcc
+        out = ctl.compute(tuple(self.commands[k].tolist()), (m[0], m[1], m[2]),
+                          (m[3], m[4], m[5], m[6]))
+        sat = ctl.sat
+        code = (int(sat[0]) | int(sat[1]) << 1 | int(sat[2]) << 2) << 1
+        if ctl.windows:
+            code |= WINDOW_ENDED
+        return self._record(k, t, row, mem, memoryview(np.array(out, dtype=float)), code, *data)
+
+    def _step_plant(self, da: float, de: float, dr: float) -> None:
+        """Step a plant that takes the command in radians."""
+        self.plant.step((da, de, dr))
+
     def _events(self, t: float, flags: int) -> None:
         """Damage and saturation start/end events of the step."""
         if flags & DAMAGED:

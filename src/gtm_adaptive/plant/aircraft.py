@@ -131,6 +131,7 @@ class JSBSimAircraft:
         self.actuators = Actuators(fdm)
         self.delta_max = self.actuators.delta_max
         self._write = self.actuators.write
+        self._write_normalised = self.actuators.write_normalised
         self._run = fdm.run
         self._sample = self.sensors.sample
         self._k = 0
@@ -143,6 +144,20 @@ class JSBSimAircraft:
     def step(self, delta) -> np.ndarray:
         """Write ``delta`` (rad), run one JSBSim step, read the sensors into :attr:`row`."""
         self._write(delta)
+        self._run()
+        return self._sample()
+
+    def step_normalised(self, a: float, e: float, r: float) -> np.ndarray:
+        """:meth:`step` with the command given as the aircraft's normalised inputs (the closed
+        loop's kernel normalises it, :func:`~gtm_adaptive.plant.actuators.normalised`)."""
+        if self._schedule:
+            writes = self._schedule.get(self._k)
+            if writes is not None:
+                fdm = self.fdm
+                for name, value in writes.items():
+                    fdm[name] = value
+            self._k += 1
+        self._write_normalised(a, e, r)
         self._run()
         return self._sample()
 

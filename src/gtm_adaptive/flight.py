@@ -277,8 +277,11 @@ class Flight:
         v.noise[:] = measurement.noise
         v.commands[:] = self.commands
         v.limits[:] = self.limits.vector
-        self._plant_step = getattr(self.plant, "step_normalised", None)
-        if self._plant_step is not None:  # the kernel gives the aircraft's own inputs
+        # the kernel gives the aircraft its own inputs when the plant's class takes them (not a
+        # wrapper that passes attributes through and changes the command in its own step)
+        normalised_step = getattr(type(self.plant), "step_normalised", None)
+        self._plant_step = None if normalised_step is None else self.plant.step_normalised
+        if self._plant_step is not None:
             v.normalise[0] = 1.0
             v.inv_scale[:] = 1.0 / np.asarray(self.plant.delta_max, dtype=float)
         else:

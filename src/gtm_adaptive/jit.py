@@ -12,9 +12,10 @@ Which one a flight steps (:func:`plan`), by ``GTM_ADAPTIVE_JIT``:
 
 - ``auto`` (the default): compiled once this process has flown, or is about to fly, more than
   :data:`AUTO_STEPS` steps in all, or has numba loaded already; before that, Python. Loading
-  numba and its compiled code costs about a second per process, as much as some 2,500 steps of
-  the Python kernels, so a short ``gtm-adaptive fly`` runs them as Python, and a campaign, a
-  delay-margin search or a flight of more than 20 s (at 120 Hz) compiles.
+  numba and its compiled code costs about 0.8 s of CPU per process, as much as some 6,000 steps
+  of the Python kernels (about 0.14 ms a step, measured on the 2-core development machine), so
+  a ``gtm-adaptive fly`` of less than 50 s (at 120 Hz) runs them as Python, and a campaign, a
+  delay-margin search or a longer flight compiles.
 - ``1`` (``on``): always compiled; ``0`` (``off``): always Python (a debugger steps through the
   FCC's equations).
 
@@ -60,7 +61,7 @@ __all__ = ["AUTO_STEPS", "Layout", "bind", "cache_root", "compiled", "enabled", 
            "kernel", "matrix", "matrix_row", "mode", "plan", "scalar", "vector", "views"]
 
 #: Steps a process flies (in all) as Python before ``auto`` compiles (see the module docstring).
-AUTO_STEPS = 2_400
+AUTO_STEPS = 6_000
 
 _MARK = "__gtm_kernel__"
 _BOUND: dict = {}

@@ -47,3 +47,10 @@ def test_other_functions_and_the_default_tolerances_give_scipys_root(k):
 def test_a_bracket_without_a_sign_change_is_refused():
     with pytest.raises(ValueError, match="different signs"):
         brentq(lambda x: x * x + 1.0, -1.0, 1.0)
+
+
+def test_a_function_that_gives_nan_is_refused_as_scipy_refuses_it():
+    with pytest.raises(ValueError, match="NaN"):
+        brentq(lambda x: math.nan if x > 0.5 else x - 1.0, 0.0, 2.0)
+    with pytest.raises(ValueError):
+        scipy_brentq(lambda x: math.nan if x > 0.5 else x - 1.0, 0.0, 2.0)

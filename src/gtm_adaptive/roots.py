@@ -33,14 +33,14 @@ def brentq(f, xa: float, xb: float, xtol: float = 2e-12, rtol: float = 8.8817841
     Raises
     ------
     ValueError
-        If ``f(xa)`` and ``f(xb)`` have the same sign.
+        If ``f(xa)`` and ``f(xb)`` have the same sign, or ``f`` gives NaN (as scipy's does).
     RuntimeError
         If it does not converge in ``maxiter`` iterations.
     """
     xpre, xcur = float(xa), float(xb)
     xblk = fblk = spre = scur = 0.0
-    fpre = f(xpre)
-    fcur = f(xcur)
+    fpre = _value(f, xpre)
+    fcur = _value(f, xcur)
     if fpre == 0.0:
         return xpre
     if fcur == 0.0:
@@ -81,5 +81,12 @@ def brentq(f, xa: float, xb: float, xtol: float = 2e-12, rtol: float = 8.8817841
             xcur += scur
         else:
             xcur += delta if sbis > 0 else -delta
-        fcur = f(xcur)
+        fcur = _value(f, xcur)
     raise RuntimeError(f"brentq did not converge in {maxiter} iterations")
+
+
+def _value(f, x: float) -> float:
+    fx = f(x)
+    if math.isnan(fx):
+        raise ValueError(f"the function value at x = {x!r} is NaN; the solver cannot continue")
+    return fx

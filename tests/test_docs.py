@@ -91,7 +91,7 @@ def test_the_cli_reference_has_every_subcommand_and_flag(site):
 
     _, out = site
     text = text_of(out / "reference" / "cli.html")
-    parser = build_parser()
+    parser = build_parser(every=True)
     sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
     assert len(sub.choices) >= 9
     for name, p in sub.choices.items():
@@ -179,7 +179,7 @@ def sources_of_facts() -> set[float]:
              (ROOT / "aircraft/gtm/README.md").read_text(encoding="utf-8"),
              (ROOT / "scenarios/campaigns/README.md").read_text(encoding="utf-8"),
              (ROOT / "pyproject.toml").read_text(encoding="utf-8")]
-    parser = build_parser()
+    parser = build_parser(every=True)
     sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
     texts += [p.format_help() for p in sub.choices.values()]
     return {float(n) for t in texts for n in NUMBER.findall(t)}

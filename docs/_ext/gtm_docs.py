@@ -207,7 +207,7 @@ def cli_reference() -> str:
     """Every subcommand of ``gtm-adaptive`` with its usage, description and every flag."""
     from gtm_adaptive.cli import build_parser
 
-    parser = build_parser()
+    parser = build_parser(every=True)
     sub = _subparsers(parser)
     out = ["```text", parser.format_usage().strip(), "```", "",
            plain_markdown(parser.description or ""), "",
@@ -308,7 +308,7 @@ def exit_codes() -> str:
     rows = []
     for name in cli.COMMANDS:
         try:
-            module = importlib.import_module(f"gtm_adaptive.commands.{name}")
+            module = importlib.import_module(f"gtm_adaptive.commands.{name.replace('-', '_')}")
         except ModuleNotFoundError:
             continue
         text = _exit_paragraph(module.__doc__)

@@ -47,9 +47,10 @@ def command_of(argv: list[str] | None) -> str | None:
     return None
 
 
-def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+def build_parser(command: str | None = None, *, every: bool = False) -> argparse.ArgumentParser:
     """The parser; only ``command``'s module is imported and adds its arguments (the other
-    commands are listed by name and help line)."""
+    commands are listed by name and help line), or, with ``every``, every command's (the
+    documentation's reference of them all)."""
     parser = argparse.ArgumentParser(
         prog="gtm-adaptive",
         description="Fly a damaged GTM-like twin-jet in JSBSim with a metrics-driven adaptive "
@@ -58,7 +59,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"gtm-adaptive {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, help_line in COMMANDS.items():
-        if name == command:
+        if every or name == command:
             module = importlib.import_module(f"gtm_adaptive.commands.{name.replace('-', '_')}")
             module.add_parser(sub)
         else:

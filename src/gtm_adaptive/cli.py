@@ -47,10 +47,13 @@ def command_of(argv: list[str] | None) -> str | None:
     return None
 
 
-def build_parser(command: str | None = None, *, every: bool = False) -> argparse.ArgumentParser:
-    """The parser; only ``command``'s module is imported and adds its arguments (the other
-    commands are listed by name and help line), or, with ``every``, every command's (the
-    documentation's reference of them all)."""
+def build_parser(command: str | None = None, *,
+                 every: bool | None = None) -> argparse.ArgumentParser:
+    """The parser: with ``every`` (the default when no ``command`` is named) every command's
+    module adds its arguments; else only ``command``'s, the others listed by name and help line
+    (what :func:`main` builds, so that ``--help`` imports no command)."""
+    if every is None:
+        every = command is None
     parser = argparse.ArgumentParser(
         prog="gtm-adaptive",
         description="Fly a damaged GTM-like twin-jet in JSBSim with a metrics-driven adaptive "
@@ -92,7 +95,7 @@ def main(argv: list[str] | None = None) -> int:
 def _main(argv: list[str] | None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     command = command_of(argv)
-    parser = build_parser(command)
+    parser = build_parser(command, every=False)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         # No subcommand: the usage, not a flight (`gtm-adaptive fly` flies the default)

@@ -38,6 +38,7 @@ from gtm_adaptive import jit, paths
 from gtm_adaptive.assembly import PLANTS
 from gtm_adaptive.flightdata import FCC
 from gtm_adaptive.flightlog import FlightLogError
+from gtm_adaptive.flightlog.format import plain
 from gtm_adaptive.outcome import (
     CAP_S,
     CRITERION,
@@ -49,7 +50,6 @@ from gtm_adaptive.outcome import (
 )
 from gtm_adaptive.processes import kill_pool, start_pool
 from gtm_adaptive.registry import registered, restore
-from gtm_adaptive.stats import finite_or_none
 
 #: Interior probes per bisection round (the bracket is split into ``CUTS + 1`` parts).
 CUTS = 2
@@ -110,7 +110,7 @@ class DelayMarginResult:
         """The result's one JSON form (``delay-margin --json``, the campaign's ``delay_margin``
         measure): :meth:`as_dict` with non-finite numbers as ``null`` (strict JSON) and
         ``unstable_without_delay`` (no delay tried was stable)."""
-        d = finite_or_none(self.as_dict())
+        d = plain(self.as_dict())
         d["unstable_without_delay"] = d["bracket_s"][0] is None
         return d
 
@@ -167,7 +167,7 @@ class SeedsResult:
     def to_json(self) -> dict:
         """The one JSON form (``delay-margin --seeds --json``, the campaign measure with
         ``seeds``): :meth:`as_dict` with each search as :meth:`DelayMarginResult.to_json`."""
-        d = finite_or_none(self.as_dict())
+        d = plain(self.as_dict())
         d["searches"] = [r.to_json() for r in self.results]
         return d
 

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-__all__ = ["finite", "finite_median", "finite_or_none", "finite_range", "rms", "tail_rms"]
+__all__ = ["finite", "finite_median", "finite_range", "rms", "tail_rms"]
 
 
 def finite(values) -> np.ndarray:
@@ -55,14 +55,3 @@ def tail_rms(values, n: int, offset: int = 0) -> float:
     end = len(a) - offset
     return rms(a[end - n:end])
 
-
-def finite_or_none(value):
-    """``value`` with every non-finite float in it (in dicts, lists and tuples too) as None, for
-    strict JSON."""
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, dict):
-        return {k: finite_or_none(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [finite_or_none(v) for v in value]
-    return value

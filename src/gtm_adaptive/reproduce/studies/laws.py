@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gtm_adaptive import margins
+from gtm_adaptive import activity, margins
 from gtm_adaptive.fcc.laws import DEFAULT_LAW, law_module, law_names
 from gtm_adaptive.flightdata import ADAPTIVE, AIRCRAFT, AXES
 from gtm_adaptive.reproduce.experiments import (
@@ -59,8 +59,7 @@ BIAS_ONLY = "adaptation.basis_state_scale=0"
 #: The baseline controller (PI and inversion, no adaptation) on the same case.
 BASELINE = "scenarios/damaged_no_adaptation.toml"
 #: The primary surfaces whose peak rates are reported: label -> the aircraft's channels.
-SURFACES = {"aileron": ("aileron_left_rad", "aileron_right_rad"), "elevator": ("elevator_rad",),
-            "rudder": ("rudder_rad",)}
+SURFACES = activity.SURFACES
 _STANDING = {"below": "yes", "bracket": "at the bracket", "above": "no"}
 
 

@@ -5,7 +5,7 @@ are MyST Markdown; the reference pages are written at build time from the code a
 committed reproduction results (``_ext/gtm_docs.py``), the command line from its argparse parser.
 
 ``GTM_DOCS_FAST=1`` leaves out the API reference's pages (``reference/api/``), the one part
-that imports every module of the package: ``tests/test_docs.py`` builds that way in the default
+that imports every module of the package: ``tests/project/test_docs.py`` builds that way in the default
 suite and builds everything in its slow test.
 """
 

@@ -5,7 +5,7 @@ The log's ``/tf``, ``/scene`` and ``/log`` channels carry Foxglove's well-known 
 schemas are the ``FileDescriptorSet`` of each message. They are taken from the Foxglove SDK
 (``pip install foxglove-sdk``; its ``get_schema()``) and stored in
 ``src/gtm_adaptive/flightlog/foxglove_schemas.py``, so that writing a log needs no Foxglove
-package. ``tests/test_foxglove.py`` checks that the stored schemas are the SDK's.
+package. ``tests/flightlog/test_foxglove.py`` checks that the stored schemas are the SDK's.
 
 Usage::
 

@@ -1,6 +1,6 @@
 """Digests of the shipped scenarios' flights: the values of the log and the summary of each.
 
-The regression test (``tests/test_regression.py``) flies every shipped scenario and compares
+The regression test (``tests/project/test_regression.py``) flies every shipped scenario and compares
 these digests with ``tests/data/regression_digests.json``. A change that is meant to change
 flights (a new aerodynamic model, a fixed bug) regenerates them on purpose::
 

@@ -69,7 +69,7 @@ def rates_angles(p: FCCParameters, model, om, sg):
 
 def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma, basis=rates_angles):
     """Eqs 20-23 evaluated with numpy arrays, straight from the paper, and the adaptive law's
-    equation (``tests/law_equations.py``)."""
+    equation (``tests/support/law_equations.py``)."""
     w = np.array(p.reference_bandwidth)
     decay = np.exp(-w * p.dt)
     kp, ki = np.array(p.kp), np.array(p.ki)

@@ -163,7 +163,7 @@ def test_scenario_values_of_inf_replay(tmp_path, capsys):
 def test_json_output_is_always_valid_json(tmp_path, capsys):
     """--json with a non-finite value in the summary ended in `Out of range float values are
     not JSON compliant`."""
-    sys.path.insert(0, str(Path(__file__).parent))
+    sys.path.insert(0, str(Path(__file__).parents[1] / "flightlog"))
     from test_flightlog import craft_log
     from test_flightlog_safety import _scenario, defaults_resolved
 

@@ -43,7 +43,7 @@ def test_the_readme_first_command_flies_the_default_scenario(tmp_path):
     flight = read_flight(logs[0])
     assert flight.status["status"] == "completed" and flight.data.n > 4800
     # the README shows what this command prints: the same lines, but for the log's date
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
     sample = readme.split("```text\n", 1)[1].split("```", 1)[0].splitlines()
     printed = proc.stdout.splitlines()
     assert sample[:-1] == printed[:-1], "README.md's sample of the first flight is out of date"

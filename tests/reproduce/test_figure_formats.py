@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import pytest
 
 from gtm_adaptive.cli import main
@@ -56,6 +59,7 @@ def test_margins_dpi_sets_a_pngs_resolution_and_bad_figure_flags_are_refused(tmp
 
 @pytest.mark.parametrize("fmt", ["pdf", "svg"])
 def test_campaign_report_writes_its_figure_in_each_format(tmp_path, capsys, fmt):
+    sys.path.insert(0, str(Path(__file__).parents[1] / "campaign"))
     from test_campaign_folder import measured_folder
 
     out, _ = measured_folder(tmp_path)

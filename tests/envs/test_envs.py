@@ -300,7 +300,7 @@ def test_the_how_to_pages_code_runs(capsys):
     import re
     from pathlib import Path
 
-    page = Path(__file__).resolve().parent.parent / "docs" / "how-to" / "rl-environment.md"
+    page = Path(__file__).resolve().parents[2] / "docs" / "how-to" / "rl-environment.md"
     blocks = re.findall(r"^```python\n(.*?)^```", page.read_text(encoding="utf-8"),
                         flags=re.DOTALL | re.MULTILINE)
     assert len(blocks) == 2

@@ -22,7 +22,7 @@ from gtm_adaptive.viewer.rerun_sink import (
     euler_to_quaternion_xyzw,
 )
 
-sys.path.insert(0, str(Path(__file__).parent))
+sys.path.insert(0, str(Path(__file__).parents[1] / "flightlog"))
 from test_flightlog import (
     BATCH,
     STATUS,

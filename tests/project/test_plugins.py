@@ -108,7 +108,7 @@ def _run(plugin: Path, *args: str, cwd: Path | None = None, timeout: float = 600
 
 
 def test_the_plugin_is_not_part_of_the_package():
-    src = Path(__file__).resolve().parents[1] / "src"
+    src = Path(__file__).resolve().parents[2] / "src"
     assert not any("gtm_plugin_demo" in p.read_text() for p in src.rglob("*.py"))
     from gtm_adaptive.assembly import PLANTS
     from gtm_adaptive.campaign.measure import MEASURES

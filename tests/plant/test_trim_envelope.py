@@ -9,7 +9,7 @@ import pytest
 
 from gtm_adaptive.plant.damage import case_names
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _tool():

@@ -13,7 +13,7 @@ import pytest
 import gtm_adaptive
 from gtm_adaptive import paths
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def test_source_tree_finds_the_aircraft_and_scenarios():

@@ -3,7 +3,7 @@
 
 One function per law, ``(law, W, beta, z, e, gamma) -> W one step later`` with ``W`` of shape
 ``(n_basis, 3)``, ``z`` and ``e`` the PI integral and the tracking error, then the norm clip of
-``adaptation.weight_limit``. A new law adds its equation here (the tests of ``tests/test_laws.py``
+``adaptation.weight_limit``. A new law adds its equation here (the tests of ``tests/fcc/test_laws.py``
 take it from :data:`EQUATIONS` by the law's name).
 """
 
@@ -90,6 +90,6 @@ def update(law, W, beta, z, e, gamma):
     try:
         equation = EQUATIONS[law.name]
     except KeyError:
-        raise AssertionError(f"the {law.name} law has no equation in tests/law_equations.py to "
+        raise AssertionError(f"the {law.name} law has no equation in tests/support/law_equations.py to "
                              "check its update against") from None
     return equation(law, W, beta, z, e, gamma)

@@ -120,7 +120,7 @@ def test_left_stabilizer_loss_pitches_down_hard(flights):
 def _scenario_script_tool():
     import importlib.util
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     sys.path.insert(0, str(root / "tools"))
     spec = importlib.util.spec_from_file_location("scenario_script",
                                                   root / "tools" / "scenario_script.py")

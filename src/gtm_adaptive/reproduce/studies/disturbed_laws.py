@@ -71,6 +71,13 @@ class DisturbedStudy:
                     None)
 
 
+def from_json(d: dict) -> DisturbedStudy:
+    """The study's result from its form in ``results.json`` (``results["disturbed_laws"]``):
+    the same section is written from it as from the run that stored it."""
+    return DisturbedStudy(tuple(d["laws"]), [Cell(**c) for c in d["cells"]],
+                          bool(d.get("quick", False)))
+
+
 def run(ex: Experiments, done: Results) -> DisturbedStudy:
     quick = ex.options.quick
     laws = tuple(x for x in law_names() if not quick or x in LAWS_QUICK)

@@ -263,6 +263,36 @@ class LawStudy:
         return [r for r in self.rows if r.setup == setup]
 
 
+def _number(v) -> float:
+    """A stored number: ``null`` (a non-finite value in ``results.json``) read as NaN."""
+    return math.nan if v is None else float(v)
+
+
+def _bracket(v) -> tuple:
+    return tuple(v)
+
+
+def from_json(d: dict) -> LawStudy:
+    """The study's result from its form in ``results.json`` (``results["laws"]``): the same
+    section is written from it as from the run that stored it."""
+    import ast
+
+    rows = [Row(**{**r, "overrides": list(r["overrides"]), "bracket": _bracket(r["bracket"]),
+                   "gain": _number(r["gain"]), "est": _number(r["est"]),
+                   "est_lagged": _number(r["est_lagged"]),
+                   **{k: {a: _number(v) for a, v in r[k].items()}
+                      for k in ("rms", "roughness", "rates", "wnorm_max")}})
+            for r in d["rows"]]
+    return LawStudy(
+        tuple(d["laws"]), rows,
+        {tuple(ast.literal_eval(k)): _bracket(v) for k, v in d.get("high", {}).items()},
+        {k: _bracket(v) for k, v in d.get("bias_only", {}).items()},
+        {k: WeightProbe(**{**p, "wnorm_max": {a: _number(v) for a, v in p["wnorm_max"].items()}})
+         for k, p in d.get("probes", {}).items()},
+        {float(k): _bracket(v) for k, v in d.get("bounds", {}).items()},
+        dict(d.get("baseline", {})), bool(d.get("quick", False)))
+
+
 def run(ex: Experiments, done: Results) -> LawStudy:
     quick = ex.options.quick
     laws = tuple(x for x in law_names() if not quick or x in LAWS_QUICK)

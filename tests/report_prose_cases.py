@@ -1,0 +1,205 @@
+"""The cases of the report's prose test (tests/test_report_prose.py): each study's stored result
+from the committed ``docs/_data/reproduce-results.json``, and variants of it that take the other
+branches of its sentences (no law, one law, several; a claim that holds, in part, not at all; a
+ranking that holds or changes).
+
+Each case is ``name -> function(stored result object) -> result object``; the fixtures in
+``tests/data/report_prose/`` are the sections the report wrote for them
+(``python tests/report_prose_cases.py`` writes them again: only when a change of the
+report's wording is meant).
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import replace
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "docs" / "_data" / "reproduce-results.json"
+FIXTURES = ROOT / "tests" / "data" / "report_prose"
+
+#: Each study's figures, as the report names them.
+FIGURES = {"laws": {"laws": "laws.png"},
+           "disturbed_laws": {"disturbed laws": "disturbed_laws.png"}}
+
+
+# -- the laws study ---------------------------------------------------------------------------------
+
+def _set_bracket(s, setup, law, tuning, bracket, keys=""):
+    r = s.row(setup, law, tuning, keys)
+    s.rows[s.rows.index(r)] = replace(r, bracket=tuple(bracket))
+
+
+def laws_one_below(s):
+    """Only sigma tolerates less than MRAC at fixed Γ = 1000 (k = 1); emod's bias-only
+    flight tolerates less than MRAC's; only sigma's weights stay small at MRAC's delay."""
+    mrac = s.row("paper", "mrac", "fixed").bracket
+    for law in ("emod", "projection", "ocm"):
+        _set_bracket(s, "paper", law, "fixed", mrac)
+    s.bias_only["emod"] = (0.008333333333333333, 0.016666666666666666)
+    for law in ("emod", "projection"):
+        s.probes[law] = replace(s.probes[law], stable=True)
+    return s
+
+
+def laws_none_below(s):
+    """No modification tolerates less than MRAC at k = 1, none settles at MRAC's delay, every
+    bias-only flight below MRAC's; no projection bounds, no baseline."""
+    mrac = s.row("paper", "mrac", "fixed").bracket
+    for law in ("sigma", "emod", "projection", "ocm"):
+        _set_bracket(s, "paper", law, "fixed", (mrac[0] + 1 / 120, mrac[1] + 1 / 120))
+        s.bias_only[law] = (0.0, 0.008333333333333333)
+    for law, p in s.probes.items():
+        s.probes[law] = replace(p, stable=False)
+    s.bounds = {}
+    s.baseline = {}
+    return s
+
+
+def laws_claims_mixed(s):
+    """A claim that holds in part, one that holds, a transport flight alive among the dead,
+    estimates all conservative."""
+    mrac = s.row("paper", "mrac", "fixed").bracket
+    _set_bracket(s, "paper", "sigma", "fixed", (mrac[0] + 0.05, mrac[1] + 0.05))
+    _set_bracket(s, "transport", "emod", "fixed", (0.025, 0.03333333333333333))
+    s.high[("emod", "")] = (0.1, 0.10833333333333334)
+    s.high[("emod", "mu=10")] = (0.1, 0.10833333333333334)
+    for i, r in enumerate(s.rows):
+        if r.bracket[0] is not None and r.est == r.est:
+            s.rows[i] = replace(r, est=min(r.est, r.bracket[0]))
+    return s
+
+
+def laws_quick(s):
+    """The quick run's laws: MRAC, σ and L1, MRAC alone metrics-driven, no stronger keys, no
+    Γ = 10⁴, no bias-only flights (every elevator peak the same)."""
+    keep = ("mrac", "sigma", "l1")
+    s.laws = keep
+    s.rows = [r for r in s.rows if r.law in keep and not r.keys
+              and (r.tuning == "fixed" or r.law == "mrac")]
+    s.high = {}
+    s.bias_only = {}
+    s.probes = {}
+    s.bounds = {}
+    s.baseline = {}
+    s.quick = True
+    return s
+
+
+def laws_single(s):
+    """MRAC alone: no comparison, no claims."""
+    s.laws = ("mrac",)
+    s.rows = [r for r in s.rows if r.law == "mrac" and not r.keys]
+    s.high = {k: v for k, v in s.high.items() if k[0] == "mrac"}
+    s.bias_only = {"mrac": s.bias_only["mrac"]}
+    s.probes = {"mrac": s.probes["mrac"]}
+    return s
+
+
+# -- the disturbed-laws study -----------------------------------------------------------------------
+
+def _growth(s, law, value):
+    c = s.cell(law, "fixed", "turbulent")
+    c.activity["wnorm_growth"]["q"]["median"] = value
+
+
+def disturbed_none_below(s):
+    """Every modification's weights grow as MRAC's; no L1; metrics-driven passes more noise."""
+    m = s.cell("mrac", "fixed", "turbulent").figure("wnorm_growth", "q")
+    for law in ("sigma", "emod", "projection", "ocm"):
+        _growth(s, law, m)
+    s.laws = tuple(x for x in s.laws if x != "l1")
+    s.cells = [c for c in s.cells if c.law != "l1"]
+    tuned = s.cell("mrac", "tuned", "turbulent")
+    tuned.activity["uad_hf_rms"]["q"]["median"] = 1.0
+    return s
+
+
+def disturbed_one_below(s):
+    """One modification held below MRAC's growth, none drifting; the ranking the same in both
+    airs (ties in both); metrics-driven less noisy on both counts but with far less elevator."""
+    m = s.cell("mrac", "fixed", "turbulent").figure("wnorm_growth", "q")
+    for law in ("emod", "projection", "ocm"):
+        _growth(s, law, float("nan"))
+    _growth(s, "sigma", 0.5 * m)
+    for tuning in ("fixed", "tuned"):
+        for air in ("still", "turbulent"):
+            for i, law in enumerate(s.laws):
+                c = s.cell(law, tuning, air)
+                c.median_s = 0.1 if i < 2 else 0.05 - 0.001 * i
+    fixed = s.cell("mrac", "fixed", "turbulent").figure("rms_surface_rate_deg_s", "elevator")
+    s.cell("mrac", "tuned", "turbulent").activity["rms_surface_rate_deg_s"]["elevator"][
+        "median"] = 0.5 * fixed
+    return s
+
+
+def disturbed_quick(s):
+    """The quick run's laws (MRAC and σ), two seeds."""
+    s.laws = ("mrac", "sigma")
+    s.cells = [replace(c, seeds=2 if c.air == "turbulent" else 1) for c in s.cells
+               if c.law in s.laws]
+    return s
+
+
+def disturbed_no_mrac(s):
+    """No MRAC among the laws: no noise paragraph, no weights paragraph."""
+    s.laws = ("sigma", "ocm")
+    s.cells = [c for c in s.cells if c.law in s.laws]
+    return s
+
+
+CASES = {
+    "laws": {"stored": lambda s: s, "one_below": laws_one_below, "none_below": laws_none_below,
+             "claims_mixed": laws_claims_mixed, "quick": laws_quick, "single": laws_single},
+    "disturbed_laws": {"stored": lambda s: s, "none_below": disturbed_none_below,
+                       "one_below": disturbed_one_below, "quick": disturbed_quick,
+                       "no_mrac": disturbed_no_mrac},
+}
+
+
+def results() -> dict:
+    from gtm_adaptive.reproduce.results import load
+
+    return load(RESULTS)
+
+
+def result(study: str, case: str, doc: dict | None = None):
+    """The result of ``study`` in ``case``: its stored result, changed as the case says."""
+    from importlib import import_module
+
+    doc = doc or results()
+    module = import_module(f"gtm_adaptive.reproduce.studies.{study}")
+    return CASES[study][case](module.from_json(copy.deepcopy(doc["results"][study])))
+
+
+def section(study: str, case: str, doc: dict | None = None) -> dict[str, str]:
+    """The study's markdown in ``case``, by report part, as the report writes it."""
+    from importlib import import_module
+
+    module = import_module(f"gtm_adaptive.reproduce.studies.{study}")
+    parts = module.STUDY.write(result(study, case, doc), FIGURES[study])
+    return {part: "\n".join(lines) for part, lines in parts.items()}
+
+
+def fixture(study: str, case: str, part: str) -> Path:
+    return FIXTURES / f"{study}.{case}.{part}.md"
+
+
+def write_fixtures() -> list[Path]:
+    """Write every case's sections into :data:`FIXTURES`."""
+    FIXTURES.mkdir(parents=True, exist_ok=True)
+    doc = results()
+    written = []
+    for study, cases in CASES.items():
+        for case in cases:
+            for part, text in section(study, case, doc).items():
+                path = fixture(study, case, part)
+                path.write_text(text, encoding="utf-8")
+                written.append(path)
+    return written
+
+
+if __name__ == "__main__":
+    for path in write_fixtures():
+        print(path.relative_to(ROOT))

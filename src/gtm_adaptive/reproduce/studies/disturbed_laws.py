@@ -26,7 +26,6 @@ from gtm_adaptive.fcc.laws import law_names
 from gtm_adaptive.reproduce.experiments import ADJUSTED, FIXED, Experiments
 from gtm_adaptive.reproduce.studies.laws import law_overrides
 from gtm_adaptive.reproduce.study import Results, Study
-from gtm_adaptive.reproduce.text import fmt
 
 #: The turbulent scenario (metrics-driven); its fixed-gain form adds ``adaptation.mode=fixed``.
 TURBULENT = "scenarios/turbulence_moderate.toml"
@@ -158,108 +157,61 @@ def _ranking(s: DisturbedStudy, tuning: str, air: str) -> list[tuple[str, ...]]:
     return [tuple(c.law for c in g) for g in groups]
 
 
-def _ranking_text(groups: list[tuple[str, ...]]) -> str:
-    return " > ".join(" = ".join(g) for g in groups)
+def numbers(s: DisturbedStudy) -> dict:
+    """What the section says, as numbers and names: the template
+    ``templates/disturbed_laws.md`` words them."""
+    def figures(c: Cell) -> dict:
+        return {"law": c.law, "tuning": c.tuning, "air": c.air, "median_s": c.median_s,
+                "p05_s": c.p05_s, "p95_s": c.p95_s,
+                "rms_error_q": c.figure("rms_error_dps", "q"),
+                "elevator": c.figure("rms_surface_rate_deg_s", "elevator"),
+                "aileron": c.figure("rms_surface_rate_deg_s", "aileron"),
+                "uad_q": c.figure("uad_hf_rms", "q"), "growth_q": c.figure("wnorm_growth", "q")}
 
-
-def _ratio(a: float, b: float) -> str:
-    return fmt(a / b, ".2f") if b and math.isfinite(a) and math.isfinite(b) else "n/a"
-
-
-def write(s: DisturbedStudy, figures: dict[str, str]) -> dict[str, list[str]]:
-    n = max((c.seeds for c in s.cells if c.air == "turbulent"), default=0)
-    L = ["### The laws in disturbed air", "",
-         (f"Each law, fixed Γ = 1000 and metrics-driven, on the wing-tip case in still air "
-          f"(ideal instruments: one flight) and in moderate Dryden turbulence on the GTM T2's "
-          f"instruments (`{TURBULENT}`, {n} seeds, every random draw seeded from each). The "
-          "tolerated delay is the median over the seeds with its 5–95 % range; the other "
-          "figures are the medians over the seeds of each seed's flight without added delay, "
-          "from the damage to the scenario's end: RMS tracking error (pitch, as the FCC "
-          "measured it), RMS elevator and aileron rates, RMS of u_ad above 2 Hz (pitch), and "
-          "the growth of the pitch weights' norm from the scenario's end to the end of that "
-          "flight (flown on to the criterion's cap in turbulence)."), "",
-         ("| law | gain | air | tolerated delay (s) | 5–95 % (s) | RMS error q (deg/s) | "
-          "RMS elevator rate (deg/s) | RMS aileron rate (deg/s) | u_ad q above 2 Hz (rad/s²) "
-          "| weight norm growth q |"),
-         "|---|---|---|---|---|---|---|---|---|---|"]
-    for c in s.cells:
-        growth = c.figure("wnorm_growth", "q")
-        L.append(
-            f"| {c.law} | {TUNINGS[c.tuning][2]} | {c.air} | {c.median_s:.4f} | "
-            f"{c.p05_s:.4f}–{c.p95_s:.4f} | {fmt(c.figure('rms_error_dps', 'q'), '.3f')} | "
-            f"{fmt(c.figure('rms_surface_rate_deg_s', 'elevator'), '.3f')} | "
-            f"{fmt(c.figure('rms_surface_rate_deg_s', 'aileron'), '.3f')} | "
-            f"{fmt(c.figure('uad_hf_rms', 'q'), '.4f')} | "
-            f"{fmt(growth, '.3f') if c.air == 'turbulent' else '–'} |")
-    L.append("")
-    # what the paper argues: high gain passes noise to the surfaces; the metrics-driven gain less
+    out: dict = {
+        "turbulent_path": TURBULENT,
+        "seeds": max((c.seeds for c in s.cells if c.air == "turbulent"), default=0),
+        "gain_labels": {k: v[2] for k, v in TUNINGS.items()},
+        "cells": [figures(c) for c in s.cells],
+        "mrac": None, "noise": [], "weights": None, "rankings": [], "medians": None,
+        "weight_margin": WEIGHT_MARGIN}
     fixed, tuned = (s.cell("mrac", t, "turbulent") for t in ("fixed", "tuned"))
     if fixed is not None and tuned is not None:
-        fe, te = (c.figure("rms_surface_rate_deg_s", "elevator") for c in (fixed, tuned))
-        fu, tu = (c.figure("uad_hf_rms", "q") for c in (fixed, tuned))
-        less = te < fe and tu < fu
-        L.append(
-            f"**Noise into the surfaces.** In turbulence, MRAC with the fixed Γ = 1000 moves the "
-            f"elevator at {fmt(fe, '.3f')} deg/s RMS and its u_ad carries {fmt(fu, '.4f')} rad/s² "
-            f"above 2 Hz; metrics-driven, {fmt(te, '.3f')} deg/s and {fmt(tu, '.4f')} rad/s² "
-            f"(ratios {_ratio(te, fe)} and {_ratio(tu, fu)}): "
-            + ("the metrics-driven gain passes less of the noise to the actuators, as the "
-               "paper's argument against high gain expects" if less else
-               "the metrics-driven gain does not pass less of the noise to the actuators here")
-            + ("; but most of the elevator's activity is not u_ad's: the instruments' noise "
-               "and the turbulence reach it through the loop's other paths (the PI, the "
-               "inversion), which the adaptive gain does not set, so the surface rate changes "
-               "far less than u_ad's high-frequency content." if less and te > 0.8 * fe
-               else "."))
-        L.append("")
+        out["mrac"] = {"fixed": figures(fixed), "tuned": figures(tuned)}
     for tuning in TUNINGS:
         cells = [c for c in s.cells if c.air == "turbulent" and c.tuning == tuning]
-        if not cells:
-            continue
-        worst = max(cells, key=lambda c: c.figure("uad_hf_rms", "q"))
-        calm = min(cells, key=lambda c: c.figure("uad_hf_rms", "q"))
-        L.append(
-            f"With {TUNINGS[tuning][2]} in turbulence, {worst.law} passes the most noise "
-            f"({fmt(worst.figure('uad_hf_rms', 'q'), '.4f')} rad/s² of u_ad above 2 Hz, the "
-            f"elevator at {fmt(worst.figure('rms_surface_rate_deg_s', 'elevator'), '.1f')} "
-            f"deg/s RMS) and {calm.law} the least "
-            f"({fmt(calm.figure('uad_hf_rms', 'q'), '.4f')} rad/s², "
-            f"{fmt(calm.figure('rms_surface_rate_deg_s', 'elevator'), '.1f')} deg/s).")
-        L.append("")
+        if cells:
+            out["noise"].append({
+                "tuning": tuning,
+                "most": figures(max(cells, key=lambda c: c.figure("uad_hf_rms", "q"))),
+                "least": figures(min(cells, key=lambda c: c.figure("uad_hf_rms", "q")))})
     drift = {c.law: c.figure("wnorm_growth", "q") for c in s.cells
              if c.air == "turbulent" and c.tuning == "fixed"}
     if "mrac" in drift:
-        mods = {law: g for law, g in drift.items()
+        mods = {law: g for law, g in sorted(drift.items())
                 if law not in ("mrac", "l1") and math.isfinite(g)}
         below = sorted(law for law, g in mods.items() if g < WEIGHT_MARGIN * drift["mrac"])
-        same = sorted(law for law, g in mods.items() if law not in below)
-        text = ("**Weights under persistent disturbance.** From the scenario's end to the end of "
-                "the flight flown on (in turbulence, fixed gain), the norm of the pitch weights "
-                f"of MRAC grows by a factor of {fmt(drift['mrac'], '.3f')}; "
-                + ", ".join(f"{law} {fmt(g, '.3f')}" for law, g in sorted(mods.items())))
-        if "l1" in drift:
-            text += f" (L1's estimates: {fmt(drift['l1'], '.3f')})"
-        text += (f". Held well below MRAC's growth (under {WEIGHT_MARGIN:g} of it): "
-                 f"{', '.join(below) if below else 'none'}"
-                 + (f"; drifting as MRAC's does: {', '.join(same)}" if same else "")
-                 + ". A factor near 1 is a norm that stays bounded over that time.")
-        L.append(text)
-        L.append("")
+        out["weights"] = {"mrac": drift["mrac"], "mods": mods, "l1": drift.get("l1"),
+                          "below": below,
+                          "drifting": sorted(law for law in mods if law not in below)}
     for tuning in TUNINGS:
-        still, turb = _ranking(s, tuning, "still"), _ranking(s, tuning, "turbulent")
-        same = [set(g) for g in still] == [set(g) for g in turb]
-        L.append(f"**Ranking by tolerated delay, {TUNINGS[tuning][2]}.** Still air: "
-                 f"{_ranking_text(still)}; turbulence: {_ranking_text(turb)}: "
-                 + ("the ranking holds." if same else "the ranking changes."))
-        L.append("")
+        out["rankings"].append({"tuning": tuning,
+                                "still": [list(g) for g in _ranking(s, tuning, "still")],
+                                "turbulent": [list(g) for g in _ranking(s, tuning, "turbulent")]})
     tol = [c.median_s for c in s.cells if c.air == "turbulent"]
     still_tol = [c.median_s for c in s.cells if c.air == "still"]
     if tol and still_tol:
-        L.append(f"Across the laws the median tolerated delay in turbulence is "
-                 f"{np.median(tol):.4f} s against {np.median(still_tol):.4f} s in still air.")
-        L.append("")
-    L += [f"![disturbed laws]({figures['disturbed laws']})", ""]
-    return {"beyond": L}
+        out["medians"] = {"turbulent_s": float(np.median(tol)),
+                          "still_s": float(np.median(still_tol))}
+    return out
+
+
+def write(s: DisturbedStudy, figures: dict[str, str]) -> dict[str, list[str]]:
+    """The section *The laws in disturbed air*: ``templates/disturbed_laws.md`` filled with
+    :func:`numbers`."""
+    from gtm_adaptive.reproduce.prose import render
+
+    return {"beyond": render("disturbed_laws.md", **numbers(s), figures=figures)}
 
 
 STUDY = Study(key="disturbed_laws", title="the laws in disturbed air", run=run, draw=draw,

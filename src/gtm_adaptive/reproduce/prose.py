@@ -1,0 +1,92 @@
+"""The report's prose: Jinja2 templates filled from a study's numbers.
+
+Each study that writes sentences has a template, ``templates/<study>.md`` in this package
+(shipped in the wheel with it). The study's ``write`` gathers its numbers (plain numbers,
+strings, lists and dicts: what its result holds, and which laws, cases or flights fall on which
+side of a comparison) and :func:`render` fills the template with them. Every word of the report,
+and every choice between two wordings (a law that "tolerates" or "does not tolerate", one law
+or several, a claim that holds or not), is in the template.
+
+The templates are Markdown with Jinja2's statements. A paragraph of the report is one line of
+Markdown; in a template it may be wrapped over as many lines as reads well, as in any Markdown
+file, and :func:`unwrap` joins it back into one: a line continues the one above unless either is
+blank, a table row (``|``), a heading (``#``) or an image (``![``), or the line starts a list
+item (``- ``). So a line break in a template is a space in the report, and a blank line ends a
+paragraph: a statement (``{% if %}``, ``{% for %}``) on a line of its own leaves no line behind,
+but an expression that renders empty on a line of its own leaves a blank one; a statement that
+ends a line of text takes that line's break with it unless written ``+%}`` (``{% endif +%}``).
+The filters,
+beyond Jinja2's own (``join``, ``length``, ``map``, ``select``…):
+
+``cell``
+    Text as a Markdown table cell (:func:`~gtm_adaptive.reproduce.text.cell`).
+
+Jinja2 is imported on the first :func:`render`, so that the command line does not pay for it.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Iterable
+
+from gtm_adaptive.reproduce.text import cell, fmt, ratio_text
+
+
+def names(items: Iterable[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    items = [str(x) for x in items]
+    if len(items) <= 2:
+        return " and ".join(items)
+    return ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def quotient(a: float, b: float, spec: str = ".2f") -> str:
+    """``a / b`` formatted, "n/a" when ``b`` is 0 or either is not finite."""
+    return fmt(a / b, spec) if b and math.isfinite(a) and math.isfinite(b) else "n/a"
+
+
+def _own_line(line: str) -> bool:
+    """Whether a line stands on its own (never joined to the one above or below)."""
+    return line.startswith(("|", "#", "!["))
+
+
+def unwrap(text: str) -> list[str]:
+    """A template's output as the report's lines: each wrapped paragraph or list item joined
+    into one line (see the module's notes), the other lines as they are."""
+    out: list[str] = []
+    for raw in text.split("\n"):
+        line = raw.strip()
+        prev = out[-1] if out else ""
+        if (line and prev and not _own_line(line) and not _own_line(prev)
+                and not line.startswith("- ")):
+            out[-1] = f"{prev} {line}"
+        else:
+            out.append(line)
+    return out
+
+
+FILTERS = {"fmt": fmt, "ratio": ratio_text, "quotient": quotient, "names": names, "cell": cell}
+
+
+@functools.cache
+def environment():
+    """The Jinja2 environment of the report's templates (built once)."""
+    import jinja2
+
+    env = jinja2.Environment(
+        loader=jinja2.PackageLoader("gtm_adaptive.reproduce", "templates"),
+        undefined=jinja2.StrictUndefined, autoescape=False, keep_trailing_newline=True,
+        trim_blocks=True, lstrip_blocks=True)
+    env.filters.update(FILTERS)
+    return env
+
+
+def render(template: str, **numbers) -> list[str]:
+    """The template ``templates/<template>`` filled with ``numbers``, as the report's lines
+    (:func:`unwrap`).
+
+    A name the template uses and ``numbers`` does not give is an error
+    (``jinja2.UndefinedError``), not an empty string.
+    """
+    return unwrap(environment().get_template(template).render(**numbers))

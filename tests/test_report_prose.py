@@ -1,0 +1,71 @@
+"""The report's prose comes from templates (gtm_adaptive.reproduce.prose) and reads as it did
+when it was written in Python: for the committed run's numbers and for variants that take the
+other branches of each sentence (tests/report_prose_cases.py)."""
+
+import subprocess
+import sys
+
+import pytest
+import report_prose_cases as cases
+
+from gtm_adaptive.reproduce import prose
+
+DOC = cases.results()
+ALL = [(study, case) for study, by in cases.CASES.items() for case in by]
+
+
+@pytest.mark.parametrize(("study", "case"), ALL)
+def test_the_templates_write_the_sections_the_code_wrote(study, case):
+    written = cases.section(study, case, DOC)
+    assert written
+    for part, text in written.items():
+        assert text == cases.fixture(study, case, part).read_text(encoding="utf-8"), (study, case)
+
+
+@pytest.mark.parametrize("study", list(cases.CASES))
+def test_the_stored_numbers_give_the_stored_section(study):
+    """Read back from results.json, a study's numbers give the section that run stored."""
+    for part, text in cases.section(study, "stored", DOC).items():
+        shown = "\n".join(x for x in text.split("\n") if not x.lstrip().startswith("!["))
+        assert shown == DOC["sections"][study][part]
+
+
+def test_the_variants_take_other_branches():
+    """Each variant writes a section of its own (else it tests nothing the stored one does)."""
+    for study, by in cases.CASES.items():
+        texts = [cases.fixture(study, case, "beyond").read_text(encoding="utf-8") for case in by]
+        assert len(set(texts)) == len(texts), study
+
+
+def test_a_wrapped_paragraph_is_one_line_and_tables_and_lists_keep_theirs():
+    text = ("### Head\n\nOne paragraph\n  wrapped.\n\n| a | b |\n|---|---|\n| 1 | 2 |\n\n"
+            "- item one\n  goes on\n- item two\n![fig](f.png)\n")
+    assert prose.unwrap(text) == ["### Head", "", "One paragraph wrapped.", "", "| a | b |",
+                                  "|---|---|", "| 1 | 2 |", "", "- item one goes on",
+                                  "- item two", "![fig](f.png)", ""]
+
+
+def test_the_filters():
+    assert prose.names([]) == ""
+    assert prose.names(["a"]) == "a"
+    assert prose.names(["a", "b"]) == "a and b"
+    assert prose.names(["a", "b", "c"]) == "a, b and c"
+    assert prose.quotient(1.0, 0.0) == "n/a"
+    assert prose.quotient(1.0, 4.0) == "0.25"
+    assert prose.quotient(float("nan"), 4.0) == "n/a"
+
+
+def test_a_number_the_template_needs_and_is_not_given_is_an_error():
+    import jinja2
+
+    with pytest.raises(jinja2.UndefinedError):
+        prose.render("disturbed_laws.md", figures={})
+
+
+def test_the_command_line_does_not_import_jinja2():
+    code = ("import sys\nfrom gtm_adaptive import cli\ntry:\n"
+            "    cli.main(['reproduce', '--help'])\nexcept SystemExit:\n    pass\n"
+            "print('jinja2' in sys.modules, file=sys.stderr)")
+    out = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True,
+                         text=True)
+    assert "usage" in out.stdout and out.stderr.strip() == "False", out.stderr

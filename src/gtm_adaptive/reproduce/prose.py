@@ -53,7 +53,8 @@ def _own_line(line: str) -> bool:
 
 def unwrap(text: str) -> list[str]:
     """A template's output as the report's lines: each wrapped paragraph or list item joined
-    into one line (see the module's notes), the other lines as they are."""
+    into one line (see the module's notes), the other lines as they are; the blank lines at the
+    end one (a section ends with a line break, ``""`` as its last line)."""
     out: list[str] = []
     for raw in text.split("\n"):
         line = raw.strip()
@@ -63,7 +64,9 @@ def unwrap(text: str) -> list[str]:
             out[-1] = f"{prev} {line}"
         else:
             out.append(line)
-    return out
+    while out and not out[-1]:
+        out.pop()
+    return [*out, ""]
 
 
 FILTERS = {"fmt": fmt, "ratio": ratio_text, "quotient": quotient, "names": names, "cell": cell}

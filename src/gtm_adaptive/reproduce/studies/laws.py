@@ -60,7 +60,8 @@ BIAS_ONLY = "adaptation.basis_state_scale=0"
 BASELINE = "scenarios/damaged_no_adaptation.toml"
 #: The primary surfaces whose peak rates are reported: label -> the aircraft's channels.
 SURFACES = activity.SURFACES
-_STANDING = {"below": "yes", "bracket": "at the bracket", "above": "no"}
+#: Where a BLSA estimate stands against its search's bracket (:func:`estimate_standing`).
+STANDINGS = ("below", "bracket", "above")
 
 
 @dataclass(frozen=True)
@@ -399,11 +400,12 @@ def draw(s: LawStudy, out: Path) -> dict[str, str]:
 
 
 def write(s: LawStudy, figures) -> dict[str, list[str]]:
-    """The study's section, written by :mod:`gtm_adaptive.reproduce.studies.laws_text` (its
-    prose) from the study's numbers."""
-    from gtm_adaptive.reproduce.studies.laws_text import write as text
+    """The section *The adaptive laws compared*: ``templates/laws.md`` filled with the numbers
+    of :func:`gtm_adaptive.reproduce.studies.laws_numbers.numbers`."""
+    from gtm_adaptive.reproduce.prose import render
+    from gtm_adaptive.reproduce.studies.laws_numbers import numbers
 
-    return text(s, figures)
+    return {"beyond": render("laws.md", **numbers(s), figures=figures)}
 
 
 STUDY = Study(key="laws", title="the adaptive laws compared", run=run, draw=draw, write=write)

@@ -21,7 +21,12 @@ FIXTURES = ROOT / "tests" / "data" / "report_prose"
 
 #: Each study's figures, as the report names them.
 FIGURES = {"laws": {"laws": "laws.png"},
-           "disturbed_laws": {"disturbed laws": "disturbed_laws.png"}}
+           "disturbed_laws": {"disturbed laws": "disturbed_laws.png"},
+           "damage_cases": {"damage cases delay": "damage_cases_delay.png",
+                            "damage cases yaw": "damage_cases_yaw.png",
+                            **{f"damage case {c}": f"damage_case_{c}.png" for c in (
+                                "rudder", "vertical_tail", "left_outboard_flap",
+                                "left_wingtip", "left_elevator", "left_stabilizer")}}}
 
 
 # -- the laws study ---------------------------------------------------------------------------------
@@ -149,12 +154,62 @@ def disturbed_no_mrac(s):
     return s
 
 
+# -- the damage-case study --------------------------------------------------------------------------
+
+def _case(s, name):
+    return next(c for c in s.cases if c.case == name)
+
+
+def damage_quick(s):
+    """The quick run's cases (undamaged, the wing tip, the vertical tail), with its overrides."""
+    s.cases = [c for c in s.cases if c.case in ("undamaged", "left_wingtip", "vertical_tail")]
+    s.base = ["simulation.t_end_s=30", "delay_margin.resolution_s=0.02"]
+    return s
+
+
+def damage_no_reference(s):
+    """No undamaged row: nothing to compare with (no yaw findings, no undamaged figures)."""
+    s.cases = [c for c in s.cases if c.case != "undamaged"]
+    return s
+
+
+def damage_none_fly(s):
+    """Every damaged case departs, under one controller only or all; one has no trim."""
+    s.cases = [c for c in s.cases if c.case in ("undamaged", "vertical_tail", "rudder")]
+    rudder = _case(s, "rudder")
+    f = rudder.doublet["fixed"]
+    rudder.doublet["fixed"] = replace(f, status="departed", reason="bank angle beyond 60 deg",
+                                      outcome="departed at 14.2 s", t_end_s=14.2,
+                                      bracket=(None, 0.0))
+    tail = _case(s, "vertical_tail")
+    tail.authority = replace(tail.authority, error="the trim did not converge")
+    return s
+
+
+def damage_adaptive_later(s):
+    """On the case that departs, adaptation departs later than no adaptation, and the
+    metrics-driven estimate is above the first unstable delay on one case that flies."""
+    tail = _case(s, "vertical_tail")
+    t0 = tail.doublet["none"].t_end_s
+    for k in ("fixed", "adjusted"):
+        tail.doublet[k] = replace(tail.doublet[k], t_end_s=t0 + 1.0)
+        tail.doublet[k].saturations.pop("r", None)
+    c = _case(s, "rudder")
+    a = c.doublet["adjusted"]
+    c.doublet["adjusted"] = replace(a, tdm_est_s=a.bracket[1] + 0.1)
+    c.doublet["fixed"] = replace(c.doublet["fixed"], bracket=(None, 0.0))
+    return s
+
+
 CASES = {
     "laws": {"stored": lambda s: s, "one_below": laws_one_below, "none_below": laws_none_below,
              "claims_mixed": laws_claims_mixed, "quick": laws_quick, "single": laws_single},
     "disturbed_laws": {"stored": lambda s: s, "none_below": disturbed_none_below,
                        "one_below": disturbed_one_below, "quick": disturbed_quick,
                        "no_mrac": disturbed_no_mrac},
+    "damage_cases": {"stored": lambda s: s, "quick": damage_quick,
+                     "no_reference": damage_no_reference, "none_fly": damage_none_fly,
+                     "adaptive_later": damage_adaptive_later},
 }
 
 

@@ -291,6 +291,47 @@ class DamageCases:
         return next((c for c in self.cases if c.case == UNDAMAGED), None)
 
 
+def _number(v) -> float:
+    return math.nan if v is None else float(v)
+
+
+def _flown(d: dict) -> Flown:
+    """A flight read back from its ``results.json`` form (without its data: ``run`` is the
+    flight's summary as stored)."""
+    return Flown(
+        run=d["run"], outcome=d["outcome"], status=d["status"], reason=d["reason"],
+        t_end_s=_number(d["t_end_s"]), rms_dps={a: _number(v) for a, v in d["rms_dps"].items()},
+        pm_est_deg=_number(d["pm_est_deg"]), tdm_est_s=_number(d["tdm_est_s"]),
+        peak_cmd_deg={a: _number(v) for a, v in d["peak_cmd_deg"].items()},
+        saturations={a: Saturation(x["surface"], _number(x["first_s"]), _number(x["total_s"]))
+                     for a, x in d["saturations"].items()},
+        wnorm_end={a: _number(v) for a, v in d["wnorm_end"].items()},
+        peak_beta_deg=_number(d["peak_beta_deg"]),
+        bracket=None if d.get("bracket") is None else tuple(d["bracket"]))
+
+
+def from_json(d: dict) -> DamageCases:
+    """The study's result from its form in ``results.json`` (``results["damage_cases"]``): the
+    same section is written from it as from the run that stored it."""
+    cases = []
+    for c in d["cases"]:
+        a = c["authority"]
+        auth = Authority(
+            effectiveness={k: _number(v) for k, v in a["effectiveness"].items()},
+            m_alpha=_number(a["m_alpha"]), n_beta=_number(a["n_beta"]),
+            m_alpha_nominal=_number(a["m_alpha_nominal"]),
+            n_beta_nominal=_number(a["n_beta_nominal"]),
+            cross=None if a["cross"] is None else (a["cross"][0], a["cross"][1],
+                                                   _number(a["cross"][2]),
+                                                   _number(a["cross"][3])),
+            aileron_per_yaw=_number(a["aileron_per_yaw"]),
+            trim_deg=tuple(_number(v) for v in a["trim_deg"]), error=a["error"])
+        cases.append(CaseResult(c["case"], c["title"], auth,
+                                {k: _flown(f) for k, f in c["doublet"].items()},
+                                {k: _flown(f) for k, f in c["yaw"].items()}))
+    return DamageCases(cases, list(d["base"]))
+
+
 def run_plan(ex: Experiments, plan: Plan) -> DamageCases:
     """Fly and search every case of ``plan`` with every controller."""
     yaw = yaw_doublet_override()

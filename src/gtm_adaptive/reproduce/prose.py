@@ -41,6 +41,20 @@ def names(items: Iterable[str]) -> str:
     return ", ".join(items[:-1]) + " and " + items[-1]
 
 
+def num(v: float, spec: str) -> str:
+    """``v`` with ``spec``, a value that rounds to zero without its sign."""
+    text = fmt(v, spec)
+    try:
+        return fmt(0.0, spec) if float(text) == 0.0 else text
+    except ValueError:  # the en dash of a missing value
+        return text
+
+
+def pct(v: float) -> str:
+    """A fraction as a whole percentage (no negative zero)."""
+    return f"{round(100 * v):d}"
+
+
 def quotient(a: float, b: float, spec: str = ".2f") -> str:
     """``a / b`` formatted, "n/a" when ``b`` is 0 or either is not finite."""
     return fmt(a / b, spec) if b and math.isfinite(a) and math.isfinite(b) else "n/a"
@@ -69,7 +83,8 @@ def unwrap(text: str) -> list[str]:
     return [*out, ""]
 
 
-FILTERS = {"fmt": fmt, "ratio": ratio_text, "quotient": quotient, "names": names, "cell": cell}
+FILTERS = {"fmt": fmt, "num": num, "pct": pct, "ratio": ratio_text, "quotient": quotient,
+           "names": names, "cell": cell}
 
 
 @functools.cache

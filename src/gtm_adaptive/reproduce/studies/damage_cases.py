@@ -356,11 +356,13 @@ def _pct(v: float) -> str:
 
 
 def write(r: DamageCases, figures) -> dict[str, list[str]]:
-    """The study's section, written by :mod:`gtm_adaptive.reproduce.studies.damage_cases_text`
-    (its prose: why each flight ended as it did, the findings) from the study's numbers."""
-    from gtm_adaptive.reproduce.studies.damage_cases_text import write as text
+    """The study's section: ``templates/damage_cases.md`` filled with the numbers of
+    :func:`gtm_adaptive.reproduce.studies.damage_cases_numbers.numbers` (why each flight ended
+    as it did, the tables, the findings)."""
+    from gtm_adaptive.reproduce.prose import render
+    from gtm_adaptive.reproduce.studies.damage_cases_numbers import numbers
 
-    return text(r, figures)
+    return {"beyond": render("damage_cases.md", **numbers(r), figures=figures)}
 
 
 # ---------------------------------------------------------------------------------------------

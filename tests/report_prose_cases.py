@@ -20,7 +20,12 @@ RESULTS = ROOT / "docs" / "_data" / "reproduce-results.json"
 FIXTURES = ROOT / "tests" / "data" / "report_prose"
 
 #: Each study's figures, as the report names them.
-FIGURES = {"laws": {"laws": "laws.png"},
+#: The key of each study's result in ``results.json`` (its module's name, unless given here).
+KEYS = {"margin_origin": "origin", "paper_figures": "paper"}
+
+FIGURES = {"laws": {"laws": "laws.png"}, "window": {"window study": "window_study.png"},
+           "criterion": {}, "tuned_axes": {}, "actuators": {}, "margin_origin": {},
+           "differences": {},
            "disturbed_laws": {"disturbed laws": "disturbed_laws.png"},
            "damage_cases": {"damage cases delay": "damage_cases_delay.png",
                             "damage cases yaw": "damage_cases_yaw.png",
@@ -201,12 +206,74 @@ def damage_adaptive_later(s):
     return s
 
 
+# -- the smaller studies ----------------------------------------------------------------------------
+
+def criterion_lengths_differ(r):
+    """One flight length gives another bracket."""
+    r.rows[0]["fix"] = [0.058333333333333334, 0.06666666666666667]
+    return r
+
+
+def criterion_quick(r):
+    """The quick run: no flight lengths, a coarser bisection."""
+    r.rows = []
+    r.resolution_s = 0.02
+    return r
+
+
+def window_quick(rows):
+    """The quick run's three windows, one without a tuned Γ after its first window."""
+    rows = [r for r in rows if r["window_s"] in (0.2, 0.65, 2.0)]
+    rows[-1]["gamma_range"] = [None, None]
+    rows[-1]["pm_min_deg"] = None
+    return rows
+
+
+def tuned_axes_one(rows):
+    """One case, its estimates on pitch only."""
+    return rows[:1]
+
+
+def actuators_quick(rows):
+    """The quick run's two actuator cases."""
+    return [rows[0], rows[-1]]
+
+
+def origin_without_k0(r):
+    """No k = 0 row: the table alone."""
+    r.rows = [row for row in r.rows if row["k"] != 0.0]
+    return r
+
+
+def origin_no_predictions(r):
+    """No three-axis predictions, and no weight for which the fixed estimate stays below."""
+    r.predictions = {}
+    for row in r.rows:
+        row["fix"]["est"] = 1.0
+    return r
+
+
+def differences_no_origin(d):
+    """Without the margin-origin study, the fixed gain unstable without delay."""
+    d.origin = []
+    d.tolerated_fix = 0.0
+    return d
+
+
 CASES = {
     "laws": {"stored": lambda s: s, "one_below": laws_one_below, "none_below": laws_none_below,
              "claims_mixed": laws_claims_mixed, "quick": laws_quick, "single": laws_single},
     "disturbed_laws": {"stored": lambda s: s, "none_below": disturbed_none_below,
                        "one_below": disturbed_one_below, "quick": disturbed_quick,
                        "no_mrac": disturbed_no_mrac},
+    "criterion": {"stored": lambda r: r, "lengths_differ": criterion_lengths_differ,
+                  "quick": criterion_quick},
+    "window": {"stored": lambda r: r, "quick": window_quick},
+    "tuned_axes": {"stored": lambda r: r, "one": tuned_axes_one},
+    "actuators": {"stored": lambda r: r, "quick": actuators_quick},
+    "margin_origin": {"stored": lambda r: r, "without_k0": origin_without_k0,
+                      "no_predictions": origin_no_predictions},
+    "differences": {"stored": lambda r: r, "no_origin": differences_no_origin},
     "damage_cases": {"stored": lambda s: s, "quick": damage_quick,
                      "no_reference": damage_no_reference, "none_fly": damage_none_fly,
                      "adaptive_later": damage_adaptive_later},
@@ -225,7 +292,8 @@ def result(study: str, case: str, doc: dict | None = None):
 
     doc = doc or results()
     module = import_module(f"gtm_adaptive.reproduce.studies.{study}")
-    return CASES[study][case](module.from_json(copy.deepcopy(doc["results"][study])))
+    stored = doc["results"][KEYS.get(study, study)]
+    return CASES[study][case](module.from_json(copy.deepcopy(stored)))
 
 
 def section(study: str, case: str, doc: dict | None = None) -> dict[str, str]:

@@ -27,13 +27,13 @@ def test_the_stored_numbers_give_the_stored_section(study):
     """Read back from results.json, a study's numbers give the section that run stored."""
     for part, text in cases.section(study, "stored", DOC).items():
         shown = "\n".join(x for x in text.split("\n") if not x.lstrip().startswith("!["))
-        assert shown == DOC["sections"][study][part]
+        assert shown == DOC["sections"][cases.KEYS.get(study, study)][part]
 
 
 def test_the_variants_take_other_branches():
     """Each variant writes a section of its own (else it tests nothing the stored one does)."""
     for study, by in cases.CASES.items():
-        texts = [cases.fixture(study, case, "beyond").read_text(encoding="utf-8") for case in by]
+        texts = [tuple(cases.section(study, case, DOC).values()) for case in by]
         assert len(set(texts)) == len(texts), study
 
 

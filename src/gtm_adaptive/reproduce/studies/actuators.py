@@ -73,6 +73,12 @@ def run(ex: Experiments, done: Results) -> list[dict]:
     return rows
 
 
+def from_json(rows: list) -> list[dict]:
+    """The study's result from its form in ``results.json`` (``results["actuators"]``): the same
+    section is written from it as from the run that stored it."""
+    return [{**r, "case": ActuatorCase(**r["case"])} for r in rows]
+
+
 def write(rows: list[dict], figures) -> dict[str, list[str]]:
     L = ["### Actuator dynamics", "",
          ("The paper's loop has no actuators. The same two flights with other actuators "

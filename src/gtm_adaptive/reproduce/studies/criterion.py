@@ -34,6 +34,12 @@ class Criterion:
     rows: list
 
 
+def from_json(d: dict) -> Criterion:
+    """The study's result from its form in ``results.json`` (``results["criterion"]``): the same
+    section is written from it as from the run that stored it."""
+    return Criterion(float(d["resolution_s"]), [dict(r) for r in d["rows"]])
+
+
 def run(ex: Experiments, done: Results) -> Criterion:
     resolution = ex.delay_margin("adjusted Gamma", ADJUSTED).resolution_s
     rows = []

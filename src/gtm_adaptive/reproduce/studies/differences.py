@@ -7,6 +7,7 @@ tolerated delay), and writes the section that explains the differences.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from gtm_adaptive import margins
@@ -60,6 +61,17 @@ def run(ex: Experiments, done: Results) -> Differences:
     origin = done["origin"].rows if "origin" in done else []
     return Differences(td, tf, p.est_adj, p.est_fix,
                        margins.tuned_gain_tdm(ex.scenario(ADJUSTED), "p"), transient, origin)
+
+
+def from_json(d: dict) -> Differences:
+    """The study's result from its form in ``results.json`` (``results["differences"]``): the same
+    section is written from it as from the run that stored it."""
+    def number(v):
+        return math.nan if v is None else float(v)
+
+    return Differences(*(number(d[k]) for k in ("tolerated_adj", "tolerated_fix", "est_adj",
+                                                 "est_fix", "roll_tdm")),
+                       {k: number(v) for k, v in d["transient"].items()}, list(d["origin"]))
 
 
 def _origin_summary(rows) -> str:

@@ -67,6 +67,12 @@ def run(ex: Experiments, done: Results) -> MarginOrigin:
     return MarginOrigin(rows, predictions)
 
 
+def from_json(d: dict) -> MarginOrigin:
+    """The study's result from its form in ``results.json`` (``results["origin"]``): the same
+    section is written from it as from the run that stored it."""
+    return MarginOrigin([dict(r) for r in d["rows"]], dict(d["predictions"]))
+
+
 def write(r: MarginOrigin, figures) -> dict[str, list[str]]:
     if not r.rows:
         return {}

@@ -38,6 +38,12 @@ def run(ex: Experiments, done: Results) -> list[dict]:
     return rows
 
 
+def from_json(rows: list) -> list[dict]:
+    """The study's result from its form in ``results.json`` (``results["tuned_axes"]``): the same
+    section is written from it as from the run that stored it."""
+    return [dict(r) for r in rows]
+
+
 def write(rows: list[dict], figures) -> dict[str, list[str]]:
     L = ["### The tuner on all three axes", "",
          ("The paper tuned pitch only. `--set 'tuner.axes=[\"p\", \"q\", \"r\"]' --set "

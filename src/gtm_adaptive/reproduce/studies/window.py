@@ -40,6 +40,12 @@ def run(ex: Experiments, done: Results) -> list[dict]:
     return rows
 
 
+def from_json(rows: list) -> list[dict]:
+    """The study's result from its form in ``results.json`` (``results["window"]``): the same
+    section is written from it as from the run that stored it."""
+    return [dict(r) for r in rows]
+
+
 def draw(rows: list[dict], out: Path) -> dict[str, str]:
     from gtm_adaptive.plots.delays import against_window
 

@@ -69,3 +69,12 @@ def test_the_command_line_does_not_import_jinja2():
     out = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True,
                          text=True)
     assert "usage" in out.stdout and out.stderr.strip() == "False", out.stderr
+
+
+def test_a_line_of_statements_leaves_nothing_and_a_line_of_text_keeps_its_break():
+    env = prose.environment()
+    text = ("{% set xs = ['a', 'b'] %}\nwith {% for x in xs %}{{ x }} {% endfor %}\n"
+            "and more\n{% if true %}\nshown\n{% endif %}\n")
+    assert prose.unwrap(env.from_string(text).render()) == [
+        "with a b and more shown", ""]
+    assert env.from_string("{% for x in [1] %}{{ x }}{% endfor %}\nnext").render() == "1\nnext"

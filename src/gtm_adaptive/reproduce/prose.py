@@ -12,10 +12,12 @@ Markdown; in a template it may be wrapped over as many lines as reads well, as i
 file, and :func:`unwrap` joins it back into one: a line continues the one above unless either is
 blank, a table row (``|``), a heading (``#``) or an image (``![``), or the line starts a list
 item (``- ``). So a line break in a template is a space in the report, and a blank line ends a
-paragraph: a statement (``{% if %}``, ``{% for %}``) on a line of its own leaves no line behind,
-but an expression that renders empty on a line of its own leaves a blank one; a statement that
-ends a line of text takes that line's break with it unless written ``+%}`` (``{% endif +%}``).
-The filters,
+paragraph: a line of statements alone (``{% if %}``, ``{% for %}``, ``{% set %}``, comments)
+leaves nothing behind, a line with text or an expression on it keeps its line break (so a
+wrapped line that ends in ``{% endfor %}`` still reads as a space), and an expression that
+renders empty on a line of its own leaves a blank one. ``{%-`` joins a statement to the line
+above, as in Jinja2. A dict key named as a dict's method (``items``, ``keys``, ``values``,
+``get``) is that method in a template: the numbers do not use those names. The filters,
 beyond Jinja2's own (``join``, ``length``, ``map``, ``select``…):
 
 ``cell``
@@ -28,6 +30,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from collections.abc import Iterable
 
 from gtm_adaptive.reproduce.text import cell, fmt, ratio_text
@@ -65,10 +68,31 @@ def _own_line(line: str) -> bool:
     return line.startswith(("|", "#", "!["))
 
 
+#: A statement or a comment of a template.
+_TAG = re.compile(r"\{%.*?%\}|\{#.*?#\}", re.DOTALL)
+
+
+def keep_line_breaks(source: str) -> str:
+    """A template's source with the statements that end a line of text written ``+%}``, so
+    that Jinja2's ``trim_blocks`` (which drops the line break after a statement) drops it only
+    after a line of statements alone."""
+    out, pos = [], 0
+    for m in _TAG.finditer(source):
+        tag, end = m.group(), m.end()
+        if (not source.startswith("\n", end) or not tag.startswith("{%")
+                or tag.endswith(("-%}", "+%}"))):
+            continue
+        line = source[source.rfind("\n", 0, m.start()) + 1:end]
+        if _TAG.sub("", line).strip():
+            out.append(source[pos:end - 2] + "+%}")
+            pos = end
+    return "".join(out) + source[pos:]
+
+
 def unwrap(text: str) -> list[str]:
     """A template's output as the report's lines: each wrapped paragraph or list item joined
     into one line (see the module's notes), the other lines as they are; the blank lines at the
-    end one (a section ends with a line break, ``""`` as its last line)."""
+    end one (a section ends with a line break, ``""`` as its last line) and none at the start."""
     out: list[str] = []
     for raw in text.split("\n"):
         line = raw.strip()
@@ -80,6 +104,8 @@ def unwrap(text: str) -> list[str]:
             out.append(line)
     while out and not out[-1]:
         out.pop()
+    while out and not out[0]:
+        out.pop(0)
     return [*out, ""]
 
 
@@ -91,11 +117,16 @@ FILTERS = {"fmt": fmt, "num": num, "pct": pct, "ratio": ratio_text, "quotient": 
 def environment():
     """The Jinja2 environment of the report's templates (built once)."""
     import jinja2
+    import jinja2.ext
+
+    class LineBreaks(jinja2.ext.Extension):
+        def preprocess(self, source, name, filename=None):
+            return keep_line_breaks(source)
 
     env = jinja2.Environment(
         loader=jinja2.PackageLoader("gtm_adaptive.reproduce", "templates"),
         undefined=jinja2.StrictUndefined, autoescape=False, keep_trailing_newline=True,
-        trim_blocks=True, lstrip_blocks=True)
+        trim_blocks=True, lstrip_blocks=True, extensions=[LineBreaks])
     env.filters.update(FILTERS)
     return env
 

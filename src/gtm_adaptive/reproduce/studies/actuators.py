@@ -17,7 +17,6 @@ from gtm_adaptive.reproduce.experiments import (
     tolerated,
 )
 from gtm_adaptive.reproduce.study import Results, Study
-from gtm_adaptive.reproduce.text import ratio_text
 
 _NO_RATE_LIMIT = 10000.0
 _TRANSPORT_RATE_LIMITS = {"aileron": 55.0, "spoiler": 60.0, "elevator": 40.0, "rudder": 50.0}
@@ -53,9 +52,6 @@ CASES_FULL = (
 )
 CASES_QUICK = (CASES_FULL[0], CASES_FULL[-1])
 
-_VERDICT = {"below": "yes", "bracket": "within the final bracket", "above": "no"}
-
-
 def run(ex: Experiments, done: Results) -> list[dict]:
     """One row per case: ``case``, and for ``adj`` and ``fix`` the ``tolerated_s``,
     ``bracket``, BLSA estimate ``est_s`` and pitch RMS error ``rms_q``."""
@@ -80,28 +76,15 @@ def from_json(rows: list) -> list[dict]:
 
 
 def write(rows: list[dict], figures) -> dict[str, list[str]]:
-    L = ["### Actuator dynamics", "",
-         ("The paper's loop has no actuators. The same two flights with other actuators "
-          "(`--set aircraft.actuator_bandwidth_rad_s=… --set "
-          "aircraft.elevator_rate_limit_deg_s=…`, etc.):"), "",
-         ("| actuators | adjusted Γ: tolerated (s) | fixed Γ = 1000: tolerated (s) | ratio | "
-          "BLSA estimate adjusted / fixed (s) | estimate conservative? |"),
-         "|---|---|---|---|---|---|"]
-    for r in rows:
-        a, f = r["adj"], r["fix"]
-        cons = ", ".join(f"{name} {_VERDICT[estimate_standing(x['est_s'], x['bracket'])]}"
-                         for name, x in (("adjusted", a), ("fixed", f)))
-        fix_text = (f"{tolerated(f['bracket']):.3f}" if f["bracket"][0] is not None
-                    else "0 (unstable without delay)")
-        L.append(f"| {r['case'].label}: {r['case'].describe()} | {a['tolerated_s']:.3f} | "
-                 f"{fix_text} | {ratio_text(a['tolerated_s'], f['tolerated_s'])} | "
-                 f"{a['est_s']:.3f} / {f['est_s']:.3f} | {cons} |")
-    L.append("")
-    L.append("The BLSA estimate does not see the actuators, so it is the same in every row. "
-             "Lag costs both gains margin; rate limits are what break the high-gain fixed case, "
-             "whose fast adaptive signal saturates the actuator rates.")
-    L.append("")
-    return {"beyond": L}
+    """The section *Actuator dynamics*: ``templates/actuators.md`` filled with each case's
+    delays, estimates and where each estimate stands against its search's bracket."""
+    from gtm_adaptive.reproduce.prose import render
+
+    cases = [{"label": r["case"].label, "description": r["case"].describe(),
+              **{k: {**r[k], "standing": estimate_standing(r[k]["est_s"], r[k]["bracket"]),
+                     "tolerated": tolerated(r[k]["bracket"])} for k in ("adj", "fix")}}
+             for r in rows]
+    return {"beyond": render("actuators.md", cases=cases)}
 
 
 STUDY = Study(key="actuators", title="actuator dynamics", run=run, write=write)

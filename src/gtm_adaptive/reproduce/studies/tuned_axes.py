@@ -10,7 +10,6 @@ from __future__ import annotations
 from gtm_adaptive.flightdata import AXES
 from gtm_adaptive.reproduce.experiments import ADJUSTED, Experiments
 from gtm_adaptive.reproduce.study import Results, Study
-from gtm_adaptive.reproduce.text import fmt
 
 #: (label, overrides) of each tuner case.
 CASES = (
@@ -45,20 +44,11 @@ def from_json(rows: list) -> list[dict]:
 
 
 def write(rows: list[dict], figures) -> dict[str, list[str]]:
-    L = ["### The tuner on all three axes", "",
-         ("The paper tuned pitch only. `--set 'tuner.axes=[\"p\", \"q\", \"r\"]' --set "
-          "tuner.apply_to=tuned` tunes each axis' Γ for 45° on its own PI gains:"), "",
-         ("| tuner | tolerated delay (s) | first unstable (s) | BLSA estimates p / q / r (s) | "
-          "final Γ p / q / r | RMS error roll / pitch / yaw (deg/s) |"),
-         "|---|---|---|---|---|---|"]
-    for r in rows:
-        est = " / ".join(fmt(r["est"].get(a), ".3f") for a in AXES)
-        gam = " / ".join(f"{r['gamma'][a]:.0f}" for a in AXES)
-        rms = " / ".join(f"{r['rms'][a]:.3f}" for a in AXES)
-        L.append(f"| {r['label']} | {fmt(r['bracket'][0])} | {fmt(r['bracket'][1])} | {est} "
-                 f"| {gam} | {rms} |")
-    L.append("")
-    return {"beyond": L}
+    """The section *The tuner on all three axes*: ``templates/tuned_axes.md`` filled with the
+    rows."""
+    from gtm_adaptive.reproduce.prose import render
+
+    return {"beyond": render("tuned_axes.md", rows=rows, axes=list(AXES))}
 
 
 STUDY = Study(key="tuned_axes", title="the tuner on all three axes", run=run, write=write)

@@ -12,7 +12,6 @@ from pathlib import Path
 from gtm_adaptive.reproduce.experiments import ADJUSTED, Experiments
 from gtm_adaptive.reproduce.paper import PAPER
 from gtm_adaptive.reproduce.study import Results, Study
-from gtm_adaptive.reproduce.text import fmt
 from gtm_adaptive.stats import finite_range
 
 #: Window lengths T (s).
@@ -60,34 +59,17 @@ def draw(rows: list[dict], out: Path) -> dict[str, str]:
 
 
 def write(rows: list[dict], figures: dict[str, str]) -> dict[str, list[str]]:
-    L = ["### The tuner window T", "",
-         (f"The paper used T = {PAPER['window_s']:g} s and asked for a study of T. Adjusted Γ, "
-          "damaged aircraft, every T otherwise the same flight (`--set tuner.window_s=T`):"), "",
-         ("| T (s) | tolerated delay (s) | first unstable (s) | BLSA estimate (s) | φm estimate "
-          "range (°) | RMS error pitch / roll / yaw (deg/s) |"),
-         "|---|---|---|---|---|---|"]
-    for r in rows:
-        L.append(f"| {r['window_s']:g} | {fmt(r['bracket'][0])} | {fmt(r['bracket'][1])} | "
-                 f"{fmt(r['tdm_est_s'], '.4f')} | {fmt(r['pm_min_deg'], '.1f')}–"
-                 f"{fmt(r['pm_max_deg'], '.1f')} | {r['rms_q_dps']:.3f} / "
-                 f"{r['rms_p_dps']:.3f} / {r['rms_r_dps']:.3f} |")
-    tol = [r["tolerated_s"] for r in rows]
+    """The section *The tuner window T*: ``templates/window.md`` filled with the rows and the
+    ranges over them."""
+    from gtm_adaptive.reproduce.prose import render
+
     lows = [g[0] for g in (r["gamma_range"] for r in rows) if g[0] is not None]
     highs = [g[1] for g in (r["gamma_range"] for r in rows) if g[1] is not None]
-    L.append("")
-    L.append(f"Across T the tolerated delay spans {min(tol):.3f}–{max(tol):.3f} s (spread "
-             f"{(max(tol) - min(tol)) * 1000:.0f} ms) and the tuned Γ after the first window "
-             f"stays within {fmt(min(lows, default=None), '.1f')}–"
-             f"{fmt(max(highs, default=None), '.1f')} for every T. On this "
-             "flight α₀ = mean βᵀβ hardly moves (it is dominated by the basis' constant bias "
-             "term, s² = 0.36, and changes by about 1 % during the doublet; Fig 6), so the "
-             "tuner asks for nearly the same Γ in every window whatever its length; and the "
-             "first window, flown at the initial Γ = 1000, ends at T ≤ 2 s, before or at the "
-             "damage, when there is nothing to adapt to yet. T therefore barely changes the "
-             "flight here. It would matter with a basis whose βᵀβ varies with the manoeuvre, "
-             "or with damage inside the first window.")
-    L += ["", f"![window study]({figures['window study']})", ""]
-    return {"beyond": L}
+    tol = [r["tolerated_s"] for r in rows]
+    return {"beyond": render("window.md", paper_window_s=PAPER["window_s"], rows=rows,
+                             tolerated=[min(tol), max(tol)],
+                             gamma=[min(lows, default=None), max(highs, default=None)],
+                             figures=figures)}
 
 
 STUDY = Study(key="window", title="the tuner window T", run=run, draw=draw, write=write)

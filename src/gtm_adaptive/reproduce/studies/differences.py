@@ -20,7 +20,6 @@ from gtm_adaptive.reproduce.experiments import (
 )
 from gtm_adaptive.reproduce.measures import peak_rms_dps
 from gtm_adaptive.reproduce.study import Results, Study
-from gtm_adaptive.reproduce.text import fmt
 
 
 @dataclass
@@ -74,68 +73,27 @@ def from_json(d: dict) -> Differences:
                        {k: number(v) for k, v in d["transient"].items()}, list(d["origin"]))
 
 
-def _origin_summary(rows) -> str:
-    """One sentence on the ideal plant against the aircraft, from the margin-origin study."""
-    by_k = {r["k"]: r for r in rows}
-    if 0.0 not in by_k or 1.0 not in by_k:
-        return ""
-    (a0, f0), (a1, f1) = ((tolerated(by_k[k]["adj"][p]), tolerated(by_k[k]["fix"][p]))
-                          for k, p in ((0.0, "nominal"), (1.0, "nominal")))
-    j1a, j1f = tolerated(by_k[1.0]["adj"]["jsbsim"]), tolerated(by_k[1.0]["fix"]["jsbsim"])
-    return (f" The same control law flown against the ideal plant (a linear model that the "
-            f"inversion cancels exactly) tolerates {a1:.3f} s and {f1:.3f} s, against the "
-            f"aircraft's {j1a:.3f} s and {j1f:.3f} s. With the bias neuron alone, for which "
-            f"eq 27 is exact, it tolerates {a0:.3f} s and {f0:.3f} s, less than the estimates, "
-            "because the sampling and the actuators are not in G*.")
+def numbers(d: Differences) -> dict:
+    """What the section says: the paper cases' delays and estimates, the roll estimate, the
+    transients, and from the margin-origin study (when it ran with k = 0 and k = 1) the ideal
+    plant's delays against the aircraft's."""
+    by_k = {r["k"]: r for r in d.origin}
+    origin = None
+    if 0.0 in by_k and 1.0 in by_k:
+        origin = {f"{name}{k}": [tolerated(by_k[float(k)]["adj"][plant]),
+                                 tolerated(by_k[float(k)]["fix"][plant])]
+                  for k in (0, 1) for name, plant in (("ideal", "nominal"),
+                                                      ("jsbsim", "jsbsim"))}
+    return {"tolerated": [d.tolerated_adj, d.tolerated_fix], "est": [d.est_adj, d.est_fix],
+            "roll_tdm_s": d.roll_tdm, "transient": dict(d.transient), "origin": origin}
 
 
 def write(d: Differences, figures) -> dict[str, list[str]]:
-    lo_a, lo_f, est_a, est_f = d.tolerated_adj, d.tolerated_fix, d.est_adj, d.est_fix
-    text = [
-        "## Where this aircraft differs from the paper, and why",
-        "",
-        (f"- **The BLSA estimates match the paper** ({est_a:.3f} s and {est_f:.3f} s against "
-         "0.16 s and 0.04 s; 45° and ≈ 21.9° against 45° and 21.5°): they come from the same "
-         "ideal open loop G* (eq 30) with the paper's PI gains, and the basis is scaled so that "
-         "α₀ ≈ 0.36, where Γ = 1000 is the paper's low-margin case."),
-        (f"- **The tolerated delays differ**: {lo_a:.3f} s adjusted and {lo_f:.3f} s fixed "
-         "against the paper's 0.22 s and 0.07 s. The fixed gain tolerates "
-         f"{fmt(lo_f / est_f, '.1f')}× its estimate, the adjusted gain "
-         f"{fmt(lo_a / est_a, '.2f')}×, i.e. about exactly its estimate. The study *Where the "
-         "delay margin beyond the estimate comes from* (below) isolates the cause."
-         + _origin_summary(d.origin)
-         + " What lifts the fixed gain far above its estimate is the basis' state neurons. "
-         "They are an adapted state feedback outside eq 27, and at Γ = 1000 it adapts about six "
-         "times faster than at the adjusted Γ ≈ 160."),
-        (f"- **So the ratio is {fmt(lo_a / lo_f if lo_f else float('inf'), '.1f')}, not 3**: "
-         f"the estimates' ratio is {est_a / est_f:.1f} (paper 4), and the state neurons add "
-         "margin to the fixed gain "
-         "that they do not add to the adjusted one. The paper's trends hold: the adjusted "
-         "gain tolerates far more delay, and the estimate is conservative for the fixed gain. "
-         "The factor of 3 does not hold with the default state weight. The study shows how "
-         "the factor depends on that weight, which the paper does not give."),
-        ("- **The roll axis** shares the one scalar Γ (eq 10, `tuner.apply_to = \"all\"`). With "
-         "its faster PI (ω_n = 3.5 rad/s) its own estimate at the adjusted Γα₀ is "
-         f"{d.roll_tdm:.3f} s, next to the pitch estimate, and the adjusted flight's first "
-         "unstable delay shows its largest error in roll. Roll is not what sets the limit, "
-         "though: with the roll PI designed at 2.0 or 2.5 rad/s instead, the search gives the "
-         "same tolerated delay (`--set 'controller.pi_omega_n_rad_s=[2.5, 2.5, 2.5]'`), so the "
-         "limit is that of the pitch loop the tuner analyses."),
-        "- **Stable is not benign for the fixed gain.** The criterion asks only that the error "
-        "settles by the end of the flight. The largest 1 s RMS tracking error (deg/s, all axes) "
-        "of the flights: " + ", ".join(f"{k} {val:.2f}" for k, val in d.transient.items())
-        + ". At its tolerated delay the fixed-gain flight rides through a large oscillation "
-        "before it settles; a criterion that also bounded the transient would give the fixed "
-        "gain less delay and raise the ratio. The project keeps the criterion above, which "
-        "follows the paper's Fig 13 (settling against growth), and reports this instead.",
-        ("- **Actuators**: the paper's loop has none. The shipped paper scenarios use fast "
-         "actuators without rate limits; with the aircraft's transport actuators (20 rad/s lag, "
-         "40–60 deg/s rate limits) the high-gain fixed case loses nearly all its delay margin "
-         "(rate limits turn its fast adaptive oscillation into a departure) while the adjusted "
-         "case keeps most of its own: see the actuator study. There the ratio exceeds 3 but the "
-         "estimate is no longer conservative for the fixed gain."),
-    ]
-    return {"discussion": [*text, ""]}
+    """The section *Where this aircraft differs from the paper, and why*:
+    ``templates/differences.md`` filled with :func:`numbers`."""
+    from gtm_adaptive.reproduce.prose import render
+
+    return {"discussion": render("differences.md", **numbers(d))}
 
 
 STUDY = Study(key="differences", title="where this aircraft differs from the paper", run=run,

@@ -1,0 +1,26 @@
+"""The report's templates (gtm_adaptive/reproduce/templates) ship in the wheel, and Jinja2,
+which renders them, is one of its dependencies."""
+
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+TEMPLATES = REPO / "src" / "gtm_adaptive" / "reproduce" / "templates"
+
+
+def test_the_wheel_carries_every_template_and_requires_jinja2(tmp_path):
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
+                    "-q", "-w", str(tmp_path), str(REPO)], check=True)
+    (whl,) = tmp_path.glob("gtm_adaptive-*.whl")
+    with zipfile.ZipFile(whl) as z:
+        names = set(z.namelist())
+        (meta,) = [n for n in names if n.endswith(".dist-info/METADATA")]
+        requires = [line for line in z.read(meta).decode().splitlines()
+                    if line.startswith("Requires-Dist: jinja2")]
+    shipped = sorted(TEMPLATES.glob("*.md"))
+    assert len(shipped) >= 9
+    for path in shipped:
+        assert f"gtm_adaptive/reproduce/templates/{path.name}" in names, path.name
+    assert requires, "jinja2 is not a dependency of the wheel"

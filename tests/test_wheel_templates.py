@@ -1,6 +1,7 @@
 """The report's templates (gtm_adaptive/reproduce/templates) ship in the wheel, and Jinja2,
 which renders them, is one of its dependencies."""
 
+import re
 import subprocess
 import sys
 import zipfile
@@ -19,8 +20,10 @@ def test_the_wheel_carries_every_template_and_requires_jinja2(tmp_path):
         (meta,) = [n for n in names if n.endswith(".dist-info/METADATA")]
         requires = [line for line in z.read(meta).decode().splitlines()
                     if line.startswith("Requires-Dist: jinja2")]
-    shipped = sorted(TEMPLATES.glob("*.md"))
-    assert len(shipped) >= 9
-    for path in shipped:
-        assert f"gtm_adaptive/reproduce/templates/{path.name}" in names, path.name
+    used = {m for path in (REPO / "src" / "gtm_adaptive").rglob("*.py")
+            for m in re.findall(r'render\("([^"]+)"', path.read_text(encoding="utf-8"))}
+    assert used, "no module renders a template"
+    for name in used | {p.name for p in TEMPLATES.glob("*.md")}:
+        assert (TEMPLATES / name).is_file(), name
+        assert f"gtm_adaptive/reproduce/templates/{name}" in names, name
     assert requires, "jinja2 is not a dependency of the wheel"

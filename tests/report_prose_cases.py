@@ -309,6 +309,26 @@ def fixture(study: str, case: str, part: str) -> Path:
     return FIXTURES / f"{study}.{case}.{part}.md"
 
 
+# -- the whole report ---------------------------------------------------------------------------
+
+def report(quick: bool, doc: dict | None = None) -> str:
+    """The whole report.md of the committed run (or, ``quick``, as its quick run would head
+    it), from its checks and the studies' sections as stored, in the runner's order."""
+    from gtm_adaptive.reproduce.experiments import Options
+    from gtm_adaptive.reproduce.paper import Verdict
+    from gtm_adaptive.reproduce.report import Report, markdown
+    from gtm_adaptive.reproduce.study import PARTS
+
+    doc = doc or results()
+    rep = Report(ROOT / "runs" / "paper", quick, elapsed_s=doc["elapsed_s"],
+                 checks=[Verdict(**c) for c in doc["checks"]])
+    sections: dict[str, list[str]] = {part: [] for part in PARTS}
+    for parts in doc["sections"].values():
+        for part, text in parts.items():
+            sections[part].extend(text.split("\n"))
+    return markdown(rep, sections, Options(quick=quick, workers=None if quick else 2))
+
+
 def write_fixtures() -> list[Path]:
     """Write every case's sections into :data:`FIXTURES`."""
     FIXTURES.mkdir(parents=True, exist_ok=True)
@@ -320,6 +340,10 @@ def write_fixtures() -> list[Path]:
                 path = fixture(study, case, part)
                 path.write_text(text, encoding="utf-8")
                 written.append(path)
+    for quick in (False, True):
+        path = FIXTURES / f"report.{'quick' if quick else 'full'}.md"
+        path.write_text(report(quick, doc), encoding="utf-8")
+        written.append(path)
     return written
 
 

@@ -78,3 +78,24 @@ def test_a_line_of_statements_leaves_nothing_and_a_line_of_text_keeps_its_break(
     assert prose.unwrap(env.from_string(text).render()) == [
         "with a b and more shown", ""]
     assert env.from_string("{% for x in [1] %}{{ x }}{% endfor %}\nnext").render() == "1\nnext"
+
+
+@pytest.mark.parametrize("quick", [False, True])
+def test_the_whole_report_reads_as_it_did(quick):
+    """The header, the checks and the headings (templates/report.md) around the stored
+    sections give the report the code wrote."""
+    name = f"report.{'quick' if quick else 'full'}.md"
+    assert cases.report(quick, DOC) == (cases.FIXTURES / name).read_text(encoding="utf-8")
+
+
+def test_a_slot_is_set_in_as_it_is_and_a_missing_one_is_an_error():
+    lines = prose.render("report.md", slots={p: ["x", "y"] for p in
+                                             ("summary", "criterion", "discussion", "figures",
+                                              "beyond")},
+                         quick=False, elapsed_s=1.0, workers=1, adjusted="a", fixed="f",
+                         base=[], checks=[], beyond=True)
+    assert lines[-3:] == ["y", "_Run time: 1 s._", ""]
+    assert lines.count("x") == 5 and "x y" not in lines
+    with pytest.raises(KeyError, match="summary"):
+        prose.render("report.md", slots={}, quick=False, elapsed_s=1.0, workers=1,
+                     adjusted="a", fixed="f", base=[], checks=[], beyond=True)

@@ -31,7 +31,7 @@ from __future__ import annotations
 import functools
 import math
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping, Sequence
 
 from gtm_adaptive.reproduce.text import cell, fmt, ratio_text
 
@@ -63,9 +63,13 @@ def quotient(a: float, b: float, spec: str = ".2f") -> str:
     return fmt(a / b, spec) if b and math.isfinite(a) and math.isfinite(b) else "n/a"
 
 
+#: A slot's line in a template's output, before :func:`render` sets the slot's lines in.
+_SLOT = "\x00slot:{}\x00"
+
+
 def _own_line(line: str) -> bool:
     """Whether a line stands on its own (never joined to the one above or below)."""
-    return line.startswith(("|", "#", "!["))
+    return line.startswith(("|", "#", "![", "\x00"))
 
 
 #: A statement or a comment of a template.
@@ -131,11 +135,26 @@ def environment():
     return env
 
 
-def render(template: str, **numbers) -> list[str]:
+def render(template: str, slots: Mapping[str, Sequence[str]] | None = None,
+           **numbers) -> list[str]:
     """The template ``templates/<template>`` filled with ``numbers``, as the report's lines
     (:func:`unwrap`).
 
-    A name the template uses and ``numbers`` does not give is an error
-    (``jinja2.UndefinedError``), not an empty string.
+    ``slots`` are parts already written (name -> their lines): the template places one with
+    ``{{ slot("name") }}`` on a line of its own, and its lines are set in there as they are
+    (neither joined nor wrapped). A name the template uses and ``numbers`` does not give is an
+    error (``jinja2.UndefinedError``), not an empty string; so is a slot not given.
     """
-    return unwrap(environment().get_template(template).render(**numbers))
+    slots = slots or {}
+
+    def slot(name: str) -> str:
+        if name not in slots:
+            raise KeyError(f"template {template} places slot {name!r}, not given")
+        return _SLOT.format(name)
+
+    lines = unwrap(environment().get_template(template).render(**numbers, slot=slot))
+    out: list[str] = []
+    for line in lines:
+        name = line[len("\x00slot:"):-1] if line.startswith("\x00slot:") else None
+        out.extend(slots[name] if name is not None else [line])
+    return out

@@ -6,6 +6,7 @@ or a :class:`~gtm_adaptive.reproduce.paper.Verdict`.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -13,6 +14,7 @@ from typing import Any
 
 from gtm_adaptive.reproduce.experiments import ADJUSTED, FIXED, Options
 from gtm_adaptive.reproduce.paper import Verdict
+from gtm_adaptive.reproduce.study import PARTS
 
 
 @dataclass
@@ -51,39 +53,14 @@ class Report:
         return self.out_dir / "results.json"
 
 
-def verdict_line(v: Verdict) -> str:
-    """One check as a list item: the verdict, the claim, the paper's figures, the measurement."""
-    line = (f"- **{'PASS' if v.ok else 'FAIL'}** {v.claim} ({v.source}; the paper: {v.paper}). "
-            f"Measure: {v.measure}. This project: {v.value}.")
-    return f"{line} {v.note}" if v.note else line
-
-
 def markdown(report: Report, sections: Mapping[str, Sequence[str]], options: Options) -> str:
-    """The whole report."""
-    base = options.base_overrides
-    mode = ("**Quick run** (CI smoke check: 30 s flights, bisection to 0.02 s, fewer study "
-            "points). Its numbers are not the full results; run `gtm-adaptive reproduce --out "
-            "DIR` for those." if report.quick else
-            "Full run: the shipped 40 s scenarios, bisection to 0.005 s (whole 1/120 s steps).")
-    L = ["# Reproducing the paper in the JSBSim simulation", "",
-         (f"Written by `gtm-adaptive reproduce{' --quick' if report.quick else ''}`. {mode} "
-          f"The whole run took **{report.elapsed_s:.0f} s** of wall time "
-          f"({options.workers or 'all'} worker processes for the delay-margin probes)."), "",
-         ("Adjusted Γ: `" + ADJUSTED + "` (pitch Γ re-computed every 0.65 s window for a 45° "
-          "phase margin of the ideal open loop, eq 30). Fixed Γ: `" + FIXED + "` (Γ = 1000). "
-          "Both: 25 % left wing-tip loss at 2 s, pitch-rate doublet ±3 deg/s from 5 s to "
-          "10 s." + (f" Every command below also needs {' '.join('--set ' + b for b in base)}"
-                     " to give the quick run's numbers." if base else "")), ""]
-    L += sections.get("summary", [])
-    if report.checks:
-        L += ["## The paper's claims, checked", ""]
-        L += [verdict_line(v) for v in report.checks]
-        L.append("")
-    L += sections.get("criterion", [])
-    L += sections.get("discussion", [])
-    L += sections.get("figures", [])
-    if sections.get("beyond"):
-        L += ["## Beyond the paper", ""]
-        L += sections["beyond"]
-    L += [f"_Run time: {report.elapsed_s:.0f} s._", ""]
-    return "\n".join(L)
+    """The whole report: ``templates/report.md`` (the header, the checks of the paper's
+    claims, the headings) with the studies' sections set in by part."""
+    from gtm_adaptive.reproduce.prose import render
+
+    return "\n".join(render(
+        "report.md", slots={part: list(sections.get(part, [])) for part in PARTS},
+        quick=report.quick, elapsed_s=report.elapsed_s, workers=options.workers,
+        adjusted=ADJUSTED, fixed=FIXED, base=list(options.base_overrides),
+        checks=[dataclasses.asdict(v) for v in report.checks],
+        beyond=bool(sections.get("beyond"))))

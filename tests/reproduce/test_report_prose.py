@@ -1,6 +1,6 @@
 """The report's prose comes from templates (gtm_adaptive.reproduce.prose) and reads as it did
 when it was written in Python: for the committed run's numbers and for variants that take the
-other branches of each sentence (tests/report_prose_cases.py)."""
+other branches of each sentence (tests/support/report_prose_cases.py)."""
 
 import subprocess
 import sys

@@ -1,11 +1,11 @@
-"""The cases of the report's prose test (tests/test_report_prose.py): each study's stored result
+"""The cases of the report's prose test (tests/reproduce/test_report_prose.py): each study's stored result
 from the committed ``docs/_data/reproduce-results.json``, and variants of it that take the other
 branches of its sentences (no law, one law, several; a claim that holds, in part, not at all; a
 ranking that holds or changes).
 
 Each case is ``name -> function(stored result object) -> result object``; the fixtures in
 ``tests/data/report_prose/`` are the sections the report wrote for them
-(``python tests/report_prose_cases.py`` writes them again: only when a change of the
+(``python tests/support/report_prose_cases.py`` writes them again: only when a change of the
 report's wording is meant).
 """
 
@@ -15,7 +15,7 @@ import copy
 from dataclasses import replace
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "docs" / "_data" / "reproduce-results.json"
 FIXTURES = ROOT / "tests" / "data" / "report_prose"
 

@@ -26,6 +26,7 @@ KEYS = {"margin_origin": "origin", "paper_figures": "paper"}
 FIGURES = {"laws": {"laws": "laws.png"}, "window": {"window study": "window_study.png"},
            "criterion": {}, "tuned_axes": {}, "actuators": {}, "margin_origin": {},
            "differences": {},
+           "modes": {"modes poles": "modes_poles.png", "modes doublets": "modes_doublets.png"},
            "disturbed_laws": {"disturbed laws": "disturbed_laws.png"},
            "damage_cases": {"damage cases delay": "damage_cases_delay.png",
                             "damage cases yaw": "damage_cases_yaw.png",
@@ -260,6 +261,30 @@ def differences_no_origin(d):
     return d
 
 
+def modes_quick(r):
+    """The quick run: its three cases, no fits, no doublets drawn."""
+    r.cases = [c for c in r.cases if c.case in ("undamaged", "left_wingtip", "vertical_tail")]
+    r.fits = {}
+    r.departures = {k: v for k, v in r.departures.items() if k in ("undamaged", "left_wingtip",
+                                                                    "vertical_tail")}
+    return r
+
+
+def modes_fits_beyond(r):
+    """Fits beyond the tolerance at both rates, no damage-case study before it, and no
+    undamaged case to compare with."""
+    for rows in r.fits.values():
+        rows[0]["error"] = {k: 0.2 for k in rows[0]["error"]}
+    r.departures = {}
+    return r
+
+
+def modes_no_reference(r):
+    """No undamaged case: nothing moved against it, and no Dutch-roll line of the fits."""
+    r.cases = [c for c in r.cases if c.case != "undamaged"]
+    return r
+
+
 CASES = {
     "laws": {"stored": lambda s: s, "one_below": laws_one_below, "none_below": laws_none_below,
              "claims_mixed": laws_claims_mixed, "quick": laws_quick, "single": laws_single},
@@ -274,6 +299,8 @@ CASES = {
     "margin_origin": {"stored": lambda r: r, "without_k0": origin_without_k0,
                       "no_predictions": origin_no_predictions},
     "differences": {"stored": lambda r: r, "no_origin": differences_no_origin},
+    "modes": {"stored": lambda r: r, "quick": modes_quick, "fits_beyond": modes_fits_beyond,
+              "no_reference": modes_no_reference},
     "damage_cases": {"stored": lambda s: s, "quick": damage_quick,
                      "no_reference": damage_no_reference, "none_fly": damage_none_fly,
                      "adaptive_later": damage_adaptive_later},

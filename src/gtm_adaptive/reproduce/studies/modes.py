@@ -104,6 +104,39 @@ def run(ex: Experiments, done: Results) -> ModesStudy:
     return result
 
 
+def from_json(d: dict) -> ModesStudy:
+    """The study's result from its form in ``results.json`` (``results["modes"]``): each case
+    analysed again (:func:`gtm_adaptive.modes.analysis.analyse_model`) from its stored linear
+    model, which gives the modes the run found (the model's numbers are stored exactly), so the
+    same section is written from it as from the run that stored it."""
+    import numpy as np
+
+    from gtm_adaptive.modes.analysis import analyse_model
+    from gtm_adaptive.plant.linear_model import FullModel
+
+    condition = FlightCondition(**d["condition"])
+    cases = []
+    for c in d["cases"]:
+        m = c.get("model")
+        if c.get("error") or m is None:
+            cases.append(CaseModes(case=c["case"], severity=float(c["severity"]),
+                                   condition=condition, flight_phase=c["flight_phase"],
+                                   error=c.get("error") or "no model"))
+            continue
+        model = FullModel(**{k: np.asarray(m[k], dtype=float) for k in ("A", "B", "C", "D",
+                                                                         "x0", "u0")},
+                          **{k: tuple(m[k]) for k in ("states", "inputs", "outputs",
+                                                      "state_units", "input_units",
+                                                      "output_units")})
+        cases.append(analyse_model(model, case=c["case"], severity=float(c["severity"]),
+                                   flight_phase=c["flight_phase"], condition=condition))
+    return ModesStudy(condition, d["flight_phase"], cases,
+                      {float(k): v for k, v in d.get("fits", {}).items()},
+                      {k: {label: tuple(v) for label, v in by.items()}
+                       for k, by in d.get("departures", {}).items()},
+                      d.get("compare_case"), [])
+
+
 def draw(r: ModesStudy, out: Path) -> dict[str, str]:
     from gtm_adaptive.plots.modes import doublet_comparison, pole_map
 

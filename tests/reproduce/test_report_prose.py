@@ -99,3 +99,32 @@ def test_a_slot_is_set_in_as_it_is_and_a_missing_one_is_an_error():
     with pytest.raises(KeyError, match="summary"):
         prose.render("report.md", slots={}, quick=False, elapsed_s=1.0, workers=1,
                      adjusted="a", fixed="f", base=[], checks=[], beyond=True)
+
+
+def test_no_number_is_named_as_a_dicts_method(monkeypatch):
+    """In a template ``x.items`` is the dict's method, not the key "items": the numbers of
+    every section avoid those names."""
+    seen = []
+    render = prose.render
+
+    def spy(template, slots=None, **numbers):
+        seen.append((template, numbers))
+        return render(template, slots, **numbers)
+
+    monkeypatch.setattr(prose, "render", spy)
+
+    def keys(value):
+        if isinstance(value, dict):
+            for k, v in value.items():
+                yield k
+                yield from keys(v)
+        elif isinstance(value, (list, tuple)):
+            for v in value:
+                yield from keys(v)
+
+    for study, case in ALL:
+        cases.section(study, case, DOC)
+    assert {t for t, _ in seen} >= {f"{s}.md" for s in cases.CASES}
+    methods = set(dir(dict))
+    for template, numbers in seen:
+        assert not methods & set(keys(numbers)), (template, methods & set(keys(numbers)))

@@ -15,8 +15,9 @@ item (``- ``). So a line break in a template is a space in the report, and a bla
 paragraph: a line of statements alone (``{% if %}``, ``{% for %}``, ``{% set %}``, comments)
 leaves nothing behind, a line with text or an expression on it keeps its line break (so a
 wrapped line that ends in ``{% endfor %}`` still reads as a space), and an expression that
-renders empty on a line of its own leaves a blank one. ``{%-`` joins a statement to the line
-above, as in Jinja2. A dict key named as a dict's method (``items``, ``keys``, ``values``,
+renders empty on a line of its own leaves a blank one (so the macros, each defined on a line,
+go at the top, whose blank lines are dropped). ``{%-`` joins a statement to the line above, as
+in Jinja2. A dict key named as a dict's method (``items``, ``keys``, ``values``,
 ``get``) is that method in a template: the numbers do not use those names. The filters,
 beyond Jinja2's own (``join``, ``length``, ``map``, ``select``…):
 

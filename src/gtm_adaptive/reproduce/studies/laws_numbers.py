@@ -49,7 +49,7 @@ def row(r: Row, limits: dict[str, float] | None = None) -> dict:
     """One flight and its search: its numbers, and which surfaces reached their rate limit."""
     limits = limits or {}
     return {"label": r.label, "setup": r.setup, "law": r.law, "tuning": r.tuning,
-            "keys": r.keys, "filtered": is_filtered(r.law), "gain": r.gain,
+            "stronger": r.keys, "filtered": is_filtered(r.law), "gain": r.gain,
             "bracket": _bracket(r.bracket), "tolerated_s": r.tolerated_s, "est": r.est,
             "est_lagged": r.est_lagged, "standing": r.standing, "rms": dict(r.rms),
             "roughness": dict(r.roughness), "rates": {k: r.rates[k] for k in SURFACES},

@@ -24,7 +24,6 @@ from gtm_adaptive.plant.damage import DEFAULT_CASE
 from gtm_adaptive.plant.model import FlightCondition
 from gtm_adaptive.reproduce.experiments import ADJUSTED, Experiments
 from gtm_adaptive.reproduce.study import Results, Study
-from gtm_adaptive.reproduce.text import fmt
 
 #: The cases of the quick run (those the quick damage-case study flies).
 QUICK_CASES = (UNDAMAGED, DEFAULT_CASE, "vertical_tail")
@@ -152,187 +151,126 @@ def draw(r: ModesStudy, out: Path) -> dict[str, str]:
 
 
 # ---------------------------------------------------------------------------------------------
-# Text
+# The section's numbers: templates/modes.md words them
 
 
-def _lvl(c: CaseModes, *keys) -> str:
+def _level(c: CaseModes, *keys) -> int | None:
+    """The worst level of the criteria ``keys`` (None when none is rated)."""
     levels = [c.ratings[k].level for k in keys if c.ratings[k].level is not None]
-    if not levels:
-        return "–"
-    return "worse than 3" if max(levels) == handling.BEYOND else str(max(levels))
+    return max(levels) if levels else None
 
 
-def _osc(n) -> str:
+def _mode(n) -> dict | None:
+    """A named mode's figures (None when the case has no such mode)."""
     if n is None:
-        return "–"
-    if n.split:
-        return ("two real roots, one divergent (T2 " + fmt(n.t_double_s, ".2f") + " s)"
-                if not n.stable else f"two real roots ({fmt(n.zeta, '.2f')})")
-    mark = "" if n.clear else " *"
-    return f"{n.wn_rad_s:.3g} / {n.zeta:.3f}{mark}"
+        return None
+    return {"split": n.split, "stable": n.stable, "uncoupled": n.clear, "wn_rad_s": n.wn_rad_s,
+            "zeta": n.zeta, "tau_s": n.tau_s, "t_double_s": n.t_double_s,
+            "t_half_s": n.t_half_s}
 
 
-def _real(n, spiral: bool) -> str:
-    if n is None:
-        return "–"
-    mark = "" if n.clear else " *"
-    if spiral:
-        return (f"T2 {n.t_double_s:.0f} s{mark}" if not n.stable
-                else f"T½ {n.t_half_s:.0f} s{mark}")
-    return f"{n.tau_s:.2f} s{mark}" if n.stable else f"T2 {n.t_double_s:.2f} s{mark}"
+#: The modes' figures and the stability derivatives whose change from the undamaged
+#: aircraft's the text names: (mode, figure) and derivative keys.
+MOVED_FIGURES = (("short_period", "wn_rad_s"), ("short_period", "zeta"), ("phugoid", "zeta"),
+                 ("dutch_roll", "wn_rad_s"), ("dutch_roll", "zeta"), ("roll", "tau_s"))
+MOVED_DERIVATIVES = ("M_alpha", "M_q", "N_beta", "N_r", "L_p")
 
 
-def table(cases) -> list[str]:
-    """The markdown table of the modes and levels, as the report shows it."""
-    L = [("| case | short period ωn (rad/s) / ζ | L | phugoid ωn / ζ | L | Dutch roll ωn / ζ "
-          "| L | roll τR | L | spiral | L | N_β (1/s²) |"),
-         "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for c in cases:
-        if not c.ok:
-            L.append(f"| {c.case} | no trim: {c.error} |" + " |" * 11)
-            continue
-        n = c.named
-        L.append(
-            f"| {c.case} | {_osc(n.get('short_period'))} | {_lvl(c, 'short_period_damping')} | "
-            f"{_osc(n.get('phugoid'))} | {_lvl(c, 'phugoid_damping')} | "
-            f"{_osc(n.get('dutch_roll'))} | "
-            f"{_lvl(c, 'dutch_roll_frequency', 'dutch_roll_damping')} | "
-            f"{_real(n.get('roll'), False)} | {_lvl(c, 'roll_time_constant')} | "
-            f"{_real(n.get('spiral'), True)} | {_lvl(c, 'spiral_time_to_double')} | "
-            f"{c.derivatives['N_beta']:+.2f} |")
-    return L
-
-
-def _moved(c: CaseModes, ref: CaseModes) -> list[str]:
-    """What moved by more than :data:`MOVED` from the undamaged aircraft, as phrases."""
+def _moved(c: CaseModes, ref: CaseModes) -> list[dict]:
+    """What moved by more than :data:`MOVED` from the undamaged aircraft (a derivative: by more
+    than 1.5 times that): ``{"what", "before", "after"}``, ``what`` a mode's
+    ``"mode.figure"`` or a derivative's key."""
     out = []
-    for name, key, what in (("short_period", "wn_rad_s", "short-period frequency"),
-                            ("short_period", "zeta", "short-period damping"),
-                            ("phugoid", "zeta", "phugoid damping"),
-                            ("dutch_roll", "wn_rad_s", "Dutch-roll frequency"),
-                            ("dutch_roll", "zeta", "Dutch-roll damping"),
-                            ("roll", "tau_s", "roll time constant")):
+    for name, key in MOVED_FIGURES:
         a, b = c.named.get(name), ref.named.get(name)
         if a is None or b is None or a.split or b.split:
             continue
         va, vb = getattr(a, key), getattr(b, key)
         if math.isfinite(va) and math.isfinite(vb) and vb and abs(va / vb - 1) > MOVED:
-            out.append(f"{what} {vb:.3g} → {va:.3g}")
-    for key, label in (("M_alpha", "M_α"), ("M_q", "M_q"), ("N_beta", "N_β"), ("N_r", "N_r"),
-                       ("L_p", "L_p")):
+            out.append({"what": f"{name}.{key}", "before": vb, "after": va})
+    for key in MOVED_DERIVATIVES:
         va, vb = c.derivatives[key], ref.derivatives[key]
         if vb and abs(va / vb - 1) > 1.5 * MOVED:
-            out.append(f"{label} {vb:+.2f} → {va:+.2f}")
+            out.append({"what": key, "before": vb, "after": va})
     return out
 
 
-def _explain(c: CaseModes, ref: CaseModes | None, departures: dict) -> str:
-    parts = []
-    dr = c.named.get("dutch_roll")
-    if dr is not None and dr.split and not dr.stable:
-        parts.append(
-            f"its N_β is {c.derivatives['N_beta']:+.2f} 1/s²"
-            + (f" (undamaged {ref.derivatives['N_beta']:+.2f})" if ref else "")
-            + ": the aircraft turns away from a sideslip instead of into it, so the Dutch roll "
-            "is no longer an oscillation but two real roots, one of them divergent with a time "
-            f"to double of {dr.t_double_s:.2f} s (level {_lvl(c, 'dutch_roll_frequency')} "
-            "against MIL-F-8785C Table VI). A sideslip left alone doubles every "
-            f"{dr.t_double_s:.1f} s, and the surface that could hold it, the rudder, is gone "
-            "with the fin")
-        out = departures.get(c.case)
-        if out:
-            every = all(o.startswith("departed") for o, _ in out.values())
-            parts.append("the report's flights of this case: " + "; ".join(
-                f"{k} {o}" + (f" ({why})" if why else "") for k, (o, why) in out.items())
-                + (": every controller departs, none with a surface that acts on yaw"
-                   if every else ""))
-    elif ref is not None and c.case != UNDAMAGED:
-        moved = _moved(c, ref)
-        if moved:
-            parts.append("moved from the undamaged aircraft: " + ", ".join(moved))
-    fell = [handling.CRITERIA[k][0] for k, r in c.ratings.items()
-            if ref is not None and r.level is not None and ref.ratings[k].level is not None
-            and r.level > ref.ratings[k].level]
-    if fell:
-        parts.append("level worse than the undamaged aircraft's for: " + ", ".join(fell))
-    unclear = [f"{TITLES[n]} ({m.dominant_text()})" for n, m in c.named.items()
-               if not m.clear and not m.split]
-    if unclear:
-        parts.append("coupled with the other axis, shown by its states: " + ", ".join(unclear))
-    return "; ".join(parts)
+def _case(c: CaseModes, ref: CaseModes | None, departures: dict) -> dict:
+    """One case's row of the table and what its line of the text rests on."""
+    if not c.ok:
+        return {"case": c.case, "ok": False, "error": c.error}
+    n = c.named
+    dr = n.get("dutch_roll")
+    out = {
+        "case": c.case, "ok": True, "modes": {k: _mode(n.get(k)) for k in (
+            "short_period", "phugoid", "dutch_roll", "roll", "spiral")},
+        "levels": {"short_period": _level(c, "short_period_damping"),
+                   "phugoid": _level(c, "phugoid_damping"),
+                   "dutch_roll": _level(c, "dutch_roll_frequency", "dutch_roll_damping"),
+                   "dutch_roll_frequency": _level(c, "dutch_roll_frequency"),
+                   "roll": _level(c, "roll_time_constant"),
+                   "spiral": _level(c, "spiral_time_to_double")},
+        "n_beta": c.derivatives["N_beta"],
+        "undamaged_n_beta": None if ref is None else ref.derivatives["N_beta"],
+        "diverges": bool(dr is not None and dr.split and not dr.stable),
+        "flights": [{"controller": k, "outcome": o, "why": why}
+                    for k, (o, why) in (departures.get(c.case) or {}).items()],
+        "moved": (_moved(c, ref) if ref is not None and c.case != UNDAMAGED else []),
+        "fell": [handling.CRITERIA[k][0] for k, r in c.ratings.items()
+                 if ref is not None and r.level is not None
+                 and ref.ratings[k].level is not None and r.level > ref.ratings[k].level],
+        "coupled": [{"title": TITLES[name], "states": m.dominant_text()}
+                    for name, m in n.items() if not m.clear and not m.split]}
+    out["every_departs"] = bool(out["flights"]) and all(
+        f["outcome"].startswith("departed") for f in out["flights"])
+    return out
 
 
-def fit_text(r: ModesStudy, tolerance: float = 0.05) -> str:
-    """What the fits show, read from them: the figures beyond ``tolerance`` at 120 Hz and at
-    the finer step, and the Dutch roll's damping the rectangular Euler step predicts."""
+def _fits(r: ModesStudy, tolerance: float = 0.05) -> dict | None:
+    """The fits' rows, those beyond ``tolerance`` at each rate, and the Dutch roll's damping
+    that the rectangular Euler step predicts at the flights' 120 Hz."""
     from gtm_adaptive.modes.doublet import euler_shift
 
-    def beyond(rows):
-        return [f"{TITLES[f['mode']]} {k} ({100 * f['error'][k]:+.1f} %)" for f in rows
-                for k in f["error"] if not abs(f["error"][k]) <= tolerance]
+    if not r.fits:
+        return None
+    fine = {f["mode"]: f for f in r.fits.get(FINE_RATE_HZ, [])}
+    rows = [{"title": TITLES[f["mode"]], "figure": k, "linear": f["linear"].get(k, math.nan),
+             "fitted": f["fitted"][k], "error": f["error"][k],
+             "fine": (None if f["mode"] not in fine else
+                      {"fitted": fine[f["mode"]]["fitted"][k],
+                       "error": fine[f["mode"]]["error"][k]})}
+            for f in r.fits[120.0] for k in f["fitted"]]
 
-    coarse, fine = beyond(r.fits[120.0]), beyond(r.fits.get(FINE_RATE_HZ, []))
-    text = (f"Every fitted figure is within {100 * tolerance:.0f} % of the linear model's at "
-            "120 Hz" if not coarse else
-            f"Beyond {100 * tolerance:.0f} % at the flights' 120 Hz: " + ", ".join(coarse))
-    text += (f"; at {FINE_RATE_HZ:g} Hz " + ("none is" if not fine else ", ".join(fine) + " are")
-             + f" beyond {100 * tolerance:.0f} %.")
+    def beyond(fits):
+        return [{"title": TITLES[f["mode"]], "figure": k, "error": f["error"][k]}
+                for f in fits for k in f["error"] if not abs(f["error"][k]) <= tolerance]
+
+    out = {"rows": rows, "tolerance": tolerance, "fine_rate_hz": FINE_RATE_HZ,
+           "beyond": beyond(r.fits[120.0]), "beyond_fine": beyond(r.fits.get(FINE_RATE_HZ, [])),
+           "euler": None}
     dr = r.case(UNDAMAGED).named.get("dutch_roll") if r.case(UNDAMAGED) else None
     if dr is not None and not dr.split:
         lam = dr.modes[0].eigenvalue
         shift = euler_shift(lam, 1.0 / 120.0)
-        zeta = -(lam.real + shift) / abs(lam)
-        text += (" JSBSim integrates the body rates with a rectangular Euler step "
-                 "(`simulation/integrator/rate/rotational` = 1), which moves an oscillation's "
-                 f"real part by (ω² − σ²)·dt/2 toward instability: {shift:.4f} 1/s of the Dutch "
-                 f"roll's {-lam.real:.4f} at 120 Hz, a damping ratio of {zeta:.4f} for the "
-                 f"linear model's {dr.zeta:.4f}. The linear model is the continuous aircraft; "
-                 "the flights, at 120 Hz, fly that much less Dutch-roll damping.")
-    return text
+        out["euler"] = {"shift": shift, "sigma": -lam.real,
+                        "zeta": -(lam.real + shift) / abs(lam), "zeta_linear": dr.zeta}
+    return out
+
+
+def numbers(r: ModesStudy) -> dict:
+    """Everything the section says, as plain numbers, names, lists and dicts."""
+    ref = r.case(UNDAMAGED)
+    return {"condition": r.condition.describe(), "flight_phase": r.flight_phase,
+            "category": handling.category_of(r.flight_phase), "beyond_level": handling.BEYOND,
+            "cases": [_case(c, ref, r.departures) for c in r.cases], "fits": _fits(r)}
 
 
 def write(r: ModesStudy, figures) -> dict[str, list[str]]:
-    ref = r.case(UNDAMAGED)
-    cat = handling.category_of(r.flight_phase)
-    L = ["### The flight dynamics of the damaged aircraft", "",
-         (f"The modes of the full linear model of each case at the paper's condition, "
-          f"{r.condition.describe()} (`gtm-adaptive linearize --full --damage CASE`, "
-          f"`gtm-adaptive modes`), and their handling-quality levels against MIL-F-8785C for "
-          f"a Class III aircraft, Category {cat} ({r.flight_phase}). They are the bare "
-          "aircraft's: the FCC's rate loops fly a different closed loop, but what it has to "
-          "hold is this. L is the worst level of the mode's criteria (short period: ζ, "
-          "Table IV; phugoid: ζ, §3.2.1.2; Dutch roll: ωn and ζ, Table VI; roll: τR, Table "
-          "IX; spiral: time to double, Table VIII); * marks a mode the damage couples with "
-          "the other axis, listed below by its states."), ""]
-    L += table(r.cases)
-    L.append("")
-    for c in r.cases:
-        if c.ok:
-            text = _explain(c, ref, r.departures)
-            if text:
-                L.append(f"- **{c.case}**: {text}.")
-    L.append("")
-    if r.fits:
-        L += [("Cross-check: the frequency and damping (roll: time constant) fitted to the "
-               "undamaged nonlinear aircraft's response to small doublets (±1°) against the "
-               "linear model's (`gtm-adaptive linearize --full --compare --fit --case "
-               "undamaged`, with `--rate-hz 480` for the finer step):"), "",
-              ("| mode | linear model | fitted, 120 Hz (error) | fitted, "
-               f"{FINE_RATE_HZ:g} Hz (error) |"), "|---|---|---|---|"]
-        fine = {f["mode"]: f for f in r.fits.get(FINE_RATE_HZ, [])}
-        for f in r.fits[120.0]:
-            for k in f["fitted"]:
-                g = fine.get(f["mode"])
-                fine_cell = (f"{g['fitted'][k]:.4g} ({100 * g['error'][k]:+.1f} %)"
-                             if g else "–")
-                L.append(f"| {TITLES[f['mode']]} {k} | {f['linear'].get(k, math.nan):.4g} | "
-                         f"{f['fitted'][k]:.4g} ({100 * f['error'][k]:+.1f} %) | {fine_cell} |")
-        L += ["", fit_text(r), ""]
-    L += [f"![modes]({figures['modes poles']})", ""]
-    if "modes doublets" in figures:
-        L += [f"![doublets]({figures['modes doublets']})", ""]
-    return {"beyond": L}
+    """The section *The flight dynamics of the damaged aircraft*: ``templates/modes.md``
+    filled with :func:`numbers`."""
+    from gtm_adaptive.reproduce.prose import render
 
+    return {"beyond": render("modes.md", **numbers(r), figures=figures)}
 
 STUDY = Study(key="modes", title="the modes of the damaged aircraft", run=run, draw=draw,
               write=write)

@@ -82,6 +82,22 @@ def laws_claims_mixed(s):
     return s
 
 
+def laws_other_branches(s):
+    """Every transport flight tolerates some delay, a claim that holds in full, and an
+    estimate above its bracket that is neither a fixed gain's nor on the transport actuators."""
+    for r in s.table("transport"):
+        if r.tuning == "fixed" and not r.keys:
+            _set_bracket(s, "transport", r.law, "fixed", (0.025, 0.03333333333333333))
+    for keys in ("", "nu=1"):
+        for setup in ("paper", "transport"):
+            if s.row(setup, "ocm", "fixed", keys) is not None:
+                _set_bracket(s, setup, "ocm", "fixed", (0.3, 0.30833333333333335), keys)
+        s.high[("ocm", keys)] = (0.3, 0.30833333333333335)
+    r = s.row("paper", "mrac", "tuned")
+    s.rows[s.rows.index(r)] = replace(r, est=1.0, est_lagged=1.0)
+    return s
+
+
 def laws_quick(s):
     """The quick run's laws: MRAC, σ and L1, MRAC alone metrics-driven, no stronger keys, no
     Γ = 10⁴, no bias-only flights (every elevator peak the same)."""
@@ -287,7 +303,8 @@ def modes_no_reference(r):
 
 CASES = {
     "laws": {"stored": lambda s: s, "one_below": laws_one_below, "none_below": laws_none_below,
-             "claims_mixed": laws_claims_mixed, "quick": laws_quick, "single": laws_single},
+             "claims_mixed": laws_claims_mixed, "other_branches": laws_other_branches,
+             "quick": laws_quick, "single": laws_single},
     "disturbed_laws": {"stored": lambda s: s, "none_below": disturbed_none_below,
                        "one_below": disturbed_one_below, "quick": disturbed_quick,
                        "no_mrac": disturbed_no_mrac},

@@ -240,16 +240,22 @@ class ChunkedWriter:
                          np.asarray(channel_ids, dtype=np.int64),
                          np.asarray(log_times, dtype=np.int64), offsets)
 
-    def add_records(self, data: bytes, channels: np.ndarray, log_times: np.ndarray,
+    def add_records(self, data: bytes | list, channels: np.ndarray, log_times: np.ndarray,
                     offsets: np.ndarray) -> None:
-        """Append packed message records (``data``; record ``j`` of channel ``channels[j]``
-        at ``log_times[j]`` starts at byte ``offsets[j]``) to the chunk in progress."""
+        """Append packed message records (``data``, or the list of its parts, bytes-like;
+        record ``j`` of channel ``channels[j]`` at ``log_times[j]`` starts at byte
+        ``offsets[j]``) to the chunk in progress."""
         m = len(offsets)
         if m == 0:
             return
-        self._parts.append(data)
+        if isinstance(data, list):
+            self._parts += data
+            size = sum(map(len, data))
+        else:
+            self._parts.append(data)
+            size = len(data)
         self._batches.append((channels, log_times, offsets + self._size))
-        self._size += len(data)
+        self._size += size
         lo, hi = int(log_times.min()), int(log_times.max())
         if self._chunk_messages == 0 or lo < self._chunk_start:
             self._chunk_start = lo
@@ -383,6 +389,47 @@ def pieces(t: np.ndarray, start: int, stop: int) -> list[tuple[int, int]]:
         side="right")
     bounds = [start, *sorted({int(e) for e in edges if start < e < stop}), stop]
     return list(itertools.pairwise(bounds))
+
+
+def _interleave(batch, ns: np.ndarray, due: Sequence[tuple[int, int, bytes]]):
+    """The records of ``batch`` with the messages ``due`` (``(log_time_ns, channel, data)``
+    in time order) each put before the first step later than it (``ns``: the steps' log
+    times): the arguments of :meth:`ChunkedWriter.add_records`, the data as a list of parts
+    (the batch's bytes are not copied)."""
+    k, width = batch.per_row, batch.width
+    times = [p[0] for p in due]
+    cuts = np.searchsorted(ns, times, side="right").tolist()
+    view = memoryview(batch.data)
+    parts: list = []
+    sizes = []
+    a = 0
+    for cut, (pn, pc, pd) in zip(cuts, due):
+        if cut > a:
+            parts.append(view[a * width:cut * width])
+            a = cut
+        record = _MESSAGE_HEAD.pack(MESSAGE_OPCODE, HEAD_AFTER_LENGTH + len(pd), pc, 0, pn, pn)
+        parts += (record, pd)
+        sizes.append(len(record) + len(pd))
+    if a * width < len(batch.data):
+        parts.append(view[a * width:])
+    n, d = len(batch.offsets), len(due)
+    at = np.multiply(cuts, k)  # the record each message goes before
+    before = np.zeros(d + 1, dtype=np.int64)  # bytes of the messages before each
+    np.cumsum(sizes, out=before[1:])
+    mine = at + np.arange(d)  # the messages' places among all records
+    steps = np.ones(n + d, dtype=bool)
+    steps[mine] = False
+    channels = np.empty(n + d, dtype=np.int64)
+    log_times = np.empty(n + d, dtype=np.int64)
+    offsets = np.empty(n + d, dtype=np.int64)
+    channels[steps] = batch.channels
+    channels[mine] = [p[1] for p in due]
+    log_times[steps] = batch.log_times
+    log_times[mine] = times
+    # a step record moves by the bytes of the messages before it
+    offsets[steps] = batch.offsets + before[np.searchsorted(at, np.arange(n), side="right")]
+    offsets[mine] = np.multiply(cuts, width) + before[:-1]
+    return parts, channels, log_times, offsets
 
 
 class LogWriter:
@@ -521,18 +568,7 @@ class LogWriter:
         else:
             self._pending = [p for p in self._pending if p[0] > t_last]
             due.sort(key=lambda p: p[0])
-            cuts = np.searchsorted(ns, [p[0] for p in due], side="right").tolist()
-            a = 0
-            width = batch.width
-            for cut, (pn, pc, pd) in itertools.chain(zip(cuts, due), [(m, (None, 0, b""))]):
-                if cut > a:
-                    lo, hi = a * width, cut * width
-                    w.add_records(batch.data[lo:hi], batch.channels[a * k:cut * k],
-                                  batch.log_times[a * k:cut * k],
-                                  batch.offsets[a * k:cut * k] - lo)
-                    a = cut
-                if pn is not None:
-                    w.add_message(pc, pn, pd, pn)
+            w.add_records(*_interleave(batch, ns, due))
         tail = batch.tail
         if len(tail.channels):  # the messages not written every step, in the same chunk
             w.add_records(tail.data, tail.channels, tail.log_times, tail.offsets)

@@ -10,6 +10,9 @@ are built one by one by the functions below.
 
 from __future__ import annotations
 
+import itertools
+import math
+import struct
 from collections.abc import Mapping, Sequence
 from typing import NamedTuple
 
@@ -117,6 +120,27 @@ class StepBatch(NamedTuple):
         yield from self.tail.messages()
 
 
+_STAMPS = np.dtype([("sequence", "<u4"), ("log_time", "<u8"), ("publish_time", "<u8")])
+"""The bytes of a message head after its channel: contiguous in :data:`HEAD`."""
+
+
+class _Buffer(NamedTuple):
+    """A batch size's records (constant bytes written), each record's channel and offset,
+    and views of the bytes each batch writes."""
+
+    rec: np.ndarray
+    channels: np.ndarray
+    offsets: np.ndarray
+    heads: list
+    values: list
+    stamps: np.ndarray
+    stamp_bytes: np.ndarray
+    translation: np.ndarray
+    rotation: np.ndarray
+    sec: np.ndarray
+    nsec: np.ndarray
+
+
 class StepRecords:
     """The MCAP message records of every step message of a batch, built at once.
 
@@ -171,11 +195,11 @@ class StepRecords:
         if self.air is not None:
             self.air_dtype = np.dtype([("h", HEAD), ("p", self.air.dtype)])
             self._air_buffers: dict[int, np.ndarray] = {}
-        self._buffers: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._buffers: dict[int, _Buffer] = {}
 
-    def _buffer(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Records for ``m`` rows with their constant bytes written, and the channel and the
-        offset of each record."""
+    def _buffer(self, m: int) -> _Buffer:
+        """Records for ``m`` rows with their constant bytes written, the channel and the
+        offset of each record, and views of the bytes that change."""
         got = self._buffers.get(m)
         if got is not None:
             return got
@@ -203,7 +227,23 @@ class StepRecords:
         p["sec_key"] = key(1, VARINT)[0]
         p["nsec_key"] = key(2, VARINT)[0]
         offsets = (np.arange(0, m * self.width, self.width)[:, None] + self.starts).ravel()
-        got = self._buffers[m] = rec, np.tile(self.ids, m), offsets
+        # the bytes that change, as plain views made once: every head's sequence and times
+        # (the bytes of one stamp), every message's t_s and other values, the transform's
+        raw = rec.view(np.uint8).reshape(m, self.width)
+        at = HEAD.fields["sequence"][1]
+        heads = [raw[:, int(o) + at:int(o) + at + _STAMPS.itemsize] for o in self.starts]
+        values = []
+        for i, layout in enumerate(self.layouts):
+            p = rec[f"p{i}"]
+            va = p["a"]["v"]
+            values.append((va[:, 0], va[:, 1:], p["b"]["v"] if layout.nb else None,
+                           layout.na - 1))
+        pt = rec["pt"]
+        stamps = np.zeros(m, _STAMPS)
+        got = self._buffers[m] = _Buffer(
+            rec, np.tile(self.ids, m), offsets, heads, values, stamps,
+            stamps.view(np.uint8).reshape(m, _STAMPS.itemsize), pt["t"]["v"], pt["r"]["v"],
+            pt["sec"], pt["nsec"])
         return got
 
     def encode(self, t: np.ndarray, arrays: Mapping[str, np.ndarray], start: int, stop: int,
@@ -211,23 +251,25 @@ class StepRecords:
         """The records of rows ``[start, stop)`` of ``t`` and ``arrays`` (per topic), whose
         first is step ``step0``."""
         m = stop - start
-        rec, channels, offsets = self._buffer(m)
+        buf = self._buffer(m)
         tt = t[start:stop]
         ns = np.rint(tt * 1e9).astype(np.int64)
         ns += self.base_ns
         seq = np.arange(step0, step0 + m)
-        for i, (layout, topic) in enumerate(zip(self.layouts, self.topics)):
-            h = rec[f"h{i}"]
-            h["sequence"] = seq
-            h["log_time"] = ns
-            h["publish_time"] = ns
+        stamps = buf.stamps
+        stamps["sequence"] = seq
+        stamps["log_time"] = ns
+        stamps["publish_time"] = ns
+        for head in buf.heads:
+            head[...] = buf.stamp_bytes
+        for (v0, va, vb, na), topic in zip(buf.values, self.topics):
             rows = arrays[topic][start:stop]
-            p = rec[f"p{i}"]
-            va = p["a"]["v"]
-            va[:, 0] = tt
-            va[:, 1:] = rows[:, : layout.na - 1]
-            if layout.nb:
-                p["b"]["v"] = rows[:, layout.na - 1:]
+            v0[...] = tt
+            if vb is None:
+                va[...] = rows
+            else:
+                va[...] = rows[:, :na]
+                vb[...] = rows[:, na:]
         # the transform of each row
         ac = arrays[AIRCRAFT.topic][start:stop]
         where = ac[:, _POSITION] * _FT_M  # longitude, latitude (rad), altitude (m)
@@ -240,20 +282,15 @@ class StepRecords:
         if not np.isfinite(enu.sum() + quat.sum()):  # no NaN for a viewer: origin, identity
             enu[~np.isfinite(enu)] = 0.0
             quat[~np.isfinite(quat).all(axis=1)] = (0.0, 0.0, 0.0, 1.0)
-        h = rec["ht"]
-        h["sequence"] = seq
-        h["log_time"] = ns
-        h["publish_time"] = ns
-        p = rec["pt"]
-        p["t"]["v"] = enu
-        p["r"]["v"] = quat
+        buf.translation[...] = enu
+        buf.rotation[...] = quat
         parts = np.empty((m, 2, 1), dtype=np.int64)
         np.divmod(ns, 1_000_000_000, out=(parts[:, 0, 0], parts[:, 1, 0]))
         varints = parts >> _SHIFTS
         varints &= 0x7F
         varints |= _CONTINUE
-        p["sec"] = varints[:, 0]
-        p["nsec"] = varints[:, 1]
+        buf.sec[...] = varints[:, 0]
+        buf.nsec[...] = varints[:, 1]
         k = len(self.ids)
         tail = NO_RECORDS
         if self.air is not None:
@@ -261,8 +298,8 @@ class StepRecords:
             if rows.size:
                 tail = self._air(rows, seq, ns, varints, enu,
                                  arrays[ATMOSPHERE.topic][start:stop])
-        return StepBatch(data=rec.tobytes(), width=self.width, channels=channels,
-                         log_times=np.repeat(ns, k), offsets=offsets, per_row=k, tail=tail)
+        return StepBatch(data=buf.rec.tobytes(), width=self.width, channels=buf.channels,
+                         log_times=np.repeat(ns, k), offsets=buf.offsets, per_row=k, tail=tail)
 
     def _air(self, rows: np.ndarray, seq: np.ndarray, ns: np.ndarray, varints: np.ndarray,
              enu: np.ndarray, air: np.ndarray) -> Records:
@@ -293,10 +330,17 @@ class StepRecords:
 WINDOW_LAYOUT = DoubleLayout(("t_s", *TUNER_FIELDS))
 
 
+_WINDOW = struct.Struct("<" + "Bd" * len(WINDOW_LAYOUT.names))
+_WINDOW_KEYS = WINDOW_LAYOUT.keys_a.tolist()
+if WINDOW_LAYOUT.nb:  # pragma: no cover - the tuner's fields are fewer than 15
+    raise ImportError("a tuner window of more than 15 fields needs two-byte keys")
+
+
 def window_message(t_s: float, record: Mapping[str, float]) -> bytes:
-    """The message of one tuner window (fields :data:`~gtm_adaptive.flightdata.TUNER_FIELDS`)."""
-    row = np.array([[t_s, *(float(record[f]) for f in TUNER_FIELDS)]], dtype=np.float64)
-    return WINDOW_LAYOUT.encode(row)
+    """The message of one tuner window (fields :data:`~gtm_adaptive.flightdata.TUNER_FIELDS`):
+    the bytes of :data:`WINDOW_LAYOUT`'s ``encode``, packed with ``struct`` (one message)."""
+    values = (float(t_s), *(float(record[f]) for f in TUNER_FIELDS))
+    return _WINDOW.pack(*itertools.chain.from_iterable(zip(_WINDOW_KEYS, values)))
 
 
 def event_message(t_s: float, kind: str, detail: Mapping[str, object]) -> bytes:
@@ -334,7 +378,7 @@ def window_log(axis: str, t_s: float, record: Mapping[str, float],
     (the target margin was not reached with a gain inside them) or no margin estimate; None
     otherwise."""
     gamma, pm = float(record["gamma"]), float(record["pm_est_deg"])
-    if not np.isfinite(pm):
+    if not math.isfinite(pm):
         return "warning", f"tuner {axis}: no margin estimate for the window ending at {t_s:g} s"
     if bounds is not None and gamma in bounds:
         which = "gamma_min" if gamma == bounds[0] else "gamma_max"

@@ -15,12 +15,34 @@ Modules, each importing only those before it:
 - :mod:`~gtm_adaptive.flightlog.writer_process`: the writer process and its ring;
 - :mod:`~gtm_adaptive.flightlog.sink`: the flight's sink;
 - :mod:`~gtm_adaptive.flightlog.reader` (on the format alone): the reader.
+
+The names below are imported when first used, so that the log's writer process, which imports
+only the modules that write, starts without the reader and the sink.
 """
 
 from __future__ import annotations
 
-from gtm_adaptive.flightlog.format import PROFILE, FlightLogError
-from gtm_adaptive.flightlog.reader import Recording, read_flight
-from gtm_adaptive.flightlog.sink import McapSink
+import importlib
+
+_API = {
+    "PROFILE": "gtm_adaptive.flightlog.format",
+    "FlightLogError": "gtm_adaptive.flightlog.format",
+    "McapSink": "gtm_adaptive.flightlog.sink",
+    "Recording": "gtm_adaptive.flightlog.reader",
+    "read_flight": "gtm_adaptive.flightlog.reader",
+}
 
 __all__ = ["PROFILE", "FlightLogError", "McapSink", "Recording", "read_flight"]
+
+
+def __getattr__(name: str):
+    module = _API.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

@@ -57,7 +57,6 @@ import math
 import platform
 import subprocess
 from collections.abc import Mapping, Sequence
-from importlib import metadata as importlib_metadata
 from pathlib import Path
 
 import numpy as np
@@ -307,9 +306,11 @@ def path_text(path: Sequence) -> str:
 # -- metadata records --------------------------------------------------------------------------
 
 def _package_version(name: str) -> str:
+    from importlib import metadata  # only when a log starts (tens of ms to import)
+
     try:
-        return importlib_metadata.version(name)
-    except importlib_metadata.PackageNotFoundError:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
         return "unknown"
 
 

@@ -22,10 +22,16 @@ Parent and writer share
 
 The writer process
 ------------------
-- Runs at a lower priority than the flight (:data:`WRITER_NICE`).
-- Ignores SIGINT and SIGTERM (Ctrl-C in a terminal reaches the whole process group): the flight
-  handles them and closes its sinks, which ends the writer with the flight's status. Both
-  signals are held blocked from the moment the writer is started until it ignores them.
+- Runs at a lower priority than the flight (:data:`WRITER_NICE`), in a session of its own:
+  where the kernel groups processes by session for scheduling (Linux's autogroups, on by
+  default), a writer in the flight's session would take its CPU time from the flight's
+  share of a busy machine, whatever its nice value; in its own session, with the session's
+  nice value raised as well, it takes it from the machine's idle time first and yields to
+  the flight.
+- Ignores SIGINT and SIGTERM (in its own session it does not get a terminal's Ctrl-C or
+  hang-up at all, but a signal may still be sent to it): the flight handles them and closes
+  its sinks, which ends the writer with the flight's status. Both signals are held blocked
+  from the moment the writer is started until it ignores them.
 - Ends on the ``close`` message, or when the flight's process is gone (end of file on the
   channel, or the writer's parent changed): then it writes everything it received and finishes
   the file without the ``flight`` status record (the reader reports status None). A writer
@@ -76,7 +82,10 @@ EXIT_TIMEOUT_S = 10.0
 WRITER_NICE = 5
 """The writer runs at a lower priority than the flight: when the flight, the viewer and the
 writer want more cores than there are, the flight goes first and the writer catches up from
-the ring."""
+the ring. Set as the process's nice value and as its session's (``/proc/self/autogroup``,
+where there is one)."""
+
+_AUTOGROUP = "/proc/self/autogroup"
 
 PARENT_CHECK_S = 1.0
 """How often an idle writer checks that the flight's process is still there, s."""
@@ -214,7 +223,8 @@ class WriterProcess:
             self._t0 = time.perf_counter()
             with held_signals():
                 self.proc = subprocess.Popen(cmd, pass_fds=(theirs.fileno(), fd), env=env,
-                                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+                                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                             start_new_session=True)
                 self._sock = ours
                 self.conn = Connection(os.dup(ours.fileno()))
         except BaseException:
@@ -512,6 +522,11 @@ def main() -> None:
     try:
         os.nice(WRITER_NICE)
     except OSError:  # pragma: no cover - not allowed here: same priority as the flight
+        pass
+    try:  # the session's share too (Linux's autogroups), where the kernel has them
+        with open(_AUTOGROUP, "w") as f:
+            f.write(f"{WRITER_NICE}\n")
+    except OSError:  # pragma: no cover - no autogroups, or not allowed
         pass
     conn_fd, ring_fd, rows, parent = sys.argv[2:6]
     conn = Connection(int(conn_fd))

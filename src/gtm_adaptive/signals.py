@@ -38,11 +38,31 @@ def held_signals():
     mask, so it cannot be stopped by them before it ignores them), handing over a batch or a
     message, taking the file, closing. Blocking the signals in this thread is not enough for
     Python's handlers, which run in the main thread whichever thread the signal reaches: in the
-    main thread the handlers are also swapped for ones that only note the signal. Blocks nest.
+    main thread the handlers are also swapped for ones that only note the signal. Blocks nest:
+    a block inside another holds nothing more (the outer block already holds them, and takes
+    effect when it ends), so it costs no system call.
     """
     if not hasattr(_sig, "pthread_sigmask"):  # pragma: no cover - not POSIX
         yield
         return
+    if getattr(_held, "depth", 0):
+        _held.depth += 1
+        try:
+            yield
+        finally:
+            _held.depth -= 1
+        return
+    _held.depth = 1
+    try:
+        yield from _hold()
+    finally:
+        _held.depth = 0
+
+
+_held = threading.local()  # how deep in held_signals blocks this thread is
+
+
+def _hold():
     noted: list[tuple[int, object]] = []
     old_handlers = {}
     if threading.current_thread() is threading.main_thread():

@@ -19,9 +19,11 @@ What a log promises
   SIGINT or SIGTERM (they are held for that moment and delivered right after).
 - Rows are handed over a second of flight at a time (:data:`HANDOVER_S`), each hand-over ends a
   chunk and hands it to the operating system (in background mode: as soon as the writer
-  process has written it, normally well within the next second). A hard kill of the flight's
-  process loses the rows not yet handed over (at most about a second) and nothing the writer
-  process was handed; a hard kill of both loses about the last second or two.
+  process has written it, normally well within the next second). The tuner's windows and the
+  events go with the rows (in background mode: with the next hand-over). A hard kill of the
+  flight's process loses the rows not yet handed over (at most about a second), and the
+  windows and events of that time, and nothing the writer process was handed; a hard kill of
+  both loses about the last second or two.
 
 Where the work is done
 ----------------------
@@ -280,8 +282,8 @@ class McapSink:
             return
         check_axis(axis, self._tuned)
         if self._proc is not None:
-            self._proc.post(("window", axis, float(t_s),
-                             {f: float(record[f]) for f in TUNER_FIELDS}))
+            self._proc.queue(("window", axis, float(t_s),
+                              {f: float(record[f]) for f in TUNER_FIELDS}))
         elif self._log is not None:
             self._log.window(axis, t_s, record)
 
@@ -291,7 +293,7 @@ class McapSink:
             return
         check_kind(kind)
         if self._proc is not None:
-            self._proc.post(("event", float(t_s), kind, plain(dict(detail))))
+            self._proc.queue(("event", float(t_s), kind, plain(dict(detail))))
         elif self._log is not None:
             self._log.event(t_s, kind, detail)
 

@@ -14,8 +14,12 @@ Parent and writer share
   rows into the ring (a few kilobytes per batch) and sends their place; the writer encodes them
   from the ring and hands the place back. When the ring is full (a slow disk), the flush waits:
   the writer is never more than the ring behind, and memory does not grow.
-- One ordered channel (a socket pair; small pickled messages) for ``open``, ``rows``, ``window``,
-  ``event`` and ``close`` one way and ``ready``, ``free``, ``error`` and ``closed`` the other.
+- One ordered channel (a socket pair; small pickled messages) for ``open``, ``rows``, ``many``
+  and ``close`` one way and ``ready``, ``free``, ``error`` and ``closed`` the other. The tuner's
+  windows and the events are queued (:meth:`WriterProcess.queue`) and go with the next
+  ``rows`` message (or before ``close``), in the order they came: the writer would hold them
+  until the rows after them anyway, and each message sent wakes the writer, whose work then
+  competes with the flight's for a core.
   The ``open`` message is followed by the log file's descriptor (``SCM_RIGHTS``): the flight
   takes the file (:func:`gtm_adaptive.paths.claim_file`) when it starts, and the writer only
   ever writes to the descriptor it is handed. It opens, truncates and deletes nothing.
@@ -203,6 +207,7 @@ class WriterProcess:
         self._freed = 0  # ring rows handed back by the writer
         self._closed_reply = False
         self._broken = False
+        self._queued: list[tuple] = []  # windows and events for the next message
         self.proc = None
         fd = Ring.create_file(rows)
         try:
@@ -281,6 +286,15 @@ class WriterProcess:
             self._gone()
             return False
         return True
+
+    def queue(self, msg: tuple) -> None:
+        """Queue a ``window`` or ``event`` message: it goes with the next rows, or before the
+        close."""
+        self._queued.append(msg)
+
+    def _take_queued(self) -> tuple:
+        queued, self._queued = tuple(self._queued), []
+        return queued
 
     def open(self, fd: int, path: Path, args: dict) -> bool:
         """Hand the writer its file (``fd``, which stays the caller's to close) and the start of
@@ -379,7 +393,7 @@ class WriterProcess:
         end = pos + stop - start
         self._pos = end
         self.ring.put(pos % self.ring.rows, data, start, stop)
-        self.post(("rows", pos % self.ring.rows, start, stop - start, end))
+        self.post(("rows", pos % self.ring.rows, start, stop - start, end, self._take_queued()))
 
     def _wait_exit(self, timeout: float) -> None:
         """Wait for the writer to exit (raises :class:`subprocess.TimeoutExpired`). A process
@@ -407,6 +421,8 @@ class WriterProcess:
         try:
             with held_signals():
                 self.drain()
+                if self._queued:
+                    self.post(("many", self._take_queued()))
                 self.post(("close", flight))
             self._wait(lambda: self._closed_reply, "finishing the file")
             if not self._closed_reply and self.proc.poll() is None:
@@ -465,10 +481,13 @@ class _Writer:
             except Exception as exc:  # noqa: BLE001 - reported to the flight
                 self.fail(exc)
                 return
+        if op in ("rows", "many"):
+            for queued in msg[-1]:  # the windows and events that came before the rows
+                self.handle(queued)
         if self.error is None:
             try:
                 if op == "rows":
-                    _, slot, start, m, _ = msg
+                    _, slot, start, m, _, _ = msg
                     self.log.rows(self.ring.view, slot, slot + m, start)
                 elif op == "open":
                     self.ring.layout(msg[1].get("topics", [s.topic for s in STEP_CHANNELS]))
@@ -523,11 +542,12 @@ def main() -> None:
         os.nice(WRITER_NICE)
     except OSError:  # pragma: no cover - not allowed here: same priority as the flight
         pass
-    try:  # the session's share too (Linux's autogroups), where the kernel has them
-        with open(_AUTOGROUP, "w") as f:
-            f.write(f"{WRITER_NICE}\n")
-    except OSError:  # pragma: no cover - no autogroups, or not allowed
-        pass
+    if os.getsid(0) == os.getpid():  # never the flight's session: only a session of its own
+        try:  # the session's share too (Linux's autogroups), where the kernel has them
+            with open(_AUTOGROUP, "w") as f:
+                f.write(f"{WRITER_NICE}\n")
+        except OSError:  # pragma: no cover - no autogroups, or not allowed
+            pass
     conn_fd, ring_fd, rows, parent = sys.argv[2:6]
     conn = Connection(int(conn_fd))
     ring = Ring(int(ring_fd), int(rows))

@@ -90,17 +90,49 @@ def machine() -> dict[str, object]:
             "platform": platform.platform()}
 
 
-def fly(scenario, sinks=()) -> tuple[float, Flight]:
-    """Wall time (s) of stepping one flight to its end (sinks closed), and the flight."""
+def _cpu_s(pid: int) -> float | None:
+    """CPU time (s) a process has used so far, from ``/proc`` (None elsewhere, or once gone)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+CPU: dict[str, list[float]] = {}
+"""CPU time per step (s) of each measure, filled by :func:`fly` and :func:`bare` under the name
+they are given: the flight's process, and for a log's writer process ``<name>_writer``, its
+CPU time from the moment it was ready to its exit (its start-up is not counted, as it is not
+timed)."""
+
+
+def fly(scenario, sinks=(), name: str | None = None) -> tuple[float, Flight]:
+    """Wall time (s) of stepping one flight to its end (sinks closed), and the flight; with
+    ``name``, its CPU time per step goes to :data:`CPU`."""
+    import resource
+
     flight = Flight(scenario, sinks=list(sinks))
     flight.reset()
     for sink in sinks:  # a writer process started with its sink: up before the clock starts
         getattr(sink, "wait_until_ready", float)()
+    writers = [pid for pid in (getattr(s, "writer_pid", None) for s in sinks) if pid]
+    started = [_cpu_s(pid) for pid in writers]
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
     step = flight.step
+    c0 = time.process_time()
     t0 = time.perf_counter()
     while step().status == "running":
         pass
-    return time.perf_counter() - t0, flight
+    wall = time.perf_counter() - t0
+    if name is not None:
+        n = flight.data.n
+        CPU.setdefault(name, []).append((time.process_time() - c0) / n)
+        if writers and None not in started:
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)  # the writers have exited
+            used = (after.ru_utime + after.ru_stime - children.ru_utime - children.ru_stime
+                    - sum(started))
+            CPU.setdefault(f"{name}_writer", []).append(used / n)
+    return wall, flight
 
 
 def bare(scenario, commands_norm: list[tuple[float, float, float]]) -> float:
@@ -115,6 +147,7 @@ def bare(scenario, commands_norm: list[tuple[float, float, float]]) -> float:
     row = [0.0] * len(getters)
     run = fdm.run
     sa, se, sr = setters
+    c0 = time.process_time()
     t0 = time.perf_counter()
     for ca, ce, cr in commands_norm:
         for i, get in enumerate(getters):
@@ -123,7 +156,9 @@ def bare(scenario, commands_norm: list[tuple[float, float, float]]) -> float:
         se(ce)
         sr(cr)
         run()
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    CPU.setdefault("bare", []).append((time.process_time() - c0) / len(commands_norm))
+    return wall
 
 
 def fcc_alone(flight: Flight, reps: int = 3) -> float:
@@ -282,20 +317,22 @@ def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, obje
 
     times: dict[str, list[float]] = {m: [] for m in MEASURES}
     startup: list[float] = []
+    CPU.clear()
+    load_start = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="gtm-bench-") as tmp:
         for rep in range(reps):
             times["bare"].append(bare(scenario, commands_norm) / bare_steps)
-            times["closed_loop"].append(fly(scenario)[0] / steps)
+            times["closed_loop"].append(fly(scenario, name="closed_loop")[0] / steps)
             mcap = McapSink(Path(tmp) / f"bench-{rep}.mcap")
             startup.append(mcap.wait_until_ready())
-            times["mcap"].append(fly(scenario, [mcap])[0] / steps)
+            times["mcap"].append(fly(scenario, [mcap], name="mcap")[0] / steps)
             if not mcap.background:
                 raise SystemExit("the MCAP writer process could not be started")
             mcap = McapSink(Path(tmp) / f"bench-{rep}-sync.mcap", background=False)
-            times["mcap_sync"].append(fly(scenario, [mcap])[0] / steps)
+            times["mcap_sync"].append(fly(scenario, [mcap], name="mcap_sync")[0] / steps)
             mcap = McapSink(Path(tmp) / f"bench-{rep}-rr.mcap")
             rrd = RerunSink("save", Path(tmp) / f"bench-{rep}.rrd")
-            times["rerun"].append(fly(scenario, [mcap, rrd])[0] / steps)
+            times["rerun"].append(fly(scenario, [mcap, rrd], name="rerun")[0] / steps)
             print(f"  repetition {rep + 1}/{reps}: "
                 + ", ".join(f"{m} {1e6 * times[m][-1]:.1f} us" for m in MEASURES),
                 file=sys.stderr)
@@ -319,6 +356,16 @@ def run(duration_s: float, reps: int, with_delay_margin: bool) -> dict[str, obje
     out["mcap_cost_us_per_step"] = 1e6 * (per_step["mcap"] - per_step["closed_loop"])
     out["mcap_sync_cost_us_per_step"] = 1e6 * (per_step["mcap_sync"] - per_step["closed_loop"])
     out["log_writer_startup_s"] = statistics.median(startup)
+    # CPU time: what the load of a shared machine does not change (much)
+    cpu = {k: statistics.median(v) for k, v in CPU.items()}
+    for m in (*MEASURES, "mcap_writer", "rerun_writer"):
+        out[f"{m}_cpu_us_per_step"] = 1e6 * cpu[m] if m in cpu else None
+    if "mcap_writer" in cpu:
+        out["cpu_closed_loop_over_bare"] = cpu["bare"] / cpu["closed_loop"]
+        out["cpu_mcap_over_bare"] = cpu["bare"] / cpu["mcap"]
+        out["cpu_mcap_with_writer_over_bare"] = cpu["bare"] / (cpu["mcap"] + cpu["mcap_writer"])
+        out["cpu_mcap_sync_over_bare"] = cpu["bare"] / cpu["mcap_sync"]
+    out["load_average"] = [load_start, os.getloadavg()[0]]
     out["rerun_cost_us_per_step"] = 1e6 * (per_step["rerun"] - per_step["mcap"])
     out["delay_margin_wall_s"] = None
     out["delay_margin_tolerated_s"] = None
@@ -356,6 +403,19 @@ def table(r: dict[str, object]) -> str:
                  f"{r['rerun_over_mcap']:.2f}")
     lines.append(f"log writer process start-up: {1e3 * r['log_writer_startup_s']:.0f} ms "
                  "(once per flight, from the sink's creation; overlaps loading and trimming)")
+    if r.get("cpu_mcap_over_bare") is not None:
+        lines.append(
+            f"CPU time, us/step: (a) {r['bare_cpu_us_per_step']:.1f}, (b) "
+            f"{r['closed_loop_cpu_us_per_step']:.1f}, (c) {r['mcap_cpu_us_per_step']:.1f} + "
+            f"writer {r['mcap_writer_cpu_us_per_step']:.1f}, (c0) "
+            f"{r['mcap_sync_cpu_us_per_step']:.1f}; vs (a): (b) "
+            f"{r['cpu_closed_loop_over_bare']:.2f}, (c) {r['cpu_mcap_over_bare']:.2f} (with the "
+            f"writer's {r['cpu_mcap_with_writer_over_bare']:.2f}), (c0) "
+            f"{r['cpu_mcap_sync_over_bare']:.2f}")
+    lo, hi = r["load_average"]
+    lines.append(f"1-minute load average {lo:.1f} at the start, {hi:.1f} at the end, on "
+                 f"{os.cpu_count()} cores (timed ratios compare measures only on a machine "
+                 "that gives each a core)")
     if r["delay_margin_wall_s"] is not None:
         lines.append(f"(e) delay-margin search ({r['delay_margin_duration_s']:g} s flights, "
                      f"resolution 0.005 s): {r['delay_margin_wall_s']:.1f} s wall, tolerated "

@@ -154,6 +154,11 @@ class McapSink:
         """Whether a writer process does the writing."""
         return self._proc is not None
 
+    @property
+    def writer_pid(self) -> int | None:
+        """The process id of the writer process (None in the synchronous mode)."""
+        return None if self._proc is None else self._proc.pid
+
     def wait_until_ready(self) -> float:
         """Wait until the writer process has started; returns its start-up time, s (0 in the
         synchronous mode)."""

@@ -130,15 +130,19 @@ def make_sinks(args, scenario) -> list:
             raise UserError("outputs.rerun = \"save\" needs --rerun-save FILE.rrd")
         if not args.no_log and (args.mcap or scenario.outputs.mcap):
             from gtm_adaptive.flightlog import McapSink
+            from gtm_adaptive.flightlog.sink import BACKGROUND_FROM_S
 
+            background = scenario.duration_s >= BACKGROUND_FROM_S  # a short flight: here
             if args.mcap:
                 path = Path(args.mcap)
                 _check_not_an_input(path, "--mcap", inputs)
                 if args.rerun_save and _same_file(path, Path(args.rerun_save)):
                     raise UserError(f"--mcap {path}: the same file as --rerun-save")
-                sinks.append(McapSink(path, if_exists=replace, hint=FORCE_HINT))
+                sinks.append(McapSink(path, if_exists=replace, hint=FORCE_HINT,
+                                      background=background))
             else:
-                sinks.append(McapSink(default_log_path(scenario), if_exists="rename"))
+                sinks.append(McapSink(default_log_path(scenario), if_exists="rename",
+                                      background=background))
         if mode != "off":
             from gtm_adaptive.viewer import DEFAULT_ADDRESS, RerunSink
 

@@ -64,6 +64,17 @@ hand-over, the framing, the compression call) is then spread over twice the step
 (``tools/loopcost.py``). Whatever is left is handed over at :meth:`McapSink.close`."""
 
 
+BACKGROUND_FROM_S = 30.0
+"""``fly`` writes the log of a flight this long (s of flight) or longer through the writer
+process, a shorter one in its own process. The writer process costs some 0.25 s of CPU time to
+start (a fresh interpreter importing numpy and the log's modules) and saves the flight about
+4 us a step (``tools/bench.py``: (c) against (c0)); the start overlaps the flight's only while
+the flight is still being set up, so a 3 s flight waited for it, while 30 s of flight (3,600
+steps at 120 Hz) save about as much as the start costs. On a machine whose cores are all busy
+the writer's work is not hidden at all, and a log written in the flight's process costs less
+CPU time in all."""
+
+
 def _reason(exc: BaseException) -> str:
     return exc.strerror if isinstance(exc, OSError) and exc.strerror else \
         f"{type(exc).__name__}: {exc}"

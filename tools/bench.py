@@ -7,9 +7,10 @@ Measures, on the same aircraft, step and damaged scenario (``damaged_metrics_dri
     the ones the closed loop sent, so the aircraft flies the same flight);
 (b) the closed loop: sensors, flight-control computer with the metrics tuner, transport delay,
     actuators, no sinks;
-(c) (b) with the MCAP flight log (to a temporary file), as ``fly`` writes it: encoded,
-    compressed and written by the log's writer process; (c0) the same log written in the
-    flight's own process (``McapSink(path, background=False)``), for comparison;
+(c) (b) with the MCAP flight log (to a temporary file), as ``fly`` writes a flight of 30 s or
+    more: encoded, compressed and written by the log's writer process; (c0) the same log
+    written in the flight's own process (``McapSink(path, background=False)``, as ``fly``
+    writes a shorter flight's);
 (d) (c) with a Rerun recording to a temporary ``.rrd`` file;
 (e) one delay-margin search (:func:`gtm_adaptive.delay_margin.search`), wall time;
 (f) campaign throughput: the same campaign (fly-only cases that differ by their noise seed) run
@@ -30,6 +31,13 @@ writer process: until it has finished the file and exited). Repetitions of (a)-(
 machine hits every measure alike, and the median of each is reported. The FCC's own cost is
 timed by stepping a fresh :class:`~gtm_adaptive.fcc.computer.FlightControlComputer` over the
 sensed signals of the closed-loop flight (the compiled FCC step alone).
+
+Beside each wall time the CPU time per step: of the flight's process, and for (c) of the log's
+writer process too (from the moment it was ready to its exit: the start of the file, the
+chunks, the end, as ``/proc`` and the children's resource usage count them), with their ratios
+to (a) and the 1-minute load average at the start and the end. On a machine that gives every
+process a core the timed ratios are the ones that matter; on a busy one (a load average above
+the cores) a flight gets a share of a core, and the CPU times compare the measures better.
 
 ``--delay-margins`` runs the shipped campaign of 1,008 delay-margin searches
 (``scenarios/campaigns/delay_margins.toml``) on a local cluster and reports its wall time and

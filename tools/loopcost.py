@@ -29,8 +29,12 @@ on-disk cache (:mod:`gtm_adaptive.jit`) before valgrind runs.
 uninstrumented (``--instr-atstart=no``, several times faster: loading numba's compiled code
 under full instrumentation takes many minutes) and a tiny helper library, compiled here with the
 system's C compiler and valgrind's ``callgrind.h``, switches instrumentation on for the steps
-from ``--short`` to ``--long`` seconds and off after them, so the count is of those steps alone
-(the writer process is not counted: its start is never instrumented).
+from ``--short`` to ``--long`` seconds and off after them, so the count is of those steps alone.
+The ``log`` configuration's writer process is then counted on its own: the flight runs natively
+and only its writer process runs under callgrind (a wrapper given to the sink as the
+interpreter to start), for the two flight lengths, so that the writer's start-up cancels. On a
+busy machine this takes minutes where the full count takes an hour.
+
 About 1,000 instructions a step move between two runs of the same process (libc's ``strncmp``,
 which depends on the memory layout; see ``tools/stepcost.py``).
 
@@ -39,6 +43,7 @@ Usage (from the repository root)::
     python tools/loopcost.py                        # this checkout
     python tools/loopcost.py --src ../other/src     # another checkout's package, same scenario
     python tools/loopcost.py --marks --config loop  # one process, the steps alone (faster)
+    python tools/loopcost.py --marks --config loop --config log   # the log, flight and writer
     python tools/loopcost.py --json
     python tools/loopcost.py --scenario turbulence_moderate.toml --config log
     python tools/loopcost.py --config loop --config log-foxglove-sdk
@@ -113,6 +118,55 @@ marks.gtm_stop()
 while flight.status.status == "running":
     step()
 """
+
+#: The flight of ``--marks`` whose log's writer process alone runs under callgrind: argv =
+#: duration (s), scratch, scenario, the wrapper that starts the writer under valgrind.
+FLY_WRITER = """
+import sys
+from pathlib import Path
+from gtm_adaptive.flight import Flight
+from gtm_adaptive.flightlog import McapSink
+from gtm_adaptive.paths import scenarios_dir
+from gtm_adaptive.scenario import load_scenario
+duration, scratch, name, wrapper = sys.argv[1], Path(sys.argv[2]), sys.argv[3], sys.argv[4]
+scenario = load_scenario(scenarios_dir() / name, [f"duration_s={duration}"])
+real, sys.executable = sys.executable, wrapper  # the writer process is started through it
+sink = McapSink(scratch / "flight.mcap")
+sys.executable = real
+if not sink.background:
+    raise SystemExit("the log's writer process did not start")
+Flight(scenario, sinks=[sink]).run()
+"""
+
+#: The wrapper of ``FLY_WRITER``: the writer process under callgrind, its count to a file.
+WRAPPER = """#!/bin/sh
+exec valgrind --tool=callgrind --callgrind-out-file={out} {python} "$@" 2>>{err}
+"""
+
+
+def count_writer(src: Path, duration_s: float, jit: str, scenario: str = SCENARIO) -> int:
+    """Instructions of the log's writer process of a flight of ``duration_s`` (the flight
+    itself runs natively)."""
+    with tempfile.TemporaryDirectory(prefix="gtm-loopcost-") as tmp:
+        err = Path(tmp) / "valgrind.err"
+        wrapper = Path(tmp) / "writer-under-valgrind"
+        wrapper.write_text(WRAPPER.format(out=Path(tmp) / "callgrind.%p.out",
+                                          python=sys.executable, err=err))
+        wrapper.chmod(0o755)
+        script = Path(tmp) / "fly.py"
+        script.write_text(FLY_WRITER)
+        proc = subprocess.run([sys.executable, str(script), str(duration_s), tmp, scenario,
+                               str(wrapper)], env=_env(src, jit), capture_output=True,
+                              text=True, check=False)
+        if proc.returncode != 0:
+            raise SystemExit(f"loopcost: the writer's flight failed:\n{proc.stderr[-2000:]}")
+        text = err.read_text() if err.exists() else ""
+        counts = [int(n.replace(",", "")) for n in
+                  re.findall(r"==\d+== Collected : ([\d,]+)", text)]
+        if len(counts) != 1:
+            raise SystemExit(f"loopcost: no count of the writer process:\n{text[-1000:]}")
+        return counts[0]
+
 
 #: The helper of ``--marks``: callgrind's client requests as two C functions.
 MARKS_C = """
@@ -209,7 +263,12 @@ def measure(src: Path, short_s: float, long_s: float, scenario: str = SCENARIO,
     for config in configs:
         if marks:
             n = count_marked(src, config, short_s, long_s, jit, scenario)
-            result[config] = {"flight": n / steps, "writer": 0.0}
+            writer = 0.0
+            if config == "log":
+                w1 = count_writer(src, short_s, jit, scenario)
+                w2 = count_writer(src, long_s, jit, scenario)
+                writer = (w2 - w1) / steps
+            result[config] = {"flight": n / steps, "writer": writer}
             continue
         f1, w1 = count(src, config, short_s, scenario, jit)
         f2, w2 = count(src, config, long_s, scenario, jit)
@@ -223,7 +282,8 @@ LABELS = {"log": "+ MCAP log (writer process)", "log-in-process": "+ MCAP log in
 
 def report(r: dict[str, object]) -> str:
     kernels = "compiled" if r.get("jit", "1") == "1" else "run as Python"
-    marks = "; --marks: the flight process alone" if r.get("marks") else ""
+    marks = ("; --marks: the steps alone, the writer process apart" if r.get("marks")
+             else "")
     lines = [(f"{r['scenario']} from {r['src']}: instructions per step, over {r['steps']} "
               f"steps (kernels {kernels}{marks})")]
     loop = r["loop"]["flight"] if "loop" in r else None
@@ -258,7 +318,8 @@ def main(argv: list[str] | None = None) -> int:
                    help="count the kernels run as Python (GTM_ADAPTIVE_JIT=0), not compiled")
     p.add_argument("--marks", action="store_true",
                    help="count the steps alone in one process per configuration, the start-up "
-                        "uninstrumented (needs cc and valgrind's headers; no writer count)")
+                        "uninstrumented (needs cc and valgrind's headers; the log's writer "
+                        "process is counted apart, the flight running natively)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     a = p.parse_args(argv)
     if shutil.which("valgrind") is None:

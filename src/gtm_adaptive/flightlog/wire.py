@@ -9,8 +9,8 @@ and reads them back the same way: the doubles travel as their IEEE bits, so a va
 is the computed one bit for bit, NaN included.
 
 Why not a protobuf library: encoding through message objects costs a Python call per field and
-message; built here the writer spends a few numpy calls on a whole batch (the log's whole
-cost, some 23,000 instructions a step, is counted by ``tools/loopcost.py``). The rare messages (windows, events, the scene) use the
+message; built here the writer spends a few numpy calls on a whole batch (the writer
+process's whole cost, some 20,600 instructions a step, is counted by ``tools/loopcost.py``). The rare messages (windows, events, the scene) use the
 same few functions (:func:`key`, :func:`double`, :func:`string`, :func:`message`) message by
 message. The tests decode everything with the ``protobuf`` library and Foxglove's own schemas.
 

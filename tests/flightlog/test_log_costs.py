@@ -132,3 +132,24 @@ def test_fly_writes_a_short_flight_s_log_in_its_own_process(
     rec = read_flight(path)
     assert rec.status["status"] == "completed" and rec.data.n == 361
     assert not rec.truncated and rec.warnings == []
+
+
+def test_the_source_revision_from_one_git_status_is_git_s_head() -> None:
+    import shutil
+    import subprocess
+
+    from gtm_adaptive.flightlog import format as fmt
+
+    src = Path(fmt.__file__).resolve().parent.parent
+    if shutil.which("git") is None:
+        pytest.skip("no git")
+    head = subprocess.run(["git", "-C", str(src), "rev-parse", "HEAD"], capture_output=True,
+                          text=True, check=False)
+    rev, modified = fmt.source_revision()
+    if head.returncode != 0:
+        assert (rev, modified) == ("unknown", "unknown")
+        return
+    changed = subprocess.run(["git", "-C", str(src), "status", "--porcelain",
+                              "--untracked-files=no", "--", "."], capture_output=True,
+                             text=True, check=True).stdout.strip()
+    assert (rev, modified) == (head.stdout.strip(), str(bool(changed)).lower())

@@ -320,18 +320,21 @@ def source_revision() -> tuple[str, str]:
     Returns ``("unknown", "unknown")`` when the source is not a git checkout or git is missing.
     """
     src = Path(__file__).resolve().parent.parent
-    try:
-        rev = subprocess.run(["git", "-C", str(src), "rev-parse", "HEAD"], capture_output=True,
-                             text=True, timeout=5, check=False)
-        if rev.returncode != 0:
-            return "unknown", "unknown"
+    try:  # one git process: the commit from the status's header, a change from any other line
         status = subprocess.run(
-            ["git", "-C", str(src), "status", "--porcelain", "--untracked-files=no", "--", "."],
+            ["git", "-C", str(src), "status", "--porcelain=v2", "--branch",
+             "--untracked-files=no", "--", "."],
             capture_output=True, text=True, timeout=5, check=False)
-        dirty = "unknown" if status.returncode != 0 else str(bool(status.stdout.strip())).lower()
-        return rev.stdout.strip(), dirty
     except (OSError, subprocess.SubprocessError):
         return "unknown", "unknown"
+    if status.returncode != 0:
+        return "unknown", "unknown"
+    lines = status.stdout.splitlines()
+    rev = next((line.split()[2] for line in lines
+                if line.startswith("# branch.oid ") and len(line.split()) == 3), "")
+    if not rev or rev == "(initial)":  # no commit yet
+        return "unknown", "unknown"
+    return rev, str(any(not line.startswith("#") for line in lines)).lower()
 
 
 def versions() -> dict[str, str]:

@@ -265,6 +265,13 @@ STIFF_LEAKAGE = 1.0e4
 
 def _ideal_margins(kp: float, ki: float, g: float, p12: float, p22: float) -> Margins:
     """Margins of eq 30 for already-validated inputs (the fast path of the tuner)."""
+    return Margins(*_ideal(kp, ki, g, p12, p22), g)
+
+
+def _ideal(kp: float, ki: float, g: float, p12: float,
+           p22: float) -> tuple[float, float, float]:
+    """``(pm_deg, wg_rad_s, tdm_s)`` of :func:`_ideal_margins` (Python floats in, no object
+    built: the tuner's gain search evaluates it some hundred times a window)."""
     if g == 0.0:
         # G* = (k_p s + k_i) / s^2: w^4 - k_p^2 w^2 - k_i^2 = 0
         k2 = kp * kp
@@ -284,7 +291,7 @@ def _ideal_margins(kp: float, ki: float, g: float, p12: float, p22: float) -> Ma
         if abs(pm) < abs(best_pm):
             best_pm, best_w = pm, w
         tdm = min(tdm, pm / w)
-    return Margins(math.degrees(best_pm), best_w, tdm, g)
+    return math.degrees(best_pm), best_w, tdm
 
 
 def ideal_margins(kp: float, ki: float, gamma_alpha0: float, p12: float,
@@ -363,6 +370,12 @@ def _leaky_margins(kp: float, ki: float, g: float, p12: float, p22: float,
     cubic ``x^3 + (lambda^2 - n2^2) x^2 + (2 n0 n2 - n1^2) x - n0^2 = 0`` in ``x = w^2``, and the
     phase margin at a crossover is ``atan2(n1 w, n0 - n2 w^2) - atan2(w, lambda)``.
     """
+    return Margins(*_leaky(kp, ki, g, p12, p22, lam), g)
+
+
+def _leaky(kp: float, ki: float, g: float, p12: float, p22: float,
+           lam: float) -> tuple[float, float, float]:
+    """``(pm_deg, wg_rad_s, tdm_s)`` of :func:`_leaky_margins` (as :func:`_ideal`)."""
     n2, n1, n0 = kp, kp * lam + ki + g * p22, ki * lam + g * p12
     roots = _stiff_cubic_real_roots if lam > STIFF_LEAKAGE else _cubic_real_roots
     xs = [x for x in roots(lam * lam - n2 * n2, 2.0 * n0 * n2 - n1 * n1, -n0 * n0) if x > 0.0]
@@ -374,7 +387,7 @@ def _leaky_margins(kp: float, ki: float, g: float, p12: float, p22: float,
         if abs(pm) < abs(best_pm):
             best_pm, best_w = pm, w
         tdm = min(tdm, pm / w)
-    return Margins(math.degrees(best_pm), best_w, tdm, g)
+    return math.degrees(best_pm), best_w, tdm
 
 
 def loop_margins(kp: float, ki: float, gamma_alpha0: float, p12: float, p22: float,

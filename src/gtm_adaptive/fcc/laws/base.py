@@ -326,6 +326,32 @@ class AxisAnalysis:
         """The bound on :meth:`metric` that a target phase margin means (the margin itself)."""
         return float(target_pm_deg)
 
+    def metric_function(self, alpha0: float):
+        """``metric(·, alpha0)`` as a function of the gain alone, for the search of
+        :meth:`gamma_for_target`, which calls it some hundred times a window: the same numbers
+        as :meth:`metric`, bit for bit, without checking the loop's constants again at every
+        call. An analysis that overrides :meth:`metric` or :meth:`margins` gets its own
+        :meth:`metric` unless it overrides this too."""
+        cls = type(self)
+        if cls.metric is not AxisAnalysis.metric or cls.margins is not AxisAnalysis.margins:
+            return lambda g: self.metric(g, alpha0)
+        from gtm_adaptive.blsa import loops
+
+        kp, ki, p12, p22 = loops._check_loop(*self.loop.gains)
+        equivalent, axis = self.law.linear_equivalent, self.axis
+        ideal, leaky = loops._ideal, loops._leaky
+
+        def metric(g: float) -> float:
+            le = equivalent(axis, g, alpha0)
+            ga, lam = le.gamma_alpha0, le.leakage
+            if not (0.0 <= ga < math.inf and 0.0 <= lam < math.inf):
+                return self.metric(g, alpha0)  # what loop_margins says of it (it refuses it)
+            ga, lam = float(ga), float(lam)
+            return (ideal(kp, ki, ga, p12, p22) if lam == 0.0
+                    else leaky(kp, ki, ga, p12, p22, lam))[0]
+
+        return metric
+
     def end_window(self) -> None:
         """Called by the tuner after each window's analysis (a law that accumulates window
         statistics of its own resets them here)."""
@@ -397,9 +423,10 @@ class AxisAnalysis:
         ``[gamma_min, gamma_max]``."""
         lo, hi = float(gamma_min), float(gamma_max)
         target = self.target_value(target_pm_deg)
+        metric = self.metric_function(alpha0)
 
         def f(g: float) -> float:
-            return self.metric(g, alpha0) - target
+            return metric(g) - target
 
         if hi <= lo:
             return lo

@@ -387,6 +387,23 @@ class L1Analysis(AxisAnalysis):
         """The time-delay margin of ``L0`` (s)."""
         return self.margins(gamma, alpha0).tdm_s
 
+    def metric_function(self, alpha0: float):
+        """:meth:`metric` as a function of ``omega_c`` alone, bit for bit, with the gains
+        checked once (:meth:`AxisAnalysis.metric_function`)."""
+        from gtm_adaptive.blsa import l1 as blsa_l1
+        from gtm_adaptive.blsa.loops import _positive
+
+        kp, ki = _positive("kp", self.loop.kp), _positive("ki", self.loop.ki)
+        cubic = blsa_l1._cubic_loop_margins
+
+        def metric(g: float) -> float:
+            if not (0.0 < g < math.inf):
+                return self.metric(g, alpha0)
+            wc = float(g)
+            return cubic(kp + wc, ki + kp * wc, ki * wc, wc).tdm_s
+
+        return metric
+
     def max_tdm_s(self) -> float:
         """The largest time-delay margin of ``L0``, its ``omega_c -> 0`` limit (s)."""
         return self.margins(0.0, 1.0).tdm_s

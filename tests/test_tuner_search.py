@@ -9,7 +9,9 @@ import math
 import numpy as np
 import pytest
 
-from gtm_adaptive import blsa
+from gtm_adaptive import blsa, jit
+from gtm_adaptive.blsa import l1 as blsa_l1
+from gtm_adaptive.blsa import loops
 from gtm_adaptive.fcc.laws import axis_analysis, law_module
 from gtm_adaptive.fcc.laws.base import AxisAnalysis
 from gtm_adaptive.fcc.loop import LoopConstants
@@ -57,8 +59,17 @@ def _reference_gain(analysis, target_pm_deg, alpha0, lo, hi):
         plain.metric_function = original
 
 
+def _same(a, b) -> bool:
+    return all(x == y or (math.isnan(x) and math.isnan(y)) for x, y in zip(a, b, strict=True))
+
+
+@pytest.mark.parametrize("compiled", [False, True])
 @pytest.mark.parametrize("name", ["sigma", "ocm", "emod", "l1"])
-def test_the_search_gives_the_gain_of_the_metric_search_bit_for_bit(name):
+def test_the_search_gives_the_gain_of_the_metric_search_bit_for_bit(name, compiled, monkeypatch):
+    monkeypatch.setenv("GTM_ADAPTIVE_JIT", "1" if compiled else "0")
+    if compiled:
+        jit.compiled(loops._leaky)  # numba loaded: the search takes the compiled closed forms
+    assert jit.in_use() is compiled
     rng = np.random.default_rng(sum(map(ord, name)))
     branches = set()
     for _ in range(60):
@@ -104,3 +115,19 @@ def test_an_analysis_with_its_own_metric_keeps_it():
     base = _analysis("sigma", np.random.default_rng(5))
     doubled = Doubled(base.law, 1)
     assert doubled.metric_function(0.4)(50.0) == 2.0 * base.metric(50.0, 0.4)
+
+
+def test_the_compiled_closed_forms_are_the_python_ones_bit_for_bit(monkeypatch):
+    monkeypatch.setenv("GTM_ADAPTIVE_JIT", "1")
+    leaky, cubic = jit.compiled(loops._leaky), jit.compiled(blsa_l1._cubic_loop)
+    rng = np.random.default_rng(11)
+    for _ in range(20000):
+        kp, ki, g, p12, p22 = (float(v) for v in 10.0 ** rng.uniform(-3, 4, size=5))
+        lam = float(10.0 ** rng.uniform(-8, 8))  # both sides of STIFF_LEAKAGE
+        assert _same(leaky(kp, ki, g, p12, p22, lam), loops._leaky(kp, ki, g, p12, p22, lam))
+        assert _same(cubic(kp, ki, g), blsa_l1._cubic_loop(kp, ki, g))
+    roots = jit.compiled(loops._cubic_real_roots)
+    for b, c, d in [(0.0, 0.0, -1e-300), (0.0, 0.0, 1e300), (-3.0, 3.0, -1.0), (0.0, 0.0, 0.0),
+                    *(10.0 ** rng.uniform(-6, 6, size=(2000, 3)) * rng.choice([-1, 1], (2000, 3)))]:
+        assert _same(roots(float(b), float(c), float(d)),
+                     loops._cubic_real_roots(float(b), float(c), float(d)))

@@ -57,8 +57,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["AUTO_STEPS", "Layout", "bind", "cache_root", "compiled", "enabled", "interpreted",
-           "kernel", "matrix", "matrix_row", "mode", "plan", "scalar", "vector", "views"]
+__all__ = ["AUTO_STEPS", "Layout", "bind", "cache_root", "compiled", "enabled", "in_use",
+           "interpreted", "kernel", "matrix", "matrix_row", "mode", "plan", "scalar", "vector", "views"]
 
 #: Steps a process flies (in all) as Python before ``auto`` compiles (see the module docstring).
 AUTO_STEPS = 6_000
@@ -153,6 +153,13 @@ def plan(steps: int) -> bool:
     if m == "auto" and _STATE["planned"] <= AUTO_STEPS and not _numba_loaded():
         return False
     return enabled()
+
+
+def in_use() -> bool:
+    """Whether this process runs compiled kernels already (numba loaded, compiling not off):
+    arithmetic outside the flight's step (the metrics tuner's gain search) then takes the
+    compiled form of its kernels too, at no start-up cost of its own."""
+    return mode() != "off" and _numba_loaded() and enabled()
 
 
 def _numba_loaded() -> bool:
@@ -298,11 +305,33 @@ def _cache_dir(func) -> Path | None:
     return folder
 
 
+def _math_overloads() -> None:
+    """Teach numba the functions of :mod:`math` that kernels call and numba lacks: ``math.cbrt``
+    (Python 3.11), as numba's ``np.cbrt`` of a float, the C library's ``cbrt`` that Python
+    calls (the tests check the two bit for bit)."""
+    if _STATE.get("overloads"):
+        return
+    import math
+
+    from numba import extending
+    from numba import types as nb_types
+
+    @extending.overload(math.cbrt)
+    def _cbrt(x):
+        if isinstance(x, nb_types.Float):
+            return lambda x: np.cbrt(x)
+        return None
+
+    _STATE["overloads"] = True
+
+
 def _dispatcher(func, cache_dir: Path | None):
     """numba's compiled ``func``: its kernel globals replaced by their compiled forms; cached in
     ``cache_dir`` (None: not cached, for the kernels inlined into a cached caller)."""
     import numba
     from numba.core import config
+
+    _math_overloads()
 
     g = dict(func.__globals__)
     for n in _names(func.__code__):

@@ -12,6 +12,7 @@ from gtm_adaptive.blsa.loops import (
     _non_negative,
     _positive,
 )
+from gtm_adaptive.jit import kernel
 
 __all__ = ["l1_margins", "l1_open_loop"]
 
@@ -64,6 +65,13 @@ def _cubic_loop_margins(n2: float, n1: float, n0: float, g: float) -> Margins:
     """Margins of ``(n2 s^2 + n1 s + n0) / s^3`` (``n0 > 0``): the crossovers are the positive
     roots of ``x^3 - n2^2 x^2 + (2 n0 n2 - n1^2) x - n0^2 = 0`` (``x = w^2``), the phase margin
     at one ``atan2(n2 w^2 - n0, n1 w)``; as :func:`ideal_margins` for several."""
+    return Margins(*_cubic_loop(n2, n1, n0), g)
+
+
+@kernel
+def _cubic_loop(n2: float, n1: float, n0: float) -> tuple[float, float, float]:
+    """``(pm_deg, wg_rad_s, tdm_s)`` of :func:`_cubic_loop_margins` (a kernel, which the L1
+    tuner's search runs compiled)."""
     xs = [x for x in _cubic_real_roots(-n2 * n2, 2.0 * n0 * n2 - n1 * n1, -n0 * n0) if x > 0.0]
     best_pm, best_w, tdm = math.inf, math.nan, math.inf
     for x in xs:
@@ -72,7 +80,7 @@ def _cubic_loop_margins(n2: float, n1: float, n0: float, g: float) -> Margins:
         if abs(pm) < abs(best_pm):
             best_pm, best_w = pm, w
         tdm = min(tdm, pm / w)
-    return Margins(math.degrees(best_pm), best_w, tdm, g)
+    return math.degrees(best_pm), best_w, tdm
 
 
 def l1_margins(kp: float, ki: float, omega_c: float) -> Margins:

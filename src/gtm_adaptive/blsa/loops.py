@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gtm_adaptive.jit import kernel
 from gtm_adaptive.roots import brentq
 
 __all__ = ["BLSAError", "Margins", "UnreachableMarginError", "gamma_alpha0_on_phase_curve", "gamma_alpha0_on_unit_gain_curve", "ideal_margins", "ideal_open_loop", "loop_margins", "loop_open_loop", "lyapunov_p", "margins_table", "max_phase_margin", "pi_gains", "single_crossover", "solve_gamma_alpha0"]
@@ -192,6 +193,7 @@ def ideal_open_loop(kp: float, ki: float, gamma_alpha0: float, p12: float, p22: 
     return control.tf([kp, ki + g * p22, g * p12], [1.0, 0.0, 0.0, 0.0])
 
 
+@kernel
 def _cubic_real_roots(b: float, c: float, d: float) -> list[float]:
     """Real roots of ``x^3 + b x^2 + c x + d`` (closed form, Newton-polished)."""
     shift = -b / 3.0
@@ -224,6 +226,7 @@ def _cubic_real_roots(b: float, c: float, d: float) -> list[float]:
     return out
 
 
+@kernel
 def _stiff_cubic_real_roots(b: float, c: float, d: float) -> list[float]:
     """Real roots of ``x^3 + b x^2 + c x + d`` when ``|b|`` dwarfs the other roots.
 
@@ -233,7 +236,11 @@ def _stiff_cubic_real_roots(b: float, c: float, d: float) -> list[float]:
     ``r2 r3 = -d / r1`` and ``r2 + r3 = (c - r2 r3) / r1``, solved as a quadratic without
     cancellation, then polished.
     """
-    r1 = max(_cubic_real_roots(b, c, d), key=abs)
+    rs = _cubic_real_roots(b, c, d)
+    r1 = rs[0]
+    for x in rs[1:]:  # max(rs, key=abs): the first of the largest magnitude
+        if abs(x) > abs(r1):
+            r1 = x
     if r1 == 0.0:
         return _cubic_real_roots(b, c, d)
     prod = -d / r1
@@ -373,12 +380,14 @@ def _leaky_margins(kp: float, ki: float, g: float, p12: float, p22: float,
     return Margins(*_leaky(kp, ki, g, p12, p22, lam), g)
 
 
+@kernel
 def _leaky(kp: float, ki: float, g: float, p12: float, p22: float,
            lam: float) -> tuple[float, float, float]:
     """``(pm_deg, wg_rad_s, tdm_s)`` of :func:`_leaky_margins` (as :func:`_ideal`)."""
     n2, n1, n0 = kp, kp * lam + ki + g * p22, ki * lam + g * p12
-    roots = _stiff_cubic_real_roots if lam > STIFF_LEAKAGE else _cubic_real_roots
-    xs = [x for x in roots(lam * lam - n2 * n2, 2.0 * n0 * n2 - n1 * n1, -n0 * n0) if x > 0.0]
+    b, c, d = lam * lam - n2 * n2, 2.0 * n0 * n2 - n1 * n1, -n0 * n0
+    xs = [x for x in (_stiff_cubic_real_roots(b, c, d) if lam > STIFF_LEAKAGE
+                      else _cubic_real_roots(b, c, d)) if x > 0.0]
     best_pm, best_w, tdm = math.inf, math.nan, math.inf
     for x in xs:
         w = math.sqrt(x)

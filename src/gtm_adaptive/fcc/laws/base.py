@@ -330,16 +330,19 @@ class AxisAnalysis:
         """``metric(·, alpha0)`` as a function of the gain alone, for the search of
         :meth:`gamma_for_target`, which calls it some hundred times a window: the same numbers
         as :meth:`metric`, bit for bit, without checking the loop's constants again at every
-        call. An analysis that overrides :meth:`metric` or :meth:`margins` gets its own
-        :meth:`metric` unless it overrides this too."""
+        call, and with the leaky loop's closed form compiled when the process runs compiled
+        kernels (:func:`gtm_adaptive.jit.in_use`). An analysis that overrides :meth:`metric`
+        or :meth:`margins` gets its own :meth:`metric` unless it overrides this too."""
         cls = type(self)
         if cls.metric is not AxisAnalysis.metric or cls.margins is not AxisAnalysis.margins:
             return lambda g: self.metric(g, alpha0)
+        from gtm_adaptive import jit
         from gtm_adaptive.blsa import loops
 
         kp, ki, p12, p22 = loops._check_loop(*self.loop.gains)
         equivalent, axis = self.law.linear_equivalent, self.axis
-        ideal, leaky = loops._ideal, loops._leaky
+        ideal = loops._ideal
+        leaky = jit.compiled(loops._leaky) if jit.in_use() else loops._leaky
 
         def metric(g: float) -> float:
             le = equivalent(axis, g, alpha0)

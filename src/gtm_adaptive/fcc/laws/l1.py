@@ -389,18 +389,20 @@ class L1Analysis(AxisAnalysis):
 
     def metric_function(self, alpha0: float):
         """:meth:`metric` as a function of ``omega_c`` alone, bit for bit, with the gains
-        checked once (:meth:`AxisAnalysis.metric_function`)."""
+        checked once and the loop's closed form compiled when the process runs compiled kernels
+        (:meth:`AxisAnalysis.metric_function`)."""
+        from gtm_adaptive import jit
         from gtm_adaptive.blsa import l1 as blsa_l1
         from gtm_adaptive.blsa.loops import _positive
 
         kp, ki = _positive("kp", self.loop.kp), _positive("ki", self.loop.ki)
-        cubic = blsa_l1._cubic_loop_margins
+        cubic = jit.compiled(blsa_l1._cubic_loop) if jit.in_use() else blsa_l1._cubic_loop
 
         def metric(g: float) -> float:
             if not (0.0 < g < math.inf):
                 return self.metric(g, alpha0)
             wc = float(g)
-            return cubic(kp + wc, ki + kp * wc, ki * wc, wc).tdm_s
+            return cubic(kp + wc, ki + kp * wc, ki * wc)[2]
 
         return metric
 

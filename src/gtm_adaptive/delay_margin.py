@@ -202,7 +202,7 @@ def checkpoints(duration_s: float, cap_s: float) -> list[float]:
 
 
 def fly_judged(scenario_toml: str, source: str, overrides=(), *, plant="jsbsim", sinks=(),
-               reference=None, cap_s: float = CAP_S):
+               reference=None, cap_s: float = CAP_S, duration_s: float | None = None):
     """Fly a scenario and judge it, flying on while the verdict is undecided.
 
     The flight is judged at its ``duration_s``, then every
@@ -222,6 +222,10 @@ def fly_judged(scenario_toml: str, source: str, overrides=(), *, plant="jsbsim",
     reference : Envelope, ``"self"`` or None
         The reference flight's envelope (:func:`gtm_adaptive.outcome.envelope`) in disturbed air;
         ``"self"``: this flight is the reference, flown to the cap and judged against itself.
+    duration_s : float, optional
+        The ``duration_s`` of the scenario with ``overrides``, when the caller knows it (the
+        probes of a search, which differ only by their delay): the scenario is then parsed once,
+        with the flight's length, instead of twice.
 
     Returns
     -------
@@ -233,11 +237,16 @@ def fly_judged(scenario_toml: str, source: str, overrides=(), *, plant="jsbsim",
     from gtm_adaptive.flight import Flight
     from gtm_adaptive.scenario import parse_scenario
 
-    sc = parse_scenario(scenario_toml, source=source, overrides=list(overrides))
-    times = checkpoints(sc.duration_s, max(sc.duration_s, cap_s))
-    if times[-1] > sc.duration_s:
+    sc = None
+    if duration_s is None:
+        sc = parse_scenario(scenario_toml, source=source, overrides=list(overrides))
+        duration_s = sc.duration_s
+    times = checkpoints(duration_s, max(duration_s, cap_s))
+    if times[-1] > duration_s:
         sc = parse_scenario(scenario_toml, source=source,
                             overrides=[*overrides, f"duration_s={times[-1]!r}"])
+    elif sc is None:
+        sc = parse_scenario(scenario_toml, source=source, overrides=list(overrides))
     flight = Flight(sc, sinks=list(sinks), plant=plant)
     dt = flight.dt
     own = isinstance(reference, str)
@@ -274,13 +283,23 @@ def _probe(scenario_toml, delay_s, source, log_path=None, plant="jsbsim", refere
 
         sinks.append(McapSink(log_path))
     flight, v, env = fly_judged(scenario_toml, source, [*overrides, f"delay_s={delay_s!r}"],
-                                plant=plant, sinks=sinks, reference=reference, cap_s=cap_s)
+                                plant=plant, sinks=sinks, reference=reference, cap_s=cap_s,
+                                duration_s=_duration_s(scenario_toml, source, tuple(overrides)))
     st = flight.status
     tdm = median_tdm_estimate({axis: [r["tdm_est_s"] for _, r in rows]
                                for axis, rows in flight.data.windows.items()})
     busy = _activity(flight, scenario_toml, source, overrides) if delay_s == 0.0 else None
     return (Probe(delay_s, v.stable, st.status, st.reason, v.tail_rms_dps, v.growth_per_s, tdm,
                   v.kind, v.reason, v.growth_ci_per_s, v.amplitude_dps, v.judged_s, busy), env)
+
+
+@functools.lru_cache(maxsize=8)
+def _duration_s(scenario_toml: str, source: str, overrides: tuple) -> float:
+    """The ``duration_s`` of the scenario with ``overrides``, which a probe's added delay does
+    not change: parsed once for the probes of a search."""
+    from gtm_adaptive.scenario import parse_scenario
+
+    return parse_scenario(scenario_toml, source=source, overrides=list(overrides)).duration_s
 
 
 def _activity(flight, scenario_toml: str, source: str, overrides) -> dict:

@@ -63,6 +63,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Self
 
 import numpy as np
 
@@ -254,16 +255,51 @@ def run_campaign(reps: int, n_cases: int = 48, duration_s: float = 40.0) -> dict
 DELAY_MARGINS = "campaigns/delay_margins.toml"
 
 
-def run_delay_margins(workers: int = 2) -> dict[str, object]:
+class LoadSampler:
+    """The 1-minute load average every ``every_s`` seconds while in a ``with`` block."""
+
+    def __init__(self, every_s: float = 15.0) -> None:
+        import threading
+
+        self.every_s, self.samples = every_s, [os.getloadavg()[0]]
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self) -> None:
+        while not self._stop.wait(self.every_s):
+            self.samples.append(os.getloadavg()[0])
+
+    def __enter__(self) -> Self:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        self._thread.join()
+        self.samples.append(os.getloadavg()[0])
+
+    @property
+    def mean(self) -> float:
+        return statistics.fmean(self.samples)
+
+
+def run_delay_margins(workers: int = 2, out: str | None = None) -> dict[str, object]:
     """The shipped campaign of delay-margin searches on a local cluster: wall time from the
-    command's start to its last result (the cluster's start included), and cases per second."""
+    command's start to its last result (the cluster's start included), and cases per second;
+    the campaign folder is kept in ``out`` when given."""
+    import contextlib
+
     from gtm_adaptive.campaign import engine
     from gtm_adaptive.campaign.spec import load_campaign
 
+    load0 = os.getloadavg()[0]
     t0 = time.perf_counter()
     campaign = load_campaign(scenarios_dir() / DELAY_MARGINS)
-    with tempfile.TemporaryDirectory(prefix="gtm-bench-dm-") as tmp, \
+    folder = (contextlib.nullcontext(out) if out
+              else tempfile.TemporaryDirectory(prefix="gtm-bench-dm-"))
+    with folder as tmp, LoadSampler() as load, \
             engine.open_client(workers=workers, dashboard_address=None) as client:
+        Path(tmp).mkdir(parents=True, exist_ok=True)
         r = engine.run(campaign, tmp, client)
     wall = time.perf_counter() - t0
     return {"delay_margins_campaign": DELAY_MARGINS, "delay_margins_cases": r.submitted,
@@ -272,6 +308,10 @@ def run_delay_margins(workers: int = 2) -> dict[str, object]:
             "delay_margins_elapsed_s": r.elapsed_s,
             "delay_margins_cases_per_s": r.submitted / wall,
             "delay_margins_cpu_share": r.cpu_s / r.case_s if r.case_s else None,
+            "delay_margins_cpu_s": r.cpu_s,
+            "delay_margins_idle_machine_s": r.cpu_s / workers,
+            "delay_margins_idle": r.idle,
+            "delay_margins_load_start": load0, "delay_margins_load_mean": load.mean,
             "delay_margins_load": os.getloadavg()[0],
             "delay_margins_targets": {"1,000 searches in under 600 s": r.submitted >= 1000
                                       and wall < 600.0}}
@@ -284,7 +324,12 @@ def delay_margins_table(r: dict[str, object]) -> str:
             f"{r['delay_margins_workers']} workers in {r['delay_margins_wall_s']:.0f} s wall "
             f"({r['delay_margins_elapsed_s']:.0f} s from the first submit): "
             f"{r['delay_margins_cases_per_s']:.2f} cases/s; a case's CPU share "
-            f"{100 * share:.0f} %; 1-minute load average at the end "
+            f"{100 * share:.0f} %; {r['delay_margins_cpu_s']:.0f} CPU-s in the cases (on an "
+            f"otherwise idle machine about {r['delay_margins_idle_machine_s']:.0f} s, CPU-s / "
+            f"{r['delay_margins_workers']}); worker time outside cases "
+            f"{100 * r['delay_margins_idle']:.1f} %; 1-minute load average at the start "
+            f"{r['delay_margins_load_start']:.1f}, mean {r['delay_margins_load_mean']:.1f}, at "
+            "the end "
             f"{r['delay_margins_load']:.1f}; target (1,000 in under 600 s): "
             + ("yes" if r["delay_margins_targets"]["1,000 searches in under 600 s"] else "NO"))
 
@@ -449,6 +494,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--delay-margins", action="store_true",
                    help=f"run only the shipped campaign of delay-margin searches ({DELAY_MARGINS})"
                         " on 2 workers")
+    p.add_argument("--out", default=None, help="with --delay-margins: keep the campaign "
+                   "folder there (a new folder)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     args = p.parse_args(argv)
     duration = args.duration or (10.0 if args.quick else 60.0)
@@ -456,7 +503,7 @@ def main(argv: list[str] | None = None) -> int:
     campaign_reps = args.reps or (1 if args.quick else 3)
     campaign_cases = 16 if args.quick else 48
     if args.delay_margins:
-        r = {**run_delay_margins(), "machine": machine()}
+        r = {**run_delay_margins(out=args.out), "machine": machine()}
         text = delay_margins_table(r)
     elif args.campaign:
         r = {**run_campaign(campaign_reps, campaign_cases), "machine": machine()}

@@ -201,8 +201,10 @@ def delay_margin_wall(scenario) -> tuple[float, float]:
     return time.perf_counter() - t0, result.tolerated_delay_s
 
 
-def campaign_run(workers: int, n_cases: int, duration_s: float) -> dict[str, float]:
-    """One timed campaign of ``n_cases`` fly-only cases on a local cluster of ``workers``."""
+def campaign_run(workers: int, n_cases: int, duration_s: float,
+                 keep_logs: bool = False) -> dict[str, float]:
+    """One timed campaign of ``n_cases`` fly-only cases on a local cluster of ``workers`` (with
+    ``keep_logs``, each case's MCAP log kept in the campaign folder)."""
     from gtm_adaptive.campaign import engine
     from gtm_adaptive.campaign.measures import run_case
     from gtm_adaptive.campaign.spec import parse_campaign
@@ -210,13 +212,16 @@ def campaign_run(workers: int, n_cases: int, duration_s: float) -> dict[str, flo
     path = scenarios_dir() / SCENARIO
     campaign = parse_campaign(
         f'scenario = "{path}"\nset = ["duration_s={duration_s!r}", "sensors.noise=true"]\n'
+        + ("keep_logs = true\n" if keep_logs else "") +
         f'[[axes]]\nkey = "sensors.seed"\nstart = 0\nstop = {n_cases - 1}\nstep = 1\n',
         source="bench-campaign.toml")
-    warm = engine.payload(campaign.cases()[0], campaign)
     with tempfile.TemporaryDirectory(prefix="gtm-bench-campaign-") as tmp, \
             engine.open_client(workers=workers, dashboard_address=None) as client:
+        warm = engine.payload(campaign.cases()[0], campaign,
+                              log_folder=Path(tmp).resolve() / "warm" if keep_logs else None)
         client.run(run_case, warm)  # every worker has flown once: imports and model cache
-        r = engine.run(campaign, tmp, client)
+        (Path(tmp) / "campaign").mkdir()
+        r = engine.run(campaign, Path(tmp) / "campaign", client)
     if r.ok != n_cases:
         raise SystemExit(f"the benchmark campaign did not measure every case: {r.as_dict()}")
     return {"cases_per_s": r.submitted / r.elapsed_s, "overhead": r.scheduling_cost,
@@ -244,12 +249,33 @@ def run_campaign(reps: int, n_cases: int = 48, duration_s: float = 40.0) -> dict
         out[f"campaign_cpu_share_{w}w"] = statistics.median(r["cpu_share"] for r in runs[w])
     out["campaign_load_average"] = statistics.median(r["load"] for w in (1, 2) for r in runs[w])
     out["campaign_speedup_2w"] = out["campaign_cases_per_s_2w"] / out["campaign_cases_per_s_1w"]
+    out.update(run_keep_logs(reps, n_cases, duration_s))
     out["campaign_targets"] = {
+        "campaign_keep_logs_ratio >= 0.9": out["campaign_keep_logs_ratio"] >= 0.9,
         "campaign_speedup_2w >= 1.8": out["campaign_speedup_2w"] >= 1.8,
         "campaign_scheduling_cost < 0.05": max(out["campaign_scheduling_cost_1w"],
                                                out["campaign_scheduling_cost_2w"]) < 0.05,
     }
     return out
+
+
+def run_keep_logs(reps: int, n_cases: int, duration_s: float,
+                  workers: int = 2) -> dict[str, object]:
+    """The same campaign on ``workers`` without and with ``keep_logs``, interleaved; the ratio
+    of the median throughputs (with / without)."""
+    runs: dict[bool, list[dict]] = {False: [], True: []}
+    for rep in range(reps):
+        for keep in (False, True):
+            runs[keep].append(campaign_run(workers, n_cases, duration_s, keep_logs=keep))
+            print(f"  keep-logs repetition {rep + 1}/{reps}, {'with' if keep else 'without'} "
+                  f"logs: {runs[keep][-1]['cases_per_s']:.2f} cases/s, a case "
+                  f"{runs[keep][-1]['case_s'] / n_cases:.3f} s", file=sys.stderr)
+    rate = {k: statistics.median(r["cases_per_s"] for r in v) for k, v in runs.items()}
+    case = {k: statistics.median(r["case_s"] / n_cases for r in v) for k, v in runs.items()}
+    return {"campaign_keep_logs_workers": workers,
+            "campaign_cases_per_s_no_logs": rate[False], "campaign_cases_per_s_logs": rate[True],
+            "campaign_case_s_no_logs": case[False], "campaign_case_s_logs": case[True],
+            "campaign_keep_logs_ratio": rate[True] / rate[False]}
 
 
 DELAY_MARGINS = "campaigns/delay_margins.toml"
@@ -334,6 +360,15 @@ def delay_margins_table(r: dict[str, object]) -> str:
             + ("yes" if r["delay_margins_targets"]["1,000 searches in under 600 s"] else "NO"))
 
 
+def keep_logs_table(r: dict[str, object]) -> str:
+    return (f"keep_logs on {r['campaign_keep_logs_workers']} workers, interleaved: "
+            f"{r['campaign_cases_per_s_logs']:.2f} cases/s with logs, "
+            f"{r['campaign_cases_per_s_no_logs']:.2f} without "
+            f"({r['campaign_keep_logs_ratio']:.2f}x, target >= 0.9; a case "
+            f"{r['campaign_case_s_logs']:.3f} s with, {r['campaign_case_s_no_logs']:.3f} s "
+            "without)")
+
+
 def campaign_table(r: dict[str, object]) -> str:
     lines = [(f"(f) campaign: {r['campaign_cases']} fly-only cases of {r['campaign_duration_s']:g} "
              f"s flights, local cluster, median of {r['campaign_repetitions']}")]
@@ -347,6 +382,7 @@ def campaign_table(r: dict[str, object]) -> str:
     lines.append(f"  2 workers / 1 worker: {r['campaign_speedup_2w']:.2f}x (1-minute load average "
                  f"at the end of the runs: {r['campaign_load_average']:.1f} on "
                  f"{os.cpu_count()} cores)")
+    lines.append("  " + keep_logs_table(r))
     lines.append("  targets: " + ", ".join(f"{k}: {'yes' if v else 'NO'}"
                                            for k, v in r["campaign_targets"].items()))
     return "\n".join(lines)
@@ -491,6 +527,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-campaign", action="store_true", help="skip (f)")
     p.add_argument("--campaign", action="store_true", help="run only (f), the campaign "
                    "throughput with 1 and 2 workers")
+    p.add_argument("--keep-logs", action="store_true", help="run only the keep_logs part of "
+                   "(f): the campaign on 2 workers without and with its logs, interleaved")
     p.add_argument("--delay-margins", action="store_true",
                    help=f"run only the shipped campaign of delay-margin searches ({DELAY_MARGINS})"
                         " on 2 workers")
@@ -505,6 +543,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.delay_margins:
         r = {**run_delay_margins(out=args.out), "machine": machine()}
         text = delay_margins_table(r)
+    elif args.keep_logs:
+        r = {**run_keep_logs(campaign_reps, campaign_cases, 40.0), "machine": machine()}
+        text = keep_logs_table(r)
     elif args.campaign:
         r = {**run_campaign(campaign_reps, campaign_cases), "machine": machine()}
         text = campaign_table(r)

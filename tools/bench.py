@@ -21,7 +21,9 @@ Measures, on the same aircraft, step and damaged scenario (``damaged_metrics_dri
     the time spent in cases; and the idle share, ``1 - sum of case times / (workers x
     elapsed)``, which adds the last tasks' imbalance. A case's CPU share (its worker process' CPU
     time over its wall time) tells a machine shared with other jobs: below 100 % the workers
-    waited for a core.
+    waited for a core. Then the same campaign on 2 workers without and with ``keep_logs`` (each
+    case's MCAP log kept, written in the worker: :data:`gtm_adaptive.campaign.logs.BACKGROUND`),
+    interleaved, and the ratio of their throughputs (target >= 0.9).
 
 The flight's kernels are compiled (``GTM_ADAPTIVE_JIT=1`` unless set otherwise; the cache of
 :mod:`gtm_adaptive.jit` is warmed by the first flight). Only the stepping is timed (loading and
@@ -40,8 +42,12 @@ process a core the timed ratios are the ones that matter; on a busy one (a load 
 the cores) a flight gets a share of a core, and the CPU times compare the measures better.
 
 ``--delay-margins`` runs the shipped campaign of 1,008 delay-margin searches
-(``scenarios/campaigns/delay_margins.toml``) on a local cluster and reports its wall time and
-cases per second.
+(``scenarios/campaigns/delay_margins.toml``) on a local cluster of 2 workers and reports its
+wall time, cases per second, the cases' CPU-seconds (their sum over 2 estimates the wall time
+on an otherwise idle machine: on a shared one the wall time measures the other jobs too), the
+workers' time outside cases and the load average over the run (``--out DIR`` keeps the campaign
+folder). ``python tools/case_cost.py`` splits one of its cases per law into set-up, tuner,
+flight and the rest. Figures measured: ``docs/changelog.md``.
 
 Usage::
 
@@ -49,7 +55,9 @@ Usage::
     python tools/bench.py --quick    # a short smoke run
     python tools/bench.py --json     # one JSON object
     python tools/bench.py --campaign # only (f), the campaign throughput
+    python tools/bench.py --keep-logs        # only the campaign with and without its logs
     python tools/bench.py --delay-margins   # only the 1,008 delay-margin searches (minutes)
+    python tools/bench.py --delay-margins --out /tmp/dm   # ... keeping the campaign folder
 """
 
 from __future__ import annotations

@@ -45,8 +45,13 @@ from gtm_adaptive.errors import UserError
 from gtm_adaptive.registry import registered
 from gtm_adaptive.signals import held_signals
 
-#: A task should take about this long (s): a task costs the scheduler about a millisecond.
-TARGET_TASK_S = 1.0
+#: A task should take about this long (s). A task costs the scheduler about a millisecond and the
+#: client 10-25 ms of its own CPU (its part written and fsynced, read back into
+#: ``results.parquet`` at the end), which on a machine whose cores the workers fill is taken from
+#: them: the shipped campaign of 1,008 delay-margin searches (some 1.5 s of CPU each) in tasks of
+#: one case cost the client 25 s of CPU, in tasks of three 12 s (measured with a task that
+#: returns at once, load average 13 on 2 cores).
+TARGET_TASK_S = 5.0
 #: At least this many tasks per worker, so that the last tasks share out evenly.
 TASKS_PER_WORKER = 4
 #: How long an existing cluster is given to have a worker, and to answer at all (s).

@@ -72,7 +72,7 @@ def add_parser(sub) -> None:
                    help=f"allow --workers above the number of cores (up to {OVERSUBSCRIBE} times "
                         "them)")
     p.add_argument("--batch-size", type=int, default=None, metavar="N",
-                   help="cases per task (default: sized so a task takes about a second)")
+                   help="cases per task (default: sized so a task takes about five seconds)")
     p.add_argument("--dashboard-address", default=DASHBOARD_ADDRESS, metavar="[HOST]:PORT",
                    help=f"where the local cluster serves the Dask dashboard (default "
                         f"{DASHBOARD_ADDRESS}, this machine only; 127.0.0.1:0 for any free port, "

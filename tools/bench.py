@@ -234,7 +234,7 @@ def campaign_run(workers: int, n_cases: int, duration_s: float,
         raise SystemExit(f"the benchmark campaign did not measure every case: {r.as_dict()}")
     return {"cases_per_s": r.submitted / r.elapsed_s, "overhead": r.scheduling_cost,
             "idle": r.idle, "tasks": r.tasks, "elapsed_s": r.elapsed_s, "case_s": r.case_s,
-            "cpu_share": r.cpu_s / r.case_s, "load": os.getloadavg()[0]}
+            "cpu_share": r.cpu_s / r.case_s, "cpu_s": r.cpu_s, "load": os.getloadavg()[0]}
 
 
 def run_campaign(reps: int, n_cases: int = 48, duration_s: float = 40.0) -> dict[str, object]:
@@ -280,7 +280,11 @@ def run_keep_logs(reps: int, n_cases: int, duration_s: float,
                   f"{runs[keep][-1]['case_s'] / n_cases:.3f} s", file=sys.stderr)
     rate = {k: statistics.median(r["cases_per_s"] for r in v) for k, v in runs.items()}
     case = {k: statistics.median(r["case_s"] / n_cases for r in v) for k, v in runs.items()}
-    return {"campaign_keep_logs_workers": workers,
+    cpu = {k: statistics.median(r["cpu_s"] / n_cases for r in v) for k, v in runs.items()}
+    return {"campaign_case_cpu_s_no_logs": cpu[False], "campaign_case_cpu_s_logs": cpu[True],
+            "campaign_keep_logs_cpu_ratio": cpu[False] / cpu[True],
+            "campaign_keep_logs_load": statistics.median(r["load"] for v in runs.values()
+                                                         for r in v),"campaign_keep_logs_workers": workers,
             "campaign_cases_per_s_no_logs": rate[False], "campaign_cases_per_s_logs": rate[True],
             "campaign_case_s_no_logs": case[False], "campaign_case_s_logs": case[True],
             "campaign_keep_logs_ratio": rate[True] / rate[False]}
@@ -374,7 +378,10 @@ def keep_logs_table(r: dict[str, object]) -> str:
             f"{r['campaign_cases_per_s_no_logs']:.2f} without "
             f"({r['campaign_keep_logs_ratio']:.2f}x, target >= 0.9; a case "
             f"{r['campaign_case_s_logs']:.3f} s with, {r['campaign_case_s_no_logs']:.3f} s "
-            "without)")
+            f"without); in CPU time a case {r['campaign_case_cpu_s_logs']:.3f} s with, "
+            f"{r['campaign_case_cpu_s_no_logs']:.3f} s without "
+            f"({r['campaign_keep_logs_cpu_ratio']:.2f}x, what an idle machine would give); "
+            f"1-minute load average {r['campaign_keep_logs_load']:.1f}")
 
 
 def campaign_table(r: dict[str, object]) -> str:

@@ -8,7 +8,11 @@ Importing the package registers :data:`ENV_ID`::
     env = gym.make("gtm_adaptive/DamagedGTM-v0", scenario="turbulence_moderate",
                    overrides=["duration_s=10"], action="residual")
 
-(``gym.make("gtm_adaptive.envs:gtm_adaptive/DamagedGTM-v0", ...)`` imports it on the way.)
+Without the import, ``gym.make("gtm_adaptive.envs:gtm_adaptive/DamagedGTM-v0", ...)`` imports
+it on the way, in any process. That ``module:id`` form is gymnasium 1.x's way to make an
+installed package's environment: gymnasium 1.0 removed the plugin entry points (the
+``gymnasium.envs`` group of 0.26 to 0.29), so nothing registers the bare id before this package
+is imported.
 The environment is :class:`~gtm_adaptive.envs.damaged_gtm.DamagedGTMEnv`: the scenario's
 flight with its FCC in the loop, an agent adding a residual to the FCC's command, commanding the
 surfaces or setting the adaptive gain per tuner window.

@@ -125,6 +125,10 @@ def _scenario_source(scenario) -> tuple[str, str]:
 class DamagedGTMEnv(gym.Env):
     """The damaged GTM flown by the scenario's FCC, with an agent in the loop.
 
+    Registered as ``gtm_adaptive/DamagedGTM-v0`` when :mod:`gtm_adaptive.envs` is imported;
+    ``gymnasium.make("gtm_adaptive.envs:gtm_adaptive/DamagedGTM-v0", **kwargs)`` imports it
+    first, so it works in a fresh process (gymnasium 1.x loads no plugin entry points).
+
     Parameters
     ----------
     scenario : Scenario, str or Path, optional

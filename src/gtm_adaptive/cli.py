@@ -5,8 +5,10 @@ Each subcommand lives in its own module under :mod:`gtm_adaptive.commands` and p
 Only the module of the command that runs is imported: ``gtm-adaptive --help`` lists the
 commands from :data:`COMMANDS` without importing any (a test keeps the two lines alike).
 
-Exit codes: 0 success (a flight that completed), 1 a flight that departed (a result, not a
-crash), 2 bad input (a scenario, a flag, a file), 130 interrupted by Ctrl-C or SIGTERM.
+Exit codes: 0 success (a flight that completed, not judged unstable), 1 a flight that departed (a result, not a
+crash), 2 bad input (a scenario, a flag, a file), 3 a flight that completed but the stability
+criterion judges unstable (``fly``: a growing oscillation or a limit cycle within the limits),
+130 interrupted by Ctrl-C or SIGTERM.
 """
 
 from __future__ import annotations

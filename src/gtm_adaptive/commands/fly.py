@@ -6,10 +6,13 @@ verdict on the flight, with its reason (``verdict``). With ``--rerun-serve`` the
 keeps serving after the flight, until Ctrl-C (``--serve-for S``: S seconds more; 0: it ends with
 the flight).
 
-Exit code: 0 the flight completed (whatever the verdict: an oscillating flight that stays in its
-limits completes), 1 it departed (the summary says when and why), 2 bad input, 130 interrupted
-(Ctrl-C or SIGTERM, at any moment; a log already started is finalised with every step flown,
-and a log not yet started is never created).
+Exit code: 0 the flight completed and the stability criterion does not judge it unstable
+(its verdict is settled, or undecided for a flight too short to judge, or not judged in
+disturbed air), 1 it departed (the summary says when and why), 2 bad input, 3 the flight completed but the
+stability criterion judges it unstable (a ``growing`` oscillation or a ``limit cycle`` within the
+limits; the verdict's reason says which and by how much), 130 interrupted (Ctrl-C or SIGTERM, at
+any moment; a log already started is finalised with every step flown, and a log not yet started
+is never created). The log and the summary are complete whatever the code.
 """
 
 from __future__ import annotations
@@ -34,6 +37,11 @@ from gtm_adaptive.commands._common import (
 from gtm_adaptive.errors import UserError
 
 EXIT = {"completed": 0, "departed": 1, "interrupted": 130}
+#: The exit code of a flight that completed but that the stability criterion judges unstable.
+UNSTABLE = 3
+#: The verdicts (``summary["verdict"]["kind"]``, :data:`gtm_adaptive.outcome.KINDS`) of a
+#: completed flight that exit with :data:`UNSTABLE`.
+UNSTABLE_KINDS = ("growing", "limit cycle")
 
 REALTIME_RANGE = (0.01, 10_000.0)
 """The pacing factors ``--realtime`` takes (x real time); beyond them pacing means nothing."""
@@ -269,9 +277,18 @@ def _run(args) -> int:
             return 130
         if any(getattr(s, "mode", None) == "serve" for s in sinks):
             serve_until_interrupted(getattr(args, "serve_for", None))
-        return EXIT.get(status.status, 1)
+        return exit_code(status.status, summary.get("verdict"))
     finally:
         stop_servers(sinks)
+
+
+def exit_code(status: str, verdict: dict | None) -> int:
+    """The exit code of a flight that ended with ``status`` and the criterion's ``verdict``
+    (the summary's; see the module)."""
+    code = EXIT.get(status, 1)
+    if code == 0 and verdict and verdict.get("kind") in UNSTABLE_KINDS:
+        return UNSTABLE
+    return code
 
 
 def _final_status(flight, reason: str) -> dict:

@@ -22,7 +22,11 @@ disturbance) logs their rows, made of its row by
 batches.
 
 The shape follows gymnasium: :meth:`Flight.reset` puts the aircraft at the trim, :meth:`Flight.step`
-advances one step and returns the status, :meth:`Flight.run` flies to the end.
+advances one step and returns the status, :meth:`Flight.run` flies to the end. A step is also two
+calls, :meth:`Flight.command` (the FCC's command of step ``k`` from the row at ``t_k``, the row
+recorded) then :meth:`Flight.actuate` (the plant steps with it), so that whatever acts between
+them (an agent, :mod:`gtm_adaptive.envs`) acts on the same step's command; the two fly the same
+bits as :meth:`Flight.step`, which stays one call for the loop's speed.
 
 A flight ends ``completed`` at ``duration_s``, ``departed`` when the state leaves the scenario's
 ``[limits]`` or stops being finite (:mod:`gtm_adaptive.outcome`), or ``interrupted`` (Ctrl-C /
@@ -229,6 +233,7 @@ class Flight:
         t = np.arange(self.n_steps + 1) * self.dt
         self.commands = np.ascontiguousarray(sc.commands.rate_command_array(t))
         self.fcc = None
+        self._pending = None
 
     @property
     def delta_max(self) -> np.ndarray:
@@ -255,6 +260,7 @@ class Flight:
             self.fcc.reset()
         self.delay = assembly.make_delay(sc, self.model)
         self.k = 0
+        self._pending = None
         self._flushed = 0
         self._sat = (False, False, False)
         self._memory()
@@ -315,21 +321,16 @@ class Flight:
                              arrays[ADAPTIVE.topic], measured, terms, extra)
 
     def step(self) -> FlightStatus:
-        """Fly one step; returns the status (``running`` until the flight ends)."""
+        """Fly one step; returns the status (``running`` until the flight ends).
+
+        The same as :meth:`command` then :meth:`actuate`, in one call (the loop's own).
+        """
         k = self.k
         t = k * self.dt
         flags, da, de, dr = self._step(k, t, *self._args)
         self.data.n = k + 1
-        if flags:
-            if flags & (SATURATION | DAMAGED):
-                self._events(t, flags)
-            if flags & WINDOW:
-                self._windows(t, self.fcc.windows if self._foreign
-                              else self.fcc.close_windows())
-            if flags & DEPARTED:
-                reason = self.limits.check(self._row)
-                if reason:
-                    return self._finish("departed", t, reason)
+        if flags and self._flags(t, flags):
+            return self.status
         if k >= self.n_steps:
             return self._finish("completed", t, "")
         self._plant_step(da, de, dr)
@@ -337,6 +338,51 @@ class Flight:
         if k - self._flushed >= self.batch:
             self._flush()
         return self.status
+
+    def command(self) -> FlightStatus:
+        """The first half of :meth:`step`: the FCC's command of step ``k`` and its row.
+
+        The row at ``t_k`` is measured, the FCC computes its command, the delay gives what
+        reaches the plant, row ``k`` of the flight data is written and the departure limits are
+        checked; the plant is not stepped. Between this and :meth:`actuate`, the step's row is
+        ``data`` row ``k`` (``data.n - 1``) and :attr:`pending` holds the plant's command, so
+        that an agent acting on row ``k`` (:mod:`gtm_adaptive.envs`, through the plant it
+        wraps) acts on the command of the same step. Returns the status: a flight that ends
+        at this row (``departed``, or ``completed`` at ``duration_s``) is not actuated.
+        """
+        if self._pending is not None:
+            raise RuntimeError("command(): step k's command is pending: call actuate() first")
+        if self.status.status != "running":
+            raise RuntimeError(f"command(): the flight has ended ({self.status.status})")
+        k = self.k
+        t = k * self.dt
+        flags, da, de, dr = self._step(k, t, *self._args)
+        self.data.n = k + 1
+        if flags and self._flags(t, flags):
+            return self.status
+        if k >= self.n_steps:
+            return self._finish("completed", t, "")
+        self._pending = (da, de, dr)
+        return self.status
+
+    def actuate(self) -> FlightStatus:
+        """The second half of :meth:`step`: the plant flies step ``k`` with the command of
+        :meth:`command` (:attr:`pending`), to the row at ``t_(k+1)``; returns the status."""
+        pending = self._pending
+        if pending is None:
+            raise RuntimeError("actuate(): no command pending: call command() first")
+        self._pending = None
+        self._plant_step(*pending)
+        self.k = k = self.k + 1
+        if k - self._flushed >= self.batch:
+            self._flush()
+        return self.status
+
+    @property
+    def pending(self):
+        """The plant's command of step ``k`` between :meth:`command` and :meth:`actuate`
+        (the delayed command, in rad or as the aircraft's normalised inputs), else None."""
+        return self._pending
 
     def run(self, progress=None, check=None, check_steps=()) -> FlightStatus:
         """Reset and fly to the end; ``progress(k, n)`` is called every batch if given.
@@ -391,6 +437,20 @@ class Flight:
         if ctl.windows:
             code |= WINDOW_ENDED
         return self._record(k, t, row, mem, memoryview(np.array(out, dtype=float)), code, *data)
+
+    def _flags(self, t: float, flags: int) -> bool:
+        """Act on the flags of a step (events, the tuners' windows, a departure); True when
+        the flight ended there."""
+        if flags & (SATURATION | DAMAGED):
+            self._events(t, flags)
+        if flags & WINDOW:
+            self._windows(t, self.fcc.windows if self._foreign else self.fcc.close_windows())
+        if flags & DEPARTED:
+            reason = self.limits.check(self._row)
+            if reason:
+                self._finish("departed", t, reason)
+                return True
+        return False
 
     def _step_plant(self, da: float, de: float, dr: float) -> None:
         """Step a plant that takes the command in radians."""

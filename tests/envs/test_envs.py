@@ -137,7 +137,8 @@ def test_reset_seed_seeds_the_turbulence_and_the_sensors():
 @pytest.mark.parametrize("delay_s, steps", [(0.0, 0), (0.05, 6)])
 def test_the_residual_reaches_the_aircraft_after_the_scenario_delay(delay_s, steps):
     """A residual in the first step only: the aircraft's elevator leaves the FCC's flight at the
-    row after the delayed command reaches it (row 2 without a delay)."""
+    row after the delayed command reaches it (row 1 without a delay: the first action applies
+    to the command of the reset's row 0)."""
     overrides = ("duration_s=0.5", "damage.time_s=0.2", f"delay_s={delay_s}")
     env = make("residual", overrides, reseed=False)
     first = [True]
@@ -153,7 +154,7 @@ def test_the_residual_reaches_the_aircraft_after_the_scenario_delay(delay_s, ste
     e = AIRCRAFT.index("elevator_rad")
     flown = env.unwrapped.flight.data.arrays["/aircraft"][:, e]
     differ = np.flatnonzero(flown != plain.data.arrays["/aircraft"][:, e])
-    assert differ.size and differ[0] == 2 + steps
+    assert differ.size and differ[0] == 1 + steps
 
 
 def test_damage_and_the_law_of_the_scenario_apply():

@@ -19,11 +19,14 @@ scenario's, and the FCC flies in the loop. The agent acts through one of three m
     window (a learned tuner in the metrics tuner's place). Axes that follow the tuned gain
     (``tuner.apply_to = "all"``) take the smallest, as with the metrics tuner.
 
-Timing: :meth:`DamagedGTMEnv.reset` trims the aircraft and flies the first FCC step (t = 0) with
-the FCC's command alone; its observation is that step's row. The action of a step is applied
-with the FCC's command of the next FCC step, so the agent acts on the row of the step before (one
-step of computation delay, besides the scenario's transport delay, which applies to the action
-too). A step of ``steps_per_action`` FCC steps holds the action over them.
+Timing: :meth:`DamagedGTMEnv.reset` trims the aircraft and computes the FCC's command of the
+first FCC step (t = 0, :meth:`~gtm_adaptive.flight.Flight.command`); its observation is that
+step's row. The action of a step is applied with the FCC's command of the step whose row the
+agent observed (:meth:`~gtm_adaptive.flight.Flight.actuate`): the agent and the FCC act on the
+same measurement in the same step, with no step of computation delay between them; the
+scenario's transport delay applies to the action as to the FCC's command. The observation
+returned is the row the step ends at (the FCC's next command computed). A step of
+``steps_per_action`` FCC steps holds the action over them.
 
 Observation (float32, clipped to finite bounds): the measured body rates p, q, r (rad/s), the
 measured alpha, beta, phi and the true theta (rad), the rate command, the reference-model output
@@ -32,9 +35,10 @@ axis, ``log10`` of the gain in effect in the window just ended, its ``alpha0`` a
 phase margin (deg) follow.
 
 Reward of each FCC step, summed over the step: ``-(tracking_weight * |e|^2 + effort_weight *
-|u|^2)``, with ``e`` the true tracking error (reference-model output minus the true rates, rad/s)
-and ``u`` the surface command the aircraft held, as a deviation from the trim command in
-fractions of the command limits; ``departure_penalty`` is subtracted once when the aircraft
+|u|^2)``, with ``e`` the true tracking error at the row the FCC step ends at (reference-model
+output minus the true rates, rad/s: the action's consequence) and ``u`` the surface command the
+aircraft held over the step, as a deviation from the trim command in fractions of the command
+limits; ``departure_penalty`` is subtracted once when the aircraft
 departs. The episode is *terminated* when the flight departs (the scenario's ``[limits]``) and
 *truncated* at the scenario's end (``duration_s``).
 
@@ -226,7 +230,7 @@ class DamagedGTMEnv(gym.Env):
                               overrides=self._overrides + tuple(extra))
 
     def reset(self, *, seed=None, options=None):
-        """Start an episode: a new flight of the scenario (new seeds), its first step flown.
+        """Start an episode: a new flight of the scenario (new seeds), its first command.
 
         Parameters
         ----------
@@ -264,7 +268,7 @@ class DamagedGTMEnv(gym.Env):
         if self.action_mode == "gain":
             for axis, _, tuner in flight.fcc.tuners:
                 self._window[axis] = (tuner.gamma, 0.0, 0.0)
-        self._fly(1)
+        flight.command()
         self._done = flight.status.status != "running"
         return self._observation(), self._info()
 
@@ -299,9 +303,13 @@ class DamagedGTMEnv(gym.Env):
 
     # -- internals -----------------------------------------------------------------------------
     def _fly(self, steps) -> float:
-        """Fly ``steps`` FCC steps (None: to the end of the next tuner window); the reward."""
+        """Fly ``steps`` FCC steps (None: to the end of the next tuner window); the reward.
+
+        Each FCC step: the plant flies the pending command of the observed row ``k`` (the
+        agent's action applied to it), then the FCC computes the command of row ``k + 1``.
+        """
         flight = self.flight
-        step = flight.step
+        actuate, command = flight.actuate, flight.command
         data = flight.data
         ac, fc = data.arrays[AIRCRAFT.topic], data.arrays[FCC.topic]
         (ta, te, tr), (sa, se, sr), act = self._trim_t, self._scale_t, self._actuated
@@ -309,8 +317,9 @@ class DamagedGTMEnv(gym.Env):
         reward = 0.0
         n = 0
         while flight.status.status == "running":
+            actuate()
             k = flight.k
-            step()
+            command()
             a, f = ac[k], fc[k]
             ep, eq, er = f[_REF] - a[_P], f[_REF + 1] - a[_Q], f[_REF + 2] - a[_R]
             da, de, dr = act.applied

@@ -530,7 +530,7 @@ def test_fuzzed_logs_read_with_a_warning_or_are_refused(tmp_path: Path, real_log
 # -- the package's imports run one way ------------------------------------------------------
 
 FLIGHTLOG = Path(__file__).resolve().parents[2] / "src" / "gtm_adaptive" / "flightlog"
-LAYERS = ["wire", "frames", "foxglove_schemas", "format", "air", "encoding", "chunks",
+LAYERS = ["wire", "frames", "foxglove_schemas", "format", "air", "surfaces", "encoding", "chunks",
           "writer_process", "sink", "foxglove_server"]
 ALLOWED = {name: set(LAYERS[:i]) for i, name in enumerate(LAYERS)} | {
     "reader": {"wire", "format"}}

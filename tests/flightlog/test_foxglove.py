@@ -21,7 +21,13 @@ from gtm_adaptive.flightdata import (
     FlightData,
 )
 from gtm_adaptive.flightlog import McapSink
-from gtm_adaptive.flightlog.format import AIR_TOPIC, LOG_TOPIC, SCENE_TOPIC, TF_TOPIC
+from gtm_adaptive.flightlog.format import (
+    AIR_TOPIC,
+    LOG_TOPIC,
+    SCENE_TOPIC,
+    SURFACES_TOPIC,
+    TF_TOPIC,
+)
 
 RATE = 120.0
 N = 361  # 3 s
@@ -271,7 +277,8 @@ def test_the_shipped_layout_is_current_and_names_logged_fields() -> None:
         return placed(node["first"]) | placed(node["second"])
 
     assert placed(shipped["layout"]) == panels  # every panel configured is shown, and no other
-    assert set(shipped["configById"]["3D!attitude"]["topics"]) == {SCENE_TOPIC, AIR_TOPIC}
+    assert set(shipped["configById"]["3D!attitude"]["topics"]) == {SCENE_TOPIC, SURFACES_TOPIC,
+                                                                    AIR_TOPIC}
 
 
 def test_a_websocket_client_receives_a_frame_transform() -> None:

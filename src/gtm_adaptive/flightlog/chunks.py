@@ -77,6 +77,7 @@ from gtm_adaptive.flightlog.format import (
     SCENARIO_RECORD,
     SCENE_TOPIC,
     STEP_ENCODING,
+    SURFACES_TOPIC,
     TF_TOPIC,
     TIME_RECORD,
     VERSIONS_RECORD,
@@ -514,8 +515,10 @@ class LogWriter:
         air_id = None
         if ATMOSPHERE in channels:  # the air's arrows, on a channel of their own
             air_id = w.register_channel(AIR_TOPIC, "protobuf", schema_ids["foxglove.SceneUpdate"])
+        surfaces_id = w.register_channel(SURFACES_TOPIC, "protobuf",
+                                         schema_ids["foxglove.SceneUpdate"])
         self._steps = StepRecords(step_ids, self._ids[TF_TOPIC], base, channels=channels,
-                                  air_id=air_id)
+                                  air_id=air_id, surfaces_id=surfaces_id, lost=self._lost)
         for axis in tuned_axes:
             name, data = proto_schema(tuner_spec(axis))
             sid = w.register_schema(name, STEP_ENCODING, data)

@@ -34,6 +34,8 @@ from gtm_adaptive.flightlog.format import (
     message_fields,
 )
 from gtm_adaptive.flightlog.frames import FT_M, attitude_quaternion, local_level, world_position
+from gtm_adaptive.flightlog.surfaces import EVERY as SURFACES_EVERY
+from gtm_adaptive.flightlog.surfaces import MOVING_PARTS, SurfaceCubes
 from gtm_adaptive.flightlog.wire import (
     FIXED64,
     LEN,
@@ -162,6 +164,12 @@ class StepRecords:
         ``foxglove.SceneUpdate`` every :data:`~gtm_adaptive.flightlog.air.EVERY` steps (the
         steps whose index it divides); only for ``channels`` with
         :data:`~gtm_adaptive.flightdata.ATMOSPHERE`.
+    surfaces_id : int, optional
+        The channel of the deflected control surfaces (:mod:`gtm_adaptive.flightlog.surfaces`),
+        a ``foxglove.SceneUpdate`` every :data:`~gtm_adaptive.flightlog.surfaces.EVERY` steps.
+    lost : sequence of str
+        The parts of the shape the damage case takes away (:data:`LOST_PARTS`): its moving
+        surfaces turn transparent once the damage shows.
 
     Notes
     -----
@@ -171,7 +179,8 @@ class StepRecords:
 
     def __init__(self, channel_ids: Sequence[int], transform_id: int, base_ns: int, *,
                  channels: Sequence[ChannelSpec] = STEP_CHANNELS,
-                 air_id: int | None = None) -> None:
+                 air_id: int | None = None, surfaces_id: int | None = None,
+                 lost: Sequence[str] = ()) -> None:
         if len(channel_ids) != len(channels):
             raise ValueError(f"{len(channel_ids)} channel ids for {len(channels)} step channels")
         if air_id is not None and ATMOSPHERE not in channels:
@@ -196,6 +205,11 @@ class StepRecords:
             self.air_dtype = np.dtype([("h", HEAD), ("p", self.air.dtype)])
             self._air_buffers: dict[int, np.ndarray] = {}
         self._buffers: dict[int, _Buffer] = {}
+        self.surfaces = None if surfaces_id is None else SurfaceCubes(PARTS, lost)
+        if self.surfaces is not None:
+            self.surfaces_id = int(surfaces_id)
+            self.surfaces_width = HEAD.itemsize + self.surfaces.size
+            self._surface_arrays: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
     def _buffer(self, m: int) -> _Buffer:
         """Records for ``m`` rows with their constant bytes written, the channel and the
@@ -298,6 +312,11 @@ class StepRecords:
             if rows.size:
                 tail = self._air(rows, seq, ns, varints, enu,
                                  arrays[ATMOSPHERE.topic][start:stop])
+        if self.surfaces is not None:
+            first = -step0 % SURFACES_EVERY  # the batch's first step whose index it divides
+            if first < m:
+                cubes = self._surfaces(slice(first, m, SURFACES_EVERY), seq, ns, varints, ac)
+                tail = cubes if tail is NO_RECORDS else _joined(tail, cubes)
         return StepBatch(data=buf.rec.tobytes(), width=self.width, channels=buf.channels,
                          log_times=np.repeat(ns, k), offsets=buf.offsets, per_row=k, tail=tail)
 
@@ -323,6 +342,30 @@ class StepRecords:
         self.air.fill(rec["p"], varints[rows, 0], varints[rows, 1], enu[rows], air[rows])
         return Records(rec.tobytes(), np.full(n, self.air_id, dtype=np.int64), t,
                        np.arange(0, n * self.air_dtype.itemsize, self.air_dtype.itemsize))
+
+
+    def _surfaces(self, rows: slice, seq: np.ndarray, ns: np.ndarray, varints: np.ndarray,
+                  aircraft: np.ndarray) -> Records:
+        """The records of the deflected surfaces at rows ``rows`` (a slice) of a batch."""
+        t = ns[rows]
+        n = len(t)
+        got = self._surface_arrays.get(n)
+        if got is None:
+            got = self._surface_arrays[n] = (
+                np.full(n, self.surfaces_id, dtype=np.int64),
+                np.arange(0, n * self.surfaces_width, self.surfaces_width))
+        raw = varints[rows].astype(np.uint8).tobytes()
+        stamps = [raw[i:i + 10] for i in range(0, 10 * n, 10)]
+        data = self.surfaces.records(self.surfaces_id, seq[rows].tolist(), t.tolist(), stamps,
+                                     aircraft[rows].tolist())
+        return Records(data, got[0], t, got[1])
+
+
+def _joined(a: Records, b: Records) -> Records:
+    """Two batches of records as one (``b``'s after ``a``'s)."""
+    return Records(a.data + b.data, np.concatenate((a.channels, b.channels)),
+                   np.concatenate((a.log_times, b.log_times)),
+                   np.concatenate((a.offsets, b.offsets + len(a.data))))
 
 
 # -- the rare messages -------------------------------------------------------------------------
@@ -427,11 +470,12 @@ def _vector3(number: int, xyz: Sequence[float]) -> bytes:
 
 def scene_message(stamp_ns: int, lost: Sequence[str] = ()) -> bytes:
     """A ``foxglove.SceneUpdate`` with the aircraft's shape (entity ``aircraft``, locked to
-    the aircraft frame) without the parts ``lost``."""
+    the aircraft frame) without the parts ``lost``, nor the moving surfaces (drawn deflected
+    by :mod:`gtm_adaptive.flightlog.surfaces`)."""
     identity = message(2, double(4, 1.0))  # orientation: w = 1
     cubes = []
     for name, (centre, size, rgb) in PARTS.items():
-        if name in lost:
+        if name in lost or name in MOVING_PARTS:
             continue
         pose = _vector3(1, centre) + identity
         colour = b"".join(double(i, v) for i, v in enumerate((*rgb, 1.0), 1))

@@ -36,6 +36,7 @@ from gtm_adaptive.flightlog.format import (
     LOG_TOPIC,
     SCENE_TOPIC,
     STEP_ENCODING,
+    SURFACES_TOPIC,
     TF_TOPIC,
     log_time_ns,
     plain,
@@ -108,12 +109,14 @@ class _ContextSink:
         if ATMOSPHERE in channels:
             air_id = self._channel(AIR_TOPIC, "protobuf", "foxglove.SceneUpdate",
                                    SCHEMAS["foxglove.SceneUpdate"])
+        surfaces_id = self._channel(SURFACES_TOPIC, "protobuf", "foxglove.SceneUpdate",
+                                    SCHEMAS["foxglove.SceneUpdate"])
         self._ids[EVENTS_TOPIC] = self._channel(EVENTS_TOPIC, "json", EVENTS_TOPIC, EVENT_SCHEMA)
         for axis in tuned_axes:
             self._tuner[axis] = self._channel(tuner_spec(axis).topic, STEP_ENCODING,
                                               *proto_schema(tuner_spec(axis)))
         self._steps = StepRecords(ids, self._ids[TF_TOPIC], self._base_ns, channels=channels,
-                                  air_id=air_id)
+                                  air_id=air_id, surfaces_id=surfaces_id, lost=self._lost)
         self._scene = scene_message(self._base_ns)
         self._log(SCENE_TOPIC, self._base_ns, self._scene)
 

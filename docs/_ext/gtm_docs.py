@@ -260,9 +260,23 @@ def log_channels() -> str:
                                          "start and without the lost parts at the damage"),
                 (f"`{fmt.LOG_TOPIC}`", "`foxglove.Log`: the events, and each tuner window "
                                        "whose gain sits at a bound"),
-                (f"`{fmt.AIR_TOPIC}`", "`foxglove.SceneUpdate` each step, when the air is not "
-                                       "still: wind, gust and turbulence as arrows above the "
-                                       "aircraft (1 m per ft/s)")]), "",
+                (f"`{fmt.SURFACES_TOPIC}`", "`foxglove.SceneUpdate` at 10 Hz: the ailerons, "
+                                            "elevator halves and rudder of the shape, each "
+                                            "turned about its hinge by its position in "
+                                            "`/aircraft`; a lost one transparent after the "
+                                            "damage"),
+                (f"`{fmt.AIR_TOPIC}`", "`foxglove.SceneUpdate` every fourth step, when the air "
+                                       "is not still: wind, gust and turbulence as arrows "
+                                       "above the aircraft (1 m per ft/s)"),
+                (f"`{fmt.SCENARIO_TOPIC}`", "JSON, one message at the start: the scenario's "
+                                            "name, file, tuned axes, phase-margin target, the "
+                                            "resolved scenario and the file's text (the "
+                                            "`scenario` record and the attachment, for panels "
+                                            "that show messages)"),
+                (f"`{fmt.PM_TARGET_TOPIC}`", "JSON `t_s`, `target_pm_deg`: a tuning flight's "
+                                             "phase-margin target at the start and at each "
+                                             "tuner window, the line beside the estimate")]),
+            "",
             "## Metadata records and attachment", "",
             _table(("record", "what"), [
                 (f"`{fmt.SCENARIO_RECORD}`", ("the resolved scenario (every default filled in), "

@@ -175,7 +175,7 @@ def test_messages_are_protobuf_with_the_wall_clock_as_time_base(log_path: Path) 
                 "/scene", "/log"} <= set(topics)
         for topic, c in topics.items():
             schema = summary.schemas[c.schema_id]
-            if topic == "/events":
+            if topic in ("/events", "/scenario", "/pm_target"):
                 assert (c.message_encoding, schema.encoding) == ("json", "jsonschema")
             else:
                 assert c.message_encoding == schema.encoding == "protobuf"

@@ -258,6 +258,7 @@ def test_the_shipped_layout_is_current_and_names_logged_fields() -> None:
     assert shipped == layout(), "run python -m gtm_adaptive.viewer.foxglove_layout --write"
     fields = {spec.topic: set(spec.fields) | {"t_s"} for spec in CHANNELS}
     fields["/tuner/q"] = {"alpha0", "gamma", "pm_est_deg", "tdm_est_s"}
+    fields["/pm_target"] = {"t_s", "target_pm_deg"}
     paths = [s["value"] for c in shipped["configById"].values() for s in c.get("paths", [])]
     assert len(paths) > 20
     for p in paths:

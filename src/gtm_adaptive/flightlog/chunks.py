@@ -58,6 +58,9 @@ from gtm_adaptive.flightlog.encoding import (
     event_message,
     event_text,
     log_message,
+    pm_target_message,
+    pm_target_of,
+    scenario_message,
     scene_message,
     window_log,
     window_message,
@@ -72,9 +75,13 @@ from gtm_adaptive.flightlog.format import (
     LIBRARY,
     LOG_TOPIC,
     MAGIC,
+    PM_TARGET_SCHEMA,
+    PM_TARGET_TOPIC,
     PROFILE,
     SCENARIO_MEDIA_TYPE,
     SCENARIO_RECORD,
+    SCENARIO_SCHEMA,
+    SCENARIO_TOPIC,
     SCENE_TOPIC,
     STEP_ENCODING,
     SURFACES_TOPIC,
@@ -457,6 +464,7 @@ class LogWriter:
         self._base_ns = 0
         self._bounds: tuple[float, float] | None = None
         self._lost: tuple[str, ...] = ()
+        self._target: float | None = None  # the phase-margin target of a tuning flight
         self._frames_written = False
         self._pending: list[tuple[int, int, bytes]] = []  # (log_time_ns, channel_id, data)
         self.next_step = 0
@@ -526,14 +534,26 @@ class LogWriter:
                                                        sid)
         sid = w.register_schema(EVENTS_TOPIC, "jsonschema", EVENT_SCHEMA)
         self._ids[EVENTS_TOPIC] = w.register_channel(EVENTS_TOPIC, "json", sid)
+        sid = w.register_schema(SCENARIO_TOPIC, "jsonschema", SCENARIO_SCHEMA)
+        self._ids[SCENARIO_TOPIC] = w.register_channel(SCENARIO_TOPIC, "json", sid)
+        self._target = pm_target_of(scenario) if tuned_axes else None
+        if self._target is not None:
+            sid = w.register_schema(PM_TARGET_TOPIC, "jsonschema", PM_TARGET_SCHEMA)
+            self._ids[PM_TARGET_TOPIC] = w.register_channel(PM_TARGET_TOPIC, "json", sid)
         w.add_metadata(SCENARIO_RECORD, dict(scenario))
         w.add_metadata(VERSIONS_RECORD, versions())
-        w.add_metadata(CHANNELS_RECORD, channels_metadata(tuned_axes, channels))
+        w.add_metadata(CHANNELS_RECORD, channels_metadata(tuned_axes, channels,
+                                                          self._target is not None))
         w.add_metadata(TIME_RECORD, time_metadata(base))
         w.add_attachment(create_time=base, log_time=base,
                          name=Path(scenario_filename).name or "scenario.toml",
                          media_type=SCENARIO_MEDIA_TYPE, data=scenario_text.encode())
         self._pending.append((base, self._ids[SCENE_TOPIC], scene_message(base)))
+        self._pending.append((base, self._ids[SCENARIO_TOPIC],
+                              scenario_message(scenario, scenario_text)))
+        if self._target is not None:
+            self._pending.append((base, self._ids[PM_TARGET_TOPIC],
+                                  pm_target_message(0.0, self._target)))
         self._stream.flush()
 
     def rows(self, data: RowSource, start: int, stop: int, first: int | None = None) -> int:
@@ -587,6 +607,9 @@ class LogWriter:
         check_axis(axis, self._tuner_ids)
         ns = log_time_ns(t_s, self._base_ns)
         self._pending.append((ns, self._tuner_ids[axis], window_message(t_s, record)))
+        if self._target is not None and axis == next(iter(self._tuner_ids)):
+            self._pending.append((ns, self._ids[PM_TARGET_TOPIC],
+                                  pm_target_message(t_s, self._target)))
         line = window_log(axis, t_s, record, self._bounds)
         if line is not None:
             self._pending.append((ns, self._ids[LOG_TOPIC],

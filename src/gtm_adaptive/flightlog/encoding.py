@@ -11,6 +11,7 @@ are built one by one by the functions below.
 from __future__ import annotations
 
 import itertools
+import json
 import math
 import struct
 from collections.abc import Mapping, Sequence
@@ -384,6 +385,30 @@ def window_message(t_s: float, record: Mapping[str, float]) -> bytes:
     the bytes of :data:`WINDOW_LAYOUT`'s ``encode``, packed with ``struct`` (one message)."""
     values = (float(t_s), *(float(record[f]) for f in TUNER_FIELDS))
     return _WINDOW.pack(*itertools.chain.from_iterable(zip(_WINDOW_KEYS, values)))
+
+
+def scenario_message(scenario: Mapping[str, str], text: str) -> bytes:
+    """The JSON message of :data:`~gtm_adaptive.flightlog.format.SCENARIO_TOPIC`, from the
+    ``scenario`` metadata record (:func:`~gtm_adaptive.flightlog.format.scenario_metadata`)
+    and the scenario file's text."""
+    return json_bytes({"name": scenario.get("name", ""),
+                       "filename": scenario.get("filename", ""),
+                       "tuned_axes": json.loads(scenario.get("tuned_axes", "[]")),
+                       "target_pm_deg": pm_target_of(scenario),
+                       "resolved": json.loads(scenario.get("resolved_json", "{}")),
+                       "text": str(text)})
+
+
+def pm_target_of(scenario: Mapping[str, str]) -> float | None:
+    """The phase-margin target of a ``scenario`` metadata record (None: not a tuning flight,
+    or not finite)."""
+    target = json.loads(scenario.get("target_pm_deg", "null"))
+    return float(target) if isinstance(target, (int, float)) and math.isfinite(target) else None
+
+
+def pm_target_message(t_s: float, target_pm_deg: float) -> bytes:
+    """The JSON message of :data:`~gtm_adaptive.flightlog.format.PM_TARGET_TOPIC`."""
+    return json_bytes({"t_s": float(t_s), "target_pm_deg": float(target_pm_deg)})
 
 
 def event_message(t_s: float, kind: str, detail: Mapping[str, object]) -> bytes:

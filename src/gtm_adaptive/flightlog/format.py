@@ -23,6 +23,12 @@ File layout
   :mod:`gtm_adaptive.flightlog.air`).
 - :data:`EVENTS_TOPIC`: the events as JSON (``jsonschema`` schema, ``json`` encoding), each
   with its ``detail``.
+- :data:`SCENARIO_TOPIC`: the scenario as one JSON message at simulation time 0 (its name, file,
+  tuned axes, phase-margin target, the resolved scenario and the file's text): the
+  ``scenario`` record and the attachment as a message, for panels that show messages only
+  (Foxglove's Raw Messages). :data:`PM_TARGET_TOPIC`: a tuning flight's phase-margin target
+  (JSON ``t_s``, ``target_pm_deg``) at the start and at each tuner window, a line to plot
+  beside the windows' estimates.
 - Log and publish times are :data:`TIME_RECORD`'s ``base_ns`` (the wall-clock time the flight
   started, ns since the Unix epoch) plus the simulation time; every message carries its
   simulation time itself (``t_s``, or the ``timestamp`` of a Foxglove message, which is its log
@@ -90,6 +96,8 @@ SCENE_TOPIC = "/scene"
 LOG_TOPIC = "/log"
 AIR_TOPIC = "/air"
 SURFACES_TOPIC = "/surfaces"
+SCENARIO_TOPIC = "/scenario"
+PM_TARGET_TOPIC = "/pm_target"
 WORLD_FRAME = "world"
 AIRCRAFT_FRAME = "aircraft"
 
@@ -148,6 +156,33 @@ def proto_schema(spec: ChannelSpec) -> tuple[str, bytes]:
     return (f"{PROTO_PACKAGE}.{name}",
             file_descriptor_set(PROTO_PACKAGE, name, message_fields(spec)))
 
+
+SCENARIO_SCHEMA = json.dumps({
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": SCENARIO_TOPIC,
+    "description": "The scenario flown: name, file, tuned axes, phase-margin target, the "
+                   "resolved scenario and the scenario file's text",
+    "type": "object",
+    "properties": {
+        "name": {"type": "string"}, "filename": {"type": "string"},
+        "tuned_axes": {"type": "array", "items": {"type": "string"}},
+        "target_pm_deg": {"type": ["number", "null"], "description": "deg"},
+        "resolved": {"type": "object"}, "text": {"type": "string"},
+    },
+    "required": ["name", "filename", "tuned_axes", "target_pm_deg", "resolved", "text"],
+}).encode()
+
+PM_TARGET_SCHEMA = json.dumps({
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": PM_TARGET_TOPIC,
+    "description": "The tuner's phase-margin target, at the start and at each tuner window",
+    "type": "object",
+    "properties": {
+        "t_s": {"type": "number", "description": "simulation time, s"},
+        "target_pm_deg": {"type": "number", "description": "deg"},
+    },
+    "required": ["t_s", "target_pm_deg"],
+}).encode()
 
 EVENT_SCHEMA = json.dumps({
     "$schema": "https://json-schema.org/draft/2020-12/schema",
@@ -356,9 +391,11 @@ def versions() -> dict[str, str]:
 
 
 def channels_metadata(tuned_axes: Sequence[str],
-                      channels: Sequence[ChannelSpec] = STEP_CHANNELS) -> dict[str, str]:
+                      channels: Sequence[ChannelSpec] = STEP_CHANNELS,
+                      pm_target: bool = False) -> dict[str, str]:
     """The ``channels`` metadata record: per topic, its fields, units and description (JSON);
-    ``channels`` are the flight's step channels."""
+    ``channels`` are the flight's step channels; ``pm_target``: the log has
+    :data:`PM_TARGET_TOPIC`."""
     specs = [*channels, *(tuner_spec(a) for a in tuned_axes)]
     out = {
         s.topic: json.dumps({"description": s.description, "fields": list(s.fields),
@@ -375,6 +412,13 @@ def channels_metadata(tuned_axes: Sequence[str],
                                       "the ailerons, elevator halves and rudder of the "
                                       f"aircraft's shape in {AIRCRAFT_FRAME}, deflected by "
                                       "their positions in /aircraft"})
+    out[SCENARIO_TOPIC] = json.dumps({"description": "the scenario flown, one JSON message at "
+                                      "the start"})
+    if pm_target:
+        out[PM_TARGET_TOPIC] = json.dumps({"description": "the tuner's phase-margin target "
+                                           "(deg) at the start and at each tuner window",
+                                           "fields": ["t_s", "target_pm_deg"],
+                                           "units": {"t_s": "s", "target_pm_deg": "deg"}})
     out[LOG_TOPIC] = json.dumps({"description": "foxglove.Log: the events, and the tuner "
                                  "windows whose gain sits at a bound"})
     if ATMOSPHERE in channels:

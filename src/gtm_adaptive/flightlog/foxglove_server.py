@@ -13,6 +13,7 @@ shape of the aircraft is sent again with every batch.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Mapping, Sequence
 
@@ -25,6 +26,8 @@ from gtm_adaptive.flightlog.encoding import (
     event_message,
     event_text,
     log_message,
+    pm_target_message,
+    scenario_message,
     scene_message,
     window_log,
     window_message,
@@ -34,6 +37,10 @@ from gtm_adaptive.flightlog.format import (
     EVENT_SCHEMA,
     EVENTS_TOPIC,
     LOG_TOPIC,
+    PM_TARGET_SCHEMA,
+    PM_TARGET_TOPIC,
+    SCENARIO_SCHEMA,
+    SCENARIO_TOPIC,
     SCENE_TOPIC,
     STEP_ENCODING,
     SURFACES_TOPIC,
@@ -41,6 +48,7 @@ from gtm_adaptive.flightlog.format import (
     log_time_ns,
     plain,
     proto_schema,
+    scenario_metadata,
 )
 from gtm_adaptive.flightlog.foxglove_schemas import SCHEMAS
 from gtm_adaptive.flightlog.sink import scenario_view
@@ -81,6 +89,7 @@ class _ContextSink:
         self._lost: tuple[str, ...] = ()
         self._scene = b""
         self._tuner: dict[str, int] = {}
+        self._target: float | None = None
 
     def _channel(self, topic: str, encoding: str, schema_name: str, data: bytes) -> int:
         schema = self._fox.Schema(name=schema_name,
@@ -112,13 +121,27 @@ class _ContextSink:
         surfaces_id = self._channel(SURFACES_TOPIC, "protobuf", "foxglove.SceneUpdate",
                                     SCHEMAS["foxglove.SceneUpdate"])
         self._ids[EVENTS_TOPIC] = self._channel(EVENTS_TOPIC, "json", EVENTS_TOPIC, EVENT_SCHEMA)
+        self._ids[SCENARIO_TOPIC] = self._channel(SCENARIO_TOPIC, "json", SCENARIO_TOPIC,
+                                                  SCENARIO_SCHEMA)
         for axis in tuned_axes:
             self._tuner[axis] = self._channel(tuner_spec(axis).topic, STEP_ENCODING,
                                               *proto_schema(tuner_spec(axis)))
+        self._target = (float(target_pm_deg) if tuned_axes and target_pm_deg is not None
+                        and math.isfinite(target_pm_deg) else None)
+        if self._target is not None:
+            self._ids[PM_TARGET_TOPIC] = self._channel(PM_TARGET_TOPIC, "json", PM_TARGET_TOPIC,
+                                                       PM_TARGET_SCHEMA)
         self._steps = StepRecords(ids, self._ids[TF_TOPIC], self._base_ns, channels=channels,
                                   air_id=air_id, surfaces_id=surfaces_id, lost=self._lost)
         self._scene = scene_message(self._base_ns)
         self._log(SCENE_TOPIC, self._base_ns, self._scene)
+        record = scenario_metadata(scenario_resolved=scenario_resolved,
+                                   scenario_name=scenario_name,
+                                   scenario_filename=scenario_filename, tuned_axes=tuned_axes,
+                                   target_pm_deg=target_pm_deg)
+        self._log(SCENARIO_TOPIC, self._base_ns, scenario_message(record, scenario_text))
+        if self._target is not None:
+            self._log(PM_TARGET_TOPIC, self._base_ns, pm_target_message(0.0, self._target))
 
     def _log(self, topic: str, ns: int, payload: bytes) -> None:
         self._channels[self._ids[topic]].log(payload, log_time=ns)
@@ -140,6 +163,8 @@ class _ContextSink:
             return
         ns = log_time_ns(t_s, self._base_ns)
         self._channels[self._tuner[axis]].log(window_message(t_s, record), log_time=ns)
+        if self._target is not None and axis == next(iter(self._tuner)):
+            self._log(PM_TARGET_TOPIC, ns, pm_target_message(t_s, self._target))
         line = window_log(axis, t_s, record, self._bounds)
         if line is not None:
             self._log(LOG_TOPIC, ns, log_message(ns, line[0], line[1], f"tuner/{axis}"))

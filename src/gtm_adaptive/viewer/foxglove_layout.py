@@ -3,11 +3,13 @@
 The layout is shipped as ``foxglove_layout.json`` beside this module; in Foxglove, *Layouts ->
 Import from file*. Tracking on the left (rate command, reference and actual per axis, and what
 the FCC measured when the flight logs it; the tracking errors), adaptation in the middle (u_ad,
-surfaces, Gamma, alpha0), margins and the 3D view on the right (phase- and time-delay-margin
-estimates; the aircraft's shape in the ``aircraft`` frame, followed, with the air's arrows
-``/air``; tabs with the attitude angles, the air (turbulence, gust and wind velocities, the
-turbulence rates) and the log of events). A panel of a channel the flight does not log (the
-air of a flight in still air) stays empty. Angles and rates are plotted in degrees (Foxglove's
+surfaces, Gamma, alpha0), margins and the 3D view on the right (the phase-margin estimate with
+the tuner's target as a second line, ``/pm_target``, and the time-delay-margin estimate; the
+aircraft's shape in the ``aircraft`` frame, followed, its control surfaces deflected
+``/surfaces``, with the air's arrows ``/air``; tabs with the attitude angles, the air
+(turbulence, gust and wind velocities, the turbulence rates), the log of events and the
+scenario, ``/scenario`` in a Raw Messages panel). A panel of a channel the flight does not log
+(the air of a flight in still air, the target of a flight without a tuner) stays empty. Angles and rates are plotted in degrees (Foxglove's
 ``@degrees`` path modifier on the radian fields).
 
 ``python -m gtm_adaptive.viewer.foxglove_layout --write`` regenerates the file.
@@ -21,6 +23,11 @@ import sys
 from pathlib import Path
 
 from gtm_adaptive.flightdata import AXES
+
+# the log's topics of :mod:`gtm_adaptive.flightlog.format` (this layer does not import it; the
+# tests check that they agree)
+SCENE_TOPIC, SURFACES_TOPIC, AIR_TOPIC = "/scene", "/surfaces", "/air"
+SCENARIO_TOPIC, PM_TARGET_TOPIC = "/scenario", "/pm_target"
 
 LAYOUT_PATH = Path(__file__).with_name("foxglove_layout.json")
 TUNED_AXIS = "q"  # the tuner's axis in the shipped scenarios
@@ -77,8 +84,9 @@ def layout() -> dict:
         _series(f"/adaptive.gamma_{a}", a, COLOURS[a], degrees=False) for a in AXES])
     cfg["Plot!alpha0"] = _plot("tuner window alpha0", [
         _series(f"/tuner/{TUNED_AXIS}.alpha0", TUNED_AXIS, degrees=False)])
-    cfg["Plot!pm"] = _plot("phase-margin estimate (deg)", [
-        _series(f"/tuner/{TUNED_AXIS}.pm_est_deg", TUNED_AXIS, degrees=False)])
+    cfg["Plot!pm"] = _plot("phase-margin estimate and target (deg)", [
+        _series(f"/tuner/{TUNED_AXIS}.pm_est_deg", TUNED_AXIS, degrees=False),
+        _series(f"{PM_TARGET_TOPIC}.target_pm_deg", "target", "#969696", degrees=False)])
     cfg["Plot!tdm"] = _plot("time-delay-margin estimate (s)", [
         _series(f"/tuner/{TUNED_AXIS}.tdm_est_s", TUNED_AXIS, degrees=False)])
     cfg["Plot!attitude"] = _plot("alpha, beta, phi, theta (deg)", [
@@ -97,8 +105,8 @@ def layout() -> dict:
                         "target": [0, 0, 0], "targetOffset": [0, 0, 0],
                         "targetOrientation": [0, 0, 0, 1], "fovy": 45, "near": 0.5,
                         "far": 20000},
-        "scene": {"enableStats": False}, "topics": {"/scene": {"visible": True}, "/surfaces": {"visible": True},
-                                                  "/air": {"visible": True}},
+        "scene": {"enableStats": False},
+        "topics": {topic: {"visible": True} for topic in (SCENE_TOPIC, SURFACES_TOPIC, AIR_TOPIC)},
         "transforms": {"frame:world": {"visible": True}, "frame:aircraft": {"visible": True}},
         "layers": {"grid": {"layerId": "foxglove.Grid", "visible": True, "frameId": "world",
                             "size": 4000, "divisions": 40, "lineWidth": 1,
@@ -107,10 +115,15 @@ def layout() -> dict:
     }
     cfg["RosOut!events"] = {"foxglovePanelTitle": "events", "topicToRender": "/log",
                             "minLogLevel": 1, "searchTerms": []}
+    cfg["RawMessages!scenario"] = {"foxglovePanelTitle": "scenario",
+                                   "topicPath": SCENARIO_TOPIC, "diffEnabled": False,
+                                   "diffMethod": "custom", "diffTopicPath": "",
+                                   "showFullMessageForDiff": False, "expansion": "all"}
     cfg["Tab!more"] = {"activeTabIdx": 0, "tabs": [
         {"title": "attitude", "layout": "Plot!attitude"},
         {"title": "air", "layout": _column(["Plot!air_velocity", "Plot!air_rates"])},
-        {"title": "events", "layout": "RosOut!events"}]}
+        {"title": "events", "layout": "RosOut!events"},
+        {"title": "scenario", "layout": "RawMessages!scenario"}]}
     adaptation = ["Plot!uad", "Plot!surfaces", "Plot!gamma", "Plot!alpha0"]
     margins = ["Plot!pm", "Plot!tdm", "3D!attitude", "Tab!more"]
     mosaic = {"direction": "row", "first": _column(tracking),

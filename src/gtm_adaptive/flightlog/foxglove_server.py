@@ -8,7 +8,7 @@ server is the Foxglove SDK's (``pip install 'gtm-adaptive[foxglove]'``), and lis
 127.0.0.1 (this machine only) unless told otherwise; it keeps serving after the flight until
 :meth:`FoxgloveServer.stop`. The server keeps no history: a client sees what is sent while it
 is connected, so ``fly --foxglove`` paces the flight at real time unless told otherwise, and the
-shape of the aircraft is sent again with every batch.
+shape of the aircraft and the scenario are sent again with every batch.
 """
 
 from __future__ import annotations
@@ -88,6 +88,7 @@ class _ContextSink:
         self._bounds: tuple[float, float] | None = None
         self._lost: tuple[str, ...] = ()
         self._scene = b""
+        self._scenario = b""
         self._tuner: dict[str, int] = {}
         self._target: float | None = None
 
@@ -139,7 +140,8 @@ class _ContextSink:
                                    scenario_name=scenario_name,
                                    scenario_filename=scenario_filename, tuned_axes=tuned_axes,
                                    target_pm_deg=target_pm_deg)
-        self._log(SCENARIO_TOPIC, self._base_ns, scenario_message(record, scenario_text))
+        self._scenario = scenario_message(record, scenario_text)
+        self._log(SCENARIO_TOPIC, self._base_ns, self._scenario)
         if self._target is not None:
             self._log(PM_TARGET_TOPIC, self._base_ns, pm_target_message(0.0, self._target))
 
@@ -147,8 +149,8 @@ class _ContextSink:
         self._channels[self._ids[topic]].log(payload, log_time=ns)
 
     def flush(self, data, start: int, stop: int) -> None:
-        """Send rows ``[start, stop)`` (and the aircraft's shape again, for late clients, when
-        :attr:`resend_scene`)."""
+        """Send rows ``[start, stop)`` (and the aircraft's shape and the scenario again, for late
+        clients, when :attr:`resend_scene`)."""
         if self._steps is None or stop <= start:
             return
         batch = self._steps.encode(data.t, data.arrays, start, stop, start)
@@ -157,6 +159,7 @@ class _ContextSink:
             channels[cid].log(payload, log_time=ns)
         if self.resend_scene:
             self._log(SCENE_TOPIC, int(batch.log_times[0]), self._scene)
+            self._log(SCENARIO_TOPIC, int(batch.log_times[0]), self._scenario)
 
     def window(self, axis: str, t_s: float, record: Mapping[str, float]) -> None:
         if self._steps is None or axis not in self._tuner:

@@ -13,7 +13,7 @@ from gtm_adaptive.flightdata import AIRCRAFT, STEP_CHANNELS, FlightData
 from gtm_adaptive.flightlog import McapSink, read_flight
 from gtm_adaptive.flightlog.encoding import PARTS, scene_message
 from gtm_adaptive.flightlog.format import SCENE_TOPIC, SURFACES_TOPIC, TF_TOPIC
-from gtm_adaptive.flightlog.surfaces import EVERY, MOVING, MOVING_PARTS
+from gtm_adaptive.flightlog.surfaces import EVERY, MOVING, MOVING_PARTS, RESOLUTION_RAD
 
 scene_update = pytest.importorskip("foxglove_schemas_protobuf.SceneUpdate_pb2").SceneUpdate
 
@@ -64,6 +64,11 @@ def write(path, case: str | None = None, t_damage: float = 1.0) -> FlightData:
     return data
 
 
+def drawn(delta: float) -> float:
+    """The position a surface is drawn at: the logged one to :data:`RESOLUTION_RAD`."""
+    return round(delta / RESOLUTION_RAD) * RESOLUTION_RAD
+
+
 def hinge_angle(cube, axis: str) -> float:
     """The cube's turn about its hinge axis (rad, right-handed about the aircraft frame's
     y or z), from its orientation; the other components are zero."""
@@ -97,7 +102,9 @@ def test_each_surface_turns_about_its_hinge_by_its_logged_position(tmp_path):
         assert entity.timestamp.seconds * 10**9 + entity.timestamp.nanos == msg.log_time
         assert [c.size.x for c in entity.cubes] == [PARTS[n][1][0] for n in MOVING_PARTS]
         for name, cube in zip(MOVING_PARTS, entity.cubes):
-            delta = ac[i, AIRCRAFT.index(FIELD[name])]
+            logged = ac[i, AIRCRAFT.index(FIELD[name])]
+            delta = drawn(logged)
+            assert abs(delta - logged) <= RESOLUTION_RAD / 2 + 1e-15
             # trailing edge down (left for the rudder) positive: a turn of -delta about the axis
             assert hinge_angle(cube, AXIS[name]) == pytest.approx(-delta, abs=1e-12)
             centre, size, _ = PARTS[name]
@@ -122,9 +129,8 @@ def test_each_surface_turns_about_its_hinge_by_its_logged_position(tmp_path):
     assert last["elevator_left"][2] < c["elevator_left"][2] - 0.4
     assert last["rudder"][1] < c["rudder"][1] - 0.4
     drop = c["elevator_left"][2] - last["elevator_left"][2]
-    assert drop == pytest.approx(PARTS["elevator_left"][1][0] * math.sin(math.radians(30))
-                                 * ac[steps[-1], AIRCRAFT.index("elevator_rad")]
-                                 / math.radians(30), rel=1e-3)
+    assert drop == pytest.approx(PARTS["elevator_left"][1][0] * math.sin(math.radians(30)),
+                                 rel=1e-3)
 
 
 def test_the_static_shape_leaves_the_moving_surfaces_out():
@@ -169,7 +175,8 @@ def test_a_flights_log_draws_the_surfaces_it_logged(tmp_path):
         (entity,) = scene_update.FromString(msg.data).entities
         for name, cube in zip(MOVING_PARTS, entity.cubes):
             delta = ac[i, AIRCRAFT.index(FIELD[name])]
-            assert hinge_angle(cube, AXIS[name]) == pytest.approx(-delta, abs=1e-12), (i, name)
+            assert hinge_angle(cube, AXIS[name]) == pytest.approx(-drawn(delta), abs=1e-12), \
+                (i, name)
             if abs(delta) > math.radians(0.5):
                 moved.add(name)
     assert {"aileron_left", "rudder"} <= moved  # the roll and yaw after the damage

@@ -13,11 +13,12 @@ turns transparent from the first row that shows the damage. The rest of the shap
 entity ``aircraft`` on :data:`~gtm_adaptive.flightlog.format.SCENE_TOPIC`, which leaves these
 parts out.
 
-The message has a fixed layout (every value always written, the timestamp's varints five bytes
-each as in the transform), so each is one ``struct`` pack of its MCAP record, constant bytes and
-values alternating (:class:`SurfaceCubes`): a few messages a batch, built in the log's writer
-process from the rows it writes anyway, at no fixed cost per batch (no numpy call: at 10 Hz a
-batch has five of them, and a numpy call costs about what one message does).
+Each surface is drawn at its position rounded to :data:`RESOLUTION_RAD`, so that a message is
+the join of a few byte strings: its MCAP record head, the timestamp (varints five bytes each,
+as in the transform) and each surface's cube, taken from a cache by its rounded position
+(:class:`SurfaceCubes`), built in the log's writer process from the rows it writes anyway. Most
+messages of a flight find every cube in the cache; the first time a position is seen costs
+the encoding of one cube.
 """
 
 from __future__ import annotations
@@ -29,13 +30,15 @@ from collections.abc import Mapping, Sequence
 from gtm_adaptive.flightdata import AIRCRAFT
 from gtm_adaptive.flightlog.format import AIRCRAFT_FRAME
 from gtm_adaptive.flightlog.wire import (
-    FIXED64,
+    LEN,
     TIMESTAMP_VARINT_WIDTH,
     VARINT,
+    double,
     key,
     message,
     string,
     uint,
+    varint,
 )
 
 EVERY = 12
@@ -56,28 +59,18 @@ MOVING = (
 MOVING_PARTS = tuple(name for name, _, _ in MOVING)
 _FIELDS = tuple(AIRCRAFT.index(f) for _, f, _ in MOVING)
 _DAMAGE = AIRCRAFT.index("damage_norm")
-_RECORD_HEAD = "<BQHIQQ"  # an MCAP message record's head: opcode, length, channel, sequence,
-# log time, publish time
+RESOLUTION_RAD = math.radians(0.1)
+"""A surface is drawn at its logged position rounded to this (0.1 deg): half of it at most
+between the drawing and the log, and a cache of one cube per position seen."""
+_RECORD_HEAD = struct.Struct("<BQHIQQ")  # an MCAP message record's head: opcode, length,
+# channel, sequence, log time, publish time
 _OPCODE = 5
 _AFTER_LENGTH = 2 + 4 + 8 + 8  # the head's bytes after its length field
 _LIMIT = 4.0  # rad: a position beyond it (or NaN) is drawn neutral
 
 
-def _placeholder(i: int) -> bytes:
-    """Eight bytes found nowhere else in the template: a NaN with payload ``i``."""
-    return struct.pack("<Q", 0x7FF8_0000_5EAF_0000 + i)
-
-
-def _keyed(number: int, raw: bytes) -> bytes:
-    return key(number, FIXED64) + raw
-
-
-def _value(value: float) -> bytes:
-    return struct.pack("<d", value)
-
-
 class SurfaceCubes:
-    """The ``foxglove.SceneUpdate`` of the deflected surfaces, one MCAP record at a time.
+    """The ``foxglove.SceneUpdate`` of the deflected surfaces, as MCAP message records.
 
     Parameters
     ----------
@@ -90,100 +83,71 @@ class SurfaceCubes:
 
     Attributes
     ----------
-    template : bytes
-        One message, its values still placeholders (the constant bytes).
     size : int
-        Its length in bytes.
+        The length of a message in bytes (every message has the same layout).
     """
 
     def __init__(self, parts: Mapping[str, tuple], lost: Sequence[str] = ()) -> None:
+        self._parts = parts
         self.lost = tuple(name in lost for name in MOVING_PARTS)
-        # per surface: its /aircraft column, the hinge (forward edge) coordinates along x and
-        # along the axis the trailing edge moves in (z for a spanwise hinge, y for the
-        # rudder's), half its chord and the sign of that move, whether it can be lost
-        self._geometry = []
-        for j, (name, _, axis) in enumerate(MOVING):
-            centre, size, _ = parts[name]
-            half = size[0] / 2.0
-            other = centre[2] if axis == "y" else centre[1]
-            self._geometry.append((_FIELDS[j], centre[0] + half, other, half,
-                                   1.0 if axis == "y" else -1.0, self.lost[j]))
-        self.template, chunks, formats = self._build(parts)
-        self.size = len(self.template)
-        self._struct = struct.Struct(_RECORD_HEAD + "".join(
-            f"{len(c)}s{f}" for c, f in zip(chunks, formats)) + f"{len(chunks[-1])}s")
-        self._chunks = chunks
+        # per surface: its /aircraft column, its index, whether it can be lost, its cubes by
+        # rounded position (and transparency)
+        self._surfaces = [(_FIELDS[j], j, self.lost[j], {}) for j in range(len(MOVING))]
+        width = TIMESTAMP_VARINT_WIDTH
+        cubes = b"".join(self._cube(j, 0.0, 1.0) for j in range(len(MOVING)))
+        tail = string(2, AIRCRAFT_FRAME) + string(3, ENTITY) + uint(5, 1)
+        stamp_len = 2 * (1 + width)
+        entity_len = 1 + len(varint(stamp_len)) + stamp_len + len(tail) + len(cubes)
+        # the bytes before the seconds' varint, between it and the nanoseconds', after those
+        self._pre = (key(2, LEN) + varint(entity_len) + key(1, LEN) + varint(stamp_len)
+                     + key(1, VARINT))
+        self._mid = key(2, VARINT)
+        self._post = tail
+        self.size = len(self._pre) + width + len(self._mid) + width + len(tail) + len(cubes)
 
-    def _build(self, parts) -> tuple[bytes, list[bytes], list[str]]:
-        """The template, its constant chunks and the formats of the values between them
-        (the timestamp's two five-byte varints, then per surface x, the other coordinate, the
-        quaternion's axis component and w, and the alpha of a surface that can be lost)."""
-        holders: list[tuple[bytes, str]] = []
-
-        def hold(fmt: str, width: int = 8) -> bytes:
-            raw = _placeholder(len(holders))[:width] if width == 8 else \
-                bytes([0xA0 + len(holders)] * (width - 1) + [0x01])
-            holders.append((raw, fmt))
-            return raw
-
-        stamp = message(1, key(1, VARINT) + hold("5s", TIMESTAMP_VARINT_WIDTH)
-                        + key(2, VARINT) + hold("5s", TIMESTAMP_VARINT_WIDTH))
-        cubes = []
-        for (name, _, axis), lost in zip(MOVING, self.lost):
-            centre, size, rgb = parts[name]
-            x, other, q, w = hold("d"), hold("d"), hold("d"), hold("d")
-            if axis == "y":
-                position = _keyed(1, x) + _keyed(2, _value(centre[1])) + _keyed(3, other)
-                orientation = _keyed(2, q) + _keyed(4, w)
-            else:
-                position = _keyed(1, x) + _keyed(2, other) + _keyed(3, _value(centre[2]))
-                orientation = _keyed(3, q) + _keyed(4, w)
-            pose = message(1, position) + message(2, orientation)
-            dims = b"".join(_keyed(i, _value(v)) for i, v in enumerate(size, 1))
-            colour = b"".join(_keyed(i, _value(c)) for i, c in enumerate(rgb, 1))
-            colour += _keyed(4, hold("d") if lost else _value(1.0))
-            cubes.append(message(8, message(1, pose) + message(2, dims) + message(3, colour)))
-        entity = (stamp + string(2, AIRCRAFT_FRAME) + string(3, ENTITY) + uint(5, 1)
-                  + b"".join(cubes))
-        data = message(2, entity)
-        chunks, at = [], 0
-        for raw, _ in holders:  # in the order they appear
-            i = data.index(raw, at)
-            chunks.append(data[at:i])
-            at = i + len(raw)
-        chunks.append(data[at:])
-        return data, chunks, [f for _, f in holders]
+    def _cube(self, j: int, delta: float, alpha: float) -> bytes:
+        """The cube of surface ``j`` at position ``delta`` (rad), turned about its hinge (its
+        forward edge) by theta = -delta: trailing edge down (left, for the rudder) positive."""
+        name, _, axis = MOVING[j]
+        centre, size, rgb = self._parts[name]
+        half = size[0] / 2.0
+        s, c = math.sin(-0.5 * delta), math.cos(-0.5 * delta)
+        sin_t, cos_t = 2.0 * s * c, 1.0 - 2.0 * s * s
+        x = centre[0] + half - half * cos_t
+        if axis == "y":  # spanwise: the trailing edge moves in z
+            position = (x, centre[1], centre[2] + half * sin_t)
+            orientation = (0.0, s, 0.0, c)
+        else:  # the rudder's vertical hinge: it moves in y
+            position = (x, centre[1] - half * sin_t, centre[2])
+            orientation = (0.0, 0.0, s, c)
+        pose = (message(1, b"".join(double(i, v) for i, v in enumerate(position, 1)))
+                + message(2, b"".join(double(i, v) for i, v in enumerate(orientation, 1))))
+        dims = b"".join(double(i, v) for i, v in enumerate(size, 1))
+        colour = b"".join(double(i, v) for i, v in enumerate((*rgb, alpha), 1))
+        return message(8, message(1, pose) + message(2, dims) + message(3, colour))
 
     def records(self, channel: int, sequences, times, stamps, rows) -> bytes:
         """The MCAP message records of the messages at log times ``times`` (ns), with their
         ``sequences``, their timestamps' varints ``stamps`` (ten bytes each: seconds and
         nanoseconds, five bytes each) and the ``/aircraft`` rows ``rows`` (sequences)."""
-        pack = self._struct.pack
-        chunks = self._chunks
+        pack = _RECORD_HEAD.pack
         length = _AFTER_LENGTH + self.size
-        cos, sin = math.cos, math.sin
-        geometry = self._geometry
-        args = [None] * (2 * len(chunks) - 1)
-        args[0::2] = chunks
+        pre, mid, post = self._pre, self._mid, self._post
+        surfaces = self._surfaces
         out = []
         for seq, t, stamp, row in zip(sequences, times, stamps, rows):
-            alpha = 0.0 if row[_DAMAGE] > 0.0 else 1.0
-            values = [stamp[:5], stamp[5:]]
-            add = values.append
-            for col, hinge_x, other, half, sign, lost in geometry:
-                # trailing edge down (left) positive: a turn of theta = -delta about the axis;
-                # its half angle's sine s and cosine c give sin(theta) = 2 s c and
-                # cos(theta) = 1 - 2 s^2
-                h = -0.5 * row[col]
-                if not -_LIMIT < h < _LIMIT:  # NaN or beyond: neutral
-                    h = 0.0
-                s, c = sin(h), cos(h)
-                add(hinge_x - half * (1.0 - 2.0 * s * s))
-                add(other + sign * half * 2.0 * s * c)
-                add(s)
-                add(c)
-                if lost:
-                    add(alpha)
-            args[1::2] = values
-            out.append(pack(_OPCODE, length, channel, seq, t, t, *args))
+            damaged = row[_DAMAGE] > 0.0
+            parts = [pack(_OPCODE, length, channel, seq, t, t), pre, stamp[:5], mid,
+                     stamp[5:], post]
+            for col, j, lost, cache in surfaces:
+                delta = row[col]
+                if not -_LIMIT < delta < _LIMIT:  # NaN or beyond: neutral
+                    delta = 0.0
+                k = (round(delta / RESOLUTION_RAD), lost and damaged)
+                cube = cache.get(k)
+                if cube is None:
+                    cube = cache[k] = self._cube(j, k[0] * RESOLUTION_RAD,
+                                                 0.0 if k[1] else 1.0)
+                parts.append(cube)
+            out.append(b"".join(parts))
         return b"".join(out)

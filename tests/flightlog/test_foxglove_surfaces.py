@@ -154,8 +154,9 @@ def test_a_lost_surface_turns_transparent_once_the_damage_shows(tmp_path):
 
 
 def test_a_flights_log_draws_the_surfaces_it_logged(tmp_path):
-    """A short flight of the damaged aircraft (the writer process): every ``/surfaces``
-    message holds the positions of ``/aircraft`` at its step, as the log reads them back."""
+    """A short flight of the damaged aircraft (the writer process): a ``/surfaces`` message at
+    every EVERY-th step whose drawing changed, holding the positions of ``/aircraft`` at its
+    step as the log reads them back; a step left out draws what the last message drew."""
     from gtm_adaptive.flight import Flight
     from gtm_adaptive.paths import scenarios_dir
     from gtm_adaptive.scenario import load_scenario
@@ -166,19 +167,22 @@ def test_a_flights_log_draws_the_surfaces_it_logged(tmp_path):
     Flight(sc, sinks=[McapSink(path)]).run()
     flown = read_flight(path)
     ac = flown.data.arrays[AIRCRAFT.topic]
-    msgs = messages(path, SURFACES_TOPIC)
-    assert len(msgs) == len(range(0, flown.data.n, EVERY))
-    moved = set()
-    for msg in msgs:
-        i = msg.sequence
-        assert i % EVERY == 0
-        (entity,) = scene_update.FromString(msg.data).entities
-        for name, cube in zip(MOVING_PARTS, entity.cubes):
-            delta = ac[i, AIRCRAFT.index(FIELD[name])]
-            assert hinge_angle(cube, AXIS[name]) == pytest.approx(-drawn(delta), abs=1e-12), \
-                (i, name)
+    msgs = {m.sequence: m for m in messages(path, SURFACES_TOPIC)}
+    steps = range(0, flown.data.n, EVERY)
+    assert 0 in msgs and set(msgs) <= set(steps) and len(msgs) > len(steps) // 3
+    moved, last = set(), None
+    for i in steps:
+        want = [drawn(ac[i, AIRCRAFT.index(FIELD[name])]) for name in MOVING_PARTS]
+        if i not in msgs:
+            assert want == last, i  # nothing changed: the last message stands
+            continue
+        (entity,) = scene_update.FromString(msgs[i].data).entities
+        for name, cube, delta in zip(MOVING_PARTS, entity.cubes, want):
+            assert hinge_angle(cube, AXIS[name]) == pytest.approx(-delta, abs=1e-12), (i, name)
             if abs(delta) > math.radians(0.5):
                 moved.add(name)
+        assert want != last
+        last = want
     assert {"aileron_left", "rudder"} <= moved  # the roll and yaw after the damage
 
 
@@ -191,7 +195,8 @@ def test_an_unknown_position_draws_the_surface_at_neutral():
     rows[:, AIRCRAFT.index("rudder_rad")] = (np.nan, math.radians(10))
     rows[:, AIRCRAFT.index("elevator_rad")] = math.radians(-5)
     stamp = bytes([0x80] * 4 + [0]) * 2
-    data = cubes.records(3, [0, 1], [0, 1], [stamp, stamp], rows.tolist())
+    data, written = cubes.records(3, [0, 1], [0, 1], [stamp, stamp], rows.tolist())
+    assert written == [0, 1]  # every message, by default
     head = 1 + 8 + 2 + 4 + 8 + 8
     assert len(data) == 2 * (head + cubes.size)
     rudder = MOVING_PARTS.index("rudder")

@@ -526,7 +526,8 @@ class LogWriter:
         surfaces_id = w.register_channel(SURFACES_TOPIC, "protobuf",
                                          schema_ids["foxglove.SceneUpdate"])
         self._steps = StepRecords(step_ids, self._ids[TF_TOPIC], base, channels=channels,
-                                  air_id=air_id, surfaces_id=surfaces_id, lost=self._lost)
+                                  air_id=air_id, surfaces_id=surfaces_id, lost=self._lost,
+                                  surfaces_changes_only=True)
         for axis in tuned_axes:
             name, data = proto_schema(tuner_spec(axis))
             sid = w.register_schema(name, STEP_ENCODING, data)

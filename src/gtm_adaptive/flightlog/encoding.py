@@ -171,6 +171,9 @@ class StepRecords:
     lost : sequence of str
         The parts of the shape the damage case takes away (:data:`LOST_PARTS`): its moving
         surfaces turn transparent once the damage shows.
+    surfaces_changes_only : bool
+        Write a surfaces message only when a surface's drawing changed (the log's writer);
+        False: every one (the live server).
 
     Notes
     -----
@@ -181,7 +184,7 @@ class StepRecords:
     def __init__(self, channel_ids: Sequence[int], transform_id: int, base_ns: int, *,
                  channels: Sequence[ChannelSpec] = STEP_CHANNELS,
                  air_id: int | None = None, surfaces_id: int | None = None,
-                 lost: Sequence[str] = ()) -> None:
+                 lost: Sequence[str] = (), surfaces_changes_only: bool = False) -> None:
         if len(channel_ids) != len(channels):
             raise ValueError(f"{len(channel_ids)} channel ids for {len(channels)} step channels")
         if air_id is not None and ATMOSPHERE not in channels:
@@ -206,7 +209,8 @@ class StepRecords:
             self.air_dtype = np.dtype([("h", HEAD), ("p", self.air.dtype)])
             self._air_buffers: dict[int, np.ndarray] = {}
         self._buffers: dict[int, _Buffer] = {}
-        self.surfaces = None if surfaces_id is None else SurfaceCubes(PARTS, lost)
+        self.surfaces = (None if surfaces_id is None
+                         else SurfaceCubes(PARTS, lost, changes_only=surfaces_changes_only))
         if self.surfaces is not None:
             self.surfaces_id = int(surfaces_id)
             self.surfaces_width = HEAD.itemsize + self.surfaces.size
@@ -357,9 +361,16 @@ class StepRecords:
                 np.arange(0, n * self.surfaces_width, self.surfaces_width))
         raw = varints[rows].astype(np.uint8).tobytes()
         stamps = [raw[i:i + 10] for i in range(0, 10 * n, 10)]
-        data = self.surfaces.records(self.surfaces_id, seq[rows].tolist(), t.tolist(), stamps,
-                                     aircraft[rows].tolist())
-        return Records(data, got[0], t, got[1])
+        times = t.tolist()
+        data, written = self.surfaces.records(self.surfaces_id, seq[rows].tolist(), times,
+                                              stamps, aircraft[rows].tolist())
+        k = len(written)
+        if k == n:
+            return Records(data, got[0], t, got[1])
+        if k == 0:  # nothing moved since the last message
+            return NO_RECORDS
+        return Records(data, got[0][:k], np.array([times[i] for i in written], np.int64),
+                       got[1][:k])
 
 
 def _joined(a: Records, b: Records) -> Records:

@@ -80,6 +80,10 @@ class SurfaceCubes:
     lost : sequence of str
         The parts the damage takes away (those of them that move turn transparent once the
         damage shows).
+    changes_only : bool
+        Write a message only when a surface's drawing changed since the last one (the log: a
+        viewer shows the last message of the topic); False writes every one (the live server,
+        for a client that connects late).
 
     Attributes
     ----------
@@ -87,8 +91,11 @@ class SurfaceCubes:
         The length of a message in bytes (every message has the same layout).
     """
 
-    def __init__(self, parts: Mapping[str, tuple], lost: Sequence[str] = ()) -> None:
+    def __init__(self, parts: Mapping[str, tuple], lost: Sequence[str] = (),
+                 changes_only: bool = False) -> None:
         self._parts = parts
+        self.changes_only = changes_only
+        self._last = None  # the rounded positions of the last message written
         self.lost = tuple(name in lost for name in MOVING_PARTS)
         # per surface: its /aircraft column, its index, whether it can be lost, its cubes by
         # rounded position (and transparency)
@@ -116,38 +123,46 @@ class SurfaceCubes:
         x = centre[0] + half - half * cos_t
         if axis == "y":  # spanwise: the trailing edge moves in z
             position = (x, centre[1], centre[2] + half * sin_t)
-            orientation = (0.0, s, 0.0, c)
+            orientation = double(2, s) + double(4, c)  # x and z zero: left out
         else:  # the rudder's vertical hinge: it moves in y
             position = (x, centre[1] - half * sin_t, centre[2])
-            orientation = (0.0, 0.0, s, c)
+            orientation = double(3, s) + double(4, c)
         pose = (message(1, b"".join(double(i, v) for i, v in enumerate(position, 1)))
-                + message(2, b"".join(double(i, v) for i, v in enumerate(orientation, 1))))
+                + message(2, orientation))
         dims = b"".join(double(i, v) for i, v in enumerate(size, 1))
         colour = b"".join(double(i, v) for i, v in enumerate((*rgb, alpha), 1))
         return message(8, message(1, pose) + message(2, dims) + message(3, colour))
 
-    def records(self, channel: int, sequences, times, stamps, rows) -> bytes:
+    def records(self, channel: int, sequences, times, stamps, rows) -> tuple[bytes, list]:
         """The MCAP message records of the messages at log times ``times`` (ns), with their
         ``sequences``, their timestamps' varints ``stamps`` (ten bytes each: seconds and
-        nanoseconds, five bytes each) and the ``/aircraft`` rows ``rows`` (sequences)."""
+        nanoseconds, five bytes each) and the ``/aircraft`` rows ``rows`` (sequences); and
+        the indexes of the messages written (all, unless :attr:`changes_only`)."""
         pack = _RECORD_HEAD.pack
         length = _AFTER_LENGTH + self.size
-        pre, mid, post = self._pre, self._mid, self._post
         surfaces = self._surfaces
-        out = []
-        for seq, t, stamp, row in zip(sequences, times, stamps, rows):
+        changes_only = self.changes_only
+        out, written = [], []
+        for i, row in enumerate(rows):
             damaged = row[_DAMAGE] > 0.0
-            parts = [pack(_OPCODE, length, channel, seq, t, t), pre, stamp[:5], mid,
-                     stamp[5:], post]
-            for col, j, lost, cache in surfaces:
+            keys = []
+            for col, _, lost, _ in surfaces:
                 delta = row[col]
                 if not -_LIMIT < delta < _LIMIT:  # NaN or beyond: neutral
                     delta = 0.0
-                k = (round(delta / RESOLUTION_RAD), lost and damaged)
+                keys.append((round(delta / RESOLUTION_RAD), lost and damaged))
+            if changes_only and keys == self._last:
+                continue
+            self._last = keys
+            t, stamp = times[i], stamps[i]
+            parts = [pack(_OPCODE, length, channel, sequences[i], t, t), self._pre, stamp[:5],
+                     self._mid, stamp[5:], self._post]
+            for (_, j, _, cache), k in zip(surfaces, keys):
                 cube = cache.get(k)
                 if cube is None:
                     cube = cache[k] = self._cube(j, k[0] * RESOLUTION_RAD,
                                                  0.0 if k[1] else 1.0)
                 parts.append(cube)
             out.append(b"".join(parts))
-        return b"".join(out)
+            written.append(i)
+        return b"".join(out), written

@@ -260,10 +260,11 @@ def log_channels() -> str:
                                          "start and without the lost parts at the damage"),
                 (f"`{fmt.LOG_TOPIC}`", "`foxglove.Log`: the events, and each tuner window "
                                        "whose gain sits at a bound"),
-                (f"`{fmt.SURFACES_TOPIC}`", "`foxglove.SceneUpdate` at 10 Hz: the ailerons, "
-                                            "elevator halves and rudder of the shape, each "
-                                            "turned about its hinge by its position in "
-                                            "`/aircraft`; a lost one transparent after the "
+                (f"`{fmt.SURFACES_TOPIC}`", "`foxglove.SceneUpdate` at up to 10 Hz, when "
+                                            "the drawing changed: the ailerons, elevator "
+                                            "halves and rudder of the shape, each turned about "
+                                            "its hinge by its position in `/aircraft` (to "
+                                            "0.1 deg); a lost one transparent after the "
                                             "damage"),
                 (f"`{fmt.AIR_TOPIC}`", "`foxglove.SceneUpdate` every fourth step, when the air "
                                        "is not still: wind, gust and turbulence as arrows "

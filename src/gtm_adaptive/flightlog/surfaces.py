@@ -1,6 +1,7 @@
 """The control surfaces of the aircraft's shape, deflected as the aircraft's actuators placed
-them: a ``foxglove.SceneUpdate`` every :data:`EVERY` steps on
-:data:`~gtm_adaptive.flightlog.format.SURFACES_TOPIC`.
+them: a ``foxglove.SceneUpdate`` on :data:`~gtm_adaptive.flightlog.format.SURFACES_TOPIC` at the
+steps :data:`EVERY` divides, in the log only those whose drawing changed since the last message
+(a viewer shows a topic's last message; the live server sends every one).
 
 One entity ``surfaces`` locked to the ``aircraft`` frame (forward, left, up) with a cube per
 moving surface of :data:`MOVING`: the ailerons, the two elevator halves and the rudder, each

@@ -31,6 +31,7 @@ from collections.abc import Mapping, Sequence
 from gtm_adaptive.flightdata import AIRCRAFT
 from gtm_adaptive.flightlog.format import AIRCRAFT_FRAME
 from gtm_adaptive.flightlog.wire import (
+    FIXED64,
     LEN,
     TIMESTAMP_VARINT_WIDTH,
     VARINT,
@@ -95,6 +96,7 @@ class SurfaceCubes:
     def __init__(self, parts: Mapping[str, tuple], lost: Sequence[str] = (),
                  changes_only: bool = False) -> None:
         self._parts = parts
+        self._packers: dict[int, tuple] = {}
         self.changes_only = changes_only
         self._last = None  # the rounded positions of the last message written
         self.lost = tuple(name in lost for name in MOVING_PARTS)
@@ -116,23 +118,51 @@ class SurfaceCubes:
     def _cube(self, j: int, delta: float, alpha: float) -> bytes:
         """The cube of surface ``j`` at position ``delta`` (rad), turned about its hinge (its
         forward edge) by theta = -delta: trailing edge down (left, for the rudder) positive."""
+        got = self._packers.get(j)
+        if got is None:
+            got = self._packers[j] = self._packer(j)
+        pack, chunks, hinge_x, other, half, sign = got
+        s, c = math.sin(-0.5 * delta), math.cos(-0.5 * delta)
+        values = (hinge_x - half * (1.0 - 2.0 * s * s), other + sign * half * 2.0 * s * c, s, c,
+                  alpha)
+        args = [None] * (2 * len(values) + 1)
+        args[0::2] = chunks
+        args[1::2] = values
+        return pack(*args)
+
+    def _packer(self, j: int):
+        """The ``struct`` packing of surface ``j``'s cube: its constant bytes and, between
+        them, x, the coordinate the trailing edge moves along (z for a spanwise hinge, y for
+        the rudder's vertical one), the quaternion's axis component and w (the other two zero,
+        left out) and the colour's alpha."""
         name, _, axis = MOVING[j]
         centre, size, rgb = self._parts[name]
-        half = size[0] / 2.0
-        s, c = math.sin(-0.5 * delta), math.cos(-0.5 * delta)
-        sin_t, cos_t = 2.0 * s * c, 1.0 - 2.0 * s * s
-        x = centre[0] + half - half * cos_t
-        if axis == "y":  # spanwise: the trailing edge moves in z
-            position = (x, centre[1], centre[2] + half * sin_t)
-            orientation = double(2, s) + double(4, c)  # x and z zero: left out
-        else:  # the rudder's vertical hinge: it moves in y
-            position = (x, centre[1] - half * sin_t, centre[2])
-            orientation = double(3, s) + double(4, c)
-        pose = (message(1, b"".join(double(i, v) for i, v in enumerate(position, 1)))
-                + message(2, orientation))
+        marks = [struct.pack("<Q", 0x7FF8_0000_5EAF_0000 + i) for i in range(5)]
+
+        def put(i: int, number: int) -> bytes:
+            return key(number, FIXED64) + marks[i]
+
+        if axis == "y":
+            position = put(0, 1) + double(2, centre[1]) + put(1, 3)
+            orientation = put(2, 2) + put(3, 4)
+        else:
+            position = put(0, 1) + put(1, 2) + double(3, centre[2])
+            orientation = put(2, 3) + put(3, 4)
+        pose = message(1, position) + message(2, orientation)
         dims = b"".join(double(i, v) for i, v in enumerate(size, 1))
-        colour = b"".join(double(i, v) for i, v in enumerate((*rgb, alpha), 1))
-        return message(8, message(1, pose) + message(2, dims) + message(3, colour))
+        colour = b"".join(double(i, v) for i, v in enumerate(rgb, 1)) + put(4, 4)
+        data = message(8, message(1, pose) + message(2, dims) + message(3, colour))
+        chunks, at = [], 0
+        for mark in marks:
+            i = data.index(mark, at)
+            chunks.append(data[at:i])
+            at = i + 8
+        chunks.append(data[at:])
+        fmt = "<" + "".join(f"{len(c)}sd" for c in chunks[:-1]) + f"{len(chunks[-1])}s"
+        half = size[0] / 2.0
+        moving = centre[2] if axis == "y" else centre[1]
+        return (struct.Struct(fmt).pack, chunks, centre[0] + half, moving, half,
+                1.0 if axis == "y" else -1.0)
 
     def records(self, channel: int, sequences, times, stamps, rows) -> tuple[bytes, list]:
         """The MCAP message records of the messages at log times ``times`` (ns), with their

@@ -29,6 +29,7 @@ def searches():
     return out
 
 
+@pytest.mark.slow
 def test_bracket_ends_are_stable_then_unstable(searches):
     sc, result = searches["adjusted"]
     lo, hi = result.bracket_s
@@ -43,6 +44,7 @@ def test_bracket_ends_are_stable_then_unstable(searches):
     assert all(s for k, s in probed.items() if k * sc.dt_s <= lo + 1e-12)
 
 
+@pytest.mark.slow
 def test_adjusted_gain_tolerates_more_delay_than_fixed(searches):
     adj = searches["adjusted"][1]
     fix = searches["fixed"][1]
@@ -53,6 +55,7 @@ def test_adjusted_gain_tolerates_more_delay_than_fixed(searches):
     assert adj.criterion == CRITERION
 
 
+@pytest.mark.slow
 def test_cli_json(capsys, tmp_path):
     rc = main(["delay-margin", str(FIXED), "--set", "duration_s=30", "--resolution-s", "0.04",
                "--workers", "2", "--json", "--quiet", "--keep", str(tmp_path / "keep")])
@@ -104,6 +107,7 @@ def test_cli_bad_input_is_a_clear_error(capsys, flags, word):
     assert word in err and "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_the_tolerated_delay_does_not_depend_on_the_worker_count(searches):
     """One pool of two and one process alone probe the same delays and find the same bracket."""
     sc, two = searches["adjusted"]
@@ -121,6 +125,7 @@ def test_workers_beyond_the_cores_need_oversubscribe(capsys):
     assert "--oversubscribe" in err and "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_a_group_interrupt_ends_the_search_with_one_message(tmp_path):
     """Ctrl-C reaches the whole process group: the pool's workers leave it to the parent."""
     import os
@@ -167,6 +172,7 @@ def fake_probe(scenario_toml, delay_s, source, log_path=None, plant="jsbsim"):
     return Probe(delay_s, delay_s < 0.2, "completed", "", 0.0, 1.0, 0.1)
 
 
+@pytest.mark.slow
 def test_the_search_runs_no_more_workers_than_a_round_flies(monkeypatch):
     from concurrent.futures import ThreadPoolExecutor
 
@@ -184,6 +190,7 @@ def test_the_search_runs_no_more_workers_than_a_round_flies(monkeypatch):
     assert asked == [delay_margin.PARALLEL_PROBES] and result.bracket_s[1] is not None
 
 
+@pytest.mark.slow
 def test_a_second_search_never_replaces_the_first_ones_logs(tmp_path, monkeypatch):
     """The bracket's logs were written to fixed names, replaced by every run."""
     from gtm_adaptive import delay_margin

@@ -71,6 +71,7 @@ def test_bad_gains_are_refused():
         mimo.mimo_margins(integrator(), integrator(), **per_axis(-1.0))
 
 
+@pytest.mark.slow
 def test_predicts_the_delay_the_linear_damaged_flight_tolerates():
     """With the bias neuron alone the adaptive law is its linear equivalent (eq 27): the
     three-axis analysis with the actuators and the hold predicts the bisected delay."""
@@ -88,6 +89,7 @@ def test_predicts_the_delay_the_linear_damaged_flight_tolerates():
     assert lo <= predicted.tdm_s < hi
 
 
+@pytest.mark.slow
 def test_margins_command_mimo_columns(capsys):
     assert main(["margins", "--mimo", "--gammas", "100,1000", "--alpha0", "0.36",
                  "--json"]) == 0

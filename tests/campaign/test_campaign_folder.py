@@ -141,6 +141,7 @@ def test_a_folder_of_an_earlier_version_is_adopted(tmp_path):
 # links
 
 
+@pytest.mark.slow
 def test_links_inside_the_folder_are_refused_and_nothing_outside_is_written(tmp_path, capsys):
     out, _ = measured_folder(tmp_path)
     outside = tmp_path / "outside"
@@ -194,6 +195,7 @@ def _report(out: str, result: multiprocessing.Queue) -> None:
     result.put((rc, err.getvalue()))
 
 
+@pytest.mark.slow
 def test_concurrent_reports_each_finish_without_a_traceback(tmp_path):
     out, _ = measured_folder(tmp_path, values="0.0, 0.25, 0.5, 0.75, 1.0")
     (out / "campaign.json").write_text(json.dumps({  # no metric: no figure, a quick report

@@ -25,6 +25,7 @@ from pathlib import Path
 import campaign_support as support
 import pyarrow as pa
 import pyarrow.parquet as pq
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -83,6 +84,7 @@ def test_random_campaign_text_loads_or_is_refused(text):
         outcome(f'scenario = "{BASE}"\n' + text, folder)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.sampled_from(sorted(SHIPPED)), st.data())
 def test_mutated_shipped_campaigns_load_or_are_refused(name, data):
@@ -100,6 +102,7 @@ def test_mutated_shipped_campaigns_load_or_are_refused(name, data):
 axis_documents = st.dictionaries(st.sampled_from(CAMPAIGN_KEYS[13:21]), values, max_size=5)
 
 
+@pytest.mark.slow
 @settings(FUZZ, max_examples=80)
 @given(st.dictionaries(st.sampled_from(CAMPAIGN_KEYS[:13]), values, max_size=6),
        st.lists(axis_documents, max_size=3), st.sampled_from(SCENARIOS))
@@ -216,6 +219,7 @@ def _check_messages(err: str) -> None:
         assert line.startswith(("gtm-adaptive campaign-report: ", "gtm-adaptive campaign: ")), err
 
 
+@pytest.mark.slow
 @settings(FUZZ, max_examples=40)
 @given(folder_contents(), st.booleans(), st.booleans())
 def test_campaign_folders_of_any_content_report_or_refuse_and_stay_inside(entries, resume,

@@ -10,6 +10,7 @@ import os
 from pathlib import Path
 
 import campaign_support as support
+import pytest
 from campaign_support import rows_of
 from regression_digests import values_digest as payload_digest
 
@@ -53,6 +54,7 @@ def test_log_names_sort_by_index_and_never_take_a_finished_cases_log():
         "case-000003-0123456789abcdef0123.mcap"
 
 
+@pytest.mark.slow
 def test_kept_logs_are_the_flights_of_fly_alone(tmp_path, client, capsys):
     path = write_campaign(tmp_path / "c.toml", """keep_logs = true
 measure = ["fly", "delay_margin"]
@@ -86,6 +88,7 @@ values = ["tuned", "fixed"]
     assert payload_digest(out / rows[0]["fly.log"]) != payload_digest(out / rows[1]["fly.log"])
 
 
+@pytest.mark.slow
 def test_resume_keeps_the_logs_of_done_cases_and_writes_fresh_ones(tmp_path, client, capsys):
     out = tmp_path / "out"
     out.mkdir()
@@ -125,6 +128,7 @@ def test_resume_keeps_the_logs_of_done_cases_and_writes_fresh_ones(tmp_path, cli
         Path(r["fly.log"]).name for r in rows.values())
 
 
+@pytest.mark.slow
 def test_an_unwritable_logs_folder_gives_failed_rows_with_the_reason(tmp_path, client):
     path = write_campaign(tmp_path / "c.toml", "keep_logs = true\n" + severities(0.0, 1.0),
                           ["duration_s=3.0"])

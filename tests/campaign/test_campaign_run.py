@@ -66,6 +66,7 @@ values = [15000.0, 45000.0]
     return campaign, result, out
 
 
+@pytest.mark.slow
 def test_local_cluster_campaign_gives_one_row_per_case(measured):
     _campaign, result, out = measured
     rows = rows_of(out)
@@ -85,6 +86,7 @@ def test_local_cluster_campaign_gives_one_row_per_case(measured):
         assert r["version.gtm_adaptive"] and r["version.source_revision"]
 
 
+@pytest.mark.slow
 def test_a_case_that_cannot_trim_is_a_failed_row_and_the_others_are_measured(measured):
     _, result, out = measured
     rows = rows_of(out)
@@ -96,6 +98,7 @@ def test_a_case_that_cannot_trim_is_a_failed_row_and_the_others_are_measured(mea
     assert result.failed == 2 and result.ok == 2
 
 
+@pytest.mark.slow
 def test_campaign_row_equals_fly_json_of_the_same_scenario(measured, capsys):
     _, _, out = measured
     for r in (r for r in rows_of(out) if r["case.status"] == "ok"):
@@ -112,6 +115,7 @@ def test_campaign_row_equals_fly_json_of_the_same_scenario(measured, capsys):
         assert r["fly.rms_error_dps.q"] > 0 and r["fly.status"] == "completed"
 
 
+@pytest.mark.slow
 def test_campaign_row_equals_delay_margin_json_of_the_same_scenario(measured, capsys):
     _, _, out = measured
     for r in (r for r in rows_of(out) if r["case.status"] == "ok"):
@@ -129,6 +133,7 @@ def test_campaign_row_equals_delay_margin_json_of_the_same_scenario(measured, ca
         assert r["delay_margin.probes"] == alone["probes"]  # a list of structs
 
 
+@pytest.mark.slow
 def test_campaign_row_equals_margins_json_at_the_cases_gain(measured, capsys):
     _, _, out = measured
     for r in (r for r in rows_of(out) if r["case.status"] == "ok"):
@@ -144,6 +149,7 @@ def test_campaign_row_equals_margins_json_at_the_cases_gain(measured, capsys):
     assert tuned["margins.pm_deg"] == pytest.approx(45.0, abs=1e-6)  # the tuner's target
 
 
+@pytest.mark.slow
 def test_report_marks_the_failed_cases(measured):
     from gtm_adaptive.campaign.report import write_report
 
@@ -157,6 +163,7 @@ def test_report_marks_the_failed_cases(measured):
 # a worker that dies
 
 
+@pytest.mark.slow
 def test_a_case_whose_worker_dies_is_retried_once_alone(tmp_path, client):
     from gtm_adaptive.campaign.measures import run_batch
 
@@ -191,6 +198,7 @@ def test_a_case_whose_worker_dies_is_retried_once_alone(tmp_path, client):
 # killed midway and resumed
 
 
+@pytest.mark.slow
 def test_killed_campaign_resumed_gives_the_straight_table_with_no_case_twice(tmp_path, client):
     path = write_campaign(tmp_path / "c.toml", """
 [[axes]]
@@ -237,6 +245,7 @@ values = ["tuned", "fixed"]
     assert [stable(r) for r in resumed] == [stable(r) for r in rows_of(straight)]
 
 
+@pytest.mark.slow
 def test_resume_of_an_edited_campaign_flies_only_its_new_cases(tmp_path, client):
     from gtm_adaptive.campaign.spec import CampaignError
 
@@ -277,6 +286,7 @@ def test_a_folder_another_campaign_runs_into_is_refused(tmp_path, capsys):
         pass
 
 
+@pytest.mark.slow
 def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
     # long enough (about a minute on 2 workers) that it cannot finish before the Ctrl-C lands,
     # however long a loaded machine keeps this test from looking at the parts
@@ -314,6 +324,7 @@ def test_ctrl_c_keeps_every_finished_case_with_one_message(tmp_path):
 # a cluster made by hand: dask scheduler and two dask workers on 127.0.0.1
 
 
+@pytest.mark.slow
 def test_campaign_on_an_existing_cluster(tmp_path, capsys):
     sched_file = tmp_path / "scheduler.json"
     env = {**os.environ, "DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES": "1"}
@@ -378,6 +389,7 @@ def test_unreachable_scheduler_is_refused(tmp_path, capsys, monkeypatch):
     assert not any(p.name.startswith("campaign") for p in (tmp_path / "o").iterdir())
 
 
+@pytest.mark.slow
 def test_a_full_disk_stops_the_run_with_a_message_and_a_resume_finishes(tmp_path, client,
                                                                        monkeypatch, capsys):
     """A full disk while writing the table was a traceback (OSError 28), and one while writing

@@ -131,6 +131,7 @@ def handshake_header(size: int, frames: int) -> bytes:
     return struct.pack("<QQ", size, frames)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("what, answer, needle", [
     ("a listener that never answers", None, f"nothing answered within {TIMEOUT_S:g} s"),
     ("64 bytes of 0xff (a length of 16 EiB)", b"\xff" * 64, "not with Dask's protocol"),
@@ -149,6 +150,7 @@ def test_a_server_that_is_not_a_dask_scheduler_is_refused_in_time(what, answer, 
     assert took < TIMEOUT_S + 5  # bounded by the connect timeout
 
 
+@pytest.mark.slow
 def test_the_command_refuses_an_http_server_within_the_timeout(tmp_path, capsys, campaign,
                                                                 monkeypatch):
     monkeypatch.setattr(engine, "CONNECT_TIMEOUT_S", TIMEOUT_S)

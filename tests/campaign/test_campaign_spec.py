@@ -222,6 +222,7 @@ def test_scenario_path_is_relative_to_the_campaign_file(tmp_path, capsys):
         ['adaptation.mode="tuned"'], ['adaptation.mode="fixed"'], ['adaptation.mode="off"']]
 
 
+@pytest.mark.slow
 def test_shipped_campaigns_validate(capsys):
     folder = scenarios_dir() / "campaigns"
     files = sorted(folder.glob("*.toml"))

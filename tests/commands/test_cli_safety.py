@@ -49,6 +49,7 @@ def complete(path: Path, steps: int = STEPS) -> bool:
 
 # -- logs are never lost, overwritten or shared ------------------------------------------------
 
+@pytest.mark.slow
 def test_flights_started_together_each_get_their_own_log(tmp_path):
     """Three flights started together printed the same log path, all exited 0, and the file
     held one flight or was damaged (ZstdError)."""
@@ -63,6 +64,7 @@ def test_flights_started_together_each_get_their_own_log(tmp_path):
         assert Path(log).parent == tmp_path and complete(Path(log))
 
 
+@pytest.mark.slow
 def test_one_mcap_given_to_two_flights_started_together(tmp_path):
     log = tmp_path / "same.mcap"
     results = [finished(p) for p in [fly(*SHORT, "--mcap", str(log)) for _ in range(2)]]
@@ -73,6 +75,7 @@ def test_one_mcap_given_to_two_flights_started_together(tmp_path):
     assert complete(log)
 
 
+@pytest.mark.slow
 def test_a_file_named_by_mcap_survives_a_run_that_fails_before_flying(tmp_path, capsys):
     """`fly --mcap keep.txt --set trim.mach=0.2` truncated keep.txt at once and its writer
     process deleted it a second or two after the command exited 2."""
@@ -218,6 +221,7 @@ def _full_disk(limit: int):
     return apply
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("args, needle", [
     (["--no-log", "--rerun-save", "full.rrd"], "cannot write the Rerun recording"),
     (["--mcap", "full.mcap"], "cannot write the flight log"),
@@ -269,6 +273,7 @@ MOMENTS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not Path(f"/proc/{os.getpid()}/task/{os.getpid()}/children").exists(),
                     reason="needs /proc/<pid>/task/<pid>/children (Linux)")
 def test_an_interruption_at_any_moment_exits_130_with_one_line(tmp_path):

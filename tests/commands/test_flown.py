@@ -12,6 +12,7 @@ from gtm_adaptive.paths import scenarios_dir
 from gtm_adaptive.plant.damage import CASES, case_names
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case, law", [("rudder", "sigma"), ("left_stabilizer", "l1")])
 def test_json_and_log_name_the_case_and_the_law(tmp_path, capsys, case, law):
     log = tmp_path / "f.mcap"

@@ -32,6 +32,7 @@ def cli(*args, env=None, **kw):
                           check=False, env=env, **kw)
 
 
+@pytest.mark.slow
 def test_the_readme_first_command_flies_the_default_scenario(tmp_path):
     """``gtm-adaptive fly`` with no argument, as the README's set-up runs it: the default
     scenario to its end, its summary printed, its log in ``flights/`` of the working folder."""
@@ -50,6 +51,7 @@ def test_the_readme_first_command_flies_the_default_scenario(tmp_path):
     assert sample[-1].startswith("log: flights/damaged_metrics_driven-")
 
 
+@pytest.mark.slow
 def test_fly_json_summary(tmp_path, capsys):
     code = main(["fly", DAMAGED, "--set", "duration_s=12", "--json", "--quiet",
                  "--mcap", str(tmp_path / "f.mcap")])
@@ -75,6 +77,7 @@ def test_fly_json_summary(tmp_path, capsys):
     assert "too short" in out["verdict"]["reason"]
 
 
+@pytest.mark.slow
 def test_log_round_trip_equals_the_flight(tmp_path):
     from gtm_adaptive.scenario import load_scenario
 
@@ -93,6 +96,7 @@ def test_log_round_trip_equals_the_flight(tmp_path):
     assert rec.scenario_resolved == sc.resolved()
 
 
+@pytest.mark.slow
 def test_replay_refly_is_exactly_zero(tmp_path, capsys):
     log = tmp_path / "r.mcap"
     assert main(["fly", DAMAGED, "--set", "duration_s=8", "--set", "sensors.noise=true",
@@ -112,6 +116,7 @@ TRANSPORT_ACTUATORS = ["--set", "aircraft.actuator_bandwidth_rad_s=20",
                        "--set", "aircraft.rudder_rate_limit_deg_s=50"]
 
 
+@pytest.mark.slow
 def test_a_departing_flight_ends_clearly_and_its_log_is_complete(tmp_path, capsys):
     # fixed Gamma = 1000 with the aircraft's transport actuators departs with no added delay
     log = tmp_path / "dep.mcap"
@@ -130,6 +135,7 @@ def test_a_departing_flight_ends_clearly_and_its_log_is_complete(tmp_path, capsy
     assert json.loads(capsys.readouterr().out)["refly"]["max_abs_diff_rad"] == 0.0
 
 
+@pytest.mark.slow
 def test_replay_refly_finds_a_changed_controller(tmp_path, capsys):
     from gtm_adaptive.commands.replay import recorded_scenario
     from gtm_adaptive.refly import refly
@@ -155,6 +161,7 @@ def wait_for_file(path, proc, timeout_s=60.0):
         time.sleep(0.05)
 
 
+@pytest.mark.slow
 def test_sigterm_mid_flight_finalises_the_log(tmp_path):
     log = tmp_path / "term.mcap"
     proc = subprocess.Popen([str(BIN / "gtm-adaptive"), "fly", DAMAGED, "--realtime", "4",
@@ -176,6 +183,7 @@ def test_sigterm_mid_flight_finalises_the_log(tmp_path):
     assert "interrupted" in [k for _, k, _ in rec.events]
 
 
+@pytest.mark.slow
 def test_hard_kill_keeps_every_whole_chunk(tmp_path):
     log = tmp_path / "kill.mcap"
     proc = subprocess.Popen([str(BIN / "gtm-adaptive"), "fly", DAMAGED, "--realtime", "4",
@@ -202,6 +210,7 @@ def test_hard_kill_keeps_every_whole_chunk(tmp_path):
     assert [k for _, k, _ in rec.events if k == "damage"] == ["damage"]
 
 
+@pytest.mark.slow
 def test_rerun_files_pass_rerun_checks(tmp_path):
     env = dict(os.environ, XDG_CONFIG_HOME=str(tmp_path / "config"))
     rrd, log, rrd2 = tmp_path / "live.rrd", tmp_path / "f.mcap", tmp_path / "replay.rrd"
@@ -219,6 +228,7 @@ def test_rerun_files_pass_rerun_checks(tmp_path):
     assert check.returncode == 0, check.stderr + check.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("args, needle", [
     (["fly", "no/such/scenario.toml"], "no/such/scenario.toml"),
     (["fly", DAMAGED, "--set", "adaptation.gama=5"], "did you mean"),

@@ -186,6 +186,7 @@ def test_text_output_names_the_law_and_its_keys(capsys):
     assert "loop L0(s)" in text and "largest time-delay margin" in text and "0.2944 s" in text
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("law", ["ocm", "l1"])
 def test_law_plot_writes_a_png(tmp_path, capsys, law):
     path = tmp_path / f"{law}.png"

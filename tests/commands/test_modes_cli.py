@@ -72,6 +72,7 @@ def test_a_list_that_is_not_numbers_is_refused_by_the_parser(capsys):
     assert "allowed: a number or comma-separated numbers" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_linearize_full_json_npz_and_bad_input(tmp_path, capsys):
     assert main(["linearize", "--full", "--damage", "left_wingtip", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)

@@ -67,6 +67,7 @@ class _no_warnings:
         assert not messages, messages
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("action", ["residual", "surfaces", "gain"])
 def test_check_env_passes(action):
     env = make(action, overrides=("duration_s=1.5", "damage.time_s=0.5"))

@@ -100,6 +100,7 @@ def numpy_fcc(p: FCCParameters, model, delta_max, cmd, omega, sigma, basis=rates
     return np.array(out)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("adaptation, weight_limit, state_scale",
                          [("fixed", 1e6, 1.0), ("fixed", 0.05, 1.0), ("off", 1e6, 1.0),
                           ("fixed", 1e6, 0.0), ("fixed", 1e6, 2.5)])

@@ -64,6 +64,7 @@ STRONG = {"mrac": (), "sigma": (("sigma", 0.5),), "emod": (("mu", 40.0),),
           "projection": (("bound", 0.05), ("epsilon", 0.3)), "ocm": (("nu", 2.0),)}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", FAMILY)
 @pytest.mark.parametrize("weight_limit, state_scale", [(1e6, 1.0), (0.04, 1.0), (1e6, 0.0)])
 def test_fused_step_of_each_law_matches_its_equation_in_numpy(name, weight_limit, state_scale):
@@ -139,6 +140,7 @@ def numpy_l1(p: FCCParameters, settings: dict, model, delta_max, cmd, omega, sig
     return np.array(out)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("adaptation, settings", [
     ("fixed", {}), ("fixed", {"omega_c_rad_s": 80.0, "predictor_pole_rad_s": 2.0}),
     ("fixed", {"sample_time_s": 0.04}), ("off", {})])
@@ -205,6 +207,7 @@ def drift(name, settings, steps, gamma=100.0):
     return np.array(norms), law, np.linalg.norm(beta)
 
 
+@pytest.mark.slow
 def test_mrac_drifts_under_a_persistent_error_and_every_modification_bounds_it():
     n = 6000
     mrac, _, _ = drift("mrac", {}, n)
@@ -294,6 +297,7 @@ def test_each_law_removes_the_matched_uncertainty(name, settings, baseline_error
         assert np.all(last < 0.5 * first), (first, last)
 
 
+@pytest.mark.slow
 def test_leakage_bounds_the_weights_under_a_persistent_disturbance_where_mrac_grows():
     """A sinusoidal moment outside the basis' span keeps the error persistent at a high gain:
     MRAC's weights keep growing; sigma- and e-modification's level off (e-modification's at

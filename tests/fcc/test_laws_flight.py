@@ -22,6 +22,7 @@ def fly(law: str, *overrides: str) -> Flight:
     return flight
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("law", law_names())
 def test_the_metrics_driven_flight_of_each_law_holds_its_target(law):
     flight = fly(law)
@@ -56,6 +57,7 @@ def test_the_fixed_gain_flight_of_each_law_completes(law):
     assert np.max(np.abs(uad)) > 0.1   # the law compensates the roll moment of the damage
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", ["tuned", "fixed"])
 @pytest.mark.parametrize("law", law_names())
 def test_fly_and_replay_each_law_from_the_command_line(tmp_path, capsys, law, mode):

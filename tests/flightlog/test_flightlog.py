@@ -430,6 +430,7 @@ def wait_for_footer(path: Path, timeout_s: float = 60.0) -> None:
     pytest.fail(f"{path} was not finished within {timeout_s} s")
 
 
+@pytest.mark.slow
 def test_background_and_in_process_modes_write_the_same_bytes(
         tmp_path: Path, flight: FlightData, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(time, "time_ns", lambda: 1_700_000_000_000_000_000)  # attachment time

@@ -124,6 +124,7 @@ def test_two_flights_never_share_a_log(tmp_path: Path, mode: str, refusal: str) 
     assert not rec.truncated and same_rows(rec, data)
 
 
+@pytest.mark.slow
 def test_default_logs_take_the_next_free_name(tmp_path: Path) -> None:
     """The default name had one-second resolution and nothing claimed it: flights started
     together wrote one file. Each takes its own name now."""
@@ -498,6 +499,7 @@ def mutate(blob: bytes, ops) -> bytes:
     return bytes(b)
 
 
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.function_scoped_fixture,
                                  HealthCheck.too_slow])
@@ -536,6 +538,7 @@ ALLOWED = {name: set(LAYERS[:i]) for i, name in enumerate(LAYERS)} | {
     "reader": {"wire", "format"}}
 
 
+@pytest.mark.slow
 def test_flightlog_imports_run_one_way_and_touch_no_private_member() -> None:
     """wire, frames, schemas <- format <- air <- encoding <- chunks <- writer process <- sink;
     reader <- wire, format. No module reaches into another's private names."""

@@ -54,6 +54,7 @@ def test_there_is_one_script_per_case():
         f"damage_case_{n}" for n in damage.case_names())
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", damage.case_names())
 def test_script_trims_and_damages_at_2_s(flights, name):
     stdout, c = flights[name]
@@ -78,6 +79,7 @@ def at(c: dict[str, np.ndarray], key: str, t_s: float) -> float:
     return float(np.degrees(c[key][np.argmin(np.abs(c["Time"] - t_s))]))
 
 
+@pytest.mark.slow
 def test_rudder_loss_only_pitches_the_nose_down(flights):
     _, c = flights["rudder"]
     after = c["Time"] > 2.1
@@ -86,12 +88,14 @@ def test_rudder_loss_only_pitches_the_nose_down(flights):
     assert at(c, "attitude/theta-rad", 20.0) < at(c, "attitude/theta-rad", 1.9) - 3.0
 
 
+@pytest.mark.slow
 def test_vertical_tail_loss_diverges_in_yaw(flights):
     _, c = flights["vertical_tail"]
     beta = np.abs([at(c, "aero/beta-rad", t) for t in (8.0, 12.0, 16.0)])
     assert beta[0] < 0.1 and beta[1] > 5 * beta[0] and beta[2] > 10.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["left_outboard_flap", "left_wingtip"])
 def test_wing_damage_rolls_off_to_the_left(flights, name):
     _, c = flights[name]
@@ -101,12 +105,14 @@ def test_wing_damage_rolls_off_to_the_left(flights, name):
     assert at(c, "attitude/phi-rad", 4.0) < -20.0
 
 
+@pytest.mark.slow
 def test_left_elevator_loss_pitches_down_and_rolls_left(flights):
     _, c = flights["left_elevator"]
     assert at(c, "velocities/q-rad_sec", 3.0) < -1.0
     assert -60.0 < at(c, "attitude/phi-rad", 20.0) < -20.0
 
 
+@pytest.mark.slow
 def test_left_stabilizer_loss_pitches_down_hard(flights):
     _, c = flights["left_stabilizer"]
     assert at(c, "velocities/q-rad_sec", 3.0) < -3.0

@@ -119,6 +119,7 @@ def test_damage_brings_its_moment_with_or_without_its_dynamics(damaged_dynamics)
     assert plant.omega[1:] == (0.0, 0.0)
 
 
+@pytest.mark.slow
 def test_bias_only_law_on_the_ideal_plant_is_bounded_by_the_blsa_estimate():
     """With eq 27 exact, the tolerated delay is the G* estimate less the sampling and lag."""
     sc = _scenario("damaged_fixed_gain.toml", "adaptation.basis_state_scale=0")
@@ -133,6 +134,7 @@ def test_bias_only_law_on_the_ideal_plant_is_bounded_by_the_blsa_estimate():
     assert est - 0.03 <= r.tolerated_delay_s < est
 
 
+@pytest.mark.slow
 def test_state_neurons_add_margin_at_high_gain_on_the_ideal_plant():
     """Eq 27 leaves out the state neurons; with them the fixed gain tolerates more delay."""
     def tolerated(k):  # the shipped 40 s flight: the slow settling near the limit needs it
@@ -150,6 +152,7 @@ def test_unknown_plant_is_refused():
         search(_scenario("nominal.toml"), plant="linear")
 
 
+@pytest.mark.slow
 def test_delay_margin_command_on_the_linear_plant(capsys, tmp_path):
     from gtm_adaptive.cli import main
 

@@ -25,6 +25,7 @@ def grid():
     return _tool().envelope(altitudes=(5000.0, 25000.0, 35000.0), machs=(0.4, 0.6, 0.8))
 
 
+@pytest.mark.slow
 def test_every_configuration_trims_where_the_wing_has_lift_to_spare(grid):
     configs = {"nominal", *case_names()}
     for row in grid:
@@ -35,6 +36,7 @@ def test_every_configuration_trims_where_the_wing_has_lift_to_spare(grid):
                 assert 0.0 < t["alpha_deg"] < 12.0 and 0.0 < t["throttle"] < 1.0
 
 
+@pytest.mark.slow
 def test_trim_fails_for_lack_of_lift_and_says_so(grid):
     """Beyond the table's CL max (about 0.99) no configuration can hold level flight."""
     slow = [row for row in grid if row["cl_required"] > 1.0]
@@ -45,6 +47,7 @@ def test_trim_fails_for_lack_of_lift_and_says_so(grid):
             assert f"{row['altitude_ft']:,.0f} ft" in t["message"]
 
 
+@pytest.mark.slow
 def test_damage_costs_lift_or_thrust(grid):
     """The wing-tip loss needs more alpha than the undamaged aircraft at the same condition."""
     for row in grid:

@@ -65,6 +65,7 @@ def text_of(page: Path) -> str:
     return plain_text(html.unescape(re.sub(r"<[^>]+>", " ", body)))
 
 
+@pytest.mark.slow
 def test_the_site_builds_without_warnings(site):
     run, out = site
     assert run.returncode == 0, run.stderr[-4000:]
@@ -86,6 +87,7 @@ def test_the_site_builds_without_warnings(site):
     assert (out / "_images" / "first-flight.png").is_file()
 
 
+@pytest.mark.slow
 def test_the_cli_reference_has_every_subcommand_and_flag(site):
     from gtm_adaptive.cli import build_parser
 
@@ -104,6 +106,7 @@ def test_the_cli_reference_has_every_subcommand_and_flag(site):
                 assert help_text in text, (name, help_text)  # <name> in a help is not a tag
 
 
+@pytest.mark.slow
 def test_the_generated_references_follow_the_code(site):
     from gtm_adaptive.fcc.laws import law_names
     from gtm_adaptive.flightdata import STEP_CHANNELS, TUNER_FIELDS
@@ -126,6 +129,7 @@ def test_the_generated_references_follow_the_code(site):
     assert "130" in codes and "gtm-adaptive delay-margin" in codes
 
 
+@pytest.mark.slow
 def test_the_result_tables_are_the_committed_results(site):
     """Every cell of the results file's tables that a page shows is on that page as built."""
     _, out = site
@@ -232,6 +236,7 @@ def python_blocks(page: str) -> list[str]:
     return re.findall(r"^```python\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE)
 
 
+@pytest.mark.slow
 def test_the_first_flight_tutorials_code_runs(first_flight, monkeypatch, capsys):
     """Its numpy, pandas and DuckDB examples, on a log of the default flight."""
     blocks = [b for b in python_blocks("tutorials/first-flight.md") if "first-flight" in b]
@@ -243,6 +248,7 @@ def test_the_first_flight_tutorials_code_runs(first_flight, monkeypatch, capsys)
     assert "completed" in out and "err_q_rad_s" in out and "max(abs(q_rad_s))" in out
 
 
+@pytest.mark.slow
 def test_the_flight_picture_tool_draws_a_log(first_flight, capsys):
     import flight_plot
 
@@ -296,6 +302,7 @@ def test_the_how_to_law_matches_its_equation(monkeypatch):
     assert held > 50 and adapted > 50
 
 
+@pytest.mark.slow
 def test_the_how_to_law_flies_as_a_registered_law(monkeypatch):
     from gtm_adaptive import FCC, Flight, load_scenario
     from gtm_adaptive.paths import scenarios_dir
@@ -333,6 +340,7 @@ def test_every_module_is_on_an_api_page():
     assert len(named) == len(set(named))  # each on one page
 
 
+@pytest.mark.slow
 def test_the_criterion_page_states_the_codes_criterion(site):
     from gtm_adaptive import outcome
 

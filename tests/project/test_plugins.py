@@ -117,6 +117,7 @@ def test_the_plugin_is_not_part_of_the_package():
     assert "leaky" not in LAWS and "demo-linear" not in PLANTS and "peak_rate" not in MEASURES
 
 
+@pytest.mark.slow
 def test_the_cli_flies_the_plugins_law_and_plant_and_its_schema_has_the_law(plugin):
     r = _run(plugin, "fly", str(NOMINAL), "--plant", "demo-linear", "--set",
              "adaptation.law=leaky", "--set", "adaptation.leaky.sigma=0.002", "--set",
@@ -132,6 +133,7 @@ def test_the_cli_flies_the_plugins_law_and_plant_and_its_schema_has_the_law(plug
     assert "leaky" in json.dumps(schema["properties"]["adaptation"])
 
 
+@pytest.mark.slow
 def test_delay_margin_searches_with_the_plugin_in_its_worker_processes(plugin):
     r = _run(plugin, "delay-margin", str(NOMINAL), "--plant", "demo-linear", "--set",
              "adaptation.law=leaky", "--set", "duration_s=4", "--max-delay-s", "0.2",
@@ -145,6 +147,7 @@ def test_delay_margin_searches_with_the_plugin_in_its_worker_processes(plugin):
     assert "plant: the plugin's linear rate model" in text.stdout, text.stderr
 
 
+@pytest.mark.slow
 def test_a_campaign_measures_with_the_plugin_on_dask_workers(plugin, tmp_path):
     campaign = tmp_path / "plugin.toml"
     campaign.write_text(textwrap.dedent(f'''\
@@ -216,6 +219,7 @@ print(json.dumps({"plant": r.plant, "probes": len(r.probes),
 '''
 
 
+@pytest.mark.slow
 def test_what_a_script_registers_reaches_the_search_workers_and_a_campaign_worker(plugin,
                                                                                  tmp_path):
     code = tmp_path / "code"  # the plugin's code alone, without its entry points

@@ -35,6 +35,7 @@ def test_every_shipped_scenario_has_a_digest():
     assert sorted(STORED_DIGESTS) == shipped_scenarios()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(STORED_DIGESTS))
 def test_flight_is_bit_identical(name):
     from gtm_adaptive.paths import scenarios_dir

@@ -30,6 +30,7 @@ def wheel(tmp_path_factory):
     return whl
 
 
+@pytest.mark.slow
 def test_wheel_carries_the_aircraft_and_scenarios(wheel):
     names = zipfile.ZipFile(wheel).namelist()
     assert "gtm_adaptive/_data/aircraft/gtm/gtm.xml" in names
@@ -38,6 +39,7 @@ def test_wheel_carries_the_aircraft_and_scenarios(wheel):
     assert "gtm_adaptive/_data/scenarios/damaged_metrics_driven.toml" in names
 
 
+@pytest.mark.slow
 def test_wheel_installs_in_a_fresh_venv_and_trims(wheel, tmp_path):
     env_dir = tmp_path / "venv"
     venv.create(env_dir, with_pip=True)

@@ -54,6 +54,7 @@ def _rows(text: str, header_start: str) -> list[list[str]]:
     return rows
 
 
+@pytest.mark.slow
 def test_the_section_has_a_row_per_case_and_controller(small_run):
     _out, _rep, text = small_run
     assert "## Beyond the paper\n\n### The FCC against every damage case" in text
@@ -78,6 +79,7 @@ def test_the_section_has_a_row_per_case_and_controller(small_run):
     assert authority[1][1].endswith(" / 0")
 
 
+@pytest.mark.slow
 def test_the_section_draws_a_figure_per_case_and_the_summaries(small_run):
     out, rep, text = small_run
     for name in ("damage_cases_delay.png", "damage_case_rudder.png", "damage_cases_yaw.png"):

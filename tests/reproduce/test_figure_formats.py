@@ -32,6 +32,7 @@ def test_symbols_become_mathtext(text, math):
     assert mathtext(text) == math
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fmt", ["pdf", "svg"])
 def test_margins_plot_writes_each_format_the_same_file_twice(tmp_path, capsys, fmt):
     a, b = tmp_path / f"a.{fmt}", tmp_path / f"b.{fmt}"
@@ -41,6 +42,7 @@ def test_margins_plot_writes_each_format_the_same_file_twice(tmp_path, capsys, f
     assert f"plot: {b}" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_margins_dpi_sets_a_pngs_resolution_and_bad_figure_flags_are_refused(tmp_path, capsys):
     from PIL import Image
 
@@ -68,6 +70,7 @@ def test_campaign_report_writes_its_figure_in_each_format(tmp_path, capsys, fmt)
     assert f"](figure.{fmt})" in (out / "report.md").read_text()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fmt", ["pdf", "svg"])
 def test_reproduce_writes_its_figures_in_each_format(tmp_path, capsys, monkeypatch, fmt):
     from gtm_adaptive.plots import pyplot, save

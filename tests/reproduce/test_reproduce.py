@@ -21,6 +21,7 @@ def quick_run(tmp_path_factory):
     return rc, out, (out / "report.md").read_text(encoding="utf-8")
 
 
+@pytest.mark.slow
 def test_writes_the_report_and_every_png(quick_run):
     rc, out, text = quick_run
     assert rc == 0
@@ -33,6 +34,7 @@ def test_writes_the_report_and_every_png(quick_run):
         assert f"![{fig}]" in text
 
 
+@pytest.mark.slow
 def test_table_has_every_figure_row_with_a_command(quick_run):
     _, _, text = quick_run
     header = "| paper figure | the paper's value | this project's value | command |"
@@ -46,6 +48,7 @@ def test_table_has_every_figure_row_with_a_command(quick_run):
                for r in rows)
 
 
+@pytest.mark.slow
 def test_checks_name_the_claim_the_measure_and_the_verdict(quick_run):
     _, _, text = quick_run
     checks = [line for line in text.splitlines() if line.startswith(("- **PASS**", "- **FAIL**"))]
@@ -58,6 +61,7 @@ def test_checks_name_the_claim_the_measure_and_the_verdict(quick_run):
     assert re.search(r"whole run took \*\*\d+ s\*\*", text)
 
 
+@pytest.mark.slow
 def test_ratio_check_is_the_trend_beside_the_papers_figures(quick_run):
     _, _, text = quick_run
     line = next(c for c in text.splitlines() if "times more robust" in c)
@@ -69,6 +73,7 @@ def test_ratio_check_is_the_trend_beside_the_papers_figures(quick_run):
     assert re.search(r"ratio is [\d.]+ with the bias neuron alone and [\d.]+ with the state", line)
 
 
+@pytest.mark.slow
 def test_beyond_the_paper_sections(quick_run):
     _, _, text = quick_run
     for title in ("### The tuner window T", "### The tuner on all three axes",
@@ -78,6 +83,7 @@ def test_beyond_the_paper_sections(quick_run):
     assert "Stability criterion" in text and "no departure" in text
 
 
+@pytest.mark.slow
 def test_margin_origin_study_separates_control_law_from_aircraft(quick_run):
     _, _, text = quick_run
     rows = {}
@@ -94,6 +100,7 @@ def test_margin_origin_study_separates_control_law_from_aircraft(quick_run):
     assert rows[1.0][1][1] > rows[0.0][1][1]
 
 
+@pytest.mark.slow
 def test_results_file_holds_every_table_and_check_of_the_report(quick_run):
     """``results.json`` beside the report: the same tables, cell for cell, and the same checks."""
     from gtm_adaptive.reproduce import results

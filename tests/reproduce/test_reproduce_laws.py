@@ -30,6 +30,7 @@ def test_the_study_is_listed_once():
     assert [s.key for s in STUDIES].count("laws") == 1
 
 
+@pytest.mark.slow
 def test_one_row_per_law_tuning_and_actuators_and_the_figure(quick):
     rep, s, text = quick
     assert s.laws == laws.LAWS_QUICK
@@ -51,6 +52,7 @@ def test_one_row_per_law_tuning_and_actuators_and_the_figure(quick):
     assert data[:8] == PNG_MAGIC and len(data) > 20_000
 
 
+@pytest.mark.slow
 def test_what_the_flights_show(quick):
     _, s, _ = quick
     fixed, tuned = s.row("paper", "mrac", "fixed"), s.row("paper", "mrac", "tuned")
@@ -73,6 +75,7 @@ def test_what_the_flights_show(quick):
             assert r.est_lagged < r.est
 
 
+@pytest.mark.slow
 def test_the_claims_are_checked_with_a_verdict(quick):
     _, s, text = quick
     body = section(text)

@@ -15,6 +15,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -212,12 +213,14 @@ def test_mutated_shipped_scenarios_load_or_are_refused(name, data):
     outcome(text, source=name)
 
 
+@pytest.mark.slow
 @settings(FUZZ, max_examples=60)
 @given(documents())
 def test_documents_of_random_values_load_or_are_refused(doc):
     outcome(to_toml(doc))
 
 
+@pytest.mark.slow
 @settings(FUZZ, max_examples=80)
 @given(valid_documents())
 def test_every_scenario_that_validates_round_trips(doc):
@@ -232,6 +235,7 @@ def test_every_scenario_that_validates_round_trips(doc):
     check_round_trip(sc)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.lists(overrides(), min_size=1, max_size=3), st.sampled_from(["", FIXED, *SHIPPED]))
 def test_overrides_apply_or_are_refused(items, base):
@@ -256,6 +260,7 @@ def test_random_files_load_or_are_refused(data):
         os.unlink(name)
 
 
+@pytest.mark.slow
 def test_bad_files_through_the_command_line(tmp_path):
     """``gtm-adaptive fly BAD.toml``: exit code 2 and one line on stderr, no traceback."""
     cli = Path(sys.executable).parent / "gtm-adaptive"

@@ -88,6 +88,7 @@ def test_saved_recording_passes_rrd_verify(tmp_path: Path) -> None:
         assert mlo <= lo and mhi >= hi, plot
 
 
+@pytest.mark.slow
 def test_replayed_log_passes_rrd_verify(tmp_path: Path) -> None:
     data = small_flight()
     log = tmp_path / "flight.mcap"

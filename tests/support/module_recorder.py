@@ -5,8 +5,8 @@
 A module counts as exercised when one of its own functions or methods runs while a test runs
 (its setup, call or teardown), in the test process or one of its threads: importing it is not
 enough, nor its code run at import (module and class bodies, comprehensions, lambdas). A module
-that defines no function at all (a package's ``__init__`` re-exporting names, a table of
-constants) counts when it was imported. Code run in other processes (a CLI run as a
+that defines no function (a package's ``__init__`` re-exporting names, a table of constants, a
+protocol whose methods are stubs) counts when it was imported. Code run in other processes (a CLI run as a
 subprocess, Dask workers) is not seen, so the count errs on the side of too little.
 
 At the end of the session the plugin writes, as JSON, each module of the package with
@@ -41,10 +41,21 @@ def package_modules(root: Path) -> dict[str, Path]:
     return modules
 
 
+def _is_stub(node: ast.FunctionDef | ast.AsyncFunctionDef) -> bool:
+    """A body of a docstring and ``...`` or ``pass`` only (a protocol's method)."""
+    body = node.body
+    if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+            and isinstance(body[0].value.value, str):
+        body = body[1:]
+    return all(isinstance(s, ast.Pass) or (isinstance(s, ast.Expr)
+               and isinstance(s.value, ast.Constant) and s.value.value is Ellipsis)
+               for s in body)
+
+
 def defines_functions(path: Path) -> bool:
-    """Whether the module's source defines a function or a method anywhere."""
+    """Whether the module's source defines a function or a method, other than a stub, anywhere."""
     tree = ast.parse(path.read_text(encoding="utf-8"))
-    return any(isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))
+    return any(isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and not _is_stub(node)
                for node in ast.walk(tree))
 
 

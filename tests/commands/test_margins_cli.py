@@ -110,7 +110,6 @@ def test_values_that_overflow_are_refused_with_the_range(capsys, argv, flag):
     assert " x <" in captured.err and "Traceback" not in captured.err
 
 
-@pytest.mark.slow
 def test_plot_writes_a_png(tmp_path, capsys):
     path = tmp_path / "margins.png"
     assert main(["margins", "--plot", str(path)]) == 0

@@ -93,7 +93,6 @@ def test_reproduce_writes_its_figures_in_each_format(tmp_path, capsys, monkeypat
     assert f"1 {fmt.upper()} files" in capsys.readouterr().out
 
 
-@pytest.mark.slow
 def test_modes_plot_writes_svg(tmp_path, capsys):
     path = tmp_path / "modes.svg"
     assert main(["modes", "--quiet", "--case", "undamaged", "--plot", str(path)]) == 0

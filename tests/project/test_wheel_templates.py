@@ -7,10 +7,13 @@ import sys
 import zipfile
 from pathlib import Path
 
+import pytest
+
 REPO = Path(__file__).resolve().parents[2]
 TEMPLATES = REPO / "src" / "gtm_adaptive" / "reproduce" / "templates"
 
 
+@pytest.mark.slow
 def test_the_wheel_carries_every_template_and_requires_jinja2(tmp_path):
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
                     "-q", "-w", str(tmp_path), str(REPO)], check=True)

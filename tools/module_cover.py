@@ -49,7 +49,12 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{verdict:9s}{name}")
     print(f'-m "{args.marker}": {len(report) - len(missed)} of {len(report)} modules exercised '
           f"({wall:.0f} s with the recorder; pytest exit {run.returncode})")
-    return 1 if missed or run.returncode else 0
+    if run.returncode:
+        # the verdicts stand whatever the tests' outcome; a test that times a signal's delivery
+        # to the bytecode can fail under the recorder's profile function alone
+        print("some tests failed under the recorder: run them without it before believing them",
+              file=sys.stderr)
+    return 1 if missed else 0
 
 
 if __name__ == "__main__":

@@ -43,9 +43,11 @@ from gtm_adaptive.flightlog.wire import (
     varint,
 )
 
-EVERY = 12
-"""The surfaces are written at the steps whose index this divides: 10 Hz at the shipped
-120 Hz; ``/aircraft`` keeps every step's positions."""
+EVERY = 40
+"""The surfaces are written at the steps whose index this divides: 3 Hz at the shipped
+120 Hz; ``/aircraft`` keeps every step's positions. At 10 Hz the drawing cost the log's writer
+some 5,300 instructions a step (``python tools/loopcost.py --marks --config log``), a fifth
+of the whole log's, for a picture the eye follows as well at 3 Hz."""
 ENTITY = "surfaces"
 
 #: The moving surfaces: part of the shape (:data:`gtm_adaptive.flightlog.encoding.PARTS`),

@@ -260,7 +260,7 @@ def log_channels() -> str:
                                          "start and without the lost parts at the damage"),
                 (f"`{fmt.LOG_TOPIC}`", "`foxglove.Log`: the events, and each tuner window "
                                        "whose gain sits at a bound"),
-                (f"`{fmt.SURFACES_TOPIC}`", "`foxglove.SceneUpdate` at up to 3 Hz, when "
+                (f"`{fmt.SURFACES_TOPIC}`", "`foxglove.SceneUpdate` at up to 2 Hz, when "
                                             "the drawing changed: the ailerons, elevator "
                                             "halves and rudder of the shape, each turned about "
                                             "its hinge by its position in `/aircraft` (to "

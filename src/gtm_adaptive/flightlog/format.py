@@ -15,7 +15,7 @@ File layout
 - Foxglove's well-known messages, in protobuf: :data:`TF_TOPIC` (``foxglove.FrameTransform``,
   ``world`` -> ``aircraft`` each step, :mod:`gtm_adaptive.flightlog.frames`),
   :data:`SCENE_TOPIC` (``foxglove.SceneUpdate``: the aircraft's shape at the start, again when
-  it is damaged), :data:`SURFACES_TOPIC` (``foxglove.SceneUpdate`` at up to 3 Hz, when the
+  it is damaged), :data:`SURFACES_TOPIC` (``foxglove.SceneUpdate`` at up to 2 Hz, when the
   drawing changed: the ailerons, elevator halves and rudder deflected by their logged positions,
   :mod:`gtm_adaptive.flightlog.surfaces`), :data:`LOG_TOPIC` (``foxglove.Log``: one line per event and per tuner
   window whose gain sits at a bound) and, for a flight not in still air, :data:`AIR_TOPIC`
@@ -408,7 +408,7 @@ def channels_metadata(tuned_axes: Sequence[str],
                                 "from the first step, aircraft forward, left, up"})
     out[SCENE_TOPIC] = json.dumps({"description": "foxglove.SceneUpdate: the aircraft's shape "
                                    f"in {AIRCRAFT_FRAME}, at the start and when damaged"})
-    out[SURFACES_TOPIC] = json.dumps({"description": "foxglove.SceneUpdate at up to 3 Hz, "
+    out[SURFACES_TOPIC] = json.dumps({"description": "foxglove.SceneUpdate at up to 2 Hz, "
                                       "when the drawing changed: the ailerons, elevator "
                                       "halves and rudder of the aircraft's shape in "
                                       f"{AIRCRAFT_FRAME}, deflected by their positions in "

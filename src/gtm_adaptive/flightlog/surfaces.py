@@ -43,11 +43,13 @@ from gtm_adaptive.flightlog.wire import (
     varint,
 )
 
-EVERY = 40
-"""The surfaces are written at the steps whose index this divides: 3 Hz at the shipped
-120 Hz; ``/aircraft`` keeps every step's positions. At 10 Hz the drawing cost the log's writer
-some 5,300 instructions a step (``python tools/loopcost.py --marks --config log``), a fifth
-of the whole log's, for a picture the eye follows as well at 3 Hz."""
+EVERY = 60
+"""The surfaces are written at the steps whose index this divides: 2 Hz at the shipped
+120 Hz; ``/aircraft`` keeps every step's positions. The drawing costs the log's writer about
+450 instructions a step per hertz, and some 800 whatever the rate
+(``python tools/loopcost.py --marks --config loop --config log``: the log's total 23,175
+without it, 24,789-25,125 at 2 Hz, 25,502 at 3 Hz, 27,931 at 10 Hz), against a log held to
+25,000."""
 ENTITY = "surfaces"
 
 #: The moving surfaces: part of the shape (:data:`gtm_adaptive.flightlog.encoding.PARTS`),
